@@ -1,0 +1,106 @@
+#include "framework/Broker.h"
+
+namespace splkit {
+
+Broker::Broker(std::string name) : name_(std::move(name)) {}
+
+Broker::~Broker() {
+  {
+    std::lock_guard lock(queueMutex_);
+    stopping_ = true;
+  }
+  queueReady_.notify_all();
+  if (worker_.joinable()) worker_.join();
+}
+
+void Broker::registerModule(std::shared_ptr<Module> module) {
+  std::lock_guard lock(mutex_);
+  for (const auto& m : modules_) {
+    if (m->name() == module->name())
+      throw CallError("broker already has a module named '" + module->name() + "'");
+  }
+  modules_.push_back(std::move(module));
+}
+
+std::shared_ptr<Module> Broker::find(std::string_view name) const {
+  std::lock_guard lock(mutex_);
+  for (const auto& m : modules_) {
+    if (m->name() == name) return m;
+  }
+  return nullptr;
+}
+
+Module& Broker::module(std::string_view name) const {
+  auto m = find(name);
+  if (!m) {
+    std::string known;
+    for (const auto& n : moduleNames())
+      known += (known.empty() ? "" : ", ") + n;
+    throw CallError("no module named '" + std::string(name) + "'" +
+                    (known.empty() ? " (no modules are registered)" : " (modules: " + known + ")"));
+  }
+  return *m;
+}
+
+std::vector<std::string> Broker::moduleNames() const {
+  std::lock_guard lock(mutex_);
+  std::vector<std::string> out;
+  for (const auto& m : modules_)
+    out.push_back(m->name());
+  return out;
+}
+
+nlohmann::json Broker::call(std::string_view module, std::string_view method,
+                            const nlohmann::json& arguments) {
+  return this->module(module).callMethod(method, arguments);
+}
+
+std::future<nlohmann::json> Broker::post(std::string_view module, std::string_view method,
+                                         nlohmann::json arguments) {
+  auto promise = std::make_shared<std::promise<nlohmann::json>>();
+  auto future = promise->get_future();
+  std::shared_ptr<Module> target = find(module);
+  if (!target) {
+    // Same message as a blocking call, delivered through the future.
+    try {
+      this->module(module);
+    } catch (...) {
+      promise->set_exception(std::current_exception());
+    }
+    return future;
+  }
+  auto job = [target, m = std::string(method), args = std::move(arguments), promise] {
+    try {
+      promise->set_value(target->callMethod(m, args));
+    } catch (...) {
+      promise->set_exception(std::current_exception());
+    }
+  };
+  {
+    std::lock_guard lock(queueMutex_);
+    queue_.push_back(std::move(job));
+    if (!worker_.joinable()) worker_ = std::thread([this] { work(); });
+  }
+  queueReady_.notify_one();
+  return future;
+}
+
+void Broker::work() {
+  for (;;) {
+    std::function<void()> job;
+    {
+      std::unique_lock lock(queueMutex_);
+      queueReady_.wait(lock, [this] { return stopping_ || !queue_.empty(); });
+      if (queue_.empty()) return;  // stopping, and everything posted has run
+      job = std::move(queue_.front());
+      queue_.pop_front();
+    }
+    job();
+  }
+}
+
+Proxy::Proxy(Broker& broker, std::string module) : broker_(&broker), module_(std::move(module)) {
+  broker_->module(module_);
+}
+
+}  // namespace splkit

@@ -1,0 +1,316 @@
+#pragma once
+
+// A module in the NAOqi sense: a named unit with a description and methods callable by name, and in the
+// B-Human/HULKs sense: it declares the memory keys it reads (Input) and writes (Output) and its
+// parameters, and the controller wires and orders it from those declarations.
+//
+//   class BallFilter : public Module {
+//   public:
+//     BallFilter() : Module("BallFilter", "Tracks the ball on the field") {
+//       bindMethod("reset", "Forgets the ball", {}, &BallFilter::reset);
+//     }
+//     void cycle() override { if (auto p = percept()) ball.set(filter(*p)); }
+//   private:
+//     Input<BallPercept> percept{this, "vision.ball"};
+//     Output<BallState> ball{this, "world.ball"};
+//     Parameter<double> gain{this, "gain", 0.5, "Measurement weight", 0.0, 1.0};
+//   };
+
+#include <functional>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "framework/Config.h"
+#include "framework/JsonConvert.h"
+#include "framework/Memory.h"
+
+namespace splkit {
+
+class Module;
+class Broker;
+class Body;
+
+// Wrong method name, argument count or argument type in a call by name.
+class CallError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// What a module may reach besides its ports, set by the controller before init().
+struct ModuleEnvironment {
+  Memory* memory = nullptr;
+  Broker* broker = nullptr;
+  Body* body = nullptr;            // null when the run has no body
+  const Config* config = nullptr;  // the run's layered configuration (robot, scenario, ...), if any
+};
+
+enum class Need : std::uint8_t { Required, Optional };
+
+class PortBase {
+ public:
+  PortBase(Module* owner, std::string key, bool isOutput, Need need);
+  virtual ~PortBase() = default;
+  PortBase(const PortBase&) = delete;
+  PortBase& operator=(const PortBase&) = delete;
+  const std::string& key() const { return key_; }
+  bool isOutput() const { return isOutput_; }
+  bool optional() const { return need_ == Need::Optional; }
+  KeyId id() const { return id_; }
+  virtual std::string typeName() const = 0;
+  // Registers the key (a type mismatch with another module's port is a MemoryError here).
+  virtual void registerKey(Memory& memory) = 0;
+  void attach(MemoryView& view) { view_ = &view; }
+
+ protected:
+  std::string key_;
+  bool isOutput_;
+  Need need_;
+  KeyId id_ = 0;
+  MemoryView* view_ = nullptr;
+};
+
+template <class T>
+class Input final : public PortBase {
+ public:
+  Input(Module* owner, std::string key, Need need = Need::Required)
+      : PortBase(owner, std::move(key), false, need) {}
+  Ref<T> operator()() const { return view_->read(memoryKey_); }
+  Ref<T> get() const { return view_->read(memoryKey_); }
+  std::string typeName() const override { return splkit::typeName<T>(); }
+  void registerKey(Memory& memory) override {
+    memoryKey_ = memory.key<T>(key_);
+    id_ = memoryKey_.id();
+  }
+
+ private:
+  Key<T> memoryKey_;
+};
+
+template <class T>
+class Output final : public PortBase {
+ public:
+  Output(Module* owner, std::string key) : PortBase(owner, std::move(key), true, Need::Required) {}
+  void set(T value) { view_->write(memoryKey_, std::move(value)); }
+  // In-place change of a large value; counts as a write.
+  T& edit() { return view_->edit(memoryKey_); }
+  // What this module (or its thread) wrote last.
+  Ref<T> get() const { return view_->read(memoryKey_); }
+  std::string typeName() const override { return splkit::typeName<T>(); }
+  void registerKey(Memory& memory) override {
+    memoryKey_ = memory.key<T>(key_);
+    id_ = memoryKey_.id();
+  }
+
+ private:
+  Key<T> memoryKey_;
+};
+
+class ParameterBase {
+ public:
+  ParameterBase(Module* owner, std::string name, std::string description);
+  virtual ~ParameterBase() = default;
+  ParameterBase(const ParameterBase&) = delete;
+  ParameterBase& operator=(const ParameterBase&) = delete;
+  const std::string& name() const { return name_; }
+  const std::string& description() const { return description_; }
+  virtual void configure(const ConfigNode& node) = 0;
+  virtual nlohmann::json valueJson() const = 0;
+  virtual std::string typeName() const = 0;
+  virtual std::string rangeText() const = 0;
+
+ private:
+  std::string name_;
+  std::string description_;
+};
+
+// A configured value. Set from configuration before the module's thread starts; read-only afterwards,
+// so reading it needs no synchronisation.
+template <class T>
+class Parameter final : public ParameterBase {
+ public:
+  Parameter(Module* owner, std::string name, T defaultValue, std::string description)
+      : ParameterBase(owner, std::move(name), std::move(description)), value_(std::move(defaultValue)) {}
+  Parameter(Module* owner, std::string name, T defaultValue, std::string description, T lo, T hi)
+      : ParameterBase(owner, std::move(name), std::move(description)),
+        value_(std::move(defaultValue)),
+        range_(std::make_pair(std::move(lo), std::move(hi))) {
+    if (value_ < range_->first || range_->second < value_) {
+      throw std::logic_error("default of parameter '" + this->name() + "' lies outside its range " +
+                             rangeText());
+    }
+  }
+  const T& operator()() const { return value_; }
+  const T& value() const { return value_; }
+  void configure(const ConfigNode& node) override {
+    if constexpr (std::is_arithmetic_v<T>) {
+      value_ = range_ ? node.asInRange<T>(range_->first, range_->second) : node.as<T>();
+    } else {
+      T v = node.as<T>();
+      if (range_ && (v < range_->first || range_->second < v)) node.fail("value out of range " + rangeText());
+      value_ = std::move(v);
+    }
+  }
+  nlohmann::json valueJson() const override { return valueToJson(value_); }
+  std::string typeName() const override { return splkit::typeName<T>(); }
+  std::string rangeText() const override {
+    if (!range_) return "";
+    return "[" + valueToJson(range_->first).dump() + ", " + valueToJson(range_->second).dump() + "]";
+  }
+
+ private:
+  T value_;
+  std::optional<std::pair<T, T>> range_;
+};
+
+struct ArgumentDoc {
+  std::string name;
+  std::string description;
+};
+
+struct MethodInfo {
+  std::string name;
+  std::string description;
+  std::vector<ArgumentDoc> arguments;
+  std::vector<std::string> argumentTypes;
+  std::string returnType;
+  std::function<nlohmann::json(const nlohmann::json&)> invoke;
+  std::string signature() const;  // "setGain(gain: double) -> void"
+};
+
+class Module {
+ public:
+  Module(std::string name, std::string description);
+  virtual ~Module();
+  Module(const Module&) = delete;
+  Module& operator=(const Module&) = delete;
+
+  const std::string& name() const { return name_; }
+  const std::string& description() const { return description_; }
+
+  // Lifecycle. init: after parameters and memory are set up, before any thread runs (declare events,
+  // allocate). start/stop: around the run. cycle: once per cycle of the module's thread.
+  virtual void init() {}
+  virtual void start() {}
+  virtual void cycle() = 0;
+  virtual void stop() {}
+
+  // Sets parameters from a configuration section (absent: defaults). Unknown keys, wrong types and
+  // out-of-range values are ConfigErrors with file and line.
+  void configure(const ConfigNode& section);
+
+  const std::vector<PortBase*>& ports() const { return ports_; }
+  const std::vector<ParameterBase*>& parameters() const { return parameters_; }
+  const std::vector<MethodInfo>& methods() const { return methods_; }
+  const MethodInfo* findMethod(std::string_view name) const;
+  nlohmann::json describe() const;
+
+  // Calls a bound method: arguments are a JSON array, checked against the method's signature. Holds
+  // the module's lock, so a call never runs inside the module's cycle.
+  nlohmann::json callMethod(std::string_view method, const nlohmann::json& arguments);
+  std::recursive_mutex& lock() { return lock_; }
+
+  void setEnvironment(const ModuleEnvironment& env) { env_ = env; }
+  // The mailbox of the thread the module runs in; queued event deliveries and calls land there and run at
+  // the start of that thread's next cycle. Set by the controller when it places the module.
+  void setThreadMailbox(Mailbox* mailbox) { mailbox_ = mailbox; }
+  // Delivery for subscribeToEvent: run the callback in this module's own thread, between cycles.
+  Delivery inMyThread() const;
+  const ModuleEnvironment& environment() const { return env_; }
+
+ protected:
+  // The current cycle's time (run clock).
+  Time now() const;
+  Memory& memory() const;
+
+  // Extra configuration keys a module reads itself in configureExtra (lists, tables).
+  virtual std::vector<std::string> extraConfigKeys() const { return {}; }
+  virtual void configureExtra(const ConfigNode& /*section*/) {}
+
+  template <class C, class R, class... A>
+  void bindMethod(std::string name, std::string description, std::vector<ArgumentDoc> arguments,
+                  R (C::*method)(A...)) {
+    bindImpl<R, A...>(
+        std::move(name), std::move(description), std::move(arguments),
+        [self = static_cast<C*>(this), method](A... a) -> R { return (self->*method)(std::move(a)...); });
+  }
+  template <class C, class R, class... A>
+  void bindMethod(std::string name, std::string description, std::vector<ArgumentDoc> arguments,
+                  R (C::*method)(A...) const) {
+    bindImpl<R, A...>(std::move(name), std::move(description), std::move(arguments),
+                      [self = static_cast<const C*>(this), method](A... a) -> R {
+                        return (self->*method)(std::move(a)...);
+                      });
+  }
+
+ private:
+  friend class PortBase;
+  friend class ParameterBase;
+
+  template <class R, class... A, class F>
+  void bindImpl(std::string name, std::string description, std::vector<ArgumentDoc> arguments, F fn) {
+    if (arguments.size() != sizeof...(A)) {
+      throw std::logic_error("method " + name_ + "." + name + " documents " +
+                             std::to_string(arguments.size()) + " arguments but takes " +
+                             std::to_string(sizeof...(A)));
+    }
+    MethodInfo info;
+    info.name = std::move(name);
+    info.description = std::move(description);
+    info.arguments = std::move(arguments);
+    info.argumentTypes = {jsonTypeName<A>()...};
+    if constexpr (std::is_void_v<R>) {
+      info.returnType = "void";
+    } else {
+      info.returnType = typeName<std::remove_cvref_t<R>>();
+    }
+    const std::string qualified = name_ + "." + info.name;
+    const auto docs = info.arguments;
+    info.invoke = [fn, qualified, docs](const nlohmann::json& args) -> nlohmann::json {
+      return invokeWith<R, A...>(fn, qualified, docs, args, std::index_sequence_for<A...>{});
+    };
+    addMethod(std::move(info));
+  }
+
+  template <class R, class... A, class F, std::size_t... I>
+  static nlohmann::json invokeWith(const F& fn, const std::string& qualified,
+                                   const std::vector<ArgumentDoc>& docs, const nlohmann::json& args,
+                                   std::index_sequence<I...>) {
+    checkArity(qualified, docs, args, sizeof...(A));
+    if constexpr (std::is_void_v<R>) {
+      fn(convertArgument<std::remove_cvref_t<A>>(qualified, docs, args, I)...);
+      return nullptr;
+    } else {
+      return resultToJson(fn(convertArgument<std::remove_cvref_t<A>>(qualified, docs, args, I)...));
+    }
+  }
+  template <class T>
+  static T convertArgument(const std::string& qualified, const std::vector<ArgumentDoc>& docs,
+                           const nlohmann::json& args, std::size_t i) {
+    try {
+      return fromJson<T>(args[i]);
+    } catch (const ConversionError& e) {
+      throw CallError(qualified + ": argument " + std::to_string(i + 1) + " '" + docs[i].name +
+                      "': " + e.what());
+    }
+  }
+  static void checkArity(const std::string& qualified, const std::vector<ArgumentDoc>& docs,
+                         const nlohmann::json& args, std::size_t expected);
+  void addMethod(MethodInfo info);
+
+  std::string name_;
+  std::string description_;
+  std::vector<PortBase*> ports_;
+  std::vector<ParameterBase*> parameters_;
+  std::vector<MethodInfo> methods_;
+  std::recursive_mutex lock_;
+  ModuleEnvironment env_;
+  Mailbox* mailbox_ = nullptr;
+};
+
+}  // namespace splkit

@@ -1,0 +1,195 @@
+#pragma once
+
+// How memory values are hashed (for the run digest) and shown as JSON (for introspection).
+// Supported out of the box: arithmetic types, enums, std::string, std::vector, std::array, std::optional,
+// std::pair, Eigen matrices, std::shared_ptr<const T> (the pointee), and any struct that lists its fields
+// with a visit() member:
+//
+//   struct Pose2 {
+//     double x = 0, y = 0, theta = 0;
+//     template <class V> void visit(V&& v) const { v("x", x); v("y", y); v("theta", theta); }
+//   };
+//
+// Anything else is a compile error at the memory key that uses it, rather than a digest that silently
+// skips bytes or hashes struct padding (which would break bit-identical determinism).
+
+#include <Eigen/Core>
+#include <array>
+#include <concepts>
+#include <cstdint>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include "framework/Hash.h"
+
+namespace splkit {
+
+template <class T>
+struct ValueTraits;
+
+template <class T>
+concept HasValueTraits = requires(Hasher& h, const T& v) {
+  ValueTraits<T>::hash(h, v);
+  { ValueTraits<T>::json(v) } -> std::convertible_to<nlohmann::json>;
+};
+
+namespace detail {
+struct FieldProbe {
+  template <class F>
+  void operator()(const char*, const F&) const {}
+};
+template <class E>
+struct IsEigenMatrix : std::false_type {};
+template <class S, int R, int C, int O, int MR, int MC>
+struct IsEigenMatrix<Eigen::Matrix<S, R, C, O, MR, MC>> : std::true_type {};
+}  // namespace detail
+
+template <class T>
+concept Visitable = requires(const T& t, detail::FieldProbe& p) {
+  t.visit(p);
+};
+
+template <class T>
+void hashValue(Hasher& h, const T& v) {
+  ValueTraits<T>::hash(h, v);
+}
+template <class T>
+nlohmann::json valueToJson(const T& v) {
+  return ValueTraits<T>::json(v);
+}
+
+template <class T>
+requires std::is_arithmetic_v<T>
+struct ValueTraits<T> {
+  static void hash(Hasher& h, const T& v) {
+    std::uint64_t bits = 0;
+    static_assert(sizeof(T) <= 8);
+    std::memcpy(&bits, &v, sizeof(T));
+    h.u64(bits);
+  }
+  static nlohmann::json json(const T& v) { return v; }
+};
+
+template <class T>
+requires std::is_enum_v<T>
+struct ValueTraits<T> {
+  using U = std::underlying_type_t<T>;
+  static void hash(Hasher& h, const T& v) { ValueTraits<U>::hash(h, static_cast<U>(v)); }
+  static nlohmann::json json(const T& v) { return static_cast<U>(v); }
+};
+
+template <>
+struct ValueTraits<std::string> {
+  static void hash(Hasher& h, const std::string& v) { h.string(v); }
+  static nlohmann::json json(const std::string& v) { return v; }
+};
+
+template <class T, class A>
+struct ValueTraits<std::vector<T, A>> {
+  static void hash(Hasher& h, const std::vector<T, A>& v) {
+    h.u64(v.size());
+    if constexpr (std::is_arithmetic_v<T>) {
+      h.bytes(v.data(), v.size() * sizeof(T));
+    } else {
+      for (const auto& e : v)
+        hashValue(h, e);
+    }
+  }
+  static nlohmann::json json(const std::vector<T, A>& v) {
+    auto out = nlohmann::json::array();
+    for (const auto& e : v)
+      out.push_back(valueToJson(e));
+    return out;
+  }
+};
+
+template <class T, std::size_t N>
+struct ValueTraits<std::array<T, N>> {
+  static void hash(Hasher& h, const std::array<T, N>& v) {
+    for (const auto& e : v)
+      hashValue(h, e);
+  }
+  static nlohmann::json json(const std::array<T, N>& v) {
+    auto out = nlohmann::json::array();
+    for (const auto& e : v)
+      out.push_back(valueToJson(e));
+    return out;
+  }
+};
+
+template <class T>
+struct ValueTraits<std::optional<T>> {
+  static void hash(Hasher& h, const std::optional<T>& v) {
+    h.u64(v.has_value());
+    if (v) hashValue(h, *v);
+  }
+  static nlohmann::json json(const std::optional<T>& v) { return v ? valueToJson(*v) : nlohmann::json(); }
+};
+
+template <class A, class B>
+struct ValueTraits<std::pair<A, B>> {
+  static void hash(Hasher& h, const std::pair<A, B>& v) {
+    hashValue(h, v.first);
+    hashValue(h, v.second);
+  }
+  static nlohmann::json json(const std::pair<A, B>& v) {
+    return nlohmann::json::array({valueToJson(v.first), valueToJson(v.second)});
+  }
+};
+
+// Shared immutable buffers (camera images): hashed and shown by content, passed by reference count.
+template <class T>
+struct ValueTraits<std::shared_ptr<const T>> {
+  static void hash(Hasher& h, const std::shared_ptr<const T>& v) {
+    h.u64(v != nullptr);
+    if (v) hashValue(h, *v);
+  }
+  static nlohmann::json json(const std::shared_ptr<const T>& v) {
+    return v ? valueToJson(*v) : nlohmann::json();
+  }
+};
+
+template <class T>
+requires detail::IsEigenMatrix<T>::value struct ValueTraits<T> {
+  static void hash(Hasher& h, const T& m) {
+    h.u64(static_cast<std::uint64_t>(m.rows()) << 32 | static_cast<std::uint64_t>(m.cols()));
+    for (Eigen::Index i = 0; i < m.size(); ++i)
+      hashValue(h, m.data()[i]);
+  }
+  // Vectors as flat arrays, matrices as arrays of rows.
+  static nlohmann::json json(const T& m) {
+    auto out = nlohmann::json::array();
+    if (m.cols() == 1 || m.rows() == 1) {
+      for (Eigen::Index i = 0; i < m.size(); ++i)
+        out.push_back(m(i));
+      return out;
+    }
+    for (Eigen::Index r = 0; r < m.rows(); ++r) {
+      auto row = nlohmann::json::array();
+      for (Eigen::Index c = 0; c < m.cols(); ++c)
+        row.push_back(m(r, c));
+      out.push_back(std::move(row));
+    }
+    return out;
+  }
+};
+
+template <class T>
+requires Visitable<T> &&(!std::is_arithmetic_v<T>)&&(!std::is_enum_v<T>)&&(
+    !detail::IsEigenMatrix<T>::value) struct ValueTraits<T> {
+  static void hash(Hasher& h, const T& v) {
+    v.visit([&h](const char*, const auto& field) { hashValue(h, field); });
+  }
+  static nlohmann::json json(const T& v) {
+    auto out = nlohmann::json::object();
+    v.visit([&out](const char* name, const auto& field) { out[name] = valueToJson(field); });
+    return out;
+  }
+};
+
+}  // namespace splkit

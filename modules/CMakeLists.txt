@@ -1,0 +1,19 @@
+# modules: thin NAOqi-style modules binding the libraries to memory and threads, the bodies, and the
+# splkit program (app/), the only place that knows every module.
+file(GLOB SPLKIT_MODULE_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/robot/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/body/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/motion/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/behaviour/*.cpp)
+add_library(splkit_modules STATIC ${SPLKIT_MODULE_SOURCES})
+target_link_libraries(splkit_modules PUBLIC splkit_framework splkit_motion)
+
+find_package(benchmark REQUIRED)
+file(GLOB SPLKIT_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
+list(REMOVE_ITEM SPLKIT_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/app/main.cpp)
+add_library(splkit_app STATIC ${SPLKIT_APP_SOURCES})
+target_link_libraries(splkit_app PUBLIC splkit_modules CLI11::CLI11 benchmark::benchmark)
+
+add_executable(splkit app/main.cpp)
+target_compile_definitions(splkit PRIVATE SPLKIT_VERSION="${PROJECT_VERSION}")
+target_link_libraries(splkit PRIVATE splkit_app)

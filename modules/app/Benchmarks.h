@@ -1,0 +1,18 @@
+#pragma once
+
+// `splkit bench NAME`: each benchmark measures splkit and a baseline in the same run, prints a table and
+// returns the figures as JSON (keys named in the issues).
+
+#include <nlohmann/json.hpp>
+
+namespace splkit {
+
+struct BenchOptions {
+  double seconds = 10.0;  // per measured phase, where a phase is timed on the wall clock
+  bool quick = false;     // fewer iterations (smoke runs)
+};
+
+nlohmann::json benchMemory(const BenchOptions& options);
+nlohmann::json benchController(const BenchOptions& options);
+
+}  // namespace splkit

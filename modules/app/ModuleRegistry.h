@@ -1,0 +1,10 @@
+#pragma once
+
+#include "framework/ModuleFactory.h"
+
+namespace splkit {
+
+// Every module the splkit program can run, by the name config/threads.yaml uses.
+void registerModules(ModuleFactory& factory);
+
+}  // namespace splkit

@@ -1,0 +1,187 @@
+// The splkit program: one executable, subcommands (DESIGN.md, command-line contract).
+
+#include <unistd.h>
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "framework/Config.h"
+#include "framework/Controller.h"
+#include "framework/Logging.h"
+#include "modules/app/Benchmarks.h"
+#include "modules/app/Paths.h"
+#include "modules/app/Scenario.h"
+#include "modules/app/SimRun.h"
+
+#ifndef SPLKIT_VERSION
+#define SPLKIT_VERSION "0.0.0"
+#endif
+
+namespace fs = std::filesystem;
+using namespace splkit;
+
+namespace {
+
+void writeJson(const std::string& file, const nlohmann::json& j) {
+  std::ofstream out(file);
+  if (!out) throw std::runtime_error(file + ": cannot write");
+  out << j.dump(2) << "\n";
+  if (!out) throw std::runtime_error(file + ": write failed");
+}
+
+int runSim(const std::string& configDir, const std::string& scenario, std::optional<double> duration,
+           std::optional<std::uint64_t> seed, const std::string& outDir, bool sequential, bool quiet) {
+  SimOptions options;
+  options.configDir = findConfigDir(configDir);
+  options.scenario = scenario;
+  options.duration = duration;
+  options.seed = seed;
+  options.parallel = !sequential;
+  const bool tty = isatty(fileno(stderr)) != 0;
+  if (!quiet) {
+    options.progress = [tty](double t, double total) {
+      if (tty) {
+        std::fprintf(stderr, "\rsim %.0f / %.0f s", t, total);
+      } else if (static_cast<int>(t) % 10 == 0) {
+        std::fprintf(stderr, "sim %.0f / %.0f s\n", t, total);
+      }
+    };
+  }
+  const nlohmann::json summary = runSimulation(options);
+  if (!quiet && tty) std::fprintf(stderr, "\n");
+  if (!outDir.empty()) {
+    std::error_code ec;
+    fs::create_directories(outDir, ec);
+    if (ec) throw std::runtime_error(outDir + ": cannot create folder: " + ec.message());
+    writeJson((fs::path(outDir) / "summary.json").string(), summary);
+  }
+  std::printf("scenario %s (seed %llu): %.1f s simulated in %.3f s wall (rtf %.0f)\n",
+              summary["scenario"].get<std::string>().c_str(),
+              static_cast<unsigned long long>(summary["seed"].get<std::uint64_t>()),
+              summary["sim_seconds"].get<double>(), summary["wall_seconds"].get<double>(),
+              summary["rtf"].get<double>());
+  std::printf("body: %s\n", summary["body"].get<std::string>().c_str());
+  std::printf("log_digest %s, %llu memory writes, %llu module errors\n",
+              summary["log_digest"].get<std::string>().c_str(),
+              static_cast<unsigned long long>(summary["memory_writes"].get<std::uint64_t>()),
+              static_cast<unsigned long long>(summary["module_errors"].get<std::uint64_t>()));
+  for (const auto& t : summary["threads"]) {
+    std::printf("  thread %-10s %7llu cycles, mean %.1f us, p99 %.1f us, skipped %llu\n",
+                t["name"].get<std::string>().c_str(),
+                static_cast<unsigned long long>(t["cycles"].get<std::uint64_t>()),
+                t["cycle_mean_us"].get<double>(), t["cycle_p99_us"].get<double>(),
+                static_cast<unsigned long long>(t["skipped"].get<std::uint64_t>()));
+  }
+  if (!outDir.empty()) std::printf("wrote %s\n", (fs::path(outDir) / "summary.json").string().c_str());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"splkit: a robot program framework for RoboCup SPL teams, with a simulated NAO"};
+  app.set_version_flag("--version", std::string("splkit ") + SPLKIT_VERSION);
+  app.require_subcommand(1);
+  std::string configDir;
+  app.add_option("--config", configDir, "Configuration folder (default: found beside the executable)");
+  std::string logLevel;
+  app.add_option("--log-level", logLevel,
+                 "trace, debug, info, warn, error or off (default: $SPLKIT_LOG_LEVEL or info)");
+
+  auto* sim = app.add_subcommand("sim", "Run a simulated scenario in lockstep and write a summary");
+  std::string scenario = "stand";
+  std::optional<double> duration;
+  std::optional<std::uint64_t> seed;
+  std::string outDir;
+  std::string fidelity = "kinematic";
+  std::string perception = "truth";
+  bool realtime = false, sequential = false, quiet = false;
+  sim->add_option("--scenario", scenario, "Built-in scenario name or a YAML file")->capture_default_str();
+  sim->add_option("--duration", duration, "Simulated seconds (default: the scenario's)")
+      ->check(CLI::PositiveNumber);
+  sim->add_option("--seed", seed, "Random seed (default: the scenario's)");
+  sim->add_option("--out", outDir, "Folder for summary.json");
+  sim->add_option("--fidelity", fidelity, "dynamic|kinematic (the minimal body has neither yet)")
+      ->check(CLI::IsMember({"dynamic", "kinematic"}));
+  sim->add_option("--perception", perception, "camera|truth (no cameras yet)")
+      ->check(CLI::IsMember({"camera", "truth"}));
+  sim->add_flag("--realtime", realtime,
+                "Pace the run on the wall clock (not available with the minimal body)");
+  sim->add_flag("--sequential", sequential, "Run lockstep threads one after another on one OS thread");
+  sim->add_flag("--quiet", quiet, "No progress output");
+
+  auto* scenarios = app.add_subcommand("scenarios", "List the built-in scenarios");
+
+  auto* bench = app.add_subcommand("bench", "Run a benchmark (memory, controller)");
+  std::string benchName;
+  std::string jsonFile;
+  BenchOptions benchOptions;
+  bench->add_option("name", benchName, "memory | controller")
+      ->required()
+      ->check(CLI::IsMember({"memory", "controller"}));
+  bench->add_option("--json", jsonFile, "Write the figures as JSON to this file");
+  bench->add_option("--seconds", benchOptions.seconds, "Seconds per timed phase (controller)")
+      ->check(CLI::Range(0.5, 3600.0));
+  bench->add_flag("--quick", benchOptions.quick, "Short run (smoke test)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  if (!logLevel.empty()) {
+    spdlog::level::level_enum level;
+    if (!parseLogLevel(logLevel, level)) {
+      std::cerr << "splkit: --log-level: unknown level '" << logLevel << "'\n";
+      return 2;
+    }
+    setLogLevel(level);
+  }
+
+  try {
+    if (*sim) {
+      if (realtime) {
+        std::cerr << "splkit sim: --realtime needs a body with its own clock; the minimal body only runs in "
+                     "lockstep "
+                     "(the simulator issue adds it)\n";
+        return 2;
+      }
+      if (fidelity == "dynamic" || perception == "camera") {
+        std::cerr << "splkit sim: the minimal body has no physics and no cameras; --fidelity dynamic and "
+                     "--perception camera arrive with the simulator\n";
+        return 2;
+      }
+      return runSim(configDir, scenario, duration, seed, outDir, sequential, quiet);
+    }
+    if (*scenarios) {
+      for (const auto& s : listScenarios(findConfigDir(configDir))) {
+        if (s.error.empty()) {
+          std::printf("%-16s %s\n", s.name.c_str(), s.description.c_str());
+        } else {
+          std::printf("%-16s (broken: %s)\n", s.name.c_str(), s.error.c_str());
+        }
+      }
+      return 0;
+    }
+    if (*bench) {
+      nlohmann::json result =
+          benchName == "memory" ? benchMemory(benchOptions) : benchController(benchOptions);
+      result["benchmark"] = benchName;
+      if (!jsonFile.empty()) {
+        writeJson(jsonFile, result);
+        std::printf("wrote %s\n", jsonFile.c_str());
+      }
+      return 0;
+    }
+  } catch (const ConfigError& e) {
+    std::cerr << "splkit: " << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "splkit: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

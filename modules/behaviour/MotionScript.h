@@ -1,0 +1,35 @@
+#pragma once
+
+// Scripted behaviour for scenarios and tests: requests key poses at given times, e.g.
+//   MotionScript: {steps: [{at: 0.5, pose: stand, duration: 2.0}, {at: 6, pose: crouch}]}
+// The real behaviour layer (state machines, roles, allocation) replaces it in game scenarios.
+
+#include <vector>
+
+#include "framework/Module.h"
+#include "motion/MotionRequest.h"
+
+namespace splkit {
+
+class MotionScript final : public Module {
+ public:
+  MotionScript();
+  void cycle() override;
+
+  struct Step {
+    double at = 0.0;
+    motion::MotionRequest request;
+  };
+  const std::vector<Step>& steps() const { return steps_; }
+
+ private:
+  std::vector<std::string> extraConfigKeys() const override { return {"steps"}; }
+  void configureExtra(const ConfigNode& section) override;
+  std::size_t stepCount() const { return steps_.size(); }
+
+  Output<motion::MotionRequest> request_{this, "motion.request"};
+  std::vector<Step> steps_;
+  std::size_t next_ = 0;
+};
+
+}  // namespace splkit

@@ -1,0 +1,46 @@
+#include "modules/body/BodyModules.h"
+
+#include "framework/Logging.h"
+
+namespace splkit {
+
+namespace {
+Body& requireBody(const Module& m) {
+  if (m.environment().body == nullptr) {
+    throw std::runtime_error("module '" + m.name() + "' needs a body, and this run has none");
+  }
+  return *m.environment().body;
+}
+}  // namespace
+
+BodySensors::BodySensors()
+    : Module("BodySensors", "Publishes the body's newest sensor frame as body.sensors") {}
+
+void BodySensors::init() {
+  requireBody(*this);
+}
+
+void BodySensors::cycle() {
+  SensorFrame frame = requireBody(*this).sensors();
+  if (!first_ && frame.sequence == lastSequence_) {
+    // The body did not deliver a new frame this cycle: keep the old one rather than republish it.
+    if (stale_++ % 100 == 0) log().warn("body delivered no new sensor frame ({} times)", stale_);
+    return;
+  }
+  first_ = false;
+  lastSequence_ = frame.sequence;
+  sensors_.set(std::move(frame));
+}
+
+BodyActuators::BodyActuators() : Module("BodyActuators", "Sends motion.command to the body") {}
+
+void BodyActuators::init() {
+  requireBody(*this);
+}
+
+void BodyActuators::cycle() {
+  // Until motion has commanded anything the body keeps its own state (LoLA: the previous command).
+  if (const ActuatorFrame* cmd = command_().get()) requireBody(*this).actuate(*cmd);
+}
+
+}  // namespace splkit

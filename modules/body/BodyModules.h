@@ -1,0 +1,34 @@
+#pragma once
+
+// The two ends of the action thread: BodySensors publishes the body's newest sensor frame at the start of
+// the cycle, BodyActuators sends motion's command at the end. Any body behind framework's Body interface.
+
+#include "framework/Body.h"
+#include "framework/Module.h"
+
+namespace splkit {
+
+class BodySensors final : public Module {
+ public:
+  BodySensors();
+  void init() override;
+  void cycle() override;
+
+ private:
+  Output<SensorFrame> sensors_{this, "body.sensors"};
+  std::uint64_t lastSequence_ = 0;
+  bool first_ = true;
+  std::uint64_t stale_ = 0;
+};
+
+class BodyActuators final : public Module {
+ public:
+  BodyActuators();
+  void init() override;
+  void cycle() override;
+
+ private:
+  Input<ActuatorFrame> command_{this, "motion.command"};
+};
+
+}  // namespace splkit

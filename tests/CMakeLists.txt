@@ -1,0 +1,34 @@
+# Unit tests mirror the source tree (tests/unit/<folder>/<Type>Test.cpp); integration tests run short
+# lockstep scenarios. Every test binary is registered with CTest through gtest_discover_tests.
+include(GoogleTest)
+
+file(GLOB_RECURSE SPLKIT_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*Test.cpp)
+add_executable(splkit_unit_tests ${SPLKIT_UNIT_TESTS})
+target_link_libraries(splkit_unit_tests PRIVATE splkit_app GTest::gtest GTest::gtest_main)
+target_compile_definitions(splkit_unit_tests PRIVATE SPLKIT_CONFIG_DIR="${SPLKIT_ROOT}/config")
+
+file(GLOB_RECURSE SPLKIT_INTEGRATION_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/integration/*Test.cpp)
+add_executable(splkit_integration_tests ${SPLKIT_INTEGRATION_TESTS})
+target_link_libraries(splkit_integration_tests PRIVATE splkit_app GTest::gtest GTest::gtest_main)
+target_compile_definitions(splkit_integration_tests PRIVATE SPLKIT_CONFIG_DIR="${SPLKIT_ROOT}/config")
+
+set(SPLKIT_TEST_ENV "SPLKIT_LOG_LEVEL=warn")
+gtest_discover_tests(splkit_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${SPLKIT_TEST_ENV}")
+gtest_discover_tests(splkit_integration_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${SPLKIT_TEST_ENV}")
+
+# The program itself: errors at the command line are part of its contract.
+add_test(NAME cli.help COMMAND splkit --help)
+add_test(NAME cli.version COMMAND splkit --version)
+set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "splkit [0-9]+\\.[0-9]+\\.[0-9]+")
+add_test(NAME cli.scenarios COMMAND splkit --config ${SPLKIT_ROOT}/config scenarios)
+set_tests_properties(cli.scenarios PROPERTIES PASS_REGULAR_EXPRESSION "stand .*\nwatchdog ")
+add_test(NAME cli.sim_missing_file COMMAND splkit --config ${SPLKIT_ROOT}/config sim --scenario /nonexistent/x.yaml)
+set_tests_properties(cli.sim_missing_file PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli.sim_missing_file_message COMMAND splkit --config ${SPLKIT_ROOT}/config sim --scenario /nonexistent/x.yaml)
+set_tests_properties(cli.sim_missing_file_message PROPERTIES PASS_REGULAR_EXPRESSION "/nonexistent/x.yaml")
+add_test(NAME cli.bad_subcommand COMMAND splkit frobnicate)
+set_tests_properties(cli.bad_subcommand PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli.bench_memory_quick COMMAND splkit bench memory --quick --json ${CMAKE_CURRENT_BINARY_DIR}/bench_memory.json)
+set_tests_properties(cli.bench_memory_quick PROPERTIES PASS_REGULAR_EXPRESSION "read ns")
+set_tests_properties(cli.help cli.version cli.scenarios cli.sim_missing_file cli.sim_missing_file_message
+  cli.bad_subcommand cli.bench_memory_quick PROPERTIES ENVIRONMENT "${SPLKIT_TEST_ENV}")
