@@ -37,6 +37,14 @@ add_subdirectory(framework)
 add_subdirectory(motion)
 add_subdirectory(modules)
 
+if(SPLKIT_BUILD_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
+
+if(SPLKIT_BUILD_BENCH)
+  add_subdirectory(tests/bench)
+endif()
+
 if(SPLKIT_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

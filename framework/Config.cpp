@@ -7,11 +7,14 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <optional>
+#include <sstream>
 #include <system_error>
 #include <unordered_map>
 #include <utility>
 
 #include <fmt/format.h>
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 namespace splkit {
@@ -29,7 +32,7 @@ struct ConfigNode::Data {
 
 namespace detail {
 
-// The only code that builds nodes; keeps ConfigNode's constructor out of the public API.
+// Lets the loader in this file build and inspect nodes without making ConfigNode's internals public.
 struct ConfigNodeFactory {
   using Data = ConfigNode::Data;
   static ConfigNode make(std::shared_ptr<const ConfigNode::Data> data) { return ConfigNode(std::move(data)); }
@@ -43,8 +46,16 @@ namespace {
 using Data = detail::ConfigNodeFactory::Data;
 using Factory = detail::ConfigNodeFactory;
 
-const SourceLocation kNoLocation{};
-const std::string kEmptyString;
+// Function-local so that configs loaded during static initialization of other files are safe.
+const SourceLocation& noLocation() {
+  static const SourceLocation empty;
+  return empty;
+}
+
+const std::string& emptyString() {
+  static const std::string empty;
+  return empty;
+}
 
 // Alias expansion can turn a few lines into billions of nodes ("billion laughs"), and yaml-cpp even
 // builds cyclic graphs for "&a [*a]". Both limits are far beyond any sensible config file.
@@ -346,6 +357,32 @@ class YamlConverter {
   std::size_t nodeCount_ = 0;
 };
 
+// Where a second document starts, if there is one. YAML::LoadAll() is avoided on purpose: for some
+// malformed input yaml-cpp 0.7 keeps reporting empty documents, and LoadAll() then never returns
+// (jbeder/yaml-cpp#1319). Asking for at most two documents turns that into an error instead of a hang.
+std::optional<YAML::Mark> secondDocument(const std::string& text) {
+  class DocumentStarts : public YAML::EventHandler {
+   public:
+    void OnDocumentStart(const YAML::Mark& mark) override { last = mark; }
+    void OnDocumentEnd() override {}
+    void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+    void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+    void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+    void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                         YAML::EmitterStyle::value) override {}
+    void OnSequenceEnd() override {}
+    void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                    YAML::EmitterStyle::value) override {}
+    void OnMapEnd() override {}
+    YAML::Mark last = YAML::Mark::null_mark();
+  };
+  std::istringstream stream(text);
+  YAML::Parser parser(stream);
+  DocumentStarts handler;
+  if (!parser.HandleNextDocument(handler) || !parser.HandleNextDocument(handler)) return std::nullopt;
+  return handler.last;
+}
+
 ConfigNode makeEmptyMap(SourceLocation where) {
   auto data = std::make_shared<Data>();
   data->kind = ConfigNode::Kind::Map;
@@ -411,15 +448,15 @@ ConfigNode::Kind ConfigNode::kind() const {
 }
 
 const SourceLocation& ConfigNode::location() const {
-  return data_ ? data_->location : kNoLocation;
+  return data_ ? data_->location : noLocation();
 }
 
 const SourceLocation& ConfigNode::keyLocation() const {
-  return data_ ? data_->keyLocation : kNoLocation;
+  return data_ ? data_->keyLocation : noLocation();
 }
 
 const std::string& ConfigNode::path() const {
-  return data_ ? data_->path : kEmptyString;
+  return data_ ? data_->path : emptyString();
 }
 
 bool ConfigNode::has(std::string_view key) const {
@@ -631,19 +668,18 @@ Config Config::fromString(const std::string& text, const std::string& name) {
   Config config;
   config.sources_ = {name};
   try {
-    const std::vector<YAML::Node> documents = YAML::LoadAll(text);
     YamlConverter converter(name);
-    if (documents.size() > 1) {
-      throw ConfigError(converter.location(documents[1].Mark()),
-                        "multiple YAML documents in one file are not supported");
+    if (const std::optional<YAML::Mark> second = secondDocument(text)) {
+      throw ConfigError(converter.location(*second),
+                        "content after the first YAML document (one document per file is supported)");
     }
-    if (documents.empty() || documents[0].IsNull()) {
+    const YAML::Node document = YAML::Load(text);
+    if (document.IsNull()) {
       // Empty (or comment-only) files are legitimate layers that change nothing.
-      const YAML::Mark mark = documents.empty() ? YAML::Mark::null_mark() : documents[0].Mark();
-      config.root_ = makeEmptyMap(converter.location(mark));
+      config.root_ = makeEmptyMap(converter.locationOr(document, SourceLocation{name}));
     } else {
-      config.root_ = converter.convert(
-          documents[0], "", converter.locationOr(documents[0], SourceLocation{name}), SourceLocation{}, 0);
+      config.root_ = converter.convert(document, "", converter.locationOr(document, SourceLocation{name}),
+                                       SourceLocation{}, 0);
     }
   } catch (const YAML::Exception& e) {
     const SourceLocation where =

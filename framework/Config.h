@@ -9,11 +9,14 @@
 //   * Tags (!!str, !custom) are ignored; quoted and plain scalars are treated alike, so "42" converts to
 //     an integer just like 42 does.
 //   * Nodes reached through an alias report the location of the anchored original, not of the alias.
-//   * yaml-cpp reports an empty value ("key:" followed by a newline) at the next token; such null values
-//     are reported at their key instead, which is where the user has to look anyway.
+//   * yaml-cpp places an empty value ("key:" or "-" followed by a newline) at the next token. Empty map
+//     values are reported at their key instead; empty sequence items still point at the next token.
 //   * Only one YAML document per file; "---" separated multi-document files are rejected.
 //   * Integers must be plain decimal (no 0x, 0o, 1_000, leading zeros); floating point values may not
 //     underflow to zero or overflow (both are reported as out of range).
+//   * "<<" merge keys are resolved here (yaml-cpp 0.7 does not); explicit keys win over merged ones.
+//   * At most 200000 nodes after alias expansion and 256 levels of nesting; more is rejected as an error
+//     (this also catches "billion laughs" documents and recursive aliases).
 //   * Lookups in maps are linear; config maps are small, and this keeps file order for free.
 #pragma once
 

@@ -46,10 +46,19 @@ int MemoryView::acquire() {
   for (int p = 0; p < n; ++p) {
     if (p == index_) continue;
     auto& exchange = memory_->exchange(p, index_);
-    if (exchange.acquire()) ++fresh;
+    if (!exchange.acquire()) continue;
+    ++fresh;
     frames_[static_cast<std::size_t>(p)] = &exchange.front();
+    refreshSlots(p);
   }
   return fresh;
+}
+
+void MemoryView::refreshSlots(int producer) {
+  const Frame& frame = *frames_[static_cast<std::size_t>(producer)];
+  const auto& keys = memory_->views_[static_cast<std::size_t>(producer)]->ownKeys_;
+  for (std::size_t i = 0; i < keys.size(); ++i)
+    slots_[keys[i]] = frame.slots[i].get();
 }
 
 void MemoryView::publish() {
@@ -131,6 +140,7 @@ const KeyInfo* Memory::registerKey(std::string_view name, std::type_index type, 
   e.ownKeys_.push_back(id);
   e.hashedSequence_.push_back(0);
   e.routes_ = routes_.data();
+  e.slots_.push_back(e.local_.slots.back().get());
   return raw;
 }
 
@@ -199,6 +209,9 @@ void Memory::freeze(const std::vector<std::string>& threadNames,
     for (int p = 0; p < n; ++p) {
       v.frames_[static_cast<std::size_t>(p)] = p == c ? &v.local_ : &exchange(p, c).front();
     }
+    v.slots_.assign(keyOrder_.size(), nullptr);
+    for (int p = 0; p < n; ++p)
+      v.refreshSlots(p);
   }
   // Carry the external side's digest over, so writes made before the freeze still count.
   views_[0]->digest_ = before->digest_;

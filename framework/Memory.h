@@ -54,8 +54,7 @@ class MemoryView {
  public:
   template <class T>
   Ref<T> read(const Key<T>& key) const {
-    const Route r = routes_[key.id()];
-    return Ref<T>(static_cast<const Slot<T>*>(frames_[r.producer]->slots[r.index].get()), &key.info());
+    return Ref<T>(static_cast<const Slot<T>*>(slots_[key.id()]), &key.info());
   }
   template <class T>
   void write(const Key<T>& key, T value) {
@@ -92,10 +91,9 @@ class MemoryView {
     std::uint32_t index;
   };
   [[noreturn]] void throwNotOwner(const KeyInfo& info, int producer) const;
-  const SlotBase& slot(KeyId id) const {
-    const Route r = routes_[id];
-    return *frames_[r.producer]->slots[r.index];
-  }
+  const SlotBase& slot(KeyId id) const { return *slots_[id]; }
+  // Points slots_ at producer p's current frame (own frame or acquired snapshot).
+  void refreshSlots(int producer);
 
   Memory* memory_ = nullptr;
   int index_ = 0;
@@ -103,6 +101,9 @@ class MemoryView {
   Frame local_;
   std::vector<KeyId> ownKeys_;  // local_.slots[i] holds ownKeys_[i]
   std::vector<const Frame*> frames_;
+  // By key id: where this view reads each key now. One load per read instead of a route, a frame and a
+  // slot table; refreshed for a producer whenever a newer snapshot of it is acquired.
+  std::vector<const SlotBase*> slots_;
   std::vector<std::uint64_t> hashedSequence_;
   Hasher digest_;
   std::uint64_t writesPublished_ = 0;

@@ -75,40 +75,39 @@ class PortBase {
   MemoryView* view_ = nullptr;
 };
 
+// The typed half of a port: the key it binds to, registered with its C++ type.
 template <class T>
-class Input final : public PortBase {
+class TypedPort : public PortBase {
  public:
-  Input(Module* owner, std::string key, Need need = Need::Required)
-      : PortBase(owner, std::move(key), false, need) {}
-  Ref<T> operator()() const { return view_->read(memoryKey_); }
-  Ref<T> get() const { return view_->read(memoryKey_); }
   std::string typeName() const override { return splkit::typeName<T>(); }
   void registerKey(Memory& memory) override {
     memoryKey_ = memory.key<T>(key_);
     id_ = memoryKey_.id();
   }
 
- private:
+ protected:
+  using PortBase::PortBase;
   Key<T> memoryKey_;
 };
 
 template <class T>
-class Output final : public PortBase {
+class Input final : public TypedPort<T> {
  public:
-  Output(Module* owner, std::string key) : PortBase(owner, std::move(key), true, Need::Required) {}
-  void set(T value) { view_->write(memoryKey_, std::move(value)); }
-  // In-place change of a large value; counts as a write.
-  T& edit() { return view_->edit(memoryKey_); }
-  // What this module (or its thread) wrote last.
-  Ref<T> get() const { return view_->read(memoryKey_); }
-  std::string typeName() const override { return splkit::typeName<T>(); }
-  void registerKey(Memory& memory) override {
-    memoryKey_ = memory.key<T>(key_);
-    id_ = memoryKey_.id();
-  }
+  Input(Module* owner, std::string key, Need need = Need::Required)
+      : TypedPort<T>(owner, std::move(key), false, need) {}
+  Ref<T> operator()() const { return get(); }
+  Ref<T> get() const { return this->view_->read(this->memoryKey_); }
+};
 
- private:
-  Key<T> memoryKey_;
+template <class T>
+class Output final : public TypedPort<T> {
+ public:
+  Output(Module* owner, std::string key) : TypedPort<T>(owner, std::move(key), true, Need::Required) {}
+  void set(T value) { this->view_->write(this->memoryKey_, std::move(value)); }
+  // In-place change of a large value; counts as a write.
+  T& edit() { return this->view_->edit(this->memoryKey_); }
+  // What this module (or its thread) wrote last.
+  Ref<T> get() const { return this->view_->read(this->memoryKey_); }
 };
 
 class ParameterBase {

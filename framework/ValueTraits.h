@@ -89,23 +89,28 @@ struct ValueTraits<std::string> {
   static nlohmann::json json(const std::string& v) { return v; }
 };
 
+namespace detail {
+template <class Range>
+nlohmann::json rangeToJson(const Range& r) {
+  auto out = nlohmann::json::array();
+  for (const auto& e : r)
+    out.push_back(valueToJson(e));
+  return out;
+}
+}  // namespace detail
+
 template <class T, class A>
 struct ValueTraits<std::vector<T, A>> {
   static void hash(Hasher& h, const std::vector<T, A>& v) {
     h.u64(v.size());
-    if constexpr (std::is_arithmetic_v<T>) {
+    if constexpr (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>) {  // vector<bool> has no data()
       h.bytes(v.data(), v.size() * sizeof(T));
     } else {
       for (const auto& e : v)
         hashValue(h, e);
     }
   }
-  static nlohmann::json json(const std::vector<T, A>& v) {
-    auto out = nlohmann::json::array();
-    for (const auto& e : v)
-      out.push_back(valueToJson(e));
-    return out;
-  }
+  static nlohmann::json json(const std::vector<T, A>& v) { return detail::rangeToJson(v); }
 };
 
 template <class T, std::size_t N>
@@ -114,12 +119,7 @@ struct ValueTraits<std::array<T, N>> {
     for (const auto& e : v)
       hashValue(h, e);
   }
-  static nlohmann::json json(const std::array<T, N>& v) {
-    auto out = nlohmann::json::array();
-    for (const auto& e : v)
-      out.push_back(valueToJson(e));
-    return out;
-  }
+  static nlohmann::json json(const std::array<T, N>& v) { return detail::rangeToJson(v); }
 };
 
 template <class T>

@@ -92,11 +92,9 @@ nlohmann::json benchMemory(const BenchOptions& options) {
     view.write(keys[i % kKeys], static_cast<double>(i));
     benchmark::ClobberMemory();
   });
-  double sink = 0;
-  const double typedRead = nanosPerOp(iterations, [&](std::size_t i) {
-    sink += view.read(keys[i % kKeys]).value();
-    benchmark::DoNotOptimize(sink);
-  });
+  // Each read's value is forced into a register (DoNotOptimize), with no dependency between reads.
+  const double typedRead = nanosPerOp(
+      iterations, [&](std::size_t i) { benchmark::DoNotOptimize(view.read(keys[i % kKeys]).value()); });
 
   StringKeyedMemory baseline;
   for (const auto& n : names)
@@ -104,8 +102,7 @@ nlohmann::json benchMemory(const BenchOptions& options) {
   const double baselineWrite = nanosPerOp(
       iterations, [&](std::size_t i) { baseline.insertData(names[i % kKeys], static_cast<double>(i)); });
   const double baselineRead = nanosPerOp(iterations, [&](std::size_t i) {
-    sink += std::any_cast<double>(baseline.getData(names[i % kKeys]));
-    benchmark::DoNotOptimize(sink);
+    benchmark::DoNotOptimize(std::any_cast<double>(baseline.getData(names[i % kKeys])));
   });
 
   // Cross-thread exchange: a writer on one core publishes its cycle (stamped with the wall clock), a

@@ -25,6 +25,7 @@ TEST(ControllerSpec, WatchdogNeedsKnownPeriodicThreads) {
     EXPECT_NE(std::string(e.what()).find("t.yaml:4:"), std::string::npos) << e.what();
   }
   const Config d = Config::fromString(
-      "threads:\n  - {name: a, period_ms: 12, modules: []}\nwatchdog: {watch: [zz], report_to: a}\n", "t.yaml");
+      "threads:\n  - {name: a, period_ms: 12, modules: []}\nwatchdog: {watch: [zz], report_to: a}\n",
+      "t.yaml");
   EXPECT_THROW(parseControllerSpec(d.root()), ConfigError);
 }

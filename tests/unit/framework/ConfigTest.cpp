@@ -10,6 +10,7 @@
 #include <functional>
 #include <map>
 #include <optional>
+#include <ostream>
 #include <random>
 #include <string>
 #include <vector>
@@ -34,6 +35,12 @@ struct splkit::ConfigConverter<Point> {
 };
 
 namespace splkit {
+
+// Readable gtest failure output instead of a byte dump.
+static void PrintTo(const SourceLocation& location, std::ostream* out) {
+  *out << "{" << location.str() << "}";
+}
+
 namespace {
 
 // The error of `f`, or nullopt if it did not throw. Other exception types escape and fail the test.
@@ -470,7 +477,15 @@ TEST(ConfigDocumentTest, NonMapRootIsAllowed) {
 TEST(ConfigDocumentTest, MultipleDocumentsAreRejected) {
   const std::optional<ConfigError> error = errorOf([] { Config::fromString("a: 1\n---\nb: 2\n", "m.yaml"); });
   ASSERT_TRUE(error.has_value());
-  EXPECT_EQ(error->where(), (SourceLocation{"m.yaml", 3, 1}));
+  // The second document starts at its "---" marker.
+  EXPECT_EQ(error->where(), (SourceLocation{"m.yaml", 2, 1}));
+}
+
+TEST(ConfigDocumentTest, InputThatMakesYamlCppLoopIsRejected) {
+  // yaml-cpp 0.7 reports endless empty documents for these; YAML::LoadAll() would never return.
+  for (const char* text : {",\n", "k: \"}: \"s~r#\n"}) {
+    EXPECT_NE(whatOf([&] { Config::fromString(text, "l.yaml"); }), "<no error>") << text;
+  }
 }
 
 TEST(ConfigDocumentTest, MalformedYamlReportsYamlCppPosition) {

@@ -1,0 +1,7 @@
+# libFuzzer targets (clang only): bad input must be an error, never a crash. `make fuzz` runs each for a
+# bounded time from the seed corpus in corpus/<target>/.
+foreach(target IN ITEMS ConfigFuzz MethodCallFuzz)
+  add_executable(${target} ${target}.cpp)
+  target_link_libraries(${target} PRIVATE splkit_modules)
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+endforeach()
