@@ -1,5 +1,7 @@
 #include "framework/Broker.h"
 
+#include "framework/ExecutionContext.h"
+
 namespace splkit {
 
 Broker::Broker(std::string name) : name_(std::move(name)) {}
@@ -50,9 +52,42 @@ std::vector<std::string> Broker::moduleNames() const {
   return out;
 }
 
+namespace {
+// Queues a call into the module's thread; false if that thread no longer takes work.
+bool postToThread(const std::shared_ptr<Module>& target, const std::string& method, nlohmann::json arguments,
+                  const std::shared_ptr<std::promise<nlohmann::json>>& promise) {
+  return target->placement()->mailbox->post([target, method, args = std::move(arguments), promise] {
+    try {
+      promise->set_value(target->callMethod(method, args));
+    } catch (...) {
+      promise->set_exception(std::current_exception());
+    }
+  });
+}
+bool runningIn(const Placement* p) {
+  return p != nullptr && p->running.load(std::memory_order_acquire);
+}
+}  // namespace
+
 nlohmann::json Broker::call(std::string_view module, std::string_view method,
                             const nlohmann::json& arguments) {
-  return this->module(module).callMethod(method, arguments);
+  Module& target = this->module(module);
+  const Placement* p = target.placement();
+  const ExecutionContext& ctx = currentContext();
+  if (!runningIn(p) || (ctx.memory == p->memory && ctx.threadIndex == p->threadIndex)) {
+    return target.callMethod(method, arguments);
+  }
+  if (ctx.threadIndex != 0) {
+    throw CallError(std::string("blocking call of ") + target.name() + "." + std::string(method) +
+                    " (thread '" + p->threadName + "') from a cycle of thread '" + ctx.threadName +
+                    "': a cycle never waits for another thread; use post()");
+  }
+  if (p->lockstep.load()) return target.callMethod(method, arguments);
+  auto promise = std::make_shared<std::promise<nlohmann::json>>();
+  auto future = promise->get_future();
+  if (!postToThread(find(module), std::string(method), arguments, promise))
+    return target.callMethod(method, arguments);
+  return future.get();
 }
 
 std::future<nlohmann::json> Broker::post(std::string_view module, std::string_view method,
@@ -69,6 +104,8 @@ std::future<nlohmann::json> Broker::post(std::string_view module, std::string_vi
     }
     return future;
   }
+  if (runningIn(target->placement()) && postToThread(target, std::string(method), arguments, promise))
+    return future;
   auto job = [target, m = std::string(method), args = std::move(arguments), promise] {
     try {
       promise->set_value(target->callMethod(m, args));

@@ -1,8 +1,18 @@
 #pragma once
 
 // The registry of modules by name, and calls to their bound methods by name: blocking (call) or
-// asynchronous (post, which returns a future). Asynchronous calls run in order on the broker's own
-// worker thread, like NAOqi's pCall, and never inside a module's cycle (each call takes the module's lock).
+// asynchronous (post, which returns a future).
+//
+// Where a call runs, so that it never races the module's cycle and lockstep runs stay deterministic:
+// - The module is not running in a controller thread (no controller, or stopped): in the caller's
+//   thread (call) or on the broker's worker thread (post), under the module's lock.
+// - The caller is the module's own thread: at once.
+// - post() to a running module: queued to the module's thread, run at the start of its next cycle
+//   (in lockstep, in an order fixed by tick, posting thread and post order).
+// - call() from outside the controller's threads: real time, queued like post() and waited for;
+//   lockstep, at once (between steps nothing else runs).
+// - call() from inside another controller thread's cycle is a CallError: a cycle must never wait for
+//   another thread (that is how deadlocks and lockstep stalls start). Use post().
 
 #include <condition_variable>
 #include <deque>

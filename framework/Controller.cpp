@@ -42,6 +42,9 @@ struct Controller::Runtime {
   std::uint64_t goTick = 0;
   std::latch* done = nullptr;
   bool quit = false;
+  std::vector<std::int64_t> watchedMissed;  // watchdog reporter, lockstep: taken before the instant ran
+  std::atomic<std::int64_t> consecutiveMissed{0};  // lockstep: due cycles skipped since the last one ran
+  Placement placement;
   // real-time trigger wait
   std::mutex triggerMutex;
   std::condition_variable triggerReady;
@@ -90,6 +93,15 @@ Controller::~Controller() {
   } catch (...) {
     // Destructors must not throw; stop() only throws on misuse, which cannot happen here.
   }
+  // Memory outlives the controller: drop every subscription that points into its threads.
+  for (auto& rt : threads_) {
+    if (rt->triggerSubscription != 0) memory_.events().unsubscribe(rt->triggerSubscription);
+    for (auto& m : rt->modules) {
+      for (SubscriptionId id : m->takeSubscriptions())
+        memory_.events().unsubscribe(id);
+      m->setPlacement(nullptr);
+    }
+  }
 }
 
 void Controller::configure(const ConfigNode& threads, const ConfigNode& parameters) {
@@ -97,7 +109,9 @@ void Controller::configure(const ConfigNode& threads, const ConfigNode& paramete
 }
 
 void Controller::configure(const ControllerSpec& spec, const ConfigNode& parameters) {
-  if (configured_) throw ControllerError("controller is already configured");
+  if (configureAttempted_)
+    throw ControllerError("configure() runs once per controller (make a new one to retry)");
+  configureAttempted_ = true;
   spec_ = spec;
 
   // 1. Modules, by name from the factory, each in exactly one thread.
@@ -290,10 +304,14 @@ void Controller::configure(const ControllerSpec& spec, const ConfigNode& paramet
   // 5. Attach, register with the broker, init.
   for (auto& rt : threads_) {
     rt->view = &memory_.view(rt->index);
+    rt->placement.mailbox = &rt->mailbox;
+    rt->placement.threadIndex = rt->index;
+    rt->placement.memory = &memory_;
+    rt->placement.threadName = rt->spec.name;
     for (auto& m : rt->modules) {
       for (auto* port : m->ports())
         port->attach(*rt->view);
-      m->setThreadMailbox(&rt->mailbox);
+      m->setPlacement(&rt->placement);
       broker_.registerModule(m);
     }
   }
@@ -362,11 +380,20 @@ void Controller::setPaused(const std::string& thread, bool paused) {
 
 void Controller::writeWatchdog(Runtime& rt, Time t) {
   WatchdogStatus status;
-  for (int w : watched_) {
+  for (std::size_t i = 0; i < watched_.size(); ++i) {
+    const int w = watched_[i];
     const Runtime& other = *threads_[static_cast<std::size_t>(w)];
-    const Time since = t - other.lastCompleted.load(std::memory_order_acquire);
-    const Time period = other.spec.due(1) > 0 ? other.spec.due(1) : 1;
-    const std::int64_t missed = std::max<std::int64_t>(0, since / period - 1);
+    std::int64_t missed;
+    if (options_.mode == ClockMode::Lockstep) {
+      // Counted when the due cycles were skipped, and read before this instant's cycles started, so a
+      // watched thread finishing in parallel at the same instant cannot change the answer.
+      missed = rt.watchedMissed[i];
+    } else {
+      // A hung thread cannot count its own misses: judge by the time since its last cycle started.
+      const Time since = t - other.lastCompleted.load(std::memory_order_acquire);
+      const Time period = std::max<Time>(1, other.spec.due(1));
+      missed = std::max<std::int64_t>(0, since / period - 1);
+    }
     status.worstMissedCycles = std::max(status.worstMissedCycles, missed);
     if (missed >= spec_.watchdog.missedCycles) {
       status.stalled = true;
@@ -396,27 +423,35 @@ void Controller::runCycle(Runtime& rt, Time t, std::uint64_t tick) {
   ctx.postSequence = rt.postSequence;
   ScopedContext scope(ctx);
   rt.view->setTime(t);
+  auto report = [&rt](const char* what) {
+    // Reported and counted; the rest of the cycle still runs.
+    const auto n = rt.errors.fetch_add(1, std::memory_order_relaxed);
+    if (n < 10 || n % 1000 == 0) log().error("cycle failed: {}", what);
+  };
+  Mailbox::run(rt.delivered, report);
   try {
-    Mailbox::run(rt.delivered);
+    if (watchdogReporter_ + 1 == rt.index) writeWatchdog(rt, t);
   } catch (const std::exception& e) {
-    rt.errors.fetch_add(1, std::memory_order_relaxed);
-    log().error("queued call failed: {}", e.what());
-    rt.delivered.clear();
+    report(e.what());
   }
-  if (watchdogReporter_ + 1 == rt.index) writeWatchdog(rt, t);
   for (auto& m : rt.modules) {
     currentContext().moduleName = m->name().c_str();
     std::lock_guard guard(m->lock());
     try {
       m->cycle();
     } catch (const std::exception& e) {
-      // Reported and counted; the other modules of the thread still run.
-      const auto n = rt.errors.fetch_add(1, std::memory_order_relaxed);
-      if (n < 10 || n % 1000 == 0) log().error("cycle failed: {}", e.what());
+      report(e.what());
+    } catch (...) {
+      report("unknown exception");
     }
   }
   currentContext().moduleName = "";
-  rt.view->publish();
+  try {
+    rt.view->publish();
+  } catch (const std::exception& e) {
+    // Only allocation can fail here; the thread's writes of this cycle stay unpublished.
+    report(e.what());
+  }
   rt.postSequence = currentContext().postSequence;
   rt.lastCompleted.store(t, std::memory_order_release);
   rt.cycles.fetch_add(1, std::memory_order_relaxed);
@@ -425,6 +460,8 @@ void Controller::runCycle(Runtime& rt, Time t, std::uint64_t tick) {
 void Controller::start(const ControllerOptions& options) {
   if (!configured_) throw ControllerError("controller.start() before configure()");
   if (running_) throw ControllerError("controller is already running");
+  if (started_) throw ControllerError("a stopped controller cannot be restarted; make a new one");
+  started_ = true;
   options_ = options;
   stopping_ = false;
   clock_ = options_.mode == ClockMode::Lockstep ? static_cast<const Clock*>(&lockstepClock_) : &realClock_;
@@ -440,6 +477,11 @@ void Controller::start(const ControllerOptions& options) {
     }
   }
   running_ = true;
+  for (auto& rt : threads_) {
+    rt->placement.lockstep.store(options_.mode == ClockMode::Lockstep);
+    rt->mailbox.open();
+    rt->placement.running.store(true, std::memory_order_release);
+  }
   for (auto& rt : threads_) {
     Runtime* raw = rt.get();
     if (options_.mode == ClockMode::Lockstep) {
@@ -475,9 +517,11 @@ void Controller::runTick(Time t) {
     }
     if (rt->paused.load()) {
       rt->skipped.fetch_add(1, std::memory_order_relaxed);
+      rt->consecutiveMissed.fetch_add(1, std::memory_order_relaxed);
       rt->pendingTriggers.store(0);
       continue;
     }
+    rt->consecutiveMissed.store(0, std::memory_order_relaxed);
     due.push_back(rt.get());
   }
   // Triggers raised by this instant's cycles run their threads at the same instant, in further rounds.
@@ -485,6 +529,11 @@ void Controller::runTick(Time t) {
     for (Runtime* rt : due) {
       rt->view->acquire();
       rt->delivered = rt->mailbox.take();
+      if (rt->index == watchdogReporter_ + 1) {
+        rt->watchedMissed.clear();
+        for (int w : watched_)
+          rt->watchedMissed.push_back(threads_[static_cast<std::size_t>(w)]->consecutiveMissed.load());
+      }
       if (!rt->spec.periodic()) {
         const int pending = rt->pendingTriggers.exchange(0);
         if (pending > 1)
@@ -626,6 +675,14 @@ void Controller::stop() {
   for (auto& rt : threads_) {
     if (rt->worker.joinable()) rt->worker.join();
     rt->quit = false;
+  }
+  // Calls and events still queued run now, so nobody waits forever on a future of a stopped thread;
+  // later posts are refused (the broker then calls directly).
+  for (auto& rt : threads_) {
+    rt->placement.running.store(false, std::memory_order_release);
+    rt->mailbox.close();
+    auto leftovers = rt->mailbox.take();
+    Mailbox::run(leftovers, [](const char* what) { log().error("queued call at stop failed: {}", what); });
   }
   for (auto& rt : threads_) {
     for (auto& m : rt->modules) {

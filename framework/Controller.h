@@ -107,6 +107,8 @@ class Controller {
   RealTimeClock realClock_;
   const Clock* clock_ = &lockstepClock_;
   bool configured_ = false;
+  bool configureAttempted_ = false;
+  bool started_ = false;
   bool running_ = false;
   std::atomic<bool> stopping_{false};
   std::uint64_t tick_ = 0;

@@ -34,8 +34,9 @@ struct ThreadSpec {
 
   bool periodic() const { return trigger.empty(); }
   Time due(std::int64_t k) const {
-    // Split so that k * periodNs cannot overflow on long runs; exact because (k / den) * periodNs is whole.
-    return (k / periodDen) * periodNs + (k % periodDen) * periodNs / periodDen;
+    // 128-bit product: k * periodNs overflows 64 bits on long runs at high rates.
+    __extension__ typedef __int128 Wide;
+    return static_cast<Time>(static_cast<Wide>(k) * periodNs / periodDen);
   }
   double periodSeconds() const {
     return static_cast<double>(periodNs) / static_cast<double>(periodDen) * 1e-9;

@@ -25,12 +25,16 @@ class OriginFlag final : public spdlog::custom_flag_formatter {
   std::unique_ptr<custom_flag_formatter> clone() const override { return std::make_unique<OriginFlag>(); }
 };
 
+std::unique_ptr<spdlog::formatter> makeFormatter() {
+  auto formatter = std::make_unique<spdlog::pattern_formatter>();
+  formatter->add_flag<OriginFlag>('*').set_pattern("%H:%M:%S.%e %^%l%$ [%*] %v");
+  return formatter;
+}
+
 std::shared_ptr<spdlog::logger> makeLogger() {
   auto sink = std::make_shared<spdlog::sinks::stderr_color_sink_mt>();
   auto logger = std::make_shared<spdlog::logger>("splkit", sink);
-  auto formatter = std::make_unique<spdlog::pattern_formatter>();
-  formatter->add_flag<OriginFlag>('*').set_pattern("%H:%M:%S.%e %^%l%$ [%*] %v");
-  logger->set_formatter(std::move(formatter));
+  logger->set_formatter(makeFormatter());
   spdlog::level::level_enum level = spdlog::level::info;
   if (const char* env = std::getenv("SPLKIT_LOG_LEVEL")) parseLogLevel(env, level);
   logger->set_level(level);
@@ -54,6 +58,15 @@ spdlog::logger& log() {
 
 void setLogLevel(spdlog::level::level_enum level) {
   log().set_level(level);
+}
+
+}  // namespace splkit
+
+namespace splkit {
+
+void addLogSink(const spdlog::sink_ptr& sink) {
+  sink->set_formatter(makeFormatter());
+  log().sinks().push_back(sink);
 }
 
 }  // namespace splkit

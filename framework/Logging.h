@@ -15,5 +15,8 @@ spdlog::logger& log();
 void setLogLevel(spdlog::level::level_enum level);
 // Parses a level name; false if unknown.
 bool parseLogLevel(const std::string& name, spdlog::level::level_enum& level);
+// Adds a sink (a log file, a test's capture) with the same line format as the console.
+// Not thread-safe against concurrent logging: add sinks before the controller starts.
+void addLogSink(const spdlog::sink_ptr& sink);
 
 }  // namespace splkit

@@ -6,11 +6,22 @@
 
 namespace splkit {
 
-void Mailbox::post(std::function<void()> work) {
+bool Mailbox::post(std::function<void()> work) {
   ExecutionContext& ctx = currentContext();
-  Item item{ctx.tick, ctx.threadIndex, ctx.postSequence++, std::move(work)};
   std::lock_guard lock(mutex_);
-  items_.push_back(std::move(item));
+  if (closed_) return false;
+  items_.push_back(Item{ctx.tick, ctx.threadIndex, ctx.postSequence++, std::move(work)});
+  return true;
+}
+
+void Mailbox::close() {
+  std::lock_guard lock(mutex_);
+  closed_ = true;
+}
+
+void Mailbox::open() {
+  std::lock_guard lock(mutex_);
+  closed_ = false;
 }
 
 std::vector<Mailbox::Item> Mailbox::take() {
@@ -27,10 +38,21 @@ std::vector<Mailbox::Item> Mailbox::take() {
   return out;
 }
 
-void Mailbox::run(std::vector<Item>& items) {
-  for (auto& item : items)
-    item.work();
+std::size_t Mailbox::run(std::vector<Item>& items, const std::function<void(const char*)>& onError) {
+  std::size_t failed = 0;
+  for (auto& item : items) {
+    try {
+      item.work();
+    } catch (const std::exception& e) {
+      ++failed;
+      if (onError) onError(e.what());
+    } catch (...) {
+      ++failed;
+      if (onError) onError("unknown exception");
+    }
+  }
   items.clear();
+  return failed;
 }
 
 std::size_t Mailbox::deliver() {

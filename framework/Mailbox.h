@@ -13,7 +13,10 @@ namespace splkit {
 // the mailbox between ticks, so a run with the same inputs delivers the same calls in the same order.
 class Mailbox {
  public:
-  void post(std::function<void()> work);
+  // False (and nothing queued) once the mailbox is closed: its consumer has stopped.
+  bool post(std::function<void()> work);
+  void close();
+  void open();
   // Runs everything posted so far, in the deterministic order; returns how many ran.
   std::size_t deliver();
   std::size_t pending() const;
@@ -25,11 +28,13 @@ class Mailbox {
     std::function<void()> work;
   };
   std::vector<Item> take();
-  static void run(std::vector<Item>& items);
+  // Runs and clears the items; an item that throws is reported through onError and the rest still run.
+  static std::size_t run(std::vector<Item>& items, const std::function<void(const char*)>& onError = {});
 
  private:
   mutable std::mutex mutex_;
   std::vector<Item> items_;
+  bool closed_ = false;
 };
 
 }  // namespace splkit

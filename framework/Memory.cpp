@@ -169,11 +169,14 @@ void Memory::freeze(const std::vector<std::string>& threadNames,
   for (const auto& [id, owner] : owners) {
     if (id >= keyOrder_.size() || owner < 0 || owner >= n) throw MemoryError("memory freeze: bad key owner");
   }
-  std::unique_ptr<MemoryView> before = std::move(views_[0]);
+  // The external view keeps its address (references to view(0) stay valid); its old contents move out.
+  auto before = std::make_unique<MemoryView>(std::move(*views_[0]));
+  *views_[0] = MemoryView();
+  views_[0]->memory_ = this;
   producerNames_.assign(1, "external");
   producerNames_.insert(producerNames_.end(), threadNames.begin(), threadNames.end());
-  views_.clear();
-  for (int p = 0; p < n; ++p) {
+  views_.resize(1);
+  for (int p = 1; p < n; ++p) {
     auto v = std::make_unique<MemoryView>();
     v->memory_ = this;
     v->index_ = p;
@@ -213,9 +216,7 @@ void Memory::freeze(const std::vector<std::string>& threadNames,
     for (int p = 0; p < n; ++p)
       v.refreshSlots(p);
   }
-  // Carry the external side's digest over, so writes made before the freeze still count.
-  views_[0]->digest_ = before->digest_;
-  views_[0]->writesPublished_ = before->writesPublished_;
+  // The publish below hashes every value written before the freeze once, as its owner's initial value.
   frozen_ = true;
   for (auto& v : views_)
     v->publish();

@@ -32,11 +32,6 @@ Time Module::now() const {
   return memory().now();
 }
 
-Delivery Module::inMyThread() const {
-  if (mailbox_ == nullptr) throw std::logic_error("module '" + name_ + "' is not placed in a thread yet");
-  return Delivery::queuedTo(*mailbox_);
-}
-
 Memory& Module::memory() const {
   if (env_.memory == nullptr)
     throw std::logic_error("module '" + name_ + "' has no memory: it was not placed");

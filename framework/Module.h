@@ -16,6 +16,7 @@
 //     Parameter<double> gain{this, "gain", 0.5, "Measurement weight", 0.0, 1.0};
 //   };
 
+#include <atomic>
 #include <functional>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -51,6 +52,17 @@ struct ModuleEnvironment {
 };
 
 enum class Need : std::uint8_t { Required, Optional };
+
+// Where a module runs, as the broker needs to know it to route calls: set by the controller, which owns
+// it (one per thread) and flips its flags at start and stop.
+struct Placement {
+  Mailbox* mailbox = nullptr;
+  int threadIndex = 0;
+  const Memory* memory = nullptr;
+  std::string threadName;
+  std::atomic<bool> running{false};
+  std::atomic<bool> lockstep{true};
+};
 
 class PortBase {
  public:
@@ -215,17 +227,33 @@ class Module {
   std::recursive_mutex& lock() { return lock_; }
 
   void setEnvironment(const ModuleEnvironment& env) { env_ = env; }
-  // The mailbox of the thread the module runs in; queued event deliveries and calls land there and run at
-  // the start of that thread's next cycle. Set by the controller when it places the module.
-  void setThreadMailbox(Mailbox* mailbox) { mailbox_ = mailbox; }
-  // Delivery for subscribeToEvent: run the callback in this module's own thread, between cycles.
-  Delivery inMyThread() const;
+  void setPlacement(const Placement* placement) { placement_ = placement; }
+  const Placement* placement() const { return placement_; }
+  // Subscriptions made through subscribe(), which the controller drops before its threads go away.
+  std::vector<SubscriptionId> takeSubscriptions() { return std::exchange(subscriptions_, {}); }
   const ModuleEnvironment& environment() const { return env_; }
 
  protected:
   // The current cycle's time (run clock).
   Time now() const;
   Memory& memory() const;
+
+  // Subscribes to an event with delivery in this module's own thread, at the start of its next cycle,
+  // under the module's lock (so callbacks never race the cycle or a call by name). Call from init().
+  template <class T>
+  SubscriptionId subscribe(const EventKey<T>& key, std::function<void(const EventRecord<T>&)> callback) {
+    if (placement_ == nullptr)
+      throw std::logic_error("module '" + name_ + "' subscribes before it is placed");
+    const SubscriptionId id = memory().events().subscribeToEvent<T>(
+        key,
+        [this, cb = std::move(callback)](const EventRecord<T>& r) {
+          std::lock_guard guard(lock_);
+          cb(r);
+        },
+        Delivery::queuedTo(*placement_->mailbox));
+    subscriptions_.push_back(id);
+    return id;
+  }
 
   // Extra configuration keys a module reads itself in configureExtra (lists, tables).
   virtual std::vector<std::string> extraConfigKeys() const { return {}; }
@@ -309,7 +337,8 @@ class Module {
   std::vector<MethodInfo> methods_;
   std::recursive_mutex lock_;
   ModuleEnvironment env_;
-  Mailbox* mailbox_ = nullptr;
+  const Placement* placement_ = nullptr;
+  std::vector<SubscriptionId> subscriptions_;
 };
 
 }  // namespace splkit

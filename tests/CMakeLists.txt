@@ -32,3 +32,14 @@ add_test(NAME cli.bench_memory_quick COMMAND splkit bench memory --quick --json 
 set_tests_properties(cli.bench_memory_quick PROPERTIES PASS_REGULAR_EXPRESSION "read ns")
 set_tests_properties(cli.help cli.version cli.scenarios cli.sim_missing_file cli.sim_missing_file_message
   cli.bad_subcommand cli.bench_memory_quick PROPERTIES ENVIRONMENT "${SPLKIT_TEST_ENV}")
+
+add_test(NAME cli.sim_malformed_yaml COMMAND splkit --config ${SPLKIT_ROOT}/config sim --scenario ${CMAKE_CURRENT_SOURCE_DIR}/data/malformed.yaml)
+set_tests_properties(cli.sim_malformed_yaml PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli.sim_malformed_yaml_message COMMAND splkit --config ${SPLKIT_ROOT}/config sim --scenario ${CMAKE_CURRENT_SOURCE_DIR}/data/malformed.yaml)
+set_tests_properties(cli.sim_malformed_yaml_message PROPERTIES PASS_REGULAR_EXPRESSION "malformed.yaml:[0-9]+:[0-9]+: ")
+add_test(NAME cli.sim_writes_summary COMMAND splkit --config ${SPLKIT_ROOT}/config sim --scenario stand --duration 1 --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/sim-out)
+set_tests_properties(cli.sim_writes_summary PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*summary.json")
+add_test(NAME cli.sim_bad_duration COMMAND splkit --config ${SPLKIT_ROOT}/config sim --duration -3)
+set_tests_properties(cli.sim_bad_duration PROPERTIES WILL_FAIL TRUE)
+set_tests_properties(cli.sim_malformed_yaml cli.sim_malformed_yaml_message cli.sim_writes_summary cli.sim_bad_duration
+  PROPERTIES ENVIRONMENT "${SPLKIT_TEST_ENV}")

@@ -19,11 +19,14 @@ struct Fixture {
   Memory memory;
   std::vector<Key<double>> keys;
   explicit Fixture(int n) {
-    for (int i = 0; i < n; ++i) keys.push_back(memory.key<double>("key." + std::to_string(i)));
+    for (int i = 0; i < n; ++i)
+      keys.push_back(memory.key<double>("key." + std::to_string(i)));
     std::unordered_map<KeyId, int> owners;
-    for (const auto& k : keys) owners[k.id()] = 1;
+    for (const auto& k : keys)
+      owners[k.id()] = 1;
     memory.freeze({"writer", "reader"}, owners);
-    for (const auto& k : keys) memory.view(1).write(k, 1.0);
+    for (const auto& k : keys)
+      memory.view(1).write(k, 1.0);
   }
 };
 
@@ -59,7 +62,8 @@ void BM_PublishChanged(benchmark::State& state) {
   MemoryView& w = f.memory.view(1);
   double x = 0;
   for (auto _ : state) {
-    for (const auto& k : f.keys) w.write(k, ++x);
+    for (const auto& k : f.keys)
+      w.write(k, ++x);
     w.publish();
   }
   state.SetItemsProcessed(state.iterations() * state.range(0));

@@ -10,7 +10,7 @@
 namespace {
 
 class Target final : public splkit::Module {
-public:
+ public:
   Target() : Module("Target", "Fuzz target") {
     bindMethod("scale", "", {{"values", ""}, {"factor", ""}}, &Target::scale);
     bindMethod("label", "", {{"index", ""}, {"name", ""}, {"flag", ""}}, &Target::label);
@@ -18,7 +18,8 @@ public:
   }
   void cycle() override {}
   std::vector<double> scale(std::vector<double> v, float f) {
-    for (auto& x : v) x *= f;
+    for (auto& x : v)
+      x *= f;
     return v;
   }
   std::string label(std::uint8_t index, std::string name, bool flag) {

@@ -131,3 +131,20 @@ TEST(SimRun, UnknownScenarioKeyIsRejectedWithASuggestion) {
     EXPECT_NE(what.find("duration"), std::string::npos) << what;
   }
 }
+
+TEST(SimRun, WatchdogPauseAndResumeIsDeterministicInParallelAndSequentialRuns) {
+  // The resume at 3.6 s falls on an instant where action (the watchdog's reporter) and planning both run.
+  const auto file =
+      writeTemp("pause-resume.yaml",
+                "name: pause-resume\n"
+                "duration: 5\n"
+                "faults: [{at: 2.0, pause: planning}, {at: 3.6, resume: planning}]\n"
+                "modules: {MotionScript: {steps: [{at: 0.1, pose: stand}, {at: 4.0, pose: crouch}]}}\n");
+  auto parallel = options(file.string());
+  auto sequential = options(file.string());
+  sequential.parallel = false;
+  const auto reference = runSimulation(sequential);
+  EXPECT_EQ(reference["final_motion"]["safeStance"], false);
+  for (int i = 0; i < 5; ++i)
+    EXPECT_EQ(runSimulation(parallel)["log_digest"], reference["log_digest"]) << i;
+}

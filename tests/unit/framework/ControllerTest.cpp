@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <future>
 #include <thread>
 
 using namespace splkit;
@@ -13,11 +14,57 @@ namespace {
 // Counts its cycles into "count".
 class Counter final : public Module {
  public:
-  Counter() : Module("Counter", "Counts cycles") {}
-  void cycle() override { count_.set(count_.get().valueOr(0) + 1); }
+  Counter() : Module("Counter", "Counts cycles") {
+    bindMethod("cycles", "Cycles counted so far", {}, &Counter::cycles);
+    bindMethod("add", "Adds to the count (writes memory from a call)", {{"n", "amount"}}, &Counter::add);
+  }
+  void cycle() override {
+    ++cycles_;
+    count_.set(count_.get().valueOr(0) + 1);
+  }
+  int cycles() const { return cycles_; }
+  void add(int n) { count_.set(count_.get().valueOr(0) + n); }
 
  private:
+  int cycles_ = 0;
   Output<int> count_{this, "count"};
+};
+
+// Calls another module by name from its cycle: blocking (an error across threads) and posted.
+class Caller final : public Module {
+ public:
+  Caller() : Module("Caller", "Calls Counter") {}
+  void cycle() override {
+    Broker& broker = *environment().broker;
+    try {
+      broker.call("Counter", "cycles", nlohmann::json::array());
+      blockingWorked_.set(true);
+    } catch (const CallError&) {
+      blockingWorked_.set(false);
+    }
+    if (!pending_.valid()) {
+      pending_ = broker.post("Counter", "cycles", nlohmann::json::array());
+    } else if (pending_.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
+      answers_.set(answers_.get().valueOr(0) + 1);
+      lastAnswer_.set(pending_.get().get<int>());
+    }
+  }
+
+ private:
+  std::future<nlohmann::json> pending_;
+  Output<bool> blockingWorked_{this, "caller.blocking"};
+  Output<int> answers_{this, "caller.answers"};
+  Output<int> lastAnswer_{this, "caller.last"};
+};
+
+// Records the time of every cycle (to check the schedule itself, not only the counts).
+class Clocked final : public Module {
+ public:
+  Clocked() : Module("Clocked", "Records cycle times") {}
+  void cycle() override { times_.edit().push_back(now()); }
+
+ private:
+  Output<std::vector<Time>> times_{this, "clocked.times"};
 };
 
 // Doubles "count" into "doubled" (same thread: sees this cycle's count).
@@ -115,9 +162,8 @@ class TickListener final : public Module {
  public:
   TickListener() : Module("TickListener", "") {}
   void init() override {
-    memory().subscribeToEvent<int>(
-        memory().events().event<int>("tick"), [this](const EventRecord<int>& r) { lastQueued_ = r.value; },
-        inMyThread());
+    subscribe<int>(memory().events().event<int>("tick"),
+                   [this](const EventRecord<int>& r) { lastQueued_ = r.value; });
   }
   void cycle() override {
     runs_.set(runs_.get().valueOr(0) + 1);
@@ -144,6 +190,8 @@ ModuleFactory testFactory() {
   f.add<Watcher>("Watcher", "");
   f.add<Ticker>("Ticker", "");
   f.add<TickListener>("TickListener", "");
+  f.add<Caller>("Caller", "");
+  f.add<Clocked>("Clocked", "");
   return f;
 }
 
@@ -309,13 +357,14 @@ TEST(Controller, WatchdogTripsWhenAWatchedThreadStopsAndClearsWhenItResumes) {
   rig.controller.stepTo(fromSeconds(1.0));
   EXPECT_FALSE(rig.memory.getData<bool>("watcher.stalled").value());
   rig.controller.setPaused("planning", true);
-  rig.controller.stepTo(fromSeconds(1.15));  // 4 missed cycles: not yet
+  rig.controller.stepTo(fromSeconds(1.15));  // due at 1.033, 1.067, 1.1, 1.133: 4 missed, not yet 5
+  EXPECT_EQ(rig.memory.getData<WatchdogStatus>(kWatchdogKey).value().worstMissedCycles, 4);
   EXPECT_FALSE(rig.memory.getData<bool>("watcher.stalled").value());
   rig.controller.stepTo(fromSeconds(1.3));
   EXPECT_TRUE(rig.memory.getData<bool>("watcher.stalled").value());
   const auto dog = rig.memory.getData<WatchdogStatus>(kWatchdogKey).value();
-  EXPECT_EQ(dog.stalledThreads, 2u);  // bit 1: planning
-  EXPECT_GE(dog.worstMissedCycles, 5);
+  EXPECT_EQ(dog.stalledThreads, 2u);    // bit 1: planning
+  EXPECT_EQ(dog.worstMissedCycles, 8);  // action last ran at 1.296 s: planning was due 1.033 ... 1.267
   rig.controller.setPaused("planning", false);
   rig.controller.stepTo(fromSeconds(1.5));
   EXPECT_FALSE(rig.memory.getData<bool>("watcher.stalled").value());
@@ -362,15 +411,115 @@ TEST(Controller, RealTimeRunsAllThreadsAndExchangesData) {
   EXPECT_FALSE(rig.controller.jitterSamples("action").empty());
 }
 
-TEST(Controller, MethodCallsByNameWhileThreadsRun) {
+TEST(Controller, CallsByNameWhileRealTimeThreadsRunGoThroughTheModulesThread) {
   Rig rig;
   rig.configure("threads:\n  - {name: action, period_ms: 1, modules: [Counter]}\n");
   ControllerOptions o;
   o.mode = ClockMode::RealTime;
   rig.controller.start(o);
-  auto& counter = rig.broker.module("Counter");
-  EXPECT_THROW(counter.callMethod("missing", nlohmann::json::array()), CallError);
-  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  Proxy counter(rig.broker, "Counter");
+  int last = 0;
+  for (int i = 0; i < 20; ++i) {
+    const int now = counter.call<int>("cycles");  // reads state the cycle writes: TSan checks the hand-off
+    EXPECT_GE(now, last);
+    last = now;
+    counter.call<void>("add", 1000);  // writes memory from the module's own thread
+  }
   rig.controller.stop();
-  EXPECT_GT(rig.memory.getData<int>("count").value(), 0);
+  const int count = rig.memory.getData<int>("count").value();
+  EXPECT_EQ(count, counter.call<int>("cycles") + 20 * 1000);
+}
+
+TEST(Controller, ACycleMayNotBlockOnAnotherThreadButMayPost) {
+  Rig rig;
+  rig.configure(
+      "threads:\n"
+      "  - {name: action, period_ms: 10, modules: [Counter]}\n"
+      "  - {name: planning, period_ms: 10, modules: [Caller]}\n");
+  rig.controller.start();
+  rig.controller.stepTo(fromMilliseconds(100));
+  EXPECT_FALSE(rig.memory.getData<bool>("caller.blocking").value());
+  // Posted at t, run by action at t + 10 ms, seen by the caller at t + 20 ms: 11 cycles give 5 answers.
+  EXPECT_EQ(rig.memory.getData<int>("caller.answers").value(), 5);
+  EXPECT_GT(rig.memory.getData<int>("caller.last").value(), 0);
+}
+
+TEST(Controller, LockstepCallsFromOutsideRunBetweenSteps) {
+  Rig rig;
+  rig.configure("threads:\n  - {name: action, period_ms: 10, modules: [Counter]}\n");
+  rig.controller.start();
+  rig.controller.stepTo(fromMilliseconds(45));
+  Proxy counter(rig.broker, "Counter");
+  EXPECT_EQ(counter.call<int>("cycles"), 5);
+  auto posted = counter.post("cycles");
+  rig.controller.stepTo(fromMilliseconds(55));  // the post runs at the start of the cycle at 50 ms
+  EXPECT_EQ(posted.get(), 5);
+}
+
+TEST(Controller, CycleTimesFollowTheScheduleExactly) {
+  Rig rig;
+  rig.configure("threads:\n  - {name: p, rate_hz: 30, modules: [Clocked]}\n");
+  rig.controller.start();
+  rig.controller.stepTo(fromSeconds(2.0));
+  const auto times = rig.memory.getData<std::vector<Time>>("clocked.times").value();
+  ASSERT_EQ(times.size(), 61u);
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    EXPECT_EQ(times[k], static_cast<Time>(k) * kNanosPerSecond / 30) << k;
+  }
+}
+
+TEST(Controller, EventsTriggersWatchdogAndFaultsStayDeterministic) {
+  auto run = [](bool parallel) {
+    Rig rig;
+    rig.configure(
+        "threads:\n"
+        "  - {name: action, period_ms: 12, modules: [Watcher, Doubler, Counter]}\n"
+        "  - {name: camera, rate_hz: 30, modules: [Ticker]}\n"
+        "  - {name: perception, trigger: tick, modules: [TickListener, Observer]}\n"
+        "watchdog: {watch: [camera], missed_cycles: 3, report_to: action}\n");
+    ControllerOptions o;
+    o.parallel = parallel;
+    rig.controller.start(o);
+    rig.controller.stepTo(fromSeconds(0.5));
+    rig.controller.setPaused("camera", true);
+    rig.controller.stepTo(fromSeconds(0.9));
+    rig.controller.setPaused("camera", false);  // resumes at 0.9 s, an instant where action is due too
+    rig.controller.stepTo(fromSeconds(1.5));
+    rig.controller.stop();
+    return rig.controller.digest();
+  };
+  const auto reference = run(false);
+  for (int i = 0; i < 5; ++i)
+    EXPECT_EQ(run(true), reference) << i;
+}
+
+TEST(Controller, SubscriptionsDoNotOutliveTheController) {
+  Memory memory;
+  Broker broker;
+  ModuleFactory factory = testFactory();
+  {
+    Controller controller(memory, broker, factory);
+    const Config c = Config::fromString(
+        "threads:\n  - {name: camera, rate_hz: 30, modules: [Ticker]}\n"
+        "  - {name: perception, trigger: tick, modules: [TickListener]}\n",
+        "threads.yaml");
+    controller.configure(c.root());
+    controller.start();
+    controller.stepTo(fromSeconds(0.1));
+  }
+  // The trigger and the listener's queued subscription pointed into the controller's threads.
+  EXPECT_NO_THROW(memory.raiseEvent(memory.events().event<int>("tick"), 1));
+  EXPECT_EQ(memory.events().listEvents()[0].subscribers, 0u);
+}
+
+TEST(Controller, ConfigureAndStartAreOneShot) {
+  Rig rig;
+  EXPECT_THROW(rig.configure("threads:\n  - {name: t, period_ms: 10, modules: [Lonely]}\n"), ControllerError);
+  EXPECT_THROW(rig.configure("threads:\n  - {name: t, period_ms: 10, modules: [Counter]}\n"),
+               ControllerError);
+  Rig other;
+  other.configure("threads:\n  - {name: t, period_ms: 10, modules: [Counter]}\n");
+  other.controller.start();
+  other.controller.stop();
+  EXPECT_THROW(other.controller.start(), ControllerError);
 }

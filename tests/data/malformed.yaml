@@ -1,0 +1,4 @@
+name: malformed
+duration: 2
+modules: {MotionScript: [
+  steps
