@@ -93,7 +93,8 @@ Controller::~Controller() {
   } catch (...) {
     // Destructors must not throw; stop() only throws on misuse, which cannot happen here.
   }
-  // Memory outlives the controller: drop every subscription that points into its threads.
+  // Memory outlives the controller: drop its clock and every subscription that points into its threads.
+  memory_.setClock(nullptr);
   for (auto& rt : threads_) {
     if (rt->triggerSubscription != 0) memory_.events().unsubscribe(rt->triggerSubscription);
     for (auto& m : rt->modules) {

@@ -3,6 +3,10 @@
 // NAOqi-style events: declared by name and type, raised with a value, delivered to subscribers either at
 // once in the raiser's thread or queued to a subscriber's mailbox (a controller thread delivers its
 // mailbox at the start of its next cycle). Events keep a short history; micro-events keep none.
+// An event's sequence numbers and history follow the order of raises; if two threads raise the same
+// event at one lockstep instant, that order is the scheduler's. Give each event a single raiser.
+// Subscribers must unsubscribe before whatever their callback touches is destroyed (Module::subscribe
+// and the controller do this for modules).
 
 #include <any>
 #include <cstdint>
