@@ -49,6 +49,7 @@ fuzz: setup
 bench: build
 	./build/bin/splkit bench memory --json build/bench_memory.json
 	./build/bin/splkit bench controller --json build/bench_controller.json
+	./build/bin/splkit bench sim --json build/bench_sim.json
 	./build/$(PRESET)/bin/splkit_microbench --benchmark_min_time=0.2
 
 format:

@@ -43,3 +43,5 @@ add_test(NAME cli.sim_bad_duration COMMAND splkit --config ${SPLKIT_ROOT}/config
 set_tests_properties(cli.sim_bad_duration PROPERTIES WILL_FAIL TRUE)
 set_tests_properties(cli.sim_malformed_yaml cli.sim_malformed_yaml_message cli.sim_writes_summary cli.sim_bad_duration
   PROPERTIES ENVIRONMENT "${SPLKIT_TEST_ENV}")
+add_test(NAME cli.bench_sim_quick COMMAND splkit --config ${SPLKIT_ROOT}/config bench sim --quick)
+set_tests_properties(cli.bench_sim_quick PROPERTIES PASS_REGULAR_EXPRESSION "ball_roll_error_pct" ENVIRONMENT "${SPLKIT_TEST_ENV}")

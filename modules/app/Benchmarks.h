@@ -3,6 +3,7 @@
 // `splkit bench NAME`: each benchmark measures splkit and a baseline in the same run, prints a table and
 // returns the figures as JSON (keys named in the issues).
 
+#include <filesystem>
 #include <nlohmann/json.hpp>
 
 namespace splkit {
@@ -14,5 +15,7 @@ struct BenchOptions {
 
 nlohmann::json benchMemory(const BenchOptions& options);
 nlohmann::json benchController(const BenchOptions& options);
+// The simulated world: ball roll calibration now, robot figures as the bodies land.
+nlohmann::json benchSim(const BenchOptions& options, const std::filesystem::path& configDir);
 
 }  // namespace splkit

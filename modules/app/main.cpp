@@ -115,13 +115,13 @@ int main(int argc, char** argv) {
 
   auto* scenarios = app.add_subcommand("scenarios", "List the built-in scenarios");
 
-  auto* bench = app.add_subcommand("bench", "Run a benchmark (memory, controller)");
+  auto* bench = app.add_subcommand("bench", "Run a benchmark (memory, controller, sim)");
   std::string benchName;
   std::string jsonFile;
   BenchOptions benchOptions;
-  bench->add_option("name", benchName, "memory | controller")
+  bench->add_option("name", benchName, "memory | controller | sim")
       ->required()
-      ->check(CLI::IsMember({"memory", "controller"}));
+      ->check(CLI::IsMember({"memory", "controller", "sim"}));
   bench->add_option("--json", jsonFile, "Write the figures as JSON to this file");
   bench->add_option("--seconds", benchOptions.seconds, "Seconds per timed phase (controller)")
       ->check(CLI::Range(0.5, 3600.0));
@@ -167,8 +167,9 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*bench) {
-      nlohmann::json result =
-          benchName == "memory" ? benchMemory(benchOptions) : benchController(benchOptions);
+      nlohmann::json result = benchName == "memory"       ? benchMemory(benchOptions)
+                              : benchName == "controller" ? benchController(benchOptions)
+                                                          : benchSim(benchOptions, findConfigDir(configDir));
       result["benchmark"] = benchName;
       if (!jsonFile.empty()) {
         writeJson(jsonFile, result);

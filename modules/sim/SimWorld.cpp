@@ -1,0 +1,164 @@
+#include "modules/sim/SimWorld.h"
+
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <btBulletDynamicsCommon.h>
+
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+namespace splkit {
+
+struct SimWorld::Bullet {
+  btDefaultCollisionConfiguration configuration;
+  btCollisionDispatcher dispatcher{&configuration};
+  btDbvtBroadphase broadphase;
+  btMultiBodyConstraintSolver solver;
+  btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &configuration};
+  std::vector<std::unique_ptr<btCollisionShape>> shapes;
+  std::vector<std::unique_ptr<btMotionState>> motionStates;
+  std::vector<std::unique_ptr<btRigidBody>> bodies;
+
+  btRigidBody* addStatic(std::unique_ptr<btCollisionShape> shape, const btVector3& origin, double friction,
+                         double restitution = 0.3) {
+    btTransform t;
+    t.setIdentity();
+    t.setOrigin(origin);
+    btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, shape.get());
+    info.m_startWorldTransform = t;
+    info.m_friction = friction;
+    info.m_restitution = restitution;
+    auto body = std::make_unique<btRigidBody>(info);
+    world.addRigidBody(body.get());
+    shapes.push_back(std::move(shape));
+    bodies.push_back(std::move(body));
+    return bodies.back().get();
+  }
+
+  ~Bullet() {
+    for (auto& b : bodies)
+      world.removeRigidBody(b.get());
+  }
+};
+
+SimWorld::SimWorld(const FieldDescription& field, const SimWorldOptions& options)
+    : field_(field), options_(options), bullet_(std::make_unique<Bullet>()) {
+  if (!(options_.stepHz >= 100.0 && options_.stepHz <= 100000.0)) {
+    throw std::invalid_argument("SimWorld: step rate must be within 100..100000 Hz");
+  }
+  stepTime_ = fromSeconds(1.0 / options_.stepHz);
+  btMultiBodyDynamicsWorld& w = bullet_->world;
+  w.setGravity(btVector3(0, 0, -options_.gravity));
+
+  // Ground: the carpet's surface is z = 0; beyond the carpet the same plane stands in for the floor.
+  bullet_->addStatic(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0), btVector3(0, 0, 0),
+                     field_.carpetFriction, 0.2);
+
+  // Goals behind each goal line: posts whose field-side faces meet the goal line's inner edge, a crossbar,
+  // and the net as thin boxes (back, sides, top) that stop the ball.
+  const GoalDescription& g = field_.goal;
+  const double r = g.postDiameter / 2;
+  const double netThickness = 0.02;
+  for (int side : {-1, 1}) {
+    const double postX = side * (field_.length / 2 - field_.lineWidth / 2 + r);
+    for (int lr : {-1, 1}) {
+      const double postY = lr * (g.innerWidth / 2 + r);
+      bullet_->addStatic(std::make_unique<btCylinderShapeZ>(btVector3(r, r, g.height / 2)),
+                         btVector3(postX, postY, g.height / 2), 0.5, 0.5);
+      // side net, from the post back to the back net
+      bullet_->addStatic(std::make_unique<btBoxShape>(btVector3(g.depth / 2, netThickness / 2, g.height / 2)),
+                         btVector3(postX + side * g.depth / 2, postY, g.height / 2), 0.8, 0.1);
+    }
+    // crossbar along y (btCylinderShape's axis)
+    bullet_->addStatic(std::make_unique<btCylinderShape>(btVector3(r, g.innerWidth / 2 + 2 * r, r)),
+                       btVector3(postX, 0, g.height - r), 0.5, 0.5);
+    bullet_->addStatic(
+        std::make_unique<btBoxShape>(btVector3(netThickness / 2, g.innerWidth / 2 + 2 * r, g.height / 2)),
+        btVector3(postX + side * g.depth, 0, g.height / 2), 0.8, 0.1);
+    bullet_->addStatic(
+        std::make_unique<btBoxShape>(btVector3(g.depth / 2, g.innerWidth / 2 + 2 * r, netThickness / 2)),
+        btVector3(postX + side * g.depth / 2, 0, g.height + netThickness / 2), 0.8, 0.1);
+  }
+
+  // Ball.
+  const BallDescription& b = field_.ball;
+  auto shape = std::make_unique<btSphereShape>(b.radius);
+  const double inertia = 0.4 * b.mass * b.radius * b.radius;  // solid sphere (foam)
+  btTransform start;
+  start.setIdentity();
+  start.setOrigin(btVector3(0, 0, b.radius));
+  auto motion = std::make_unique<btDefaultMotionState>(start);
+  btRigidBody::btRigidBodyConstructionInfo info(b.mass, motion.get(), shape.get(),
+                                                btVector3(inertia, inertia, inertia));
+  info.m_friction = b.friction;
+  info.m_restitution = b.restitution;
+  // Bullet combines rolling friction as ball.rolling * ground.friction (the ground's own is 0).
+  rollingFriction_ = 7.0 * b.radius * b.rollingDeceleration / (5.0 * options_.gravity);
+  info.m_rollingFriction = field_.carpetFriction > 0 ? rollingFriction_ / field_.carpetFriction : 0.0;
+  info.m_spinningFriction = info.m_rollingFriction;
+  auto body = std::make_unique<btRigidBody>(info);
+  // A slowly rolling ball must not be put to sleep: its last centimetres count.
+  body->setActivationState(DISABLE_DEACTIVATION);
+  body->setCcdMotionThreshold(b.radius);
+  body->setCcdSweptSphereRadius(b.radius * 0.9);
+  w.addRigidBody(body.get());
+  ball_ = body.get();
+  bullet_->shapes.push_back(std::move(shape));
+  bullet_->motionStates.push_back(std::move(motion));
+  bullet_->bodies.push_back(std::move(body));
+}
+
+SimWorld::~SimWorld() = default;
+
+btMultiBodyDynamicsWorld& SimWorld::bullet() {
+  return bullet_->world;
+}
+
+void SimWorld::step() {
+  const btVector3 before = ball_->getWorldTransform().getOrigin();
+  bullet_->world.stepSimulation(toSeconds(stepTime_), 0, toSeconds(stepTime_));
+  const btVector3 after = ball_->getWorldTransform().getOrigin();
+  ballDistance_ += std::hypot(after.x() - before.x(), after.y() - before.y());
+  time_ += stepTime_;
+}
+
+void SimWorld::advanceTo(Time t) {
+  while (time_ + stepTime_ <= t)
+    step();
+}
+
+BallState SimWorld::ball() const {
+  BallState s;
+  const btVector3& p = ball_->getWorldTransform().getOrigin();
+  const btVector3& v = ball_->getLinearVelocity();
+  const btVector3& w = ball_->getAngularVelocity();
+  s.position = {p.x(), p.y(), p.z()};
+  s.velocity = {v.x(), v.y(), v.z()};
+  s.angularVelocity = {w.x(), w.y(), w.z()};
+  return s;
+}
+
+void SimWorld::placeBall(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity,
+                         const Eigen::Vector3d& angularVelocity) {
+  if (!position.allFinite() || !velocity.allFinite() || !angularVelocity.allFinite()) {
+    throw std::invalid_argument("SimWorld::placeBall: non-finite ball state");
+  }
+  btTransform t;
+  t.setIdentity();
+  t.setOrigin(btVector3(position.x(), position.y(), position.z()));
+  ball_->setWorldTransform(t);
+  ball_->getMotionState()->setWorldTransform(t);
+  ball_->setLinearVelocity(btVector3(velocity.x(), velocity.y(), velocity.z()));
+  ball_->setAngularVelocity(btVector3(angularVelocity.x(), angularVelocity.y(), angularVelocity.z()));
+  ball_->clearForces();
+}
+
+void SimWorld::rollBall(const Eigen::Vector2d& position, const Eigen::Vector2d& velocity) {
+  const double r = field_.ball.radius;
+  // Rolling without slip on the ground: omega = z x v / r.
+  placeBall({position.x(), position.y(), r}, {velocity.x(), velocity.y(), 0.0},
+            {-velocity.y() / r, velocity.x() / r, 0.0});
+}
+
+}  // namespace splkit
