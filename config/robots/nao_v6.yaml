@@ -60,3 +60,36 @@ robot:
       RShoulderPitch: 1.0
       RShoulderRoll: -0.2
       RElbowRoll: 0.4
+  # The body as a tree of links, each moved by the joint it is named after (FACTS.md 1: offsets from
+  # Aldebaran's H25 docs, masses and centres of mass from qiBullet's nao.urdf). Every link frame is
+  # parallel to the torso's at zero joint angles; `origin` is the joint's position in the parent link's
+  # frame, `com` the centre of mass in the link's own frame. Collision shapes are primitives (`box`
+  # half extents, `sphere` radius, `capsule_x`/`capsule_z` [radius, half length]) placed `at` a point of
+  # the link frame; inertias come from the shapes (links without one: a small sphere).
+  # RHipYawPitch is not one of LoLA's joints: it is geared to LHipYawPitch (one motor on the robot).
+  links:
+    torso:          {mass: 1.0496, com: [-0.00413, 0, 0.04342], shape: {box: [0.05, 0.07, 0.09], at: [-0.01, 0, 0.02]}}
+    HeadYaw:        {parent: torso, origin: [0, 0, 0.1265], axis: [0, 0, 1], mass: 0.0784, com: [0, 0, -0.02742]}
+    HeadPitch:      {parent: HeadYaw, origin: [0, 0, 0], axis: [0, 1, 0], mass: 0.6053, com: [-0.00112, 0, 0.05258], shape: {sphere: 0.065, at: [0, 0, 0.058]}}
+    LShoulderPitch: {parent: torso, origin: [0, 0.098, 0.100], axis: [0, 1, 0], mass: 0.0930, com: [-0.00165, -0.02663, 0.00014]}
+    LShoulderRoll:  {parent: LShoulderPitch, origin: [0, 0, 0], axis: [0, 0, 1], mass: 0.1578, com: [0.02455, 0.00563, 0.0033], shape: {capsule_x: [0.03, 0.03], at: [0.05, 0, 0]}}
+    LElbowYaw:      {parent: LShoulderRoll, origin: [0.105, 0.015, 0], axis: [1, 0, 0], mass: 0.0648, com: [-0.02744, 0, -0.00014]}
+    LElbowRoll:     {parent: LElbowYaw, origin: [0, 0, 0], axis: [0, 0, 1], mass: 0.0776, com: [0.02556, 0.00281, 0.00076], shape: {capsule_x: [0.025, 0.01], at: [0.03, 0, 0]}}
+    LWristYaw:      {parent: LElbowRoll, origin: [0.05595, 0, 0], axis: [1, 0, 0], mass: 0.1853, com: [0.03434, -0.00088, 0.00308], shape: {capsule_x: [0.025, 0.02], at: [0.04, 0, 0]}}
+    RShoulderPitch: {parent: torso, origin: [0, -0.098, 0.100], axis: [0, 1, 0], mass: 0.0930, com: [-0.00165, 0.02663, 0.00014]}
+    RShoulderRoll:  {parent: RShoulderPitch, origin: [0, 0, 0], axis: [0, 0, 1], mass: 0.1578, com: [0.02455, -0.00563, 0.0033], shape: {capsule_x: [0.03, 0.03], at: [0.05, 0, 0]}}
+    RElbowYaw:      {parent: RShoulderRoll, origin: [0.105, -0.015, 0], axis: [1, 0, 0], mass: 0.0648, com: [-0.02744, 0, -0.00014]}
+    RElbowRoll:     {parent: RElbowYaw, origin: [0, 0, 0], axis: [0, 0, 1], mass: 0.0776, com: [0.02556, -0.00281, 0.00076], shape: {capsule_x: [0.025, 0.01], at: [0.03, 0, 0]}}
+    RWristYaw:      {parent: RElbowRoll, origin: [0.05595, 0, 0], axis: [1, 0, 0], mass: 0.1853, com: [0.03434, 0.00088, 0.00308], shape: {capsule_x: [0.025, 0.02], at: [0.04, 0, 0]}}
+    LHipYawPitch:   {parent: torso, origin: [0, 0.050, -0.085], axis: [0, 0.70710678, -0.70710678], mass: 0.0698, com: [-0.00781, -0.01114, 0.02661]}
+    LHipRoll:       {parent: LHipYawPitch, origin: [0, 0, 0], axis: [1, 0, 0], mass: 0.1405, com: [-0.01549, 0.00029, -0.00515]}
+    LHipPitch:      {parent: LHipRoll, origin: [0, 0, 0], axis: [0, 1, 0], mass: 0.3897, com: [0.00138, 0.00221, -0.05373], shape: {capsule_z: [0.04, 0.02], at: [0, 0, -0.05]}}
+    LKneePitch:     {parent: LHipPitch, origin: [0, 0, -0.100], axis: [0, 1, 0], mass: 0.3014, com: [0.00453, 0.00225, -0.04936], shape: {capsule_z: [0.035, 0.02], at: [0, 0, -0.05]}}
+    LAnklePitch:    {parent: LKneePitch, origin: [0, 0, -0.1029], axis: [0, 1, 0], mass: 0.1342, com: [0.00045, 0.00029, 0.00685]}
+    LAnkleRoll:     {parent: LAnklePitch, origin: [0, 0, 0], axis: [1, 0, 0], mass: 0.1718, com: [0.02542, 0.0033, -0.03239], shape: {box: [0.08, 0.0444, 0.01], at: [0.02, 0, -0.03519]}}
+    RHipYawPitch:   {parent: torso, origin: [0, -0.050, -0.085], axis: [0, 0.70710678, 0.70710678], mass: 0.0698, com: [-0.00781, 0.01114, 0.02661], geared_to: LHipYawPitch}
+    RHipRoll:       {parent: RHipYawPitch, origin: [0, 0, 0], axis: [1, 0, 0], mass: 0.1405, com: [-0.01549, -0.00029, -0.00515]}
+    RHipPitch:      {parent: RHipRoll, origin: [0, 0, 0], axis: [0, 1, 0], mass: 0.3897, com: [0.00138, -0.00221, -0.05373], shape: {capsule_z: [0.04, 0.02], at: [0, 0, -0.05]}}
+    RKneePitch:     {parent: RHipPitch, origin: [0, 0, -0.100], axis: [0, 1, 0], mass: 0.3014, com: [0.00453, -0.00225, -0.04936], shape: {capsule_z: [0.035, 0.02], at: [0, 0, -0.05]}}
+    RAnklePitch:    {parent: RKneePitch, origin: [0, 0, -0.1029], axis: [0, 1, 0], mass: 0.1342, com: [0.00045, -0.00029, 0.00685]}
+    RAnkleRoll:     {parent: RAnklePitch, origin: [0, 0, 0], axis: [1, 0, 0], mass: 0.1718, com: [0.02542, -0.0033, -0.03239], shape: {box: [0.08, 0.0444, 0.01], at: [0.02, 0, -0.03519]}}

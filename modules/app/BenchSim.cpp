@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "modules/app/Benchmarks.h"
+#include "modules/sim/SimRobot.h"
 #include "modules/sim/SimWorld.h"
 
 namespace splkit {
@@ -39,10 +40,40 @@ nlohmann::json benchSim(const BenchOptions& options, const std::filesystem::path
   out["ball_roll_error_pct"] = worst;
   out["rtf_ball_only"] = wall > 0 ? toSeconds(simulated) / wall : 0.0;
   out["physics_hz"] = SimWorldOptions{}.stepHz;
-  out["pending"] =
-      "rtf_dynamic_1, rtf_dynamic_14, rtf_kinematic_14 and stand_falls_60s arrive with the NAO bodies";
   std::printf("  ball_roll_error_pct (worst) %.3f; world with ball only: rtf %.0f\n", worst,
               out["rtf_ball_only"].get<double>());
+  // One NAO holding the stand pose at stiffness 1, dynamic (no controller yet: the servos hold the pose).
+  const RobotDescription robot = RobotDescription::fromConfig(
+      Config::loadFile((configDir / "robots" / "nao_v6.yaml").string()).root()["robot"]);
+  const double standSeconds = options.quick ? 5.0 : 60.0;
+  SimWorld standWorld(field);
+  SimRobot nao(standWorld, robot, {{-1.0, 0.0}, 0.0, "stand"});
+  ActuatorFrame hold;
+  hold.position = robot.pose("stand");
+  hold.stiffness.fill(1.0f);
+  nao.command(hold);
+  int falls = 0;
+  bool wasFallen = false;
+  const auto standStart = std::chrono::steady_clock::now();
+  while (standWorld.time() < fromSeconds(standSeconds)) {
+    standWorld.step();
+    const bool f = nao.fallen();
+    if (f && !wasFallen) ++falls;
+    wasFallen = f;
+  }
+  const double standWall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - standStart).count();
+  out["stand_seconds"] = standSeconds;
+  out["stand_falls"] = falls;
+  if (!options.quick) out["stand_falls_60s"] = falls;
+  out["rtf_stand_1"] = standSeconds / standWall;
+  out["step_us_stand_1"] = standWall / (standSeconds * SimWorldOptions{}.stepHz) * 1e6;
+  std::printf("  one NAO standing at stiffness 1 for %.0f s: %d falls, rtf %.1f (%.1f us per physics step)\n",
+              standSeconds, falls, out["rtf_stand_1"].get<double>(), out["step_us_stand_1"].get<double>());
+  out["pending"] =
+      "rtf_dynamic_1 (the controller moving joints), rtf_dynamic_14 and rtf_kinematic_14 come with the "
+      "simulated "
+      "body behind the Body interface and the kinematic mode";
   std::printf("  not yet measured: %s\n", out["pending"].get<std::string>().c_str());
   return out;
 }

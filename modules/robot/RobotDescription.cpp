@@ -6,9 +6,86 @@
 
 namespace splkit {
 
+namespace {
+
+Eigen::Vector3d vec3(const ConfigNode& n) {
+  const auto a = n.as<std::array<double, 3>>();
+  const Eigen::Vector3d v(a[0], a[1], a[2]);
+  if (!v.allFinite()) n.fail("expected three finite numbers");
+  return v;
+}
+
+ShapeDescription parseShape(const ConfigNode& n) {
+  n.checkKeys({"box", "sphere", "capsule_x", "capsule_z", "at"});
+  ShapeDescription s;
+  int kinds = 0;
+  if (n.has("box")) {
+    s.kind = ShapeDescription::Kind::Box;
+    s.size = vec3(n["box"]);
+    ++kinds;
+  }
+  if (n.has("sphere")) {
+    s.kind = ShapeDescription::Kind::Sphere;
+    s.size = Eigen::Vector3d::Constant(n["sphere"].asInRange<double>(1e-4, 2.0));
+    ++kinds;
+  }
+  for (const char* key : {"capsule_x", "capsule_z"}) {
+    if (!n.has(key)) continue;
+    s.kind = key[8] == 'x' ? ShapeDescription::Kind::CapsuleX : ShapeDescription::Kind::CapsuleZ;
+    const auto rl = n[key].as<std::array<double, 2>>();
+    s.size = {rl[0], rl[1], 0.0};
+    ++kinds;
+  }
+  if (kinds != 1) n.fail("a shape is exactly one of box, sphere, capsule_x, capsule_z");
+  if ((s.size.head<2>().array() <= 0.0).any() && s.kind != ShapeDescription::Kind::Sphere) {
+    n.fail("shape sizes must be positive");
+  }
+  if (n.has("at")) s.at = vec3(n["at"]);
+  return s;
+}
+
+}  // namespace
+
+static void parseLinks(const ConfigNode& links, RobotDescription& d) {
+  if (!links.isMap()) links.fail("'links' maps link names to {parent, origin, axis, mass, com, shape}");
+  std::array<bool, kJointCount> moved{};
+  for (const auto& name : links.keys()) {
+    const ConfigNode n = links[name];
+    n.checkKeys({"parent", "origin", "axis", "mass", "com", "shape", "geared_to"});
+    LinkDescription l;
+    l.name = name;
+    if (d.linkIndex(name) >= 0) n.fail("link '" + name + "' is described twice");
+    l.mass = n["mass"].asInRange<double>(0.0, 1000.0);
+    l.com = vec3(n["com"]);
+    if (n.has("shape")) l.shape = parseShape(n["shape"]);
+    if (d.links.empty()) {
+      if (n.has("parent")) n["parent"].fail("the first link is the root (the torso) and has no parent");
+    } else {
+      const auto parent = n.required<std::string>("parent");
+      l.parent = d.linkIndex(parent);
+      if (l.parent < 0) n["parent"].fail("parent '" + parent + "' must be described before '" + name + "'");
+      l.origin = vec3(n["origin"]);
+      l.axis = vec3(n["axis"]);
+      if (std::abs(l.axis.norm() - 1.0) > 1e-6) n["axis"].fail("the joint axis must be a unit vector");
+      if (n.has("geared_to")) {
+        const auto geared = n["geared_to"].as<std::string>();
+        l.gearedTo = d.linkIndex(geared);
+        if (l.gearedTo < 0) n["geared_to"].fail("'" + geared + "' must be described before '" + name + "'");
+      } else {
+        const auto joint = jointFromName(name);
+        if (!joint) n.fail("link '" + name + "' is named after no joint (or give geared_to)");
+        if (moved[static_cast<std::size_t>(*joint)]) n.fail("joint '" + name + "' moves two links");
+        moved[static_cast<std::size_t>(*joint)] = true;
+        l.joint = joint;
+      }
+    }
+    d.links.push_back(std::move(l));
+  }
+}
+
 RobotDescription RobotDescription::fromConfig(const ConfigNode& robot) {
   if (!robot.isDefined()) throw ConfigError(robot.location(), "missing 'robot' section");
-  robot.checkKeys({"name", "cycle_ms", "joints", "poses"});
+  robot.checkKeys({"name", "cycle_ms", "joints", "poses", "links"});
   RobotDescription d;
   d.name = robot.required<std::string>("name");
   if (robot.has("cycle_ms"))
@@ -48,7 +125,22 @@ RobotDescription RobotDescription::fromConfig(const ConfigNode& robot) {
       d.poses[poseName] = angles;
     }
   }
+  if (robot.has("links")) parseLinks(robot["links"], d);
   return d;
+}
+
+double RobotDescription::totalMass() const {
+  double m = 0.0;
+  for (const auto& l : links)
+    m += l.mass;
+  return m;
+}
+
+int RobotDescription::linkIndex(const std::string& linkName) const {
+  for (std::size_t i = 0; i < links.size(); ++i) {
+    if (links[i].name == linkName) return static_cast<int>(i);
+  }
+  return -1;
 }
 
 const JointArray<float>& RobotDescription::pose(const std::string& poseName) const {

@@ -4,8 +4,11 @@
 // poses. Loaded once; bodies and motion modules take what they need from it. Later issues add masses,
 // inertias and link offsets here, so another body can be described without code changes.
 
+#include <Eigen/Core>
 #include <map>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "framework/Body.h"
 #include "framework/Config.h"
@@ -19,11 +22,36 @@ struct JointDescription {
   float maxTorque = 0.0f;  // N m
 };
 
+struct ShapeDescription {
+  enum class Kind { None, Box, Sphere, CapsuleX, CapsuleZ };
+  Kind kind = Kind::None;
+  Eigen::Vector3d size =
+      Eigen::Vector3d::Zero();  // box: half extents; sphere: radius; capsule: radius, half length
+  Eigen::Vector3d at = Eigen::Vector3d::Zero();  // in the link frame
+};
+
+// A rigid link of the body, moved by the joint it is named after (the torso has no joint).
+struct LinkDescription {
+  std::string name;
+  int parent = -1;             // index into links; -1 for the torso
+  std::optional<Joint> joint;  // the LoLA joint that moves it; none for the torso and geared joints
+  int gearedTo = -1;           // index of the link whose joint angle this one copies
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();  // joint position in the parent link frame
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();   // unit joint axis, link frame
+  double mass = 0.0;
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();  // link frame
+  ShapeDescription shape;
+};
+
 struct RobotDescription {
   std::string name;
   Time cycleTime = fromMilliseconds(12);
   JointArray<JointDescription> joints{};
   std::map<std::string, JointArray<float>> poses;
+  std::vector<LinkDescription> links;  // torso first, parents before children; empty if not described
+
+  double totalMass() const;
+  int linkIndex(const std::string& name) const;  // -1 if none
 
   // Reads the `robot` section; every joint of the body interface must be described. Errors carry file:line.
   static RobotDescription fromConfig(const ConfigNode& robot);

@@ -115,7 +115,18 @@ btMultiBodyDynamicsWorld& SimWorld::bullet() {
   return bullet_->world;
 }
 
+std::size_t SimWorld::addPreStep(PreStep callback) {
+  preSteps_.emplace_back(nextPreStep_, std::move(callback));
+  return nextPreStep_++;
+}
+
+void SimWorld::removePreStep(std::size_t id) {
+  std::erase_if(preSteps_, [id](const auto& p) { return p.first == id; });
+}
+
 void SimWorld::step() {
+  for (auto& [id, callback] : preSteps_)
+    callback(toSeconds(stepTime_));
   const btVector3 before = ball_->getWorldTransform().getOrigin();
   bullet_->world.stepSimulation(toSeconds(stepTime_), 0, toSeconds(stepTime_));
   const btVector3 after = ball_->getWorldTransform().getOrigin();

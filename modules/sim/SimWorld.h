@@ -9,7 +9,9 @@
 // mu = 7 r a / (5 g). The ball odometer and every state here are ground truth.
 
 #include <Eigen/Core>
+#include <functional>
 #include <memory>
+#include <vector>
 
 #include "framework/Time.h"
 #include "modules/sim/FieldDescription.h"
@@ -57,6 +59,10 @@ class SimWorld {
 
   const FieldDescription& field() const { return field_; }
   btMultiBodyDynamicsWorld& bullet();
+  // Called with the step length before every physics step (robots drive their servos here).
+  using PreStep = std::function<void(double)>;
+  std::size_t addPreStep(PreStep callback);
+  void removePreStep(std::size_t id);
 
  private:
   struct Bullet;
@@ -68,6 +74,8 @@ class SimWorld {
   Time stepTime_;
   double rollingFriction_ = 0.0;
   double ballDistance_ = 0.0;
+  std::vector<std::pair<std::size_t, PreStep>> preSteps_;
+  std::size_t nextPreStep_ = 1;
 };
 
 }  // namespace splkit
