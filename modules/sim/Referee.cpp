@@ -96,40 +96,33 @@ std::vector<RefereeEvent> Referee::update(Time now, const RefereeInput& in) {
   ++data_.packetNumber;
 
   // The timeline; a state whose duration is 0 passes at once.
+  auto timed = [&](double seconds, GameState next, bool countdown) {
+    const double elapsed = stateSeconds(now);
+    if (countdown) data_.secondaryTime = wholeSeconds(seconds - elapsed);
+    if (elapsed < seconds) return false;
+    enter(next, now, events);
+    return true;
+  };
   for (bool moved = true; moved;) {
     moved = false;
-    const double in_ = stateSeconds(now);
     switch (data_.state) {
       case GameState::Initial:
-        if (in_ >= rules_.initialSeconds) {
-          enter(rules_.standbySeconds > 0 ? GameState::Standby : GameState::Ready, now, events);
-          moved = true;
-        }
+        moved = timed(rules_.initialSeconds,
+                      rules_.standbySeconds > 0 ? GameState::Standby : GameState::Ready, false);
         break;
       case GameState::Standby:
-        if (in_ >= rules_.standbySeconds) {
-          enter(GameState::Ready, now, events);
-          moved = true;
-        }
+        moved = timed(rules_.standbySeconds, GameState::Ready, false);
         break;
       case GameState::Ready:
-        data_.secondaryTime = wholeSeconds(rules_.readySeconds - in_);
-        if (in_ >= rules_.readySeconds) {
-          enter(GameState::Set, now, events);
-          moved = true;
-        }
+        moved = timed(rules_.readySeconds, GameState::Set, true);
         break;
       case GameState::Set:
-        data_.secondaryTime = wholeSeconds(rules_.setSeconds - in_);
-        if (in_ >= rules_.setSeconds) {
-          enter(GameState::Playing, now, events);
-          moved = true;
-        }
+        moved = timed(rules_.setSeconds, GameState::Playing, true);
         break;
       case GameState::Playing:
         break;
       case GameState::Finished:
-        if (data_.firstHalf && rules_.secondHalf && in_ >= rules_.halfTimeBreakSeconds) {
+        if (data_.firstHalf && rules_.secondHalf && stateSeconds(now) >= rules_.halfTimeBreakSeconds) {
           data_.firstHalf = 0;
           playedBefore_ = 0.0;
           data_.secsRemaining = wholeSeconds(rules_.halfSeconds);
