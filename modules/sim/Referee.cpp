@@ -203,13 +203,7 @@ void Referee::checkBall(Time now, const RefereeInput& in, std::vector<RefereeEve
       e.team = defender;
       e.placement = {side * (field_.length / 2 - field_.goalAreaLength), ySide * field_.goalAreaWidth / 2};
     }
-    data_.setPlay = e.setPlay;
-    data_.kickingTeam = data_.teams[static_cast<std::size_t>(e.team)].teamNumber;
-    setPlaySince_ = now;
-    setPlayBall_ = e.placement;
-    data_.secondaryTime = wholeSeconds(rules_.setPlaySeconds);
-    ballPlacementPending_ = true;
-    events.push_back(e);
+    startSetPlay(e, events);
     return;
   }
   if (std::abs(b.y()) > halfW + r) {
@@ -218,14 +212,18 @@ void Referee::checkBall(Time now, const RefereeInput& in, std::vector<RefereeEve
     e.team = in.lastTouchTeam == 0 ? 1 : in.lastTouchTeam == 1 ? 0 : (b.x() * attackSign(0) > 0 ? 1 : 0);
     e.placement = {std::clamp(b.x(), -field_.length / 2, field_.length / 2),
                    (b.y() > 0 ? 1 : -1) * field_.width / 2};
-    data_.setPlay = SetPlay::KickIn;
-    data_.kickingTeam = data_.teams[static_cast<std::size_t>(e.team)].teamNumber;
-    setPlaySince_ = now;
-    setPlayBall_ = e.placement;
-    data_.secondaryTime = wholeSeconds(rules_.setPlaySeconds);
-    ballPlacementPending_ = true;
-    events.push_back(e);
+    startSetPlay(e, events);
   }
+}
+
+void Referee::startSetPlay(const RefereeEvent& e, std::vector<RefereeEvent>& events) {
+  data_.setPlay = e.setPlay;
+  data_.kickingTeam = data_.teams[static_cast<std::size_t>(e.team)].teamNumber;
+  setPlaySince_ = e.time;
+  setPlayBall_ = e.placement;
+  data_.secondaryTime = wholeSeconds(rules_.setPlaySeconds);
+  ballPlacementPending_ = true;  // the caller moves the ball to e.placement
+  events.push_back(e);
 }
 
 void Referee::penalize(Time /*now*/, int team, int player, Penalty penalty) {

@@ -86,6 +86,7 @@ class Referee {
  private:
   void enter(GameState s, Time now, std::vector<RefereeEvent>& events);
   void checkBall(Time now, const RefereeInput& in, std::vector<RefereeEvent>& events);
+  void startSetPlay(const RefereeEvent& ballOut, std::vector<RefereeEvent>& events);
   void checkRobots(Time now, double dt, const RefereeInput& in, std::vector<RefereeEvent>& events);
   void tickPenalties(Time now, double dt, std::vector<RefereeEvent>& events);
   double stateSeconds(Time now) const { return toSeconds(now - stateSince_); }
