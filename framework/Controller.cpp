@@ -470,7 +470,7 @@ void Controller::start(const ControllerOptions& options) {
   startTime_ = clock_->now();
   for (auto& rt : threads_) {
     rt->lastCompleted.store(startTime_);
-    rt->nextCycle = rt->spec.periodic() ? 0 : 0;
+    rt->nextCycle = 0;
     if (options_.recordJitter) rt->jitterSamples.reserve(1 << 16);
     for (auto& m : rt->modules) {
       std::lock_guard guard(m->lock());

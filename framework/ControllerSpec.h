@@ -38,9 +38,6 @@ struct ThreadSpec {
     __extension__ typedef __int128 Wide;
     return static_cast<Time>(static_cast<Wide>(k) * periodNs / periodDen);
   }
-  double periodSeconds() const {
-    return static_cast<double>(periodNs) / static_cast<double>(periodDen) * 1e-9;
-  }
 };
 
 struct WatchdogSpec {
