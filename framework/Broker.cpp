@@ -54,14 +54,28 @@ std::vector<std::string> Broker::moduleNames() const {
 
 namespace {
 // Queues a call into the module's thread; false if that thread no longer takes work.
+// A post from inside a controller thread gets its answer through that thread's mailbox, so the future
+// becomes ready at the start of the poster's next cycle after the call ran, never halfway through a
+// cycle that runs in parallel (which would make lockstep runs depend on the scheduler).
 bool postToThread(const std::shared_ptr<Module>& target, const std::string& method, nlohmann::json arguments,
                   const std::shared_ptr<std::promise<nlohmann::json>>& promise) {
-  return target->placement()->mailbox->post([target, method, args = std::move(arguments), promise] {
+  Mailbox* replyTo = currentContext().mailbox;
+  return target->placement()->mailbox->post([target, method, args = std::move(arguments), promise, replyTo] {
+    std::exception_ptr error;
+    nlohmann::json result;
     try {
-      promise->set_value(target->callMethod(method, args));
+      result = target->callMethod(method, args);
     } catch (...) {
-      promise->set_exception(std::current_exception());
+      error = std::current_exception();
     }
+    auto deliver = [promise, result, error] {
+      if (error) {
+        promise->set_exception(error);
+      } else {
+        promise->set_value(result);
+      }
+    };
+    if (replyTo == nullptr || !replyTo->post(deliver)) deliver();
   });
 }
 bool runningIn(const Placement* p) {

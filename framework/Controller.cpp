@@ -422,6 +422,7 @@ void Controller::runCycle(Runtime& rt, Time t, std::uint64_t tick) {
   ctx.tick = tick;
   ctx.now = t;
   ctx.postSequence = rt.postSequence;
+  ctx.mailbox = &rt.mailbox;
   ScopedContext scope(ctx);
   rt.view->setTime(t);
   auto report = [&rt](const char* what) {

@@ -22,6 +22,7 @@ struct ExecutionContext {
   std::uint64_t tick = 0;
   Time now = 0;
   std::uint64_t postSequence = 0;
+  class Mailbox* mailbox = nullptr;  // the current controller thread's mailbox (replies to posts go there)
 };
 
 ExecutionContext& currentContext();

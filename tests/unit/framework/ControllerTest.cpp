@@ -439,8 +439,9 @@ TEST(Controller, ACycleMayNotBlockOnAnotherThreadButMayPost) {
   rig.controller.start();
   rig.controller.stepTo(fromMilliseconds(100));
   EXPECT_FALSE(rig.memory.getData<bool>("caller.blocking").value());
-  // Posted at t, run by action at t + 10 ms, seen by the caller at t + 20 ms: 11 cycles give 5 answers.
-  EXPECT_EQ(rig.memory.getData<int>("caller.answers").value(), 5);
+  // Posted at t, run by action at t + 10 ms, answered into the caller's mailbox and seen at the start of
+  // its cycle at t + 20 ms; the caller posts again the cycle after: answers at 20, 50 and 80 ms.
+  EXPECT_EQ(rig.memory.getData<int>("caller.answers").value(), 3);
   EXPECT_GT(rig.memory.getData<int>("caller.last").value(), 0);
 }
 
