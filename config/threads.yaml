@@ -10,6 +10,9 @@ threads:
   - name: planning
     rate_hz: 30
     modules: [MotionScript]
+# Written by the body's side of the run (the simulator's referee now, the GameController receiver later)
+# and by the simulator's ground truth, for modules that read them.
+external_keys: [gamecontroller.data, sim.truth]
 watchdog:
   watch: [planning]
   missed_cycles: 10        # 1/3 s without a planning cycle: take the safe stance

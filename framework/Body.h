@@ -170,6 +170,10 @@ class Body {
   virtual void actuate(const ActuatorFrame& command) = 0;
   // The newest frame of a camera, or nothing if the body has no such camera or none was taken yet.
   virtual std::optional<CameraFrame> camera(CameraId /*id*/) { return std::nullopt; }
+  // Bodies that move by a walk velocity instead of leg joints (the simulator's kinematic mode) say so;
+  // motion then hands them (vx, vy m/s, vtheta rad/s) and poses the legs. Real bodies do not.
+  virtual bool walksByVelocity() const { return false; }
+  virtual void walkVelocity(const Eigen::Vector3f& /*velocity*/) {}
 };
 
 }  // namespace splkit

@@ -1,11 +1,12 @@
 name: stand
-description: One robot stands up from the crouch, holds, and crouches again (minimal body, no physics)
+description: One NAO (dynamic physics) stands up from the crouch, holds, and crouches again
 duration: 8
 seed: 1
-robot_model: nao_v6
-body:
-  initial_pose: crouch
-  joint_noise_rad: 0.001
+fidelity: dynamic
+game: {referee: false}
+teams:
+  - number: 5
+    robots: [{player: 1, at: [-1.0, 0.0, 0.0], pose: crouch}]
 modules:
   MotionScript:
     steps:

@@ -1,13 +1,14 @@
 name: watchdog
-description: Planning stops at 3 s; the watchdog trips and motion takes the safe stance (minimal body)
+description: Planning stops at 3 s; the watchdog trips and motion takes the safe stance (dynamic)
 duration: 8
 seed: 2
-robot_model: nao_v6
-body:
-  initial_pose: crouch
-  joint_noise_rad: 0.001
-faults:
-  - {at: 3.0, pause: planning}
+fidelity: dynamic
+game: {referee: false}
+teams:
+  - number: 5
+    robots: [{player: 1, at: [-1.0, 0.0, 0.0], pose: crouch}]
+events:
+  - {at: 3.0, robot: 1, pause: planning}
 modules:
   MotionScript:
     steps:

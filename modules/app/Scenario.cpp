@@ -1,6 +1,8 @@
 #include "modules/app/Scenario.h"
 
 #include <algorithm>
+#include <map>
+#include <sstream>
 #include <system_error>
 
 namespace splkit {
@@ -9,11 +11,157 @@ namespace fs = std::filesystem;
 
 namespace {
 
+template <std::size_t N>
+Eigen::Matrix<double, static_cast<int>(N), 1> numbers(const ConfigNode& n, const char* what) {
+  if (!n.isSequence() || n.elements().size() != N) n.fail(std::string("expected ") + what);
+  Eigen::Matrix<double, static_cast<int>(N), 1> v;
+  for (std::size_t i = 0; i < N; ++i)
+    v[static_cast<Eigen::Index>(i)] = n.elements()[i].asInRange<double>(-100.0, 100.0);
+  return v;
+}
+
+GameState parseState(const ConfigNode& n) {
+  static const std::map<std::string, GameState> names = {{"initial", GameState::Initial},
+                                                         {"standby", GameState::Standby},
+                                                         {"ready", GameState::Ready},
+                                                         {"set", GameState::Set},
+                                                         {"playing", GameState::Playing}};
+  const auto s = n.as<std::string>();
+  const auto it = names.find(s);
+  if (it == names.end()) n.fail("unknown game state '" + s + "' (initial, standby, ready, set, playing)");
+  return it->second;
+}
+
+Penalty parsePenalty(const ConfigNode& n) {
+  static const std::map<std::string, Penalty> names = {
+      {"illegal_ball_contact", Penalty::IllegalBallContact},
+      {"pushing", Penalty::PlayerPushing},
+      {"illegal_motion_in_set", Penalty::IllegalMotionInSet},
+      {"inactive", Penalty::InactivePlayer},
+      {"illegal_position", Penalty::IllegalPosition},
+      {"leaving_the_field", Penalty::LeavingTheField},
+      {"request_for_pickup", Penalty::RequestForPickup},
+      {"local_game_stuck", Penalty::LocalGameStuck},
+      {"illegal_position_in_set", Penalty::IllegalPositionInSet},
+      {"player_stance", Penalty::PlayerStance}};
+  const auto s = n.as<std::string>();
+  const auto it = names.find(s);
+  if (it == names.end()) {
+    std::string known;
+    for (const auto& [k, v] : names)
+      known += (known.empty() ? "" : ", ") + k;
+    n.fail("unknown penalty '" + s + "' (" + known + ")");
+  }
+  return it->second;
+}
+
+void parseGame(const ConfigNode& g, Scenario& s) {
+  g.checkKeys({"state", "kick_off", "team_numbers", "referee", "initial_seconds", "standby_seconds",
+               "ready_seconds", "set_seconds", "half_seconds", "penalty_seconds", "second_half"});
+  s.referee = g.get<bool>("referee", true);
+  if (g.has("kick_off")) s.kickOffTeam = g["kick_off"].asInRange<int>(0, 1);
+  if (g.has("team_numbers")) {
+    const auto t = numbers<2>(g["team_numbers"], "[team number, team number]");
+    for (int i = 0; i < 2; ++i) {
+      if (t[i] < 1 || t[i] > 255 || t[i] != static_cast<int>(t[i]))
+        g["team_numbers"].fail("team numbers are whole numbers 1..255");
+      s.teamNumbers[static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(t[i]);
+    }
+    if (s.teamNumbers[0] == s.teamNumbers[1]) g["team_numbers"].fail("the two teams need different numbers");
+  }
+  RefereeRules& r = s.rules;
+  auto seconds = [&](const char* key, double& value) {
+    if (g.has(key)) value = g[key].asInRange<double>(0.0, 3600.0);
+  };
+  seconds("initial_seconds", r.initialSeconds);
+  seconds("standby_seconds", r.standbySeconds);
+  seconds("ready_seconds", r.readySeconds);
+  seconds("set_seconds", r.setSeconds);
+  seconds("half_seconds", r.halfSeconds);
+  seconds("penalty_seconds", r.penaltySeconds);
+  r.secondHalf = g.get<bool>("second_half", r.secondHalf);
+  if (g.has("state")) {
+    // Starting later in the timeline: the states before it take no time.
+    const GameState start = parseState(g["state"]);
+    const GameState order[] = {GameState::Initial, GameState::Standby, GameState::Ready, GameState::Set,
+                               GameState::Playing};
+    double* durations[] = {&r.initialSeconds, &r.standbySeconds, &r.readySeconds, &r.setSeconds};
+    for (int i = 0; i < 4 && order[i] != start; ++i)
+      *durations[i] = 0.0;
+  }
+  if (r.halfSeconds <= 0.0) g["half_seconds"].fail("a half lasts more than 0 s");
+}
+
+ScenarioEvent parseEvent(const ConfigNode& e, std::size_t robotCount) {
+  e.checkKeys(
+      {"at", "robot", "pause", "resume", "silent", "fall", "kidnap", "touch", "seconds", "penalize", "ball"});
+  ScenarioEvent ev;
+  ev.at = e.required<double>("at");
+  if (!(ev.at >= 0.0 && ev.at <= 86400.0)) e["at"].fail("an event's time is within 0..86400 s");
+  int kinds = 0;
+  for (const char* k : {"pause", "resume", "silent", "fall", "kidnap", "touch", "penalize", "ball"})
+    kinds += e.has(k) ? 1 : 0;
+  if (kinds != 1)
+    e.fail("an event needs exactly one of pause, resume, silent, fall, kidnap, touch, penalize, ball");
+  const bool needsRobot = !e.has("ball");
+  ev.robot = -1;
+  if (needsRobot) {
+    const int r = e.required<int>("robot");
+    if (r < 1 || static_cast<std::size_t>(r) > robotCount)
+      e["robot"].fail("robot " + std::to_string(r) + " does not exist (the scenario has " +
+                      std::to_string(robotCount) + ", numbered from 1)");
+    ev.robot = r - 1;
+  } else if (e.has("robot")) {
+    e["robot"].fail("a ball event is for no robot");
+  }
+  if (e.has("pause") || e.has("resume")) {
+    ev.kind = e.has("pause") ? ScenarioEvent::Kind::Pause : ScenarioEvent::Kind::Resume;
+    ev.thread = e.required<std::string>(e.has("pause") ? "pause" : "resume");
+  } else if (e.has("silent")) {
+    ev.kind = e["silent"].as<bool>() ? ScenarioEvent::Kind::Silent : ScenarioEvent::Kind::Talk;
+  } else if (e.has("fall")) {
+    ev.kind = ScenarioEvent::Kind::Fall;
+    const auto dir = e["fall"].as<std::string>();
+    if (dir == "front")
+      ev.values.head<2>() = Eigen::Vector2d(1, 0);
+    else if (dir == "back")
+      ev.values.head<2>() = Eigen::Vector2d(-1, 0);
+    else if (dir == "left")
+      ev.values.head<2>() = Eigen::Vector2d(0, 1);
+    else if (dir == "right")
+      ev.values.head<2>() = Eigen::Vector2d(0, -1);
+    else
+      e["fall"].fail("a fall is front, back, left or right, not '" + dir + "'");
+  } else if (e.has("kidnap")) {
+    ev.kind = ScenarioEvent::Kind::Kidnap;
+    ev.values.head<3>() = numbers<3>(e["kidnap"], "[x, y, yaw]");
+  } else if (e.has("touch")) {
+    ev.kind = ScenarioEvent::Kind::Touch;
+    static const std::map<std::string, Touch> names = {{"chest", Touch::ChestButton},
+                                                       {"head_front", Touch::HeadFront},
+                                                       {"head_middle", Touch::HeadMiddle},
+                                                       {"head_rear", Touch::HeadRear}};
+    const auto t = e["touch"].as<std::string>();
+    const auto it = names.find(t);
+    if (it == names.end()) e["touch"].fail("touch is chest, head_front, head_middle or head_rear");
+    ev.touch = it->second;
+    if (e.has("seconds")) ev.seconds = e["seconds"].asInRange<double>(0.01, 60.0);
+  } else if (e.has("penalize")) {
+    ev.kind = ScenarioEvent::Kind::Penalize;
+    ev.penalty = parsePenalty(e["penalize"]);
+  } else {
+    ev.kind = ScenarioEvent::Kind::Ball;
+    ev.values = numbers<4>(e["ball"], "[x, y, vx, vy]");
+  }
+  if (e.has("seconds") && ev.kind != ScenarioEvent::Kind::Touch) e["seconds"].fail("only a touch lasts");
+  return ev;
+}
+
 Scenario parse(const Config& config, const fs::path& file) {
   const ConfigNode root = config.root();
   if (!root.isMap()) root.fail("a scenario file is a map (name, duration, seed, ...)");
-  root.checkKeys({"name", "description", "duration", "seed", "robot_model", "robot", "threads", "body",
-                  "faults", "modules"});
+  root.checkKeys({"name", "description", "duration", "seed", "robot_model", "robot", "threads", "fidelity",
+                  "physics_hz", "game", "ball", "sensors", "kinematic", "teams", "events", "modules"});
   Scenario s;
   s.file = file;
   s.config = config;
@@ -23,31 +171,102 @@ Scenario parse(const Config& config, const fs::path& file) {
   s.seed = root.get<std::uint64_t>("seed", 1);
   s.robot = root.get<std::string>("robot_model", s.robot);
   s.threads = root.get<std::string>("threads", s.threads);
-  if (root.has("body")) {
-    const ConfigNode body = root["body"];
-    body.checkKeys({"initial_pose", "joint_noise_rad"});
-    s.initialPose = body.get<std::string>("initial_pose", "");
-    if (body.has("joint_noise_rad")) s.jointNoiseRad = body["joint_noise_rad"].asInRange<double>(0.0, 0.5);
+  s.fidelity = root.get<std::string>("fidelity", s.fidelity);
+  if (s.fidelity != "dynamic" && s.fidelity != "kinematic")
+    root["fidelity"].fail("fidelity is dynamic or kinematic, not '" + s.fidelity + "'");
+  if (root.has("physics_hz")) s.physicsHz = root["physics_hz"].asInRange<double>(100.0, 10000.0);
+  if (root.has("game")) parseGame(root["game"], s);
+  if (root.has("ball")) {
+    const ConfigNode b = root["ball"];
+    b.checkKeys({"at", "velocity"});
+    if (b.has("at")) s.ball = numbers<2>(b["at"], "[x, y]");
+    if (b.has("velocity")) s.ballVelocity = numbers<2>(b["velocity"], "[vx, vy]");
   }
-  if (root.has("faults")) {
-    const ConfigNode faults = root["faults"];
-    if (!faults.isSequence()) faults.fail("expected a list of {at, pause|resume: thread}");
-    for (const auto& f : faults.elements()) {
-      f.checkKeys({"at", "pause", "resume"});
-      FaultEvent e;
-      e.at = f["at"].asInRange<double>(0.0, 86400.0);
-      if (f.has("pause") == f.has("resume")) f.fail("a fault needs exactly one of 'pause' or 'resume'");
-      e.action = f.has("pause") ? "pause" : "resume";
-      e.thread = f.required<std::string>(e.action);
-      s.faults.push_back(e);
+  if (root.has("sensors")) {
+    const ConfigNode n = root["sensors"];
+    n.checkKeys({"joint_rad", "gyro_rad_per_s", "gyro_bias_rad_per_s", "accel_m_per_s2",
+                 "accel_bias_m_per_s2", "torso_angle_rad", "fsr_kg", "sonar_m"});
+    auto sigma = [&](const char* key, double& value) {
+      if (n.has(key)) value = n[key].asInRange<double>(0.0, 10.0);
+    };
+    sigma("joint_rad", s.noise.jointRad);
+    sigma("gyro_rad_per_s", s.noise.gyroRadPerS);
+    sigma("gyro_bias_rad_per_s", s.noise.gyroBiasRadPerS);
+    sigma("accel_m_per_s2", s.noise.accelMPerS2);
+    sigma("accel_bias_m_per_s2", s.noise.accelBiasMPerS2);
+    sigma("torso_angle_rad", s.noise.torsoAngleRad);
+    sigma("fsr_kg", s.noise.fsrKg);
+    sigma("sonar_m", s.noise.sonarM);
+  }
+  if (root.has("kinematic")) {
+    const ConfigNode k = root["kinematic"];
+    k.checkKeys({"velocity_noise", "slip", "max_velocity", "get_up_seconds"});
+    if (k.has("velocity_noise")) s.kinematic.velocityNoise = k["velocity_noise"].asInRange<double>(0.0, 1.0);
+    if (k.has("slip")) s.kinematic.slip = k["slip"].asInRange<double>(0.0, 0.9);
+    if (k.has("max_velocity")) {
+      s.kinematic.maxVelocity = numbers<3>(k["max_velocity"], "[vx, vy, vtheta]");
+      if (!(s.kinematic.maxVelocity.array() > 0.0).all()) k["max_velocity"].fail("speeds are > 0");
     }
-    std::stable_sort(s.faults.begin(), s.faults.end(),
+    if (k.has("get_up_seconds")) s.kinematic.getUpSeconds = k["get_up_seconds"].asInRange<double>(0.0, 60.0);
+  }
+  if (root.has("teams")) {
+    const ConfigNode teams = root["teams"];
+    if (!teams.isSequence() || teams.elements().empty() || teams.elements().size() > 2)
+      teams.fail("expected a list of one or two teams, each {number, robots}");
+    int t = 0;
+    for (const auto& team : teams.elements()) {
+      team.checkKeys({"number", "robots"});
+      if (team.has("number")) {
+        s.teamNumbers[static_cast<std::size_t>(t)] =
+            static_cast<std::uint8_t>(team["number"].asInRange<int>(1, 255));
+      }
+      if (!team.has("robots")) team.fail("missing required key 'robots'");
+      const ConfigNode robots = team["robots"];
+      if (!robots.isSequence() || robots.elements().size() > 7)
+        robots.fail("expected a list of at most 7 robots (an SPL team)");
+      for (const auto& r : robots.elements()) {
+        r.checkKeys({"player", "at", "pose"});
+        ScenarioRobot robot;
+        robot.team = t;
+        robot.player = r.required<int>("player");
+        if (robot.player < 1 || robot.player > static_cast<int>(kMaxPlayers))
+          r["player"].fail("player numbers are 1.." + std::to_string(kMaxPlayers));
+        for (const auto& other : s.robots) {
+          if (other.team == t && other.player == robot.player)
+            r["player"].fail("player " + std::to_string(robot.player) + " is listed twice in this team");
+        }
+        if (!r.has("at")) r.fail("missing required key 'at' ([x, y, yaw])");
+        robot.at = numbers<3>(r["at"], "[x, y, yaw]");
+        robot.pose = r.get<std::string>("pose", robot.pose);
+        s.robots.push_back(robot);
+      }
+      ++t;
+    }
+    if (s.teamNumbers[0] == s.teamNumbers[1]) teams.fail("the two teams need different numbers");
+  }
+  if (s.robots.empty()) s.robots.push_back(ScenarioRobot{});  // one robot of team 0 at (-1, 0)
+  if (root.has("events")) {
+    const ConfigNode events = root["events"];
+    if (!events.isSequence()) events.fail("expected a list of events, each {at, ...}");
+    for (const auto& e : events.elements())
+      s.events.push_back(parseEvent(e, s.robots.size()));
+    std::stable_sort(s.events.begin(), s.events.end(),
                      [](const auto& a, const auto& b) { return a.at < b.at; });
   }
   return s;
 }
 
 }  // namespace
+
+std::string ScenarioEvent::describe() const {
+  static const char* names[] = {"pause",  "resume", "silent",   "talk", "fall",
+                                "kidnap", "touch",  "penalize", "ball"};
+  std::ostringstream out;
+  out << names[static_cast<int>(kind)];
+  if (robot >= 0) out << " robot " << robot + 1;
+  if (!thread.empty()) out << " " << thread;
+  return out.str();
+}
 
 Scenario loadScenario(const fs::path& configDir, const std::string& nameOrFile) {
   fs::path file = nameOrFile;

@@ -1,31 +1,68 @@
 #pragma once
 
-// A scenario file (config/scenarios/*.yaml): what to run, for how long, with which seed, on which body,
-// with which module parameters, and which faults to inject when.
+// A scenario file (config/scenarios/*.yaml): what to run in the simulator, for how long, with which
+// seed, at which fidelity, with which robots where, which game, and which scripted events.
 //
-//   name: stand
-//   description: Stand up from the crouch, hold, crouch again
-//   duration: 8
+//   name: lineup
+//   description: Two teams of seven line up in READY and stand
+//   duration: 20
 //   seed: 1
-//   robot_model: nao_v6            # config/robots/nao_v6.yaml (a `robot:` map overrides its data)
+//   fidelity: kinematic            # or dynamic (full articulated physics)
+//   physics_hz: 500
+//   robot_model: nao_v6            # config/robots/nao_v6.yaml
 //   threads: threads.yaml          # relative to the configuration folder
-//   body: {initial_pose: crouch, joint_noise_rad: 0.001}
-//   faults: [{at: 3.0, pause: planning}, {at: 5.0, resume: planning}]
-//   modules: {MotionScript: {steps: [{at: 0.5, pose: stand}]}}
+//   game: {state: initial, kick_off: 0, half_seconds: 600, referee: true}
+//   ball: {at: [0, 0], velocity: [0, 0]}
+//   sensors: {joint_rad: 0.0005, gyro_rad_per_s: 0.005, ...}
+//   kinematic: {velocity_noise: 0.05, slip: 0.03}
+//   teams:
+//     - number: 5
+//       robots: [{player: 1, at: [-4.2, 0, 0], pose: stand}, ...]
+//     - number: 12
+//       robots: [...]
+//   events:                        # robot: 1-based position in the list above (team 0's first)
+//     - {at: 3, robot: 1, pause: planning}        # or resume: planning
+//     - {at: 20, robot: 2, silent: true}          # its radio stops (false: it talks again)
+//     - {at: 30, robot: 3, fall: front}           # front | back | left | right: a push that fells it
+//     - {at: 40, robot: 1, kidnap: [x, y, yaw]}
+//     - {at: 10, robot: 1, touch: chest, seconds: 0.5}   # chest | head_front | head_middle | head_rear
+//     - {at: 12, robot: 1, penalize: pushing}     # any penalty of FACTS.md 5, by the referee
+//     - {at: 15, ball: [x, y, vx, vy]}
+//   modules: {MotionScript: {steps: [...]}}     # module parameters, the same for every robot
 
+#include <Eigen/Core>
+#include <array>
 #include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "framework/Body.h"
 #include "framework/Config.h"
+#include "modules/sim/KinematicRobot.h"
+#include "modules/sim/Referee.h"
+#include "modules/sim/SimBody.h"
 
 namespace splkit {
 
-struct FaultEvent {
+struct ScenarioRobot {
+  int team = 0;  // 0 or 1
+  int player = 1;
+  Eigen::Vector3d at = Eigen::Vector3d(-1.0, 0.0, 0.0);  // x, y, yaw
+  std::string pose = "stand";
+};
+
+struct ScenarioEvent {
+  enum class Kind { Pause, Resume, Silent, Talk, Fall, Kidnap, Touch, Penalize, Ball };
   double at = 0.0;
-  std::string action;  // "pause" or "resume"
-  std::string thread;
+  Kind kind = Kind::Pause;
+  int robot = 0;                                     // index into Scenario::robots (0-based here), -1: none
+  std::string thread;                                // pause, resume
+  Eigen::Vector4d values = Eigen::Vector4d::Zero();  // fall: direction (x, y); kidnap: x, y, yaw; ball
+  Touch touch = Touch::ChestButton;
+  double seconds = 0.5;
+  Penalty penalty = Penalty::None;
+  std::string describe() const;
 };
 
 struct Scenario {
@@ -36,13 +73,22 @@ struct Scenario {
   std::uint64_t seed = 1;
   std::string robot = "nao_v6";
   std::string threads = "threads.yaml";
-  std::string initialPose;
-  double jointNoiseRad = 0.0;
-  std::vector<FaultEvent> faults;
-  Config config;  // the whole file, for its modules section
+  std::string fidelity = "dynamic";
+  double physicsHz = 500.0;
+  bool referee = true;
+  RefereeRules rules;
+  int kickOffTeam = 0;
+  std::array<std::uint8_t, 2> teamNumbers{5, 12};
+  Eigen::Vector2d ball = Eigen::Vector2d::Zero();
+  Eigen::Vector2d ballVelocity = Eigen::Vector2d::Zero();
+  SensorNoise noise;
+  KinematicOptions kinematic;
+  std::vector<ScenarioRobot> robots;
+  std::vector<ScenarioEvent> events;  // in time order
+  Config config;                      // the whole file, for its modules section
 };
 
-// NAME (a file in <config>/scenarios) or a path to a YAML file. Errors name the file (and line).
+// NAME (a file in <config>/scenarios) or a path to a YAML file. Errors name the file and line.
 Scenario loadScenario(const std::filesystem::path& configDir, const std::string& nameOrFile);
 // The built-in scenarios, sorted by name; broken files are listed with their error.
 struct ScenarioListing {

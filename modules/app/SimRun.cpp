@@ -1,105 +1,372 @@
 #include "modules/app/SimRun.h"
 
 #include <chrono>
+#include <memory>
+#include <thread>
 
 #include "framework/Broker.h"
 #include "framework/Controller.h"
 #include "framework/Hash.h"
 #include "modules/app/ModuleRegistry.h"
 #include "modules/app/Scenario.h"
-#include "modules/body/MinimalBody.h"
+#include "modules/sim/KinematicRobot.h"
+#include "modules/sim/Referee.h"
+#include "modules/sim/SimBody.h"
+#include "modules/sim/SimRobot.h"
 #include "motion/MotionRequest.h"
 
 namespace splkit {
+
+namespace {
+
+// Everything one simulated robot owns. Declaration order is destruction order in reverse: the
+// controller goes before the memory, broker and body it uses.
+struct RobotRun {
+  ScenarioRobot spec;
+  std::unique_ptr<SimEmbodiment> embodiment;
+  KinematicRobot* kinematic = nullptr;
+  std::unique_ptr<SimBody> body;
+  Memory memory;
+  Broker broker;
+  std::unique_ptr<Controller> controller;
+  Key<GameControlData> gameKey;
+  Key<SimTruth> truthKey;
+  bool silent = false;
+  bool penalized = false;
+  bool wasFallen = false;
+  int falls = 0;
+  Eigen::Vector2d lastPosition = Eigen::Vector2d::Zero();
+  Time lastMoved = 0;
+};
+
+const char* kGameKey = "gamecontroller.data";
+const char* kTruthKey = "sim.truth";
+
+void hashDouble(Hasher& h, double v) {
+  h.bytes(&v, sizeof v);
+}
+
+nlohmann::json vec(const Eigen::Vector2d& v) {
+  return nlohmann::json::array({v.x(), v.y()});
+}
+
+}  // namespace
 
 nlohmann::json runSimulation(const SimOptions& options) {
   const Scenario scenario = loadScenario(options.configDir, options.scenario);
   const double duration = options.duration.value_or(scenario.duration);
   const std::uint64_t seed = options.seed.value_or(scenario.seed);
+  const std::string fidelity = options.fidelity.value_or(scenario.fidelity);
+  if (fidelity != "dynamic" && fidelity != "kinematic")
+    throw std::invalid_argument("fidelity is dynamic or kinematic, not '" + fidelity + "'");
 
   // Layers: module defaults, then the robot, then the scenario.
   const Config config =
       Config::loadFile((options.configDir / "modules.yaml").string())
           .overlay(Config::loadFile((options.configDir / "robots" / (scenario.robot + ".yaml")).string()))
           .overlay(scenario.config);
-  const RobotDescription robot = RobotDescription::fromConfig(config.root()["robot"]);
-  MinimalBody body(robot, {scenario.initialPose, scenario.jointNoiseRad, seed});
+  const RobotDescription robotModel = RobotDescription::fromConfig(config.root()["robot"]);
+  const FieldDescription field = FieldDescription::fromConfig(
+      Config::loadFile((options.configDir / "fields" / "spl2025.yaml").string()).root()["field"]);
+  const Config threads = Config::loadFile((options.configDir / scenario.threads).string());
 
-  Memory memory;
-  Broker broker;
+  SimWorldOptions worldOptions;
+  worldOptions.stepHz = scenario.physicsHz;
+  SimWorld world(field, worldOptions);
+  world.rollBall(scenario.ball, scenario.ballVelocity);
+  std::optional<Referee> referee;
+  if (scenario.referee) referee.emplace(field, scenario.rules, scenario.teamNumbers, scenario.kickOffTeam);
+
   ModuleFactory factory;
   registerModules(factory);
-  Controller controller(memory, broker, factory, ModuleEnvironment{nullptr, nullptr, &body, &config});
-  const Config threads = Config::loadFile((options.configDir / scenario.threads).string());
-  controller.configure(threads.root(), config.root()["modules"]);
-  for (const auto& f : scenario.faults)
-    controller.order(f.thread);  // unknown thread: error before running
+  std::vector<std::unique_ptr<RobotRun>> robots;
+  std::vector<KinematicRobot*> kinematics;
+  for (std::size_t i = 0; i < scenario.robots.size(); ++i) {
+    auto r = std::make_unique<RobotRun>();
+    r->spec = scenario.robots[i];
+    const SimRobotPlacement placement{r->spec.at.head<2>(), r->spec.at.z(), r->spec.pose};
+    // Each robot draws from its own stream, so adding a robot does not change the others' noise.
+    const std::uint64_t robotSeed = seed * 1000003ULL + i;
+    if (fidelity == "dynamic") {
+      r->embodiment = std::make_unique<SimRobot>(world, robotModel, placement);
+    } else {
+      KinematicOptions k = scenario.kinematic;
+      k.seed = robotSeed ^ 0x5bd1e995ULL;
+      auto kin = std::make_unique<KinematicRobot>(world, robotModel, placement, k);
+      r->kinematic = kin.get();
+      kinematics.push_back(kin.get());
+      r->embodiment = std::move(kin);
+    }
+    r->body =
+        std::make_unique<SimBody>(world, *r->embodiment, robotModel.cycleTime, scenario.noise, robotSeed);
+    r->gameKey = r->memory.key<GameControlData>(kGameKey);
+    r->truthKey = r->memory.key<SimTruth>(kTruthKey);
+    r->controller = std::make_unique<Controller>(r->memory, r->broker, factory,
+                                                 ModuleEnvironment{nullptr, nullptr, r->body.get(), &config});
+    r->controller->configure(threads.root(), config.root()["modules"]);
+    r->lastPosition = r->spec.at.head<2>();
+    robots.push_back(std::move(r));
+  }
+  for (const auto& e : scenario.events) {
+    if (e.kind == ScenarioEvent::Kind::Pause || e.kind == ScenarioEvent::Kind::Resume)
+      robots[static_cast<std::size_t>(e.robot)]->controller->order(e.thread);  // unknown thread: error now
+  }
 
   ControllerOptions copts;
   copts.mode = ClockMode::Lockstep;
   copts.parallel = options.parallel;
   const auto wallStart = std::chrono::steady_clock::now();
-  controller.start(copts);
+  for (auto& r : robots)
+    r->controller->start(copts);
 
   nlohmann::json events = nlohmann::json::array();
-  std::size_t nextFault = 0;
+  nlohmann::json timeline = nlohmann::json::array();
+  auto logEvent = [&](Time t, nlohmann::json e) {
+    e["time"] = toSeconds(t);
+    events.push_back(std::move(e));
+  };
+  auto removeFromField = [&](RobotRun& r) {
+    // Penalised robots wait beside the field, off the carpet's playing area, on their own side line.
+    const double side = r.spec.team == 0 ? 1.0 : -1.0;
+    r.embodiment->teleport({-side * 0.5 * r.spec.player, side * (field.width / 2 + field.border / 2)},
+                           -side * M_PI / 2);
+  };
+
+  std::size_t nextEvent = 0;
   const Time end = fromSeconds(duration);
-  const Time cycle = body.cycleTime();
+  const Time cycle = robotModel.cycleTime;
   Time nextProgress = kNanosPerSecond;
-  controller.stepTo(0);  // the cycles due at t = 0 see the body's first frame
-  for (Time t = cycle; t <= end; t += cycle) {
-    while (nextFault < scenario.faults.size() && fromSeconds(scenario.faults[nextFault].at) <= t) {
-      const FaultEvent& f = scenario.faults[nextFault++];
-      controller.setPaused(f.thread, f.action == "pause");
-      events.push_back({{"time", toSeconds(t)}, {"event", f.action}, {"thread", f.thread}});
+  GameState lastState = GameState::Finished;
+  std::uint64_t lastPacket = 0;
+  Time lastDelivery = 0;
+  auto deliverGame = [&](Time t) {
+    if (!referee) return;
+    const GameControlData& gc = referee->data();
+    if (gc.state != lastState) {
+      timeline.push_back({{"time", toSeconds(t)}, {"state", gameStateName(gc.state)}});
+      lastState = gc.state;
     }
-    body.step(t);
-    controller.stepTo(t);
+    // The GameController broadcasts twice a second; a change goes out at once.
+    Hasher h;
+    hashValue(h, gc);
+    const std::uint64_t packet = h.digest();
+    if (t != 0 && packet == lastPacket && t - lastDelivery < fromSeconds(0.5)) return;
+    lastPacket = packet;
+    lastDelivery = t;
+    for (auto& r : robots)
+      r->memory.insertData(r->gameKey, gc);
+  };
+  auto measureAll = [&](Time t) {
+    for (auto& r : robots) {
+      r->body->measure(t);
+      r->memory.insertData(r->truthKey, r->body->truth());
+    }
+  };
+
+  // t = 0: the first frames, the first game packet, the first cycles.
+  measureAll(0);
+  if (referee) referee->update(0, {});
+  deliverGame(0);
+  for (auto& r : robots)
+    r->controller->stepTo(0);
+
+  for (Time t = cycle; t <= end; t += cycle) {
+    // Scripted events due by now.
+    while (nextEvent < scenario.events.size() && fromSeconds(scenario.events[nextEvent].at) <= t) {
+      const ScenarioEvent& e = scenario.events[nextEvent++];
+      RobotRun* r = e.robot >= 0 ? robots[static_cast<std::size_t>(e.robot)].get() : nullptr;
+      nlohmann::json j = {{"event", e.describe()}};
+      switch (e.kind) {
+        case ScenarioEvent::Kind::Pause:
+        case ScenarioEvent::Kind::Resume:
+          r->controller->setPaused(e.thread, e.kind == ScenarioEvent::Kind::Pause);
+          break;
+        case ScenarioEvent::Kind::Silent:
+        case ScenarioEvent::Kind::Talk:
+          r->silent = e.kind == ScenarioEvent::Kind::Silent;
+          break;
+        case ScenarioEvent::Kind::Fall: {
+          const Eigen::Matrix3d R = r->embodiment->torsoPose().linear();
+          const Eigen::Vector3d dir = R * Eigen::Vector3d(e.values.x(), e.values.y(), 0.0);
+          // About 1.5 m/s on the torso: enough to fell a standing NAO that does not step.
+          r->embodiment->push(dir.normalized() * 8.0);
+          break;
+        }
+        case ScenarioEvent::Kind::Kidnap:
+          r->embodiment->teleport(e.values.head<2>(), e.values.z());
+          j["to"] = {e.values.x(), e.values.y(), e.values.z()};
+          break;
+        case ScenarioEvent::Kind::Touch:
+          r->body->press(e.touch, e.seconds);
+          break;
+        case ScenarioEvent::Kind::Penalize:
+          if (referee) referee->penalize(t, r->spec.team, r->spec.player, e.penalty);
+          break;
+        case ScenarioEvent::Kind::Ball:
+          world.rollBall(e.values.head<2>(), e.values.tail<2>());
+          break;
+      }
+      logEvent(t, j);
+    }
+
+    // Commands from the last cycles, then physics up to t.
+    for (auto& r : robots)
+      r->body->apply();
+    world.advanceTo(t);
+    KinematicRobot::separate(kinematics);
+
+    // The referee sees the truth and acts on it.
+    if (referee) {
+      RefereeInput in;
+      in.ball = world.ball().position;
+      for (auto& r : robots) {
+        const Eigen::Vector2d p = r->embodiment->torsoPose().translation().head<2>();
+        if ((p - r->lastPosition).norm() > 0.02) {
+          r->lastPosition = p;
+          r->lastMoved = t;
+        }
+        in.robots.push_back(
+            {r->spec.team, r->spec.player, p, r->embodiment->fallen(), t - r->lastMoved < fromSeconds(5.0)});
+      }
+      for (const RefereeEvent& re : referee->update(t, in)) {
+        logEvent(t, {{"event", "referee"}, {"what", re.describe()}});
+        switch (re.kind) {
+          case RefereeEvent::Kind::Goal:
+          case RefereeEvent::Kind::BallOut:
+            world.rollBall(re.placement, Eigen::Vector2d::Zero());
+            break;
+          case RefereeEvent::Kind::Penalty:
+            for (auto& r : robots) {
+              if (r->spec.team == re.team && r->spec.player == re.player) {
+                r->penalized = true;
+                removeFromField(*r);
+              }
+            }
+            break;
+          case RefereeEvent::Kind::Unpenalised:
+            for (auto& r : robots) {
+              if (r->spec.team == re.team && r->spec.player == re.player) {
+                r->penalized = false;
+                r->embodiment->teleport(re.placement, re.placement.y() > 0 ? -M_PI / 2 : M_PI / 2);
+              }
+            }
+            break;
+          default:
+            break;
+        }
+      }
+      deliverGame(t);
+    }
+
+    for (auto& r : robots) {
+      const bool f = r->embodiment->fallen();
+      if (f && !r->wasFallen) {
+        ++r->falls;
+        logEvent(t, {{"event", "fallen"}, {"robot", &r - &robots[0] + 1}});
+      }
+      r->wasFallen = f;
+    }
+    measureAll(t);
+    for (auto& r : robots)
+      r->controller->stepTo(t);
+
+    if (options.realtime) {
+      std::this_thread::sleep_until(wallStart + std::chrono::nanoseconds(t));
+    }
     if (options.progress && t >= nextProgress) {
       options.progress(toSeconds(t), duration);
       nextProgress += kNanosPerSecond;
     }
   }
-  controller.stop();
+  for (auto& r : robots)
+    r->controller->stop();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
-  const double simSeconds = toSeconds(controller.now());
+  const double simSeconds = toSeconds(robots.front()->controller->now());
 
-  nlohmann::json threadStats = nlohmann::json::array();
+  // One digest for the run: every robot's memory digest, then the world's ground truth.
+  Hasher digest;
+  nlohmann::json robotSummaries = nlohmann::json::array();
   std::uint64_t errors = 0;
-  for (const auto& s : controller.stats()) {
-    errors += s.errors;
-    threadStats.push_back({{"name", s.name},
-                           {"cycles", s.cycles},
-                           {"skipped", s.skipped},
-                           {"errors", s.errors},
-                           {"cycle_mean_us", s.durationMeanUs},
-                           {"cycle_p99_us", s.durationP99Us},
-                           {"cycle_max_us", s.durationMaxUs},
-                           {"modules", controller.order(s.name)}});
+  int falls = 0;
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    RobotRun& r = *robots[i];
+    digest.u64(r.controller->digest());
+    nlohmann::json threadStats = nlohmann::json::array();
+    for (const auto& s : r.controller->stats()) {
+      errors += s.errors;
+      threadStats.push_back({{"name", s.name},
+                             {"cycles", s.cycles},
+                             {"skipped", s.skipped},
+                             {"errors", s.errors},
+                             {"cycle_mean_us", s.durationMeanUs},
+                             {"cycle_p99_us", s.durationP99Us},
+                             {"cycle_max_us", s.durationMaxUs},
+                             {"modules", r.controller->order(s.name)}});
+    }
+    const SimTruth truth = r.body->truth();
+    for (int k = 0; k < 3; ++k) {
+      hashDouble(digest, truth.torso[k]);
+      hashDouble(digest, truth.torsoRpy[k]);
+    }
+    falls += r.falls;
+    nlohmann::json rs = {{"robot", i + 1},
+                         {"team", r.spec.team},
+                         {"player", r.spec.player},
+                         {"falls", r.falls},
+                         {"fallen_at_end", truth.fallen},
+                         {"penalized_at_end", r.penalized},
+                         {"silent_at_end", r.silent},
+                         {"final_pose", {truth.groundPose.x(), truth.groundPose.y(), truth.groundPose.z()}},
+                         {"threads", threadStats}};
+    // What reached the robot's memory from the referee (its last GameController packet).
+    if (auto gc = r.memory.getData(r.gameKey)) {
+      rs["game_packet"] = {
+          {"state", gameStateName(gc->state)},
+          {"secsRemaining", gc->secsRemaining},
+          {"penalty", static_cast<int>(gc->teams[static_cast<std::size_t>(r.spec.team)]
+                                           .players[static_cast<std::size_t>(r.spec.player - 1)]
+                                           .penalty)}};
+    }
+    if (r.memory.hasKey("motion.status")) {
+      auto status = r.memory.getData<motion::MotionStatus>("motion.status");
+      if (status) rs["final_motion"] = valueToJson(*status);
+    }
+    robotSummaries.push_back(std::move(rs));
   }
-  std::uint64_t writes = 0;
-  for (int p = 0; p < memory.producerCount(); ++p)
-    writes += memory.view(p).writesPublished();
+  const BallState ball = world.ball();
+  for (int k = 0; k < 3; ++k)
+    hashDouble(digest, ball.position[k]);
 
   nlohmann::json summary = {
       {"scenario", scenario.name},
       {"scenario_file", scenario.file.string()},
       {"seed", seed},
+      {"fidelity", fidelity},
+      {"physics_hz", scenario.physicsHz},
       {"sim_seconds", simSeconds},
       {"wall_seconds", wall},
       {"rtf", wall > 0 ? simSeconds / wall : 0.0},
-      {"log_digest", toHex(controller.digest())},
-      {"clock", "lockstep"},
-      {"body", body.description()},
-      {"physics", false},
-      {"threads", threadStats},
-      {"memory_writes", writes},
+      {"log_digest", toHex(digest.digest())},
+      {"clock", options.realtime ? "lockstep, paced on the wall clock" : "lockstep"},
+      {"body", robots.front()->body->description()},
+      {"physics", true},
+      {"robot_count", robots.size()},
+      {"falls", falls},
+      {"ball_distance_m", world.ballDistanceTravelled()},
+      {"ball_final", vec(ball.position.head<2>())},
       {"module_errors", errors},
+      {"robots", robotSummaries},
       {"events", events},
   };
-  if (memory.hasKey("motion.status")) {
-    auto status = memory.getData<motion::MotionStatus>("motion.status");
-    if (status) summary["final_motion"] = valueToJson(*status);
+  if (referee) {
+    const GameControlData& gc = referee->data();
+    summary["score"] = {gc.teams[0].score, gc.teams[1].score};
+    summary["teams"] = {gc.teams[0].teamNumber, gc.teams[1].teamNumber};
+    summary["game_state"] = gameStateName(gc.state);
+    summary["state_timeline"] = timeline;
+  } else {
+    summary["score"] = {0, 0};
+    summary["state_timeline"] = nlohmann::json::array();
   }
   return summary;
 }

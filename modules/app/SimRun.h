@@ -1,7 +1,7 @@
 #pragma once
 
-// Runs a scenario in lockstep over the minimal built-in body and reports what happened. The simulator
-// issue replaces the body with the Bullet world; the run loop and the summary stay.
+// Runs a scenario in the simulator: one Bullet world, the referee, and every robot with its own body,
+// memory and controller, all in lockstep on the simulator's clock. The result is the run's summary.
 
 #include <filesystem>
 #include <functional>
@@ -16,7 +16,9 @@ struct SimOptions {
   std::string scenario = "stand";
   std::optional<double> duration;
   std::optional<std::uint64_t> seed;
-  bool parallel = true;  // lockstep threads on their own OS threads (same results either way)
+  std::optional<std::string> fidelity;  // overrides the scenario's
+  bool parallel = true;                 // lockstep threads on their own OS threads (same results either way)
+  bool realtime = false;  // pace the lockstep run on the wall clock (for watching; results do not change)
   // Called about every simulated second with (simulated seconds, total seconds).
   std::function<void(double, double)> progress;
 };

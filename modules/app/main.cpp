@@ -33,13 +33,16 @@ void writeJson(const std::string& file, const nlohmann::json& j) {
 }
 
 int runSim(const std::string& configDir, const std::string& scenario, std::optional<double> duration,
-           std::optional<std::uint64_t> seed, const std::string& outDir, bool sequential, bool quiet) {
+           std::optional<std::uint64_t> seed, std::optional<std::string> fidelity, const std::string& outDir,
+           bool sequential, bool realtime, bool quiet) {
   SimOptions options;
   options.configDir = findConfigDir(configDir);
   options.scenario = scenario;
   options.duration = duration;
   options.seed = seed;
+  options.fidelity = std::move(fidelity);
   options.parallel = !sequential;
+  options.realtime = realtime;
   const bool tty = isatty(fileno(stderr)) != 0;
   if (!quiet) {
     options.progress = [tty](double t, double total) {
@@ -58,23 +61,20 @@ int runSim(const std::string& configDir, const std::string& scenario, std::optio
     if (ec) throw std::runtime_error(outDir + ": cannot create folder: " + ec.message());
     writeJson((fs::path(outDir) / "summary.json").string(), summary);
   }
-  std::printf("scenario %s (seed %llu): %.1f s simulated in %.3f s wall (rtf %.0f)\n",
+  std::printf("scenario %s (seed %llu, %s): %.1f s simulated in %.3f s wall (rtf %.1f)\n",
               summary["scenario"].get<std::string>().c_str(),
               static_cast<unsigned long long>(summary["seed"].get<std::uint64_t>()),
-              summary["sim_seconds"].get<double>(), summary["wall_seconds"].get<double>(),
-              summary["rtf"].get<double>());
-  std::printf("body: %s\n", summary["body"].get<std::string>().c_str());
-  std::printf("log_digest %s, %llu memory writes, %llu module errors\n",
-              summary["log_digest"].get<std::string>().c_str(),
-              static_cast<unsigned long long>(summary["memory_writes"].get<std::uint64_t>()),
-              static_cast<unsigned long long>(summary["module_errors"].get<std::uint64_t>()));
-  for (const auto& t : summary["threads"]) {
-    std::printf("  thread %-10s %7llu cycles, mean %.1f us, p99 %.1f us, skipped %llu\n",
-                t["name"].get<std::string>().c_str(),
-                static_cast<unsigned long long>(t["cycles"].get<std::uint64_t>()),
-                t["cycle_mean_us"].get<double>(), t["cycle_p99_us"].get<double>(),
-                static_cast<unsigned long long>(t["skipped"].get<std::uint64_t>()));
+              summary["fidelity"].get<std::string>().c_str(), summary["sim_seconds"].get<double>(),
+              summary["wall_seconds"].get<double>(), summary["rtf"].get<double>());
+  std::printf("body: %s; %zu robots, %d falls, ball travelled %.2f m\n",
+              summary["body"].get<std::string>().c_str(), summary["robots"].size(),
+              summary["falls"].get<int>(), summary["ball_distance_m"].get<double>());
+  if (summary.contains("game_state")) {
+    std::printf("game: %s, score %d:%d\n", summary["game_state"].get<std::string>().c_str(),
+                summary["score"][0].get<int>(), summary["score"][1].get<int>());
   }
+  std::printf("log_digest %s, %llu module errors\n", summary["log_digest"].get<std::string>().c_str(),
+              static_cast<unsigned long long>(summary["module_errors"].get<std::uint64_t>()));
   if (!outDir.empty()) std::printf("wrote %s\n", (fs::path(outDir) / "summary.json").string().c_str());
   return 0;
 }
@@ -96,7 +96,7 @@ int main(int argc, char** argv) {
   std::optional<double> duration;
   std::optional<std::uint64_t> seed;
   std::string outDir;
-  std::string fidelity = "kinematic";
+  std::optional<std::string> fidelity;
   std::string perception = "truth";
   bool realtime = false, sequential = false, quiet = false;
   sim->add_option("--scenario", scenario, "Built-in scenario name or a YAML file")->capture_default_str();
@@ -104,12 +104,12 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   sim->add_option("--seed", seed, "Random seed (default: the scenario's)");
   sim->add_option("--out", outDir, "Folder for summary.json");
-  sim->add_option("--fidelity", fidelity, "dynamic|kinematic (the minimal body has neither yet)")
+  sim->add_option("--fidelity", fidelity, "dynamic|kinematic (default: the scenario's)")
       ->check(CLI::IsMember({"dynamic", "kinematic"}));
-  sim->add_option("--perception", perception, "camera|truth (no cameras yet)")
+  sim->add_option("--perception", perception, "camera|truth (camera images come with the vision issue)")
       ->check(CLI::IsMember({"camera", "truth"}));
   sim->add_flag("--realtime", realtime,
-                "Pace the run on the wall clock (not available with the minimal body)");
+                "Pace the lockstep run on the wall clock (to watch it; the results do not change)");
   sim->add_flag("--sequential", sequential, "Run lockstep threads one after another on one OS thread");
   sim->add_flag("--quiet", quiet, "No progress output");
 
@@ -143,18 +143,12 @@ int main(int argc, char** argv) {
 
   try {
     if (*sim) {
-      if (realtime) {
-        std::cerr << "splkit sim: --realtime needs a body with its own clock; the minimal body only runs in "
-                     "lockstep "
-                     "(the simulator issue adds it)\n";
+      if (perception == "camera") {
+        std::cerr << "splkit sim: --perception camera needs rendered camera images, which arrive with the "
+                     "vision issue; use --perception truth\n";
         return 2;
       }
-      if (fidelity == "dynamic" || perception == "camera") {
-        std::cerr << "splkit sim: the minimal body has no physics and no cameras; --fidelity dynamic and "
-                     "--perception camera arrive with the simulator\n";
-        return 2;
-      }
-      return runSim(configDir, scenario, duration, seed, outDir, sequential, quiet);
+      return runSim(configDir, scenario, duration, seed, fidelity, outDir, sequential, realtime, quiet);
     }
     if (*scenarios) {
       for (const auto& s : listScenarios(findConfigDir(configDir))) {

@@ -39,6 +39,11 @@ void PoseMotion::cycle() {
 
   const WatchdogStatus* dog = watchdog_().get();
   if (dog != nullptr && dog->stalled) {
+    if (isWalking_ && environment().body != nullptr) {
+      environment().body->walkVelocity(Eigen::Vector3f::Zero());
+      isWalking_ = false;
+      walking_.setZero();
+    }
     if (!safe_) {
       log().warn("watchdog tripped: taking the safe pose '{}'", safePose_());
       safe_ = true;
@@ -46,7 +51,22 @@ void PoseMotion::cycle() {
     }
   } else {
     safe_ = false;
-    if (const motion::MotionRequest* req = request_().get(); req != nullptr && req->pose != pose_) {
+    const motion::MotionRequest* req = request_().get();
+    Body* body = environment().body;
+    if (req != nullptr && req->walk && body != nullptr && body->walksByVelocity()) {
+      body->walkVelocity(req->walkVelocity);
+      walking_ = req->walkVelocity;
+      isWalking_ = true;
+    } else if (isWalking_ && body != nullptr) {
+      body->walkVelocity(Eigen::Vector3f::Zero());
+      isWalking_ = false;
+      walking_.setZero();
+    }
+    if (req != nullptr && req->walk && (body == nullptr || !body->walksByVelocity()) && !walkRefused_) {
+      log().warn("walk requested, but this body walks only by its joints and there is no walk engine yet");
+      walkRefused_ = true;
+    }
+    if (req != nullptr && req->pose != pose_) {
       if (robot_.poses.count(req->pose) == 0) {
         if (rejected_ != req->pose)
           log().error("unknown pose '{}' requested; keeping '{}'", req->pose, pose_);
@@ -64,7 +84,7 @@ void PoseMotion::cycle() {
     cmd.position[i] = q(static_cast<Eigen::Index>(i));
     cmd.stiffness[i] = stiffness_();
   }
-  status_.set({pose_, static_cast<float>(move_.progress(elapsed)), safe_});
+  status_.set({pose_, static_cast<float>(move_.progress(elapsed)), safe_, isWalking_, walking_});
 }
 
 }  // namespace splkit

@@ -41,6 +41,9 @@ class PoseMotion final : public Module {
   Time moveStart_ = 0;
   bool safe_ = false;
   std::string rejected_;
+  bool isWalking_ = false;
+  bool walkRefused_ = false;
+  Eigen::Vector3f walking_ = Eigen::Vector3f::Zero();
 };
 
 }  // namespace splkit

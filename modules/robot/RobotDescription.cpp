@@ -129,6 +129,19 @@ RobotDescription RobotDescription::fromConfig(const ConfigNode& robot) {
   return d;
 }
 
+std::vector<Eigen::Isometry3d> RobotDescription::linkPoses(const JointArray<float>& q) const {
+  std::vector<Eigen::Isometry3d> pose(links.size(), Eigen::Isometry3d::Identity());
+  std::vector<double> angle(links.size(), 0.0);
+  for (std::size_t i = 1; i < links.size(); ++i) {
+    const LinkDescription& l = links[i];
+    angle[i] = l.gearedTo > 0 ? angle[static_cast<std::size_t>(l.gearedTo)]
+                              : (l.joint ? double{q[static_cast<std::size_t>(*l.joint)]} : 0.0);
+    pose[i] = pose[static_cast<std::size_t>(l.parent)] * Eigen::Translation3d(l.origin) *
+              Eigen::AngleAxisd(angle[i], l.axis);
+  }
+  return pose;
+}
+
 double RobotDescription::totalMass() const {
   double m = 0.0;
   for (const auto& l : links)

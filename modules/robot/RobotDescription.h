@@ -5,6 +5,7 @@
 // inertias and link offsets here, so another body can be described without code changes.
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <map>
 #include <optional>
 #include <string>
@@ -57,6 +58,8 @@ struct RobotDescription {
   static RobotDescription fromConfig(const ConfigNode& robot);
   const JointArray<float>& pose(const std::string& name) const;  // std::out_of_range with the known names
   float clamp(Joint j, float angle) const;
+  // Every link's frame in the torso frame at joint angles q (geared links copy their source's angle).
+  std::vector<Eigen::Isometry3d> linkPoses(const JointArray<float>& q) const;
 };
 
 }  // namespace splkit

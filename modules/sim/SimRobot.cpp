@@ -63,8 +63,38 @@ struct SimRobot::Parts {
     Joint joint;  // whose command (stiffness, torque, speed) it shares
   };
   std::vector<Follower> followers;
+  std::array<const btCollisionObject*, 2> footCollider{};  // left, right (links named LAnkleRoll, RAnkleRoll)
+  btAlignedObjectArray<btQuaternion> scratchQ;
+  btAlignedObjectArray<btVector3> scratchM;
   std::size_t preStep = 0;
 };
+
+void SimRobot::placeOnGround(const Eigen::Vector2d& position, double yaw) {
+  // Upright at (x, y, yaw) in its current joint angles, lowered until the lowest point is half a
+  // millimetre above z = 0 (so the first contact is gentle), at rest.
+  btMultiBody& mb = *parts_->body;
+  btTransform base;
+  base.setIdentity();
+  base.setRotation(btQuaternion(btVector3(0, 0, 1), yaw));
+  base.setOrigin(btVector3(position.x(), position.y(), 1.0));
+  mb.setBaseWorldTransform(base);
+  mb.forwardKinematics(parts_->scratchQ, parts_->scratchM);
+  mb.updateCollisionObjectWorldTransforms(parts_->scratchQ, parts_->scratchM);
+  double lowest = 1e9;
+  for (const auto& c : parts_->colliders) {
+    btVector3 lo, hi;
+    c->getCollisionShape()->getAabb(c->getWorldTransform(), lo, hi);
+    lowest = std::min(lowest, static_cast<double>(lo.z()));
+  }
+  base.setOrigin(base.getOrigin() - btVector3(0, 0, lowest - 0.0005));
+  mb.setBaseWorldTransform(base);
+  mb.setBaseVel(btVector3(0, 0, 0));
+  mb.setBaseOmega(btVector3(0, 0, 0));
+  for (int i = 0; i < mb.getNumLinks(); ++i)
+    mb.setJointVel(i, 0.0);
+  mb.forwardKinematics(parts_->scratchQ, parts_->scratchM);
+  mb.updateCollisionObjectWorldTransforms(parts_->scratchQ, parts_->scratchM);
+}
 
 SimRobot::SimRobot(SimWorld& world, const RobotDescription& robot, const SimRobotPlacement& placement)
     : world_(world), robot_(robot), parts_(std::make_unique<Parts>()) {
@@ -112,17 +142,12 @@ SimRobot::SimRobot(SimWorld& world, const RobotDescription& robot, const SimRobo
     if (P.linkOf[j] >= 0) mb.setJointPos(P.linkOf[j], start[j]);
     virtualJoints_[j] = start[j];
     command_.position[j] = start[j];
+    command_.stiffness[j] = std::clamp(placement.stiffness, 0.0f, 1.0f);
   }
   for (int i = 1; i <= n; ++i) {
     const LinkDescription& l = links[static_cast<std::size_t>(i)];
     if (l.gearedTo > 0) mb.setJointPos(i - 1, mb.getJointPos(l.gearedTo - 1));
   }
-  btTransform base;
-  base.setIdentity();
-  base.setRotation(btQuaternion(btVector3(0, 0, 1), placement.yaw));
-  base.setOrigin(btVector3(placement.position.x(), placement.position.y(), 1.0));
-  mb.setBaseWorldTransform(base);
-
   btMultiBodyDynamicsWorld& w = world_.bullet();
   for (int i = 0; i <= n; ++i) {
     if (!compounds[static_cast<std::size_t>(i)]) continue;
@@ -135,23 +160,13 @@ SimRobot::SimRobot(SimWorld& world, const RobotDescription& robot, const SimRobo
     } else {
       mb.getLink(i - 1).m_collider = collider.get();
     }
+    const std::string& name = links[static_cast<std::size_t>(i)].name;
+    if (name == "LAnkleRoll") P.footCollider[0] = collider.get();
+    if (name == "RAnkleRoll") P.footCollider[1] = collider.get();
     P.colliders.push_back(std::move(collider));
     P.shapes.push_back(std::move(compounds[static_cast<std::size_t>(i)]));
   }
-  btAlignedObjectArray<btQuaternion> scratchQ;
-  btAlignedObjectArray<btVector3> scratchM;
-  mb.forwardKinematics(scratchQ, scratchM);
-  mb.updateCollisionObjectWorldTransforms(scratchQ, scratchM);
-  double lowest = 1e9;
-  for (const auto& c : P.colliders) {
-    btVector3 lo, hi;
-    c->getCollisionShape()->getAabb(c->getWorldTransform(), lo, hi);
-    lowest = std::min(lowest, static_cast<double>(lo.z()));
-  }
-  base.setOrigin(base.getOrigin() - btVector3(0, 0, lowest - 0.0005));
-  mb.setBaseWorldTransform(base);
-  mb.forwardKinematics(scratchQ, scratchM);
-  mb.updateCollisionObjectWorldTransforms(scratchQ, scratchM);
+  placeOnGround(placement.position, placement.yaw);
 
   w.addMultiBody(&mb);
   for (auto& c : P.colliders)
@@ -202,6 +217,10 @@ void SimRobot::command(const ActuatorFrame& command) {
 }
 
 void SimRobot::applyServos(double dt) {
+  if (!pendingImpulse_.isZero()) {
+    parts_->body->addBaseForce(bt(pendingImpulse_ / dt));
+    pendingImpulse_.setZero();
+  }
   for (std::size_t j = 0; j < kJointCount; ++j) {
     const JointDescription& jd = robot_.joints[j];
     const double target =
@@ -258,9 +277,90 @@ Eigen::Vector3d SimRobot::torsoVelocity() const {
   return {v.x(), v.y(), v.z()};
 }
 
-Eigen::Vector3d SimRobot::torsoAngularVelocity() const {
+Eigen::Vector3d SimRobot::torsoAngularVelocity() const {  // Bullet: world frame
   const btVector3 w = parts_->body->getBaseOmega();
   return {w.x(), w.y(), w.z()};
+}
+
+Eigen::Isometry3d SimRobot::linkPose(const std::string& link) const {
+  const int i = robot_.linkIndex(link);
+  if (i < 0) throw std::out_of_range("robot '" + robot_.name + "' has no link '" + link + "'");
+  if (i == 0) return torsoPose();
+  parts_->body->forwardKinematics(parts_->scratchQ, parts_->scratchM);         // refreshes the link cache
+  const btTransform& t = parts_->body->getLink(i - 1).m_cachedWorldTransform;  // at the link's CoM
+  const btQuaternion q = t.getRotation();
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear() = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()).toRotationMatrix();
+  const btVector3& o = t.getOrigin();
+  pose.translation() =
+      Eigen::Vector3d(o.x(), o.y(), o.z()) - pose.linear() * robot_.links[static_cast<std::size_t>(i)].com;
+  return pose;
+}
+
+ContactSense SimRobot::contacts() const {
+  ContactSense sense;
+  const btCollisionObject* ground = world_.ground();
+  btDispatcher* dispatcher = const_cast<SimWorld&>(world_).bullet().getDispatcher();
+  const double dt = toSeconds(world_.stepTime());
+  // FACTS.md 1: sensor x positions (front, rear) and y positions (left, right) in the left ankle frame;
+  // the right foot mirrors y.
+  constexpr double kFront = 0.070, kRear = -0.030, kLeft = 0.030, kRight = -0.021;
+  for (int foot = 0; foot < 2; ++foot) {
+    const btCollisionObject* collider = parts_->footCollider[static_cast<std::size_t>(foot)];
+    if (collider == nullptr) continue;
+    const Eigen::Isometry3d ankle = linkPose(foot == 0 ? "LAnkleRoll" : "RAnkleRoll");
+    const Eigen::Isometry3d toAnkle = ankle.inverse();
+    for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
+      const btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(m);
+      const btCollisionObject* other = nullptr;
+      if (manifold->getBody0() == collider) other = manifold->getBody1();
+      if (manifold->getBody1() == collider) other = manifold->getBody0();
+      if (other == nullptr) continue;
+      const bool onBody0 = manifold->getBody0() == collider;
+      for (int k = 0; k < manifold->getNumContacts(); ++k) {
+        const btManifoldPoint& pt = manifold->getContactPoint(k);
+        if (pt.getDistance() > 0.002) continue;
+        const btVector3 w = onBody0 ? pt.getPositionWorldOnA() : pt.getPositionWorldOnB();
+        const Eigen::Vector3d local = toAnkle * Eigen::Vector3d(w.x(), w.y(), w.z());
+        if (other != ground) {
+          // Bumpers sit at the toe: anything but the ground touching the front of the foot.
+          if (local.x() > 0.05) {
+            const bool leftSide = local.y() > 0.0;
+            sense.bumpers[static_cast<std::size_t>(2 * foot + (leftSide ? 0 : 1))] = true;
+          }
+          continue;
+        }
+        const double kg = pt.getAppliedImpulse() / dt / 9.81;
+        if (!(kg > 0.0)) continue;
+        // Spread bilinearly over the four sensors by where the contact sits (clamped to the sensor box).
+        const double yl = foot == 0 ? kLeft : -kRight, yr = foot == 0 ? kRight : -kLeft;
+        const double fx = std::clamp((local.x() - kRear) / (kFront - kRear), 0.0, 1.0);
+        const double fy = std::clamp((local.y() - yr) / (yl - yr), 0.0, 1.0);
+        auto* fsr = &sense.fsr[static_cast<std::size_t>(foot) * kFsrPerFoot];
+        fsr[0] += static_cast<float>(kg * fx * fy);              // front left
+        fsr[1] += static_cast<float>(kg * fx * (1 - fy));        // front right
+        fsr[2] += static_cast<float>(kg * (1 - fx) * fy);        // rear left
+        fsr[3] += static_cast<float>(kg * (1 - fx) * (1 - fy));  // rear right
+      }
+    }
+  }
+  return sense;
+}
+
+void SimRobot::teleport(const Eigen::Vector2d& position, double yaw) {
+  btMultiBody& mb = *parts_->body;
+  for (std::size_t j = 0; j < kJointCount; ++j) {
+    if (parts_->linkOf[j] >= 0) mb.setJointPos(parts_->linkOf[j], command_.position[j]);
+  }
+  for (int i = 1; i < static_cast<int>(robot_.links.size()); ++i) {
+    const LinkDescription& l = robot_.links[static_cast<std::size_t>(i)];
+    if (l.gearedTo > 0) mb.setJointPos(i - 1, mb.getJointPos(l.gearedTo - 1));
+  }
+  placeOnGround(position, yaw);
+}
+
+void SimRobot::push(const Eigen::Vector3d& impulse) {
+  if (impulse.allFinite()) pendingImpulse_ += impulse;
 }
 
 bool SimRobot::fallen() const {

@@ -11,6 +11,7 @@
 
 #include "framework/Body.h"
 #include "modules/robot/RobotDescription.h"
+#include "modules/sim/SimEmbodiment.h"
 #include "modules/sim/SimWorld.h"
 
 class btMultiBody;
@@ -21,29 +22,39 @@ struct SimRobotPlacement {
   Eigen::Vector2d position = Eigen::Vector2d::Zero();  // field frame
   double yaw = 0.0;
   std::string pose;  // key pose to start in (empty: all joints 0)
+  // Until the first command the robot holds its starting pose at this stiffness (a switched-on robot
+  // placed on the field; LoLA keeps the previous command until a new one comes).
+  float stiffness = 1.0f;
 };
 
-class SimRobot {
+class SimRobot final : public SimEmbodiment {
  public:
   SimRobot(SimWorld& world, const RobotDescription& robot, const SimRobotPlacement& placement);
-  ~SimRobot();
+  ~SimRobot() override;
   SimRobot(const SimRobot&) = delete;
   SimRobot& operator=(const SimRobot&) = delete;
 
   // Joint targets and stiffness, used from the next physics step on. Non-finite entries are ignored.
-  void command(const ActuatorFrame& command);
+  void command(const ActuatorFrame& command) override;
+  const char* fidelity() const override { return "dynamic"; }
   // Called by the world loop before every physics step.
   void applyServos(double dt);
 
-  JointArray<float> jointPositions() const;
+  JointArray<float> jointPositions() const override;
   // The angle of the joint moving a link, by the link's name (also links no LoLA joint names, like
   // RHipYawPitch); throws std::out_of_range for an unknown link or the torso.
   double linkJointPosition(const std::string& link) const;
-  Eigen::Isometry3d torsoPose() const;  // field frame, ground truth
-  Eigen::Vector3d torsoVelocity() const;
-  Eigen::Vector3d torsoAngularVelocity() const;
+  Eigen::Isometry3d torsoPose() const override;  // field frame, ground truth
+  Eigen::Vector3d torsoVelocity() const override;
+  Eigen::Vector3d torsoAngularVelocity() const override;
+  Eigen::Isometry3d linkPose(const std::string& link) const override;
   // The torso's z axis tilted more than 60 degrees from vertical.
-  bool fallen() const;
+  bool fallen() const override;
+  // FSRs from the normal forces of the last physics step's foot contacts, spread over the four sensors
+  // of each foot by where the contact sits; bumpers from foot contacts with anything but the ground.
+  ContactSense contacts() const override;
+  void teleport(const Eigen::Vector2d& position, double yaw) override;
+  void push(const Eigen::Vector3d& impulse) override;
   double totalMass() const { return robot_.totalMass(); }
 
  private:
@@ -53,6 +64,9 @@ class SimRobot {
   std::unique_ptr<Parts> parts_;
   ActuatorFrame command_{};
   JointArray<float> virtualJoints_{};  // joints without a link
+  Eigen::Vector3d pendingImpulse_ = Eigen::Vector3d::Zero();
+
+  void placeOnGround(const Eigen::Vector2d& position, double yaw);
 };
 
 }  // namespace splkit

@@ -52,8 +52,8 @@ SimWorld::SimWorld(const FieldDescription& field, const SimWorldOptions& options
   w.setGravity(btVector3(0, 0, -options_.gravity));
 
   // Ground: the carpet's surface is z = 0; beyond the carpet the same plane stands in for the floor.
-  bullet_->addStatic(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0), btVector3(0, 0, 0),
-                     field_.carpetFriction, 0.2);
+  ground_ = bullet_->addStatic(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0),
+                               btVector3(0, 0, 0), field_.carpetFriction, 0.2);
 
   // Goals behind each goal line: posts whose field-side faces meet the goal line's inner edge, a crossbar,
   // and the net as thin boxes (back, sides, top) that stop the ball.
@@ -137,6 +137,15 @@ void SimWorld::step() {
 void SimWorld::advanceTo(Time t) {
   while (time_ + stepTime_ <= t)
     step();
+}
+
+double SimWorld::rayCast(const Eigen::Vector3d& from, const Eigen::Vector3d& direction,
+                         double maxRange) const {
+  const Eigen::Vector3d to = from + direction * maxRange;
+  const btVector3 a(from.x(), from.y(), from.z()), b(to.x(), to.y(), to.z());
+  btCollisionWorld::ClosestRayResultCallback hit(a, b);
+  bullet_->world.rayTest(a, b, hit);
+  return hit.hasHit() ? hit.m_closestHitFraction * maxRange : maxRange;
 }
 
 BallState SimWorld::ball() const {

@@ -18,6 +18,7 @@
 
 class btMultiBodyDynamicsWorld;
 class btRigidBody;
+class btCollisionObject;
 
 namespace splkit {
 
@@ -58,7 +59,11 @@ class SimWorld {
   double ballRollingFriction() const { return rollingFriction_; }
 
   const FieldDescription& field() const { return field_; }
+  double gravity() const { return options_.gravity; }
   btMultiBodyDynamicsWorld& bullet();
+  const btCollisionObject* ground() const { return ground_; }
+  // Distance from `from` along the unit direction to the first thing hit, at most maxRange.
+  double rayCast(const Eigen::Vector3d& from, const Eigen::Vector3d& direction, double maxRange) const;
   // Called with the step length before every physics step (robots drive their servos here).
   using PreStep = std::function<void(double)>;
   std::size_t addPreStep(PreStep callback);
@@ -70,6 +75,7 @@ class SimWorld {
   SimWorldOptions options_;
   std::unique_ptr<Bullet> bullet_;
   btRigidBody* ball_ = nullptr;
+  const btCollisionObject* ground_ = nullptr;
   Time time_ = 0;
   Time stepTime_;
   double rollingFriction_ = 0.0;

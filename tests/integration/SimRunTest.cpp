@@ -30,21 +30,27 @@ fs::path writeTemp(const std::string& name, const std::string& text) {
 
 }  // namespace
 
-TEST(SimRun, StandScenarioReachesTheStandPoseAndReportsThePlainTruth) {
+TEST(SimRun, StandScenarioRunsTheRobotOnTheDynamicBodyAndReportsIt) {
   const auto s = runSimulation(options("stand"));
   EXPECT_EQ(s["scenario"], "stand");
   EXPECT_DOUBLE_EQ(s["sim_seconds"].get<double>(), 7.992);  // 666 body cycles of 12 ms
-  EXPECT_EQ(s["physics"], false);
-  EXPECT_NE(s["body"].get<std::string>().find("no physics"), std::string::npos);
+  EXPECT_EQ(s["physics"], true);
+  EXPECT_EQ(s["fidelity"], "dynamic");
+  EXPECT_NE(s["body"].get<std::string>().find("dynamic"), std::string::npos);
   EXPECT_EQ(s["module_errors"], 0);
-  EXPECT_EQ(s["final_motion"]["pose"], "crouch");
-  EXPECT_FLOAT_EQ(s["final_motion"]["progress"].get<float>(), 1.0f);
-  for (const char* key : {"seed", "wall_seconds", "rtf", "log_digest"})
+  EXPECT_EQ(s["falls"], 0);
+  const auto& r = s["robots"][0];
+  EXPECT_EQ(r["final_motion"]["pose"], "crouch");
+  EXPECT_FLOAT_EQ(r["final_motion"]["progress"].get<float>(), 1.0f);
+  for (const char* key :
+       {"seed", "wall_seconds", "rtf", "log_digest", "ball_distance_m", "score", "state_timeline"})
     EXPECT_TRUE(s.contains(key)) << key;
   // action at 12 ms and planning at 30 Hz over 7.992 s
-  EXPECT_EQ(s["threads"][0]["name"], "action");
-  EXPECT_EQ(s["threads"][0]["cycles"], 667);  // t = 0 .. 7.992
-  EXPECT_EQ(s["threads"][1]["cycles"], 240);  // t = 0 .. 7.9667
+  EXPECT_EQ(r["threads"][0]["name"], "action");
+  EXPECT_EQ(r["threads"][0]["cycles"], 667);  // t = 0 .. 7.992
+  EXPECT_EQ(r["threads"][1]["cycles"], 240);  // t = 0 .. 7.9667
+  // Standing in place: it stays near where it was put.
+  EXPECT_NEAR(r["final_pose"][0].get<double>(), -1.0, 0.05);
 }
 
 TEST(SimRun, SameSeedSameDigestWhetherThreadsRunInParallelOrNot) {
@@ -56,23 +62,78 @@ TEST(SimRun, SameSeedSameDigestWhetherThreadsRunInParallelOrNot) {
   const auto rc = runSimulation(a);
   EXPECT_EQ(ra["log_digest"], rb["log_digest"]);
   EXPECT_EQ(ra["log_digest"], rc["log_digest"]);
-  EXPECT_EQ(ra["memory_writes"], rb["memory_writes"]);
 }
 
 TEST(SimRun, AnotherSeedChangesTheDigest) {
   auto a = options("stand");
   auto b = options("stand");
-  b.seed = 99;  // the encoder noise differs
+  b.seed = 99;  // the sensor noise differs
   EXPECT_NE(runSimulation(a)["log_digest"], runSimulation(b)["log_digest"]);
 }
 
 TEST(SimRun, WatchdogScenarioTakesTheSafeStanceAfterPlanningStops) {
   const auto s = runSimulation(options("watchdog"));
-  EXPECT_EQ(s["final_motion"]["safeStance"], true);
-  EXPECT_EQ(s["final_motion"]["pose"], "crouch");
-  EXPECT_GT(s["threads"][1]["skipped"].get<int>(), 100);
+  const auto& r = s["robots"][0];
+  EXPECT_EQ(r["final_motion"]["safeStance"], true);
+  EXPECT_EQ(r["final_motion"]["pose"], "crouch");
+  EXPECT_GT(r["threads"][1]["skipped"].get<int>(), 100);
   ASSERT_EQ(s["events"].size(), 1u);
-  EXPECT_EQ(s["events"][0]["event"], "pause");
+  EXPECT_EQ(s["events"][0]["event"], "pause robot 1 planning");
+  EXPECT_EQ(s["falls"], 0);
+}
+
+TEST(SimRun, KinematicRobotWalksAtTheCommandedVelocityLessSlip) {
+  const auto file = writeTemp("walk-straight.yaml",
+                              "name: walk-straight\n"
+                              "duration: 12\n"
+                              "fidelity: kinematic\n"
+                              "game: {referee: false}\n"
+                              "kinematic: {velocity_noise: 0.05, slip: 0.1}\n"
+                              "teams: [{robots: [{player: 1, at: [-3, 0, 0]}]}]\n"
+                              "modules: {MotionScript: {steps: [{at: 1.0, walk: [0.2, 0, 0]}, "
+                              "{at: 11.0, walk: [0, 0, 0]}]}}\n");
+  const auto s = runSimulation(options(file.string()));
+  const auto& pose = s["robots"][0]["final_pose"];
+  // 10 s at 0.2 m/s, 10 % lost to slip: 1.8 m (the speed noise averages out over 800 cycles).
+  EXPECT_NEAR(pose[0].get<double>() + 3.0, 1.8, 0.1);
+  EXPECT_NEAR(pose[1].get<double>(), 0.0, 1e-9);
+  EXPECT_EQ(s["robots"][0]["final_motion"]["walkVelocity"][0], 0.0);
+}
+
+TEST(SimRun, ScriptedFailuresHappenWhenTheScenarioSays) {
+  const auto s = runSimulation(options("failures"));
+  EXPECT_EQ(s["robots"][1]["silent_at_end"], true);
+  EXPECT_EQ(s["robots"][2]["falls"], 1);
+  EXPECT_EQ(s["falls"], 1);
+  // Kidnapped to (1, 2) facing +y at 40 s, then walked on at 0.1 m/s (less slip) for 10 s.
+  const auto& p = s["robots"][0]["final_pose"];
+  EXPECT_NEAR(p[0].get<double>(), 1.0, 0.02);
+  EXPECT_GT(p[1].get<double>(), 2.7);
+  EXPECT_LT(p[1].get<double>(), 3.0);
+  bool sawFallen = false;
+  for (const auto& e : s["events"])
+    sawFallen = sawFallen || (e["event"] == "fallen" && e["robot"] == 3);
+  EXPECT_TRUE(sawFallen);
+}
+
+TEST(SimRun, TheRefereeRunsTheGameAndEveryRobotReceivesItsPackets) {
+  const auto s = runSimulation(options("lineup"));
+  ASSERT_EQ(s["robots"].size(), 14u);
+  std::vector<std::string> states;
+  for (const auto& e : s["state_timeline"])
+    states.push_back(e["state"]);
+  EXPECT_EQ(states, (std::vector<std::string>{"INITIAL", "READY", "SET", "PLAYING"}));
+  for (const auto& r : s["robots"])
+    EXPECT_EQ(r["game_packet"]["state"], "PLAYING");
+  EXPECT_EQ(s["score"], nlohmann::json::array({0, 0}));
+}
+
+TEST(SimRun, ManyRobotsAreDeterministicInParallelAndSequentialRuns) {
+  auto a = options("failures");
+  auto b = options("failures");
+  b.parallel = false;
+  a.duration = b.duration = 35.0;
+  EXPECT_EQ(runSimulation(a)["log_digest"], runSimulation(b)["log_digest"]);
 }
 
 TEST(SimRun, MissingScenarioFileIsAnErrorNamingIt) {
@@ -138,13 +199,46 @@ TEST(SimRun, WatchdogPauseAndResumeIsDeterministicInParallelAndSequentialRuns) {
       writeTemp("pause-resume.yaml",
                 "name: pause-resume\n"
                 "duration: 5\n"
-                "faults: [{at: 2.0, pause: planning}, {at: 3.6, resume: planning}]\n"
+                "events: [{at: 2.0, robot: 1, pause: planning}, {at: 3.6, robot: 1, resume: planning}]\n"
                 "modules: {MotionScript: {steps: [{at: 0.1, pose: stand}, {at: 4.0, pose: crouch}]}}\n");
   auto parallel = options(file.string());
   auto sequential = options(file.string());
   sequential.parallel = false;
   const auto reference = runSimulation(sequential);
-  EXPECT_EQ(reference["final_motion"]["safeStance"], false);
+  EXPECT_EQ(reference["robots"][0]["final_motion"]["safeStance"], false);
   for (int i = 0; i < 5; ++i)
     EXPECT_EQ(runSimulation(parallel)["log_digest"], reference["log_digest"]) << i;
+}
+
+TEST(SimRun, ScenarioMistakesAreErrorsWithFileAndLine) {
+  struct Case {
+    const char* text;
+    const char* line;
+    const char* says;
+  };
+  const Case cases[] = {
+      {"name: x\nfidelity: fast\n", ":2:", "dynamic or kinematic"},
+      {"name: x\nteams: [{robots: [{player: 1, at: [0, 0, 0]}]}]\nevents:\n  - {at: 1, robot: 2, fall: "
+       "front}\n",
+       ":4:", "robot 2 does not exist"},
+      {"name: x\nteams:\n  - robots:\n    - {player: 1, at: [0, 0, 0]}\n    - {player: 1, at: [1, 0, 0]}\n",
+       ":5:", "listed twice"},
+      {"name: x\nevents:\n  - {at: 1, robot: 1, fall: front, kidnap: [0, 0, 0]}\n", ":3:", "exactly one"},
+      {"name: x\nevents:\n  - {at: 1, robot: 1, fall: sideways}\n", ":3:", "front, back, left or right"},
+      {"name: x\nevents:\n  - {at: 1, robot: 1, kidnap: [0, 0]}\n", ":3:", "[x, y, yaw]"},
+      {"name: x\ngame: {state: halftime}\n", ":2:", "unknown game state"},
+      {"name: x\nevents:\n  - {at: 1, robot: 1, penalize: shouting}\n", ":3:", "unknown penalty"},
+  };
+  int i = 0;
+  for (const auto& c : cases) {
+    const auto file = writeTemp("bad" + std::to_string(i++) + ".yaml", c.text);
+    try {
+      runSimulation(options(file.string()));
+      ADD_FAILURE() << "expected an error for:\n" << c.text;
+    } catch (const ConfigError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(file.string() + c.line), std::string::npos) << what;
+      EXPECT_NE(what.find(c.says), std::string::npos) << what;
+    }
+  }
 }

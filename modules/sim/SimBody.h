@@ -1,0 +1,103 @@
+#pragma once
+
+// One simulated robot behind framework's Body interface: the world's ground truth for that robot (from
+// a SimRobot or a KinematicRobot) turned into the LoLA-shaped sensor frame a NAO delivers every 12 ms,
+// with seeded noise and biases, and the actuator frame passed on to the robot.
+//
+// - Joints: measured angles with Gaussian encoder noise; stiffness as commanded.
+// - IMU: the gyro is the torso's angular velocity in the torso frame plus bias and noise; the
+//   accelerometer is the specific force (acceleration minus gravity, so +9.81 on z when upright at
+//   rest) over the last body cycle, plus bias and noise; the torso angle (roll, pitch) is the truth plus
+//   noise, the way the NAO's own filter reports it when it is not drifting.
+// - FSRs from contact forces (kg), foot bumpers from foot contacts, sonars as ray casts from the chest,
+//   the chest button and head touch pressed by scripted events.
+// - Temperatures, currents and the battery are constants: there is no thermal or electrical model.
+// - Camera poses: the top and bottom camera (FACTS.md 1) on the HeadPitch link, in the torso and field
+//   frames, with the ground truth.
+
+#include <mutex>
+
+#include "framework/Body.h"
+#include "framework/Random.h"
+#include "modules/sim/SimEmbodiment.h"
+#include "modules/sim/SimWorld.h"
+
+namespace splkit {
+
+struct SensorNoise {
+  double jointRad = 0.0005;
+  double gyroRadPerS = 0.005;
+  double gyroBiasRadPerS = 0.002;  // sigma of each axis's constant bias, drawn once per robot
+  double accelMPerS2 = 0.05;
+  double accelBiasMPerS2 = 0.05;
+  double torsoAngleRad = 0.002;
+  double fsrKg = 0.01;
+  double sonarM = 0.01;
+};
+
+struct CameraMount {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // in the HeadPitch frame
+  double pitch = 0.0;                                  // rad, positive looks down
+};
+
+// Ground truth of one robot at its last measurement, for evaluation (never for the robot's own use).
+struct SimTruth {
+  Time time = 0;
+  Eigen::Vector3d torso = Eigen::Vector3d::Zero();  // position, field frame
+  Eigen::Vector3d torsoRpy = Eigen::Vector3d::Zero();
+  Eigen::Vector3d groundPose = Eigen::Vector3d::Zero();  // x, y, yaw
+  Eigen::Vector3d ball = Eigen::Vector3d::Zero();
+  Eigen::Matrix4d topCameraToField = Eigen::Matrix4d::Identity();
+  Eigen::Matrix4d bottomCameraToField = Eigen::Matrix4d::Identity();
+  bool fallen = false;
+
+  template <class V>
+  void visit(V&& v) const {
+    v("time", time), v("torso", torso), v("torsoRpy", torsoRpy), v("groundPose", groundPose), v("ball", ball);
+    v("topCameraToField", topCameraToField), v("bottomCameraToField", bottomCameraToField);
+    v("fallen", fallen);
+  }
+};
+
+class SimBody final : public Body {
+ public:
+  SimBody(SimWorld& world, SimEmbodiment& robot, Time cycleTime, const SensorNoise& noise, std::uint64_t seed);
+
+  std::string description() const override;
+  Time cycleTime() const override { return cycle_; }
+  SensorFrame sensors() override;
+  void actuate(const ActuatorFrame& command) override;
+  bool walksByVelocity() const override { return robot_.followsWalkVelocity(); }
+  void walkVelocity(const Eigen::Vector3f& velocity) override;
+
+  // The simulation loop: hand the newest command to the robot (before the physics steps), then
+  // measure at time t (after them).
+  void apply();
+  void measure(Time t);
+  void press(Touch touch, double seconds);
+
+  SimTruth truth() const;
+  Eigen::Isometry3d cameraToTorso(CameraId id) const;
+  SimEmbodiment& robot() { return robot_; }
+
+ private:
+  SimWorld& world_;
+  SimEmbodiment& robot_;
+  Time cycle_;
+  SensorNoise noise_;
+  Random random_;
+  Eigen::Vector3d gyroBias_, accelBias_;
+  std::array<CameraMount, 2> cameras_;
+  mutable std::mutex mutex_;
+  SensorFrame frame_{};
+  ActuatorFrame command_{};
+  bool commandPending_ = false;
+  Eigen::Vector3f walk_ = Eigen::Vector3f::Zero();
+  bool walkPending_ = false;
+  Eigen::Vector3d lastVelocity_ = Eigen::Vector3d::Zero();
+  Time lastTime_ = -1;
+  std::array<Time, kTouchCount> pressedUntil_{};
+  std::uint64_t sequence_ = 0;
+};
+
+}  // namespace splkit
