@@ -46,6 +46,24 @@ robot:
       RShoulderRoll: -0.15
       RElbowYaw: 1.2
       RElbowRoll: 0.5
+    # The stand with the head turned and the arms raised forward: for exercising the servos.
+    reach:
+      HeadYaw: 0.6
+      HeadPitch: 0.2
+      LShoulderPitch: 0.3
+      LShoulderRoll: 0.3
+      LElbowYaw: -1.2
+      LElbowRoll: -0.5
+      LHipPitch: -0.436
+      LKneePitch: 0.873
+      LAnklePitch: -0.436
+      RHipPitch: -0.436
+      RKneePitch: 0.873
+      RAnklePitch: -0.436
+      RShoulderPitch: 0.3
+      RShoulderRoll: -0.3
+      RElbowYaw: 1.2
+      RElbowRoll: 0.5
     # Deep crouch, centre of mass low over the feet: the safe stance.
     crouch:
       LShoulderPitch: 1.0

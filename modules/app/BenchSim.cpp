@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "modules/app/Benchmarks.h"
+#include "modules/app/SimRun.h"
 #include "modules/sim/SimRobot.h"
 #include "modules/sim/SimWorld.h"
 
@@ -70,11 +71,45 @@ nlohmann::json benchSim(const BenchOptions& options, const std::filesystem::path
   out["step_us_stand_1"] = standWall / (standSeconds * SimWorldOptions{}.stepHz) * 1e6;
   std::printf("  one NAO standing at stiffness 1 for %.0f s: %d falls, rtf %.1f (%.1f us per physics step)\n",
               standSeconds, falls, out["rtf_stand_1"].get<double>(), out["step_us_stand_1"].get<double>());
-  out["pending"] =
-      "rtf_dynamic_1 (the controller moving joints), rtf_dynamic_14 and rtf_kinematic_14 come with the "
-      "simulated "
-      "body behind the Body interface and the kinematic mode";
-  std::printf("  not yet measured: %s\n", out["pending"].get<std::string>().c_str());
+  out["rtf_physics_only_1"] = out["rtf_stand_1"];
+
+  // Stiffness 0: the same robot must fall.
+  {
+    SimWorld limpWorld(field);
+    SimRobot limp(limpWorld, robot, {{-1.0, 0.0}, 0.0, "stand", 0.0f});
+    limpWorld.advanceTo(fromSeconds(5.0));
+    out["limp_falls_within_5s"] = limp.fallen();
+    std::printf("  the same robot at stiffness 0: %s within 5 s\n",
+                limp.fallen() ? "falls" : "DOES NOT FALL");
+  }
+
+  // Whole runs: robots with their controllers, the referee and the ball, as `splkit sim` runs them
+  // (controller threads one after another, which is fastest on a small machine; results are identical).
+  auto run = [&](const char* file, const char* key, double seconds) {
+    SimOptions o;
+    o.configDir = configDir;
+    o.scenario = (configDir / "bench" / file).string();
+    o.duration = seconds;
+    o.parallel = false;
+    const nlohmann::json s = runSimulation(o);
+    out[key] = s["rtf"];
+    out[std::string(key) + "_falls"] = s["falls"];
+    std::printf("  %-18s %2zu robot(s), %-9s %4.0f s simulated: rtf %6.1f, %d falls\n", key,
+                s["robots"].size(), s["fidelity"].get<std::string>().c_str(), seconds, s["rtf"].get<double>(),
+                s["falls"].get<int>());
+    return s["rtf"].get<double>();
+  };
+  const double d1 = run("sim_dynamic_1.yaml", "rtf_dynamic_1", options.quick ? 3.0 : 20.0);
+  run("sim_dynamic_14.yaml", "rtf_dynamic_14", options.quick ? 1.0 : 10.0);
+  run("sim_kinematic_14.yaml", "rtf_kinematic_14", options.quick ? 3.0 : 60.0);
+  out["controller_overhead_ratio_1"] = out["rtf_physics_only_1"].get<double>() / d1;
+  std::printf("  physics alone runs %.2fx as fast as physics with the robot's controller\n",
+              out["controller_overhead_ratio_1"].get<double>());
+  out["targets"] = {{"rtf_dynamic_1", ">= 50"},
+                    {"rtf_dynamic_14", ">= 5"},
+                    {"rtf_kinematic_14", ">= 100"},
+                    {"ball_roll_error_pct", "<= 10"},
+                    {"stand_falls_60s", "0"}};
   return out;
 }
 

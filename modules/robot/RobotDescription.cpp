@@ -142,6 +142,20 @@ std::vector<Eigen::Isometry3d> RobotDescription::linkPoses(const JointArray<floa
   return pose;
 }
 
+Eigen::Isometry3d RobotDescription::linkPose(int link, const JointArray<float>& q) const {
+  auto angle = [&](int i) {
+    const LinkDescription& l = links[static_cast<std::size_t>(i)];
+    const LinkDescription& source = l.gearedTo > 0 ? links[static_cast<std::size_t>(l.gearedTo)] : l;
+    return source.joint ? double{q[static_cast<std::size_t>(*source.joint)]} : 0.0;
+  };
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  for (int i = link; i > 0; i = links[static_cast<std::size_t>(i)].parent) {
+    const LinkDescription& l = links[static_cast<std::size_t>(i)];
+    pose = Eigen::Translation3d(l.origin) * Eigen::AngleAxisd(angle(i), l.axis) * pose;
+  }
+  return pose;
+}
+
 double RobotDescription::totalMass() const {
   double m = 0.0;
   for (const auto& l : links)

@@ -60,6 +60,8 @@ struct RobotDescription {
   float clamp(Joint j, float angle) const;
   // Every link's frame in the torso frame at joint angles q (geared links copy their source's angle).
   std::vector<Eigen::Isometry3d> linkPoses(const JointArray<float>& q) const;
+  // One link's frame in the torso frame (walks its chain only).
+  Eigen::Isometry3d linkPose(int link, const JointArray<float>& q) const;
 };
 
 }  // namespace splkit

@@ -117,7 +117,8 @@ void KinematicRobot::move(double dt) {
     }
     velocity_ = walk_ * (noiseScale_ * (1.0 - options_.slip));
     const double c = std::cos(yaw_), s = std::sin(yaw_);
-    position_ += dt * Eigen::Vector2d(c * velocity_.x() - s * velocity_.y(), s * velocity_.x() + c * velocity_.y());
+    position_ +=
+        dt * Eigen::Vector2d(c * velocity_.x() - s * velocity_.y(), s * velocity_.x() + c * velocity_.y());
     yaw_ = std::remainder(yaw_ + dt * velocity_.z(), 2.0 * M_PI);
   }
 }
@@ -167,7 +168,7 @@ Eigen::Vector3d KinematicRobot::torsoAngularVelocity() const {
 Eigen::Isometry3d KinematicRobot::linkPose(const std::string& link) const {
   const int i = robot_.linkIndex(link);
   if (i < 0) throw std::out_of_range("robot '" + robot_.name + "' has no link '" + link + "'");
-  return torsoPose() * robot_.linkPoses(joints_)[static_cast<std::size_t>(i)];
+  return torsoPose() * robot_.linkPose(i, joints_);
 }
 
 ContactSense KinematicRobot::contacts() const {

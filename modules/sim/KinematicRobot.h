@@ -20,11 +20,11 @@ class btRigidBody;
 namespace splkit {
 
 struct KinematicOptions {
-  double velocityNoise = 0.05;  // sigma of the multiplicative speed error, per body cycle
-  double slip = 0.03;           // fraction of the commanded motion lost on the carpet
+  double velocityNoise = 0.05;                   // sigma of the multiplicative speed error, per body cycle
+  double slip = 0.03;                            // fraction of the commanded motion lost on the carpet
   Eigen::Vector3d maxVelocity{0.25, 0.15, 1.0};  // vx, vy m/s, vtheta rad/s
-  double getUpSeconds = 6.0;    // lying after a fall, then standing again
-  double radius = 0.12;         // footprint for robot-robot separation
+  double getUpSeconds = 6.0;                     // lying after a fall, then standing again
+  double radius = 0.12;                          // footprint for robot-robot separation
   std::uint64_t seed = 1;
 };
 

@@ -73,8 +73,8 @@ void SimBody::measure(Time t) {
   const Eigen::Matrix3d Rt = torso.linear().transpose();
   const Eigen::Vector3d velocity = robot_.torsoVelocity();
   const double dt = lastTime_ >= 0 && t > lastTime_ ? toSeconds(t - lastTime_) : 0.0;
-  const Eigen::Vector3d acceleration = dt > 0.0 ? Eigen::Vector3d((velocity - lastVelocity_) / dt)
-                                                : Eigen::Vector3d::Zero();
+  const Eigen::Vector3d acceleration =
+      dt > 0.0 ? Eigen::Vector3d((velocity - lastVelocity_) / dt) : Eigen::Vector3d::Zero();
   lastVelocity_ = velocity;
   lastTime_ = t;
   const ContactSense contact = robot_.contacts();
@@ -100,8 +100,8 @@ void SimBody::measure(Time t) {
                   static_cast<float>(rpy.y() + random_.normal(0.0, noise_.torsoAngleRad))};
   for (std::size_t k = 0; k < kFsrPerFoot; ++k) {
     f.fsrLeft[k] = std::max(0.0f, contact.fsr[k] + static_cast<float>(random_.normal(0.0, noise_.fsrKg)));
-    f.fsrRight[k] = std::max(
-        0.0f, contact.fsr[kFsrPerFoot + k] + static_cast<float>(random_.normal(0.0, noise_.fsrKg)));
+    f.fsrRight[k] =
+        std::max(0.0f, contact.fsr[kFsrPerFoot + k] + static_cast<float>(random_.normal(0.0, noise_.fsrKg)));
   }
   for (std::size_t k = 0; k < kTouchCount; ++k)
     f.touch[k] = world_.time() < pressedUntil_[k] ? 1.0f : 0.0f;
@@ -110,8 +110,9 @@ void SimBody::measure(Time t) {
   f.touch[static_cast<std::size_t>(Touch::RFootBumperLeft)] = contact.bumpers[2] ? 1.0f : 0.0f;
   f.touch[static_cast<std::size_t>(Touch::RFootBumperRight)] = contact.bumpers[3] ? 1.0f : 0.0f;
   // Sonars: one ray each from the chest, 25 degrees out to its side, starting in front of the torso's
-  // own collider; the NAO reports nothing nearer than 0.2 m reliably and at most about 5 m.
-  for (int side = 0; side < 2; ++side) {
+  // own collider; the NAO reports nothing nearer than 0.2 m reliably and at most about 5 m, and
+  // measures about ten times a second (every 8th body cycle here; the frames in between repeat it).
+  for (int side = 0; side < 2 && (sequence_ % 8 == 1); ++side) {
     if (!command_.sonarEnabled[static_cast<std::size_t>(side)]) continue;
     const double sign = side == 0 ? 1.0 : -1.0;
     const Eigen::Vector3d from = torso * Eigen::Vector3d(0.07, sign * 0.04, 0.0);

@@ -61,7 +61,8 @@ struct SimTruth {
 
 class SimBody final : public Body {
  public:
-  SimBody(SimWorld& world, SimEmbodiment& robot, Time cycleTime, const SensorNoise& noise, std::uint64_t seed);
+  SimBody(SimWorld& world, SimEmbodiment& robot, Time cycleTime, const SensorNoise& noise,
+          std::uint64_t seed);
 
   std::string description() const override;
   Time cycleTime() const override { return cycle_; }
