@@ -3,13 +3,14 @@
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
-#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 #include <btBulletDynamicsCommon.h>
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+
+#include "modules/sim/ServoConstraint.h"
 
 namespace splkit {
 
@@ -55,14 +56,8 @@ struct SimRobot::Parts {
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
   std::vector<std::unique_ptr<btMultiBodyConstraint>> constraints;
-  std::array<btMultiBodyJointMotor*, kJointCount> motors{};
-  std::array<int, kJointCount> linkOf{};  // multibody link index per LoLA joint, -1: no link
-  struct Follower {
-    btMultiBodyJointMotor* motor;
-    int sourceLink;
-    Joint joint;  // whose command (stiffness, torque, speed) it shares
-  };
-  std::vector<Follower> followers;
+  std::array<ServoConstraint*, kJointCount> motors{};
+  std::array<int, kJointCount> linkOf{};                   // multibody link index per LoLA joint, -1: no link
   std::array<const btCollisionObject*, 2> footCollider{};  // left, right (links named LAnkleRoll, RAnkleRoll)
   btAlignedObjectArray<btQuaternion> scratchQ;
   btAlignedObjectArray<btVector3> scratchM;
@@ -180,16 +175,17 @@ SimRobot::SimRobot(SimWorld& world, const RobotDescription& robot, const SimRobo
     const JointDescription& jd = robot_.joints[static_cast<std::size_t>(*joint)];
     P.constraints.push_back(
         std::make_unique<btMultiBodyJointLimitConstraint>(&mb, i - 1, jd.lower, jd.upper));
-    auto motor = std::make_unique<btMultiBodyJointMotor>(&mb, i - 1, 0.0, 0.0);
-    motor->setRhsClamp(jd.maxSpeed);
     if (l.gearedTo > 0) {
-      // The robot drives both hip yaw-pitch joints with one motor. Here the second joint is servoed to
-      // the first one's measured angle every step: with Bullet's gear constraint instead, the two angles
-      // drifted 0.03 rad apart under the standing robot's load.
-      P.followers.push_back({motor.get(), source - 1, *joint});
-    } else {
-      P.motors[static_cast<std::size_t>(*joint)] = motor.get();
+      // The robot drives both hip yaw-pitch joints with one motor: the geared joint is held to its
+      // source by a stiff coupling row (position-corrected, so the pair cannot drift apart the way it
+      // did with Bullet's velocity-only gear constraint), and only the source has a servo.
+      auto coupling = std::make_unique<ServoConstraint>(&mb, i - 1, source - 1);
+      coupling->setTarget(0.0, 1e9, 1e9, 1.0);
+      P.constraints.push_back(std::move(coupling));
+      continue;
     }
+    auto motor = std::make_unique<ServoConstraint>(&mb, i - 1);
+    { P.motors[static_cast<std::size_t>(*joint)] = motor.get(); }
     P.constraints.push_back(std::move(motor));
   }
   for (auto& c : P.constraints)
@@ -226,24 +222,14 @@ void SimRobot::applyServos(double dt) {
     const double target =
         std::clamp(static_cast<double>(command_.position[j]), double{jd.lower}, double{jd.upper});
     const double stiffness = command_.stiffness[j];
-    if (btMultiBodyJointMotor* motor = parts_->motors[j]) {
+    if (ServoConstraint* motor = parts_->motors[j]) {
       // Drive toward the target (a fifth of the error per step), at most at no-load speed, with at most
       // stiffness x the joint's maximum torque.
-      motor->setPositionTarget(target, 1.0);
-      motor->setVelocityTarget(0.0, 1.0);
-      motor->setErp(0.2);
-      motor->setMaxAppliedImpulse(stiffness * jd.maxTorque * dt);
+      motor->setTarget(target, jd.maxSpeed, stiffness * jd.maxTorque * dt, 0.2);
     } else if (stiffness > 0.0) {
       const double step = jd.maxSpeed * stiffness * dt;
       virtualJoints_[j] += static_cast<float>(std::clamp(target - virtualJoints_[j], -step, step));
     }
-  }
-  for (const auto& f : parts_->followers) {
-    const auto j = static_cast<std::size_t>(f.joint);
-    f.motor->setPositionTarget(parts_->body->getJointPos(f.sourceLink), 1.0);
-    f.motor->setVelocityTarget(0.0, 1.0);
-    f.motor->setErp(0.2);
-    f.motor->setMaxAppliedImpulse(command_.stiffness[j] * robot_.joints[j].maxTorque * dt);
   }
 }
 
