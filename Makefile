@@ -17,7 +17,7 @@ build: configure
 	ln -sfn $(PRESET)/bin build/bin
 
 run: build
-	./build/bin/splkit sim --scenario stand --out build/run
+	./build/bin/splkit sim --scenario lineup --out build/run
 
 test: build
 	ctest --test-dir build/$(PRESET) $(CTEST_FLAGS)

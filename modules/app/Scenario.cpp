@@ -258,6 +258,10 @@ Scenario parse(const Config& config, const fs::path& file) {
 
 }  // namespace
 
+Scenario parseScenario(const Config& config, const fs::path& file) {
+  return parse(config, file);
+}
+
 std::string ScenarioEvent::describe() const {
   static const char* names[] = {"pause",  "resume", "silent",   "talk", "fall",
                                 "kidnap", "touch",  "penalize", "ball"};

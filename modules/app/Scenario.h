@@ -88,6 +88,8 @@ struct Scenario {
   Config config;                      // the whole file, for its modules section
 };
 
+// A scenario from an already loaded file (file names it in the result).
+Scenario parseScenario(const Config& config, const std::filesystem::path& file);
 // NAME (a file in <config>/scenarios) or a path to a YAML file. Errors name the file and line.
 Scenario loadScenario(const std::filesystem::path& configDir, const std::string& nameOrFile);
 // The built-in scenarios, sorted by name; broken files are listed with their error.

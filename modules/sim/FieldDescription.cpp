@@ -50,4 +50,31 @@ FieldDescription FieldDescription::fromConfig(const ConfigNode& f) {
   return d;
 }
 
+std::vector<FieldLine> FieldDescription::lines() const {
+  // The outer lines' outer edges bound the field (FACTS.md 3), so their centres sit half a width in.
+  const double x = length / 2 - lineWidth / 2, y = width / 2 - lineWidth / 2;
+  std::vector<FieldLine> out = {
+      {{-x, -y}, {x, -y}}, {{-x, y}, {x, y}},  // touch lines
+      {{-x, -y}, {-x, y}}, {{x, -y}, {x, y}},  // goal lines
+      {{0, -y}, {0, y}},                       // halfway line
+  };
+  for (int side : {-1, 1}) {
+    for (const auto& [areaLength, areaWidth] :
+         {std::pair{goalAreaLength, goalAreaWidth}, std::pair{penaltyAreaLength, penaltyAreaWidth}}) {
+      const double front = side * (length / 2 - areaLength + lineWidth / 2);
+      const double half = areaWidth / 2 - lineWidth / 2;
+      out.push_back({{front, -half}, {front, half}});
+      out.push_back({{side * x, -half}, {front, -half}});
+      out.push_back({{side * x, half}, {front, half}});
+    }
+    // Penalty mark: a cross of two bars of the mark's size.
+    const double mx = side * (length / 2 - penaltyMarkDistance), h = penaltyMarkSize / 2;
+    out.push_back({{mx - h, 0}, {mx + h, 0}});
+    out.push_back({{mx, -h}, {mx, h}});
+  }
+  out.push_back(
+      {{-penaltyMarkSize / 2, 0}, {penaltyMarkSize / 2, 0}});  // centre mark across the halfway line
+  return out;
+}
+
 }  // namespace splkit

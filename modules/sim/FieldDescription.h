@@ -2,6 +2,9 @@
 
 // The field, goals and ball as data (config/fields/*.yaml), checked on load.
 
+#include <Eigen/Core>
+#include <vector>
+
 #include "framework/Config.h"
 
 namespace splkit {
@@ -21,6 +24,12 @@ struct GoalDescription {
   double postDiameter = 0.1;
 };
 
+// A straight field line, by the centre line of its painted width (field frame, metres).
+struct FieldLine {
+  Eigen::Vector2d from = Eigen::Vector2d::Zero();
+  Eigen::Vector2d to = Eigen::Vector2d::Zero();
+};
+
 struct FieldDescription {
   std::string name;
   double length = 9.0;
@@ -36,6 +45,12 @@ struct FieldDescription {
   double carpetFriction = 1.0;
 
   static FieldDescription fromConfig(const ConfigNode& field);
+  // The field's markings as ground truth (for rendering and for checking line percepts): the outer
+  // lines, halfway line, goal and penalty areas, the penalty marks and centre mark as short crosses'
+  // bars, all by the centre of the painted line; and the centre circle.
+  std::vector<FieldLine> lines() const;
+  Eigen::Vector2d centreCircleCentre() const { return Eigen::Vector2d::Zero(); }
+  double centreCircleRadius() const { return (centreCircleDiameter - lineWidth) / 2; }
   double carpetLength() const { return length + 2 * border; }
   double carpetWidth() const { return width + 2 * border; }
 };

@@ -2,6 +2,6 @@
 # bounded time from the seed corpus in corpus/<target>/.
 foreach(target IN ITEMS ConfigFuzz MethodCallFuzz)
   add_executable(${target} ${target}.cpp)
-  target_link_libraries(${target} PRIVATE splkit_modules)
+  target_link_libraries(${target} PRIVATE splkit_app splkit_modules)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
 endforeach()

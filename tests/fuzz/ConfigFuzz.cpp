@@ -1,5 +1,5 @@
-// Any bytes as a configuration file: the loaders must answer with a ConfigError (or accept), never crash,
-// hang or throw anything else.
+// Any bytes as a configuration file (threads, robot, scenario, field): the loaders must answer with a
+// ConfigError (or accept), never crash, hang or throw anything else.
 
 #include <cstddef>
 #include <cstdint>
@@ -7,7 +7,9 @@
 
 #include "framework/Config.h"
 #include "framework/ControllerSpec.h"
+#include "modules/app/Scenario.h"
 #include "modules/robot/RobotDescription.h"
+#include "modules/sim/FieldDescription.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
@@ -20,6 +22,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     try {
       splkit::RobotDescription::fromConfig(root["robot"]);
+    } catch (const splkit::ConfigError&) {
+    }
+    try {
+      splkit::parseScenario(config, "fuzz.yaml");
+    } catch (const splkit::ConfigError&) {
+    }
+    try {
+      splkit::FieldDescription::fromConfig(root["field"]);
     } catch (const splkit::ConfigError&) {
     }
     // Layering the input over itself exercises the merge on arbitrary trees.

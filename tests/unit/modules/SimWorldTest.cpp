@@ -32,6 +32,25 @@ TEST(FieldDescription, Spl2025MatchesTheRuleBook) {
   EXPECT_DOUBLE_EQ(f.goal.innerWidth, 1.5);
 }
 
+TEST(FieldDescription, LinesAreTheRuleBookMarkingsByTheirCentres) {
+  const auto f = spl2025();
+  const auto lines = f.lines();
+  // 2 touch lines, 2 goal lines, the halfway line, 3 per goal and penalty area on each side, 2 bars
+  // per penalty mark, the centre mark.
+  ASSERT_EQ(lines.size(), 5u + 2 * (3 + 3 + 2) + 1);
+  double length = 0.0;
+  for (const auto& l : lines) {
+    EXPECT_LE(std::abs(l.from.x()), 4.5 - 0.025 + 1e-12);
+    EXPECT_LE(std::abs(l.to.y()), 3.0 - 0.025 + 1e-12);
+    length += (l.to - l.from).norm();
+  }
+  // Outer and halfway lines alone: 2 x 8.95 + 3 x 5.95.
+  EXPECT_GT(length, 2 * 8.95 + 3 * 5.95);
+  // The goal area's front line: 0.6 m in front of the goal line, by the outer edges.
+  EXPECT_NEAR(lines[5].from.x(), -4.5 + 0.6 - 0.025, 1e-12);
+  EXPECT_NEAR(f.centreCircleRadius(), 0.725, 1e-12);
+}
+
 TEST(FieldDescription, BadValuesAreRejectedWithLines) {
   auto text = [] {
     std::string s =
