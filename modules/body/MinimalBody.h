@@ -1,7 +1,7 @@
 #pragma once
 
-// The minimal built-in body: joint servos and nothing else. It exists so the framework can run a whole
-// robot program in lockstep before the Bullet simulator lands, and it says so in every summary.
+// The minimal built-in body: joint servos and nothing else, for framework-level tests that need a body
+// but no physics (runs use the simulator's SimBody). It says what it is in its description.
 //
 // - Each joint with stiffness > 0 moves toward its target at up to its no-load speed (scaled by the
 //   stiffness), within its limits; with stiffness 0 it stays where it is (there is no gravity).
