@@ -200,7 +200,13 @@ nlohmann::json runSimulation(const SimOptions& options) {
           r->body->press(e.touch, e.seconds);
           break;
         case ScenarioEvent::Kind::Penalize:
-          if (referee) referee->penalize(t, r->spec.team, r->spec.player, e.penalty);
+          // The referee's call by hand: the robot leaves at once (the referee's own calls come back
+          // from update() as events and are handled below).
+          if (referee) {
+            referee->penalize(t, r->spec.team, r->spec.player, e.penalty);
+            r->penalized = true;
+            removeFromField(*r);
+          }
           break;
         case ScenarioEvent::Kind::Ball:
           world.rollBall(e.values.head<2>(), e.values.tail<2>());

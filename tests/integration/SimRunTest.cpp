@@ -242,3 +242,26 @@ TEST(SimRun, ScenarioMistakesAreErrorsWithFileAndLine) {
     }
   }
 }
+
+TEST(SimRun, APenalisedRobotLeavesTheFieldAndComesBackAfterItsPenalty) {
+  const auto file = writeTemp("penalty.yaml",
+                              "name: penalty\n"
+                              "fidelity: kinematic\n"
+                              "game: {state: playing, penalty_seconds: 10}\n"
+                              "teams: [{robots: [{player: 2, at: [-2, 1, 0]}]}]\n"
+                              "events: [{at: 1, robot: 1, penalize: pushing}]\n"
+                              "modules: {MotionScript: {steps: [{at: 0.1, walk: [0.05, 0, 0]}]}}\n");
+  auto o = options(file.string());
+  o.duration = 5.0;
+  const auto during = runSimulation(o);
+  const auto& r = during["robots"][0];
+  EXPECT_EQ(r["penalized_at_end"], true);
+  EXPECT_EQ(r["game_packet"]["penalty"], 2);  // PENALTY_SPL_PLAYER_PUSHING, as its memory received it
+  EXPECT_GT(std::abs(r["final_pose"][1].get<double>()), 3.0);  // beside the field
+  o.duration = 14.0;
+  const auto after = runSimulation(o);
+  const auto& back = after["robots"][0];
+  EXPECT_EQ(back["penalized_at_end"], false);
+  EXPECT_EQ(back["game_packet"]["penalty"], 0);
+  EXPECT_LT(std::abs(back["final_pose"][1].get<double>()), 3.0);  // on the field again
+}
