@@ -20,16 +20,27 @@ Eigen::Matrix<double, static_cast<int>(N), 1> numbers(const ConfigNode& n, const
   return v;
 }
 
+// A name from a fixed list; anything else is "unknown <what> 'x' (the names)".
+template <class T>
+T byName(const ConfigNode& n, const std::map<std::string, T>& names, const char* what) {
+  const auto s = n.as<std::string>();
+  const auto it = names.find(s);
+  if (it == names.end()) {
+    std::string known;
+    for (const auto& entry : names)
+      known += (known.empty() ? "" : ", ") + entry.first;
+    n.fail(std::string("unknown ") + what + " '" + s + "' (" + known + ")");
+  }
+  return it->second;
+}
+
 GameState parseState(const ConfigNode& n) {
   static const std::map<std::string, GameState> names = {{"initial", GameState::Initial},
                                                          {"standby", GameState::Standby},
                                                          {"ready", GameState::Ready},
                                                          {"set", GameState::Set},
                                                          {"playing", GameState::Playing}};
-  const auto s = n.as<std::string>();
-  const auto it = names.find(s);
-  if (it == names.end()) n.fail("unknown game state '" + s + "' (initial, standby, ready, set, playing)");
-  return it->second;
+  return byName(n, names, "game state");
 }
 
 Penalty parsePenalty(const ConfigNode& n) {
@@ -44,15 +55,7 @@ Penalty parsePenalty(const ConfigNode& n) {
       {"local_game_stuck", Penalty::LocalGameStuck},
       {"illegal_position_in_set", Penalty::IllegalPositionInSet},
       {"player_stance", Penalty::PlayerStance}};
-  const auto s = n.as<std::string>();
-  const auto it = names.find(s);
-  if (it == names.end()) {
-    std::string known;
-    for (const auto& [k, v] : names)
-      known += (known.empty() ? "" : ", ") + k;
-    n.fail("unknown penalty '" + s + "' (" + known + ")");
-  }
-  return it->second;
+  return byName(n, names, "penalty");
 }
 
 void parseGame(const ConfigNode& g, Scenario& s) {
@@ -141,10 +144,7 @@ ScenarioEvent parseEvent(const ConfigNode& e, std::size_t robotCount) {
                                                        {"head_front", Touch::HeadFront},
                                                        {"head_middle", Touch::HeadMiddle},
                                                        {"head_rear", Touch::HeadRear}};
-    const auto t = e["touch"].as<std::string>();
-    const auto it = names.find(t);
-    if (it == names.end()) e["touch"].fail("touch is chest, head_front, head_middle or head_rear");
-    ev.touch = it->second;
+    ev.touch = byName(e["touch"], names, "touch");
     if (e.has("seconds")) ev.seconds = e["seconds"].asInRange<double>(0.01, 60.0);
   } else if (e.has("penalize")) {
     ev.kind = ScenarioEvent::Kind::Penalize;

@@ -4,21 +4,13 @@
 
 #include "modules/sim/KinematicRobot.h"
 #include "modules/sim/SimRobot.h"
+#include "tests/unit/modules/SimRig.h"
 
 using namespace splkit;
 
 namespace {
 
-struct Rig {
-  FieldDescription field;
-  RobotDescription robot;
-  Rig() {
-    field = FieldDescription::fromConfig(
-        Config::loadFile(std::string(SPLKIT_CONFIG_DIR) + "/fields/spl2025.yaml").root()["field"]);
-    robot = RobotDescription::fromConfig(
-        Config::loadFile(std::string(SPLKIT_CONFIG_DIR) + "/robots/nao_v6.yaml").root()["robot"]);
-  }
-};
+using Rig = test::SimRig;
 
 SensorNoise noNoise() {
   SensorNoise n;

@@ -2,26 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/unit/modules/SimRig.h"
+
 using namespace splkit;
 
 namespace {
 
-struct Rig {
-  FieldDescription field;
-  RobotDescription robot;
-  Rig() {
-    field = FieldDescription::fromConfig(
-        Config::loadFile(std::string(SPLKIT_CONFIG_DIR) + "/fields/spl2025.yaml").root()["field"]);
-    robot = RobotDescription::fromConfig(
-        Config::loadFile(std::string(SPLKIT_CONFIG_DIR) + "/robots/nao_v6.yaml").root()["robot"]);
-  }
-  ActuatorFrame hold(const std::string& pose, float stiffness) const {
-    ActuatorFrame a;
-    a.position = robot.pose(pose);
-    a.stiffness.fill(stiffness);
-    return a;
-  }
-};
+using Rig = test::SimRig;
 
 }  // namespace
 
