@@ -45,6 +45,8 @@ set_tests_properties(cli.sim_malformed_yaml cli.sim_malformed_yaml_message cli.s
   PROPERTIES ENVIRONMENT "${SPLKIT_TEST_ENV}")
 add_test(NAME cli.sim_kinematic_override COMMAND splkit --config ${SPLKIT_ROOT}/config sim --scenario stand --fidelity kinematic --duration 1 --quiet)
 set_tests_properties(cli.sim_kinematic_override PROPERTIES PASS_REGULAR_EXPRESSION "kinematic" ENVIRONMENT "${SPLKIT_TEST_ENV}")
+add_test(NAME cli.sim_realtime COMMAND splkit --config ${SPLKIT_ROOT}/config sim --scenario walk --duration 0.5 --realtime --quiet)
+set_tests_properties(cli.sim_realtime PROPERTIES PASS_REGULAR_EXPRESSION "0.5 s simulated" ENVIRONMENT "${SPLKIT_TEST_ENV}")
 add_test(NAME cli.sim_bad_fidelity COMMAND splkit --config ${SPLKIT_ROOT}/config sim --fidelity fast)
 set_tests_properties(cli.sim_bad_fidelity PROPERTIES WILL_FAIL TRUE ENVIRONMENT "${SPLKIT_TEST_ENV}")
 add_test(NAME cli.sim_camera_refused COMMAND splkit --config ${SPLKIT_ROOT}/config sim --perception camera)
