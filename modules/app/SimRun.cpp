@@ -219,7 +219,7 @@ nlohmann::json runSimulation(const SimOptions& options) {
     for (auto& r : robots)
       r->body->apply();
     world.advanceTo(t);
-    KinematicRobot::separate(kinematics);
+    KinematicRobot::separate(kinematics, field);
 
     // The referee sees the truth and acts on it.
     if (referee) {

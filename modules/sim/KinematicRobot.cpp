@@ -196,7 +196,7 @@ void KinematicRobot::push(const Eigen::Vector3d& impulse) {
   placeCollider();
 }
 
-void KinematicRobot::separate(const std::vector<KinematicRobot*>& robots) {
+void KinematicRobot::separate(const std::vector<KinematicRobot*>& robots, const FieldDescription& field) {
   for (std::size_t a = 0; a < robots.size(); ++a) {
     for (std::size_t b = a + 1; b < robots.size(); ++b) {
       KinematicRobot& A = *robots[a];
@@ -209,6 +209,38 @@ void KinematicRobot::separate(const std::vector<KinematicRobot*>& robots) {
       B.position_ += 0.5 * overlap * n;
       A.placeCollider();
       B.placeCollider();
+    }
+  }
+  // The goals as segments with a thickness: the posts (points of the posts' radius) and the nets.
+  struct Segment {
+    Eigen::Vector2d from, to;
+    double radius;
+  };
+  std::vector<Segment> goals;
+  const GoalDescription& g = field.goal;
+  const double r = g.postDiameter / 2;
+  for (int side : {-1, 1}) {
+    const double postX = side * (field.length / 2 - field.lineWidth / 2 + r);
+    const double backX = postX + side * g.depth;
+    const double y = g.innerWidth / 2 + r;
+    goals.push_back({{postX, y}, {postX, y}, r});
+    goals.push_back({{postX, -y}, {postX, -y}, r});
+    goals.push_back({{postX, y}, {backX, y}, 0.01});  // side nets
+    goals.push_back({{postX, -y}, {backX, -y}, 0.01});
+    goals.push_back({{backX, -y}, {backX, y}, 0.01});  // back net
+  }
+  for (KinematicRobot* robot : robots) {
+    for (const Segment& s : goals) {
+      const Eigen::Vector2d ab = s.to - s.from;
+      const double len2 = ab.squaredNorm();
+      const double t = len2 > 0.0 ? std::clamp((robot->position_ - s.from).dot(ab) / len2, 0.0, 1.0) : 0.0;
+      const Eigen::Vector2d nearest = s.from + t * ab;
+      const Eigen::Vector2d d = robot->position_ - nearest;
+      const double overlap = robot->radius() + s.radius - d.norm();
+      if (overlap <= 0.0) continue;
+      const Eigen::Vector2d n = d.norm() > 1e-9 ? Eigen::Vector2d(d.normalized()) : Eigen::Vector2d::UnitX();
+      robot->position_ += overlap * n;
+      robot->placeCollider();
     }
   }
 }

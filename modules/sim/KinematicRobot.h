@@ -6,6 +6,8 @@
 // collider, so it pushes the ball, and robots are kept apart by a separation step. A push makes it fall:
 // it lies for a while and gets up by itself. It does not replace the dynamic robot: nothing here can
 // trip, slip off a ball or be knocked over by physics.
+//
+// The separation step is plain geometry: robots are circles of `radius` on the carpet.
 
 #include <memory>
 
@@ -53,8 +55,9 @@ class KinematicRobot final : public SimEmbodiment {
 
   Eigen::Vector3d groundPose() const { return {position_.x(), position_.y(), yaw_}; }
   double radius() const { return options_.radius; }
-  // Moves overlapping robots apart along the line between them (half each), in list order.
-  static void separate(const std::vector<KinematicRobot*>& robots);
+  // Moves overlapping robots apart along the line between them (half each), in list order, then out
+  // of the goals' posts and nets (kinematic colliders do not collide with static ones in Bullet).
+  static void separate(const std::vector<KinematicRobot*>& robots, const FieldDescription& field);
 
  private:
   void update(double dt);  // every physics step

@@ -148,11 +148,32 @@ TEST(KinematicRobot, RobotsDoNotWalkThroughEachOther) {
   b.walk({0.25, 0, 0});
   for (int i = 0; i < 2500; ++i) {  // 5 s: each would cover more than half the 2 m between them
     world.step();
-    KinematicRobot::separate({&a, &b});
+    KinematicRobot::separate({&a, &b}, rig.field);
   }
   const double gap = (a.groundPose().head<2>() - b.groundPose().head<2>()).norm();
   EXPECT_GE(gap, a.radius() + b.radius() - 1e-9);
   EXPECT_LT(gap, 0.5);  // they did meet
+}
+
+TEST(KinematicRobot, DoesNotWalkThroughAGoalPostOrNet) {
+  Rig rig;
+  SimWorld world(rig.field);
+  // Walking along the goal line toward the left post, and another into the back of the net.
+  KinematicRobot post(world, rig.robot, {{4.55, 0.0}, M_PI / 2, "stand"});
+  KinematicRobot net(world, rig.robot, {{5.8, 0.0}, M_PI, "stand"});
+  post.walk({0.25, 0, 0});
+  net.walk({0.25, 0, 0});
+  for (int i = 0; i < 5000; ++i) {  // 10 s: 2.4 m if nothing stopped them
+    world.step();
+    KinematicRobot::separate({&post, &net}, rig.field);
+  }
+  // The post's centre is at y = 0.75 + 0.05 and the side net runs back from it: the robot (radius
+  // 0.12) stops a net's half thickness (0.01) plus its radius short of y = 0.8.
+  EXPECT_LE(post.groundPose().y(), 0.8 - 0.01 - post.radius() + 1e-9);
+  EXPECT_GT(post.groundPose().y(), 0.5);
+  // The back net is 0.5 m behind the posts' centres (x = 4.525).
+  EXPECT_GE(net.groundPose().x(), 4.525 + 0.5 + 0.01 + net.radius() - 1e-9);
+  EXPECT_LT(net.groundPose().x(), 5.3);
 }
 
 TEST(KinematicRobot, AFallLiesForAWhileThenItStandsAgain) {
