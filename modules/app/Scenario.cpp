@@ -237,6 +237,11 @@ Scenario parse(const Config& config, const fs::path& file) {
         }
         if (!r.has("at")) r.fail("missing required key 'at' ([x, y, yaw])");
         robot.at = numbers<3>(r["at"], "[x, y, yaw]");
+        for (std::size_t k = 0; k < s.robots.size(); ++k) {
+          // Two NAOs placed inside each other would be blown apart by the physics.
+          if ((s.robots[k].at.head<2>() - robot.at.head<2>()).norm() < 0.3)
+            r["at"].fail("closer than 0.3 m to robot " + std::to_string(k + 1) + " of the list");
+        }
         robot.pose = r.get<std::string>("pose", robot.pose);
         s.robots.push_back(robot);
       }

@@ -220,6 +220,13 @@ nlohmann::json runSimulation(const SimOptions& options) {
       r->body->apply();
     world.advanceTo(t);
     KinematicRobot::separate(kinematics, field);
+    for (std::size_t i = 0; i < robots.size(); ++i) {
+      // A diverged physics state must stop the run with a clear message, not feed NaN to the robots.
+      const Eigen::Isometry3d pose = robots[i]->embodiment->torsoPose();
+      if (!pose.matrix().allFinite() || !world.ball().position.allFinite())
+        throw std::runtime_error("the simulation diverged at " + std::to_string(toSeconds(t)) + " s (robot " +
+                                 std::to_string(i + 1) + " or the ball is no longer finite)");
+    }
 
     // The referee sees the truth and acts on it.
     if (referee) {

@@ -227,6 +227,8 @@ TEST(SimRun, ScenarioMistakesAreErrorsWithFileAndLine) {
       {"name: x\nevents:\n  - {at: 1, robot: 1, fall: sideways}\n", ":3:", "front, back, left or right"},
       {"name: x\nevents:\n  - {at: 1, robot: 1, kidnap: [0, 0]}\n", ":3:", "[x, y, yaw]"},
       {"name: x\ngame: {state: halftime}\n", ":2:", "unknown game state"},
+      {"name: x\nteams:\n  - robots:\n    - {player: 1, at: [0, 0, 0]}\n    - {player: 2, at: [0.1, 0, 0]}\n",
+       ":5:", "closer than 0.3 m"},
       {"name: x\nevents:\n  - {at: 1, robot: 1, penalize: shouting}\n", ":3:", "unknown penalty"},
   };
   int i = 0;
