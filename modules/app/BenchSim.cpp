@@ -77,6 +77,15 @@ nlohmann::json benchSim(const BenchOptions& options, const std::filesystem::path
   {
     SimWorld limpWorld(field);
     SimRobot limp(limpWorld, robot, {{-1.0, 0.0}, 0.0, "stand", 0.0f});
+    // Its first 0.1 s, still upright on its feet: the articulated tree and its foot contacts with no
+    // servo rows (a limp servo adds none), which is the floor under any servo model in Bullet.
+    const auto limpStart = std::chrono::steady_clock::now();
+    limpWorld.advanceTo(fromSeconds(0.1));
+    const double limpWall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - limpStart).count();
+    out["step_us_no_servo_rows"] = limpWall / (0.1 * SimWorldOptions{}.stepHz) * 1e6;
+    std::printf("  the same robot with no servo rows, upright on its feet: %.1f us per physics step\n",
+                out["step_us_no_servo_rows"].get<double>());
     limpWorld.advanceTo(fromSeconds(5.0));
     out["limp_falls_within_5s"] = limp.fallen();
     std::printf("  the same robot at stiffness 0: %s within 5 s\n",
