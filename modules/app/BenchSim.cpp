@@ -67,11 +67,11 @@ nlohmann::json benchSim(const BenchOptions& options, const std::filesystem::path
   out["stand_seconds"] = standSeconds;
   out["stand_falls"] = falls;
   if (!options.quick) out["stand_falls_60s"] = falls;
-  out["rtf_stand_1"] = standSeconds / standWall;
+  out["rtf_physics_only_1"] = standSeconds / standWall;
   out["step_us_stand_1"] = standWall / (standSeconds * SimWorldOptions{}.stepHz) * 1e6;
   std::printf("  one NAO standing at stiffness 1 for %.0f s: %d falls, rtf %.1f (%.1f us per physics step)\n",
-              standSeconds, falls, out["rtf_stand_1"].get<double>(), out["step_us_stand_1"].get<double>());
-  out["rtf_physics_only_1"] = out["rtf_stand_1"];
+              standSeconds, falls, out["rtf_physics_only_1"].get<double>(),
+              out["step_us_stand_1"].get<double>());
 
   // Stiffness 0: the same robot must fall.
   {

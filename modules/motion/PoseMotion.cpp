@@ -30,6 +30,13 @@ void PoseMotion::play(const std::string& pose, double duration, const JointArray
   moveStart_ = now();
 }
 
+void PoseMotion::stopWalking() {
+  if (!isWalking_) return;
+  if (Body* body = environment().body) body->walkVelocity(Eigen::Vector3f::Zero());
+  isWalking_ = false;
+  walking_.setZero();
+}
+
 void PoseMotion::cycle() {
   const SensorFrame* sensed = sensors_().get();
   if (sensed == nullptr) return;
@@ -39,11 +46,7 @@ void PoseMotion::cycle() {
 
   const WatchdogStatus* dog = watchdog_().get();
   if (dog != nullptr && dog->stalled) {
-    if (isWalking_ && environment().body != nullptr) {
-      environment().body->walkVelocity(Eigen::Vector3f::Zero());
-      isWalking_ = false;
-      walking_.setZero();
-    }
+    stopWalking();
     if (!safe_) {
       log().warn("watchdog tripped: taking the safe pose '{}'", safePose_());
       safe_ = true;
@@ -57,10 +60,8 @@ void PoseMotion::cycle() {
       body->walkVelocity(req->walkVelocity);
       walking_ = req->walkVelocity;
       isWalking_ = true;
-    } else if (isWalking_ && body != nullptr) {
-      body->walkVelocity(Eigen::Vector3f::Zero());
-      isWalking_ = false;
-      walking_.setZero();
+    } else {
+      stopWalking();
     }
     if (req != nullptr && req->walk && (body == nullptr || !body->walksByVelocity()) && !walkRefused_) {
       log().warn("walk requested, but this body walks only by its joints and there is no walk engine yet");

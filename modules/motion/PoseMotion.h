@@ -23,6 +23,7 @@ class PoseMotion final : public Module {
 
  private:
   void play(const std::string& pose, double duration, const JointArray<float>& from);
+  void stopWalking();  // a body that walks by velocity is told to stand still
 
   Input<SensorFrame> sensors_{this, "body.sensors"};
   Input<motion::MotionRequest> request_{this, "motion.request"};

@@ -8,7 +8,7 @@
 namespace splkit {
 
 ServoConstraint::ServoConstraint(btMultiBody* body, int link, int coupledLink)
-    : btMultiBodyConstraint(body, nullptr, link, -1, 1, true, MULTIBODY_CONSTRAINT_1DOF_JOINT_MOTOR),
+    : btMultiBodyConstraint(body, nullptr, link, -1, 1, false, MULTIBODY_CONSTRAINT_1DOF_JOINT_MOTOR),
       coupled_(coupledLink) {
   m_maxAppliedImpulse = 0.0;
 }

@@ -2,9 +2,10 @@
 
 // A NAO (or any robot the description gives) in the Bullet world: a floating-base btMultiBody built
 // from the robot description's link tree, with primitive collision shapes, joint limits, the geared
-// HipYawPitch pair, and a position servo per joint: a velocity motor that drives toward the target,
-// clamped to the joint's no-load speed, with its torque capped at stiffness x the joint's maximum
-// torque (stiffness 0 is limp). Joints without a link (the hands) are servoed kinematically.
+// HipYawPitch pair held 1:1 by a coupling row, and a position servo per joint (ServoConstraint): a
+// solver row that drives toward the target, clamped to the joint's no-load speed, with its torque capped
+// at stiffness x the joint's maximum torque (stiffness 0 is limp). Joints without a link (the hands) are
+// servoed kinematically.
 
 #include <Eigen/Geometry>
 #include <memory>
