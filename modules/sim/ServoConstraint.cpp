@@ -5,11 +5,14 @@
 
 #include <algorithm>
 
+#include "modules/sim/MassMatrix.h"
+
 namespace splkit {
 
-ServoConstraint::ServoConstraint(btMultiBody* body, int link, int coupledLink)
+ServoConstraint::ServoConstraint(btMultiBody* body, int link, int coupledLink, const MassMatrix* mass)
     : btMultiBodyConstraint(body, nullptr, link, -1, 1, false, MULTIBODY_CONSTRAINT_1DOF_JOINT_MOTOR),
-      coupled_(coupledLink) {
+      coupled_(coupledLink),
+      mass_(mass) {
   m_maxAppliedImpulse = 0.0;
 }
 
@@ -47,10 +50,60 @@ void ServoConstraint::createConstraintRows(btMultiBodyConstraintArray& rows, btM
   const double q = m_bodyA->getJointPos(m_linkA) - (coupled_ >= 0 ? m_bodyA->getJointPos(coupled_) : 0.0);
   const double desired = std::clamp(erp_ * (target_ - q) / info.m_timeStep, -maxSpeed_, maxSpeed_);
   const btVector3 zero(0, 0, 0);
-  fillMultiBodyConstraint(row, data, jacobianA(0), nullptr, zero, zero, zero, zero, 0.0, info,
-                          -m_maxAppliedImpulse, m_maxAppliedImpulse, false, 1.0, false, desired);
+  if (mass_ == nullptr) {
+    fillMultiBodyConstraint(row, data, jacobianA(0), nullptr, zero, zero, zero, zero, 0.0, info,
+                            -m_maxAppliedImpulse, m_maxAppliedImpulse, false, 1.0, false, desired);
+  } else {
+    fillFromMassMatrix(row, data, desired);
+  }
   row.m_orgConstraint = this;
   row.m_orgDofIndex = 0;
+}
+
+void ServoConstraint::fillFromMassMatrix(btMultiBodySolverConstraint& row, btMultiBodyJacobianData& data,
+                                         double desired) {
+  // The same row fillMultiBodyConstraint makes for a one-body joint-space row, with the response to a
+  // unit impulse, M^-1 J^T for J = e_a (- e_b when coupled), from the mass matrix's factor.
+  btMultiBody* mb = m_bodyA;
+  const int ndof = 6 + mb->getNumDofs();
+  row.m_multiBodyA = mb;
+  row.m_multiBodyB = nullptr;
+  row.m_linkA = m_linkA;
+  row.m_linkB = -1;
+  int velocities = mb->getCompanionId();
+  if (velocities < 0) {
+    velocities = data.m_deltaVelocities.size();
+    mb->setCompanionId(velocities);
+    data.m_deltaVelocities.resize(velocities + ndof, 0.0);
+  }
+  row.m_deltaVelAindex = velocities;
+  row.m_jacAindex = data.m_jacobians.size();
+  data.m_jacobians.resize(row.m_jacAindex + ndof, 0.0);
+  data.m_deltaVelocitiesUnitImpulse.resize(row.m_jacAindex + ndof, 0.0);
+  double* jac = &data.m_jacobians[row.m_jacAindex];
+  double* response = &data.m_deltaVelocitiesUnitImpulse[row.m_jacAindex];
+  const double* own = jacobianA(0);
+  for (int i = 0; i < ndof; ++i)
+    jac[i] = own[i];
+  const int a = 6 + mb->getLink(m_linkA).m_dofOffset;
+  const int b = coupled_ >= 0 ? 6 + mb->getLink(coupled_).m_dofOffset : -1;
+  mass_->solveUnit(a, b, response);
+  const double d = b >= 0 ? response[a] - response[b] : response[a];
+  row.m_jacDiagABInv = d > SIMD_EPSILON ? 1.0 / d : 0.0;
+  const double* v = mb->getVelocityVector();
+  const double relative = b >= 0 ? v[a] - v[b] : v[a];
+  const btVector3 zero(0, 0, 0);
+  row.m_relpos1CrossNormal = row.m_contactNormal1 = row.m_relpos2CrossNormal = row.m_contactNormal2 = zero;
+  row.m_angularComponentA = row.m_angularComponentB = zero;
+  row.m_friction = 0.0;
+  row.m_appliedImpulse = 0.0;
+  row.m_appliedPushImpulse = 0.0;
+  row.m_rhs = (desired - relative) * row.m_jacDiagABInv;
+  row.m_rhsPenetration = 0.0;
+  row.m_cfm = 0.0;
+  row.m_lowerLimit = -m_maxAppliedImpulse;
+  row.m_upperLimit = m_maxAppliedImpulse;
+  row.m_originalContactPoint = nullptr;
 }
 
 }  // namespace splkit

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "modules/sim/MassMatrix.h"
 #include "modules/sim/ServoConstraint.h"
 
 namespace splkit {
@@ -57,7 +58,8 @@ struct SimRobot::Parts {
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
   std::vector<std::unique_ptr<btMultiBodyConstraint>> constraints;
   std::array<ServoConstraint*, kJointCount> motors{};
-  std::array<int, kJointCount> linkOf{};                   // multibody link index per LoLA joint, -1: no link
+  std::unique_ptr<MassMatrix> mass;       // null: the servo rows use Bullet's articulated-body pass
+  std::array<int, kJointCount> linkOf{};  // multibody link index per LoLA joint, -1: no link
   std::array<const btCollisionObject*, 2> footCollider{};  // left, right (links named LAnkleRoll, RAnkleRoll)
   btAlignedObjectArray<btQuaternion> scratchQ;
   btAlignedObjectArray<btVector3> scratchM;
@@ -167,6 +169,7 @@ SimRobot::SimRobot(SimWorld& world, const RobotDescription& robot, const SimRobo
   for (auto& c : P.colliders)
     w.addCollisionObject(c.get(), btBroadphaseProxy::DefaultFilter, btBroadphaseProxy::AllFilter);
 
+  if (!placement.bulletRowResponse) P.mass = std::make_unique<MassMatrix>(mb);
   for (int i = 1; i <= n; ++i) {
     const LinkDescription& l = links[static_cast<std::size_t>(i)];
     const int source = l.gearedTo > 0 ? l.gearedTo : i;
@@ -179,12 +182,12 @@ SimRobot::SimRobot(SimWorld& world, const RobotDescription& robot, const SimRobo
       // The robot drives both hip yaw-pitch joints with one motor: the geared joint is held to its
       // source by a stiff coupling row (position-corrected, so the pair cannot drift apart the way it
       // did with Bullet's velocity-only gear constraint), and only the source has a servo.
-      auto coupling = std::make_unique<ServoConstraint>(&mb, i - 1, source - 1);
+      auto coupling = std::make_unique<ServoConstraint>(&mb, i - 1, source - 1, P.mass.get());
       coupling->setTarget(0.0, 1e9, 1e9, 1.0);
       P.constraints.push_back(std::move(coupling));
       continue;
     }
-    auto motor = std::make_unique<ServoConstraint>(&mb, i - 1);
+    auto motor = std::make_unique<ServoConstraint>(&mb, i - 1, -1, P.mass.get());
     { P.motors[static_cast<std::size_t>(*joint)] = motor.get(); }
     P.constraints.push_back(std::move(motor));
   }
@@ -213,6 +216,8 @@ void SimRobot::command(const ActuatorFrame& command) {
 }
 
 void SimRobot::applyServos(double dt) {
+  // The configuration the coming step's rows see (positions change only after its solve).
+  if (parts_->mass) parts_->mass->update();
   if (!pendingImpulse_.isZero()) {
     parts_->body->addBaseForce(bt(pendingImpulse_ / dt));
     pendingImpulse_.setZero();
@@ -347,6 +352,10 @@ void SimRobot::teleport(const Eigen::Vector2d& position, double yaw) {
 
 void SimRobot::push(const Eigen::Vector3d& impulse) {
   if (impulse.allFinite()) pendingImpulse_ += impulse;
+}
+
+btMultiBody& SimRobot::bullet() {
+  return *parts_->body;
 }
 
 bool SimRobot::fallen() const {

@@ -5,7 +5,7 @@
 // HipYawPitch pair held 1:1 by a coupling row, and a position servo per joint (ServoConstraint): a
 // solver row that drives toward the target, clamped to the joint's no-load speed, with its torque capped
 // at stiffness x the joint's maximum torque (stiffness 0 is limp). Joints without a link (the hands) are
-// servoed kinematically.
+// servoed kinematically. The servo rows take their responses from the robot's MassMatrix.
 
 #include <Eigen/Geometry>
 #include <memory>
@@ -26,6 +26,10 @@ struct SimRobotPlacement {
   // Until the first command the robot holds its starting pose at this stiffness (a switched-on robot
   // placed on the field; LoLA keeps the previous command until a new one comes).
   float stiffness = 1.0f;
+  // Where the servo rows' unit-impulse responses come from: the robot's mass matrix, built once per
+  // step (the default), or Bullet's articulated-body pass per row (the slower reference the tests and
+  // `splkit bench sim` compare against).
+  bool bulletRowResponse = false;
 };
 
 class SimRobot final : public SimEmbodiment {
@@ -57,6 +61,8 @@ class SimRobot final : public SimEmbodiment {
   void teleport(const Eigen::Vector2d& position, double yaw) override;
   void push(const Eigen::Vector3d& impulse) override;
   double totalMass() const { return robot_.totalMass(); }
+  // The Bullet multibody behind it, for tests and tools that check the physics model itself.
+  btMultiBody& bullet();
 
  private:
   struct Parts;

@@ -1,0 +1,183 @@
+#include "modules/sim/MassMatrix.h"
+
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+namespace splkit {
+
+namespace {
+
+Eigen::Vector3d eig(const btVector3& v) {
+  return {v.x(), v.y(), v.z()};
+}
+
+Eigen::Matrix3d eig(const btMatrix3x3& m) {
+  Eigen::Matrix3d r;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      r(i, j) = m[i][j];
+  return r;
+}
+
+}  // namespace
+
+MassMatrix::MassMatrix(const btMultiBody& body) : body_(body) {
+  if (body.hasFixedBase()) throw std::invalid_argument("MassMatrix: the multibody's base is fixed");
+  for (int i = 0; i < body.getNumLinks(); ++i) {
+    if (body.getLink(i).m_jointType != btMultibodyLink::eRevolute) {
+      throw std::invalid_argument("MassMatrix: link " + std::to_string(i) + " is not revolute");
+    }
+  }
+  const int bodies = body.getNumLinks() + 1;
+  const int n = 6 + body.getNumDofs();
+  m_.setZero(n, n);
+  factor_.setZero(n, n);
+  parent_.assign(static_cast<std::size_t>(n), -1);
+  for (int k = 1; k < 6; ++k)
+    parent_[static_cast<std::size_t>(k)] = k - 1;
+  for (int i = 0; i < body.getNumLinks(); ++i) {
+    const int p = body.getLink(i).m_parent;
+    parent_[static_cast<std::size_t>(6 + body.getLink(i).m_dofOffset)] = p < 0 ? 5 : 6 + body.getLink(p).m_dofOffset;
+  }
+  start_.assign(1, 0);
+  for (int i = 0; i < n; ++i) {
+    for (int j = parent_[static_cast<std::size_t>(i)]; j >= 0; j = parent_[static_cast<std::size_t>(j)])
+      ancestor_.push_back(j);
+    start_.push_back(static_cast<int>(ancestor_.size()));
+  }
+  lower_.assign(ancestor_.size(), 0.0);
+  inverseDiagonal_.assign(static_cast<std::size_t>(n), 0.0);
+  rotation_.resize(static_cast<std::size_t>(bodies));
+  com_.resize(static_cast<std::size_t>(bodies));
+  motion_.resize(static_cast<std::size_t>(bodies));
+  mass_.resize(static_cast<std::size_t>(bodies));
+  moment_.resize(static_cast<std::size_t>(bodies));
+  rotational_.resize(static_cast<std::size_t>(bodies));
+}
+
+void MassMatrix::update() {
+  const btMultiBody& mb = body_;
+  const int links = mb.getNumLinks();
+  // Each body's own inertia about the world origin: mass m, first moment m c, and the rotational part
+  // R I R^T + m (|c|^2 1 - c c^T). Summed over a subtree these give its composite inertia directly.
+  auto own = [&](std::size_t b, double mass, const Eigen::Vector3d& inertia) {
+    const Eigen::Matrix3d& R = rotation_[b];
+    const Eigen::Vector3d& c = com_[b];
+    mass_[b] = mass;
+    moment_[b] = mass * c;
+    rotational_[b] = R * inertia.asDiagonal() * R.transpose() +
+                     mass * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
+  };
+  rotation_[0] = eig(btMatrix3x3(mb.getWorldToBaseRot().inverse()));
+  com_[0] = eig(mb.getBasePos());
+  own(0, mb.getBaseMass(), eig(mb.getBaseInertia()));
+  for (int i = 0; i < links; ++i) {
+    const btMultibodyLink& l = mb.getLink(i);
+    const auto b = static_cast<std::size_t>(i + 1);
+    const auto p = static_cast<std::size_t>(l.m_parent + 1);
+    // m_cachedRotParentToThis takes parent-frame vectors into this link's frame.
+    rotation_[b] = rotation_[p] * eig(btMatrix3x3(l.m_cachedRotParentToThis)).transpose();
+    com_[b] = com_[p] + rotation_[b] * eig(l.m_cachedRVector);
+    const Eigen::Vector3d axis = rotation_[b] * eig(l.getAxisTop(0));
+    const Eigen::Vector3d pivot = com_[b] - rotation_[b] * eig(l.m_dVector);
+    // Plücker motion about the world origin: rotation about the axis through the pivot.
+    motion_[b] << axis, pivot.cross(axis);
+    own(b, l.m_mass, eig(l.m_inertiaLocal));
+  }
+  for (int i = links - 1; i >= 0; --i) {  // children come after their parents
+    const auto b = static_cast<std::size_t>(i + 1);
+    const auto p = static_cast<std::size_t>(mb.getLink(i).m_parent + 1);
+    mass_[p] += mass_[b];
+    moment_[p] += moment_[b];
+    rotational_[p] += rotational_[b];
+  }
+  // Composite inertia of body b's subtree times a motion [w; v]: [J w + h x v; m v - h x w].
+  auto force = [&](std::size_t b, const Eigen::Matrix<double, 6, 1>& s) {
+    Eigen::Matrix<double, 6, 1> f;
+    const Eigen::Vector3d w = s.head<3>(), v = s.tail<3>();
+    f.head<3>() = rotational_[b] * w + moment_[b].cross(v);
+    f.tail<3>() = mass_[b] * v - moment_[b].cross(w);
+    return f;
+  };
+  const Eigen::Vector3d& base = com_[0];
+  // Base coordinates: rotation about the base's centre of mass, then its translation.
+  Eigen::Matrix<double, 6, 6> baseMotion = Eigen::Matrix<double, 6, 6>::Zero();
+  for (int k = 0; k < 3; ++k) {
+    const Eigen::Vector3d e = Eigen::Vector3d::Unit(k);
+    baseMotion.col(k) << e, base.cross(e);
+    baseMotion.col(3 + k) << Eigen::Vector3d::Zero(), e;
+  }
+  for (int k = 0; k < 6; ++k) {
+    const Eigen::Matrix<double, 6, 1> f = force(0, baseMotion.col(k));
+    m_.block<6, 1>(0, k) = baseMotion.transpose() * f;
+  }
+  for (int i = 0; i < links; ++i) {
+    const auto b = static_cast<std::size_t>(i + 1);
+    const int col = 6 + mb.getLink(i).m_dofOffset;
+    const Eigen::Matrix<double, 6, 1> f = force(b, motion_[b]);
+    // Only the joint itself, its ancestors and the base see this subtree's inertia.
+    m_(col, col) = motion_[b].dot(f);
+    for (int a = mb.getLink(i).m_parent; a >= 0; a = mb.getLink(a).m_parent) {
+      const int row = 6 + mb.getLink(a).m_dofOffset;
+      m_(row, col) = m_(col, row) = motion_[static_cast<std::size_t>(a + 1)].dot(f);
+    }
+    const Eigen::Matrix<double, 6, 1> onBase = baseMotion.transpose() * f;
+    m_.block(0, col, 6, 1) = onBase;
+    m_.block(col, 0, 1, 6) = onBase.transpose();
+  }
+  // L^T D L, eliminating from the leaves up: each dof only updates entries among its ancestors.
+  factor_ = m_;
+  Eigen::MatrixXd& h = factor_;
+  const auto up = [this](int k) { return parent_[static_cast<std::size_t>(k)]; };
+  for (int k = size() - 1; k >= 0; --k) {
+    if (!(h(k, k) > 0.0)) throw std::runtime_error("MassMatrix: M is not positive definite");
+    for (int i = up(k); i >= 0; i = up(i)) {
+      const double a = h(k, i) / h(k, k);
+      for (int j = i; j >= 0; j = up(j))
+        h(i, j) -= h(k, j) * a;
+      h(k, i) = a;
+    }
+  }
+  for (int i = 0; i < size(); ++i) {
+    inverseDiagonal_[static_cast<std::size_t>(i)] = 1.0 / h(i, i);
+    for (int e = start_[static_cast<std::size_t>(i)]; e < start_[static_cast<std::size_t>(i) + 1]; ++e)
+      lower_[static_cast<std::size_t>(e)] = h(i, ancestor_[static_cast<std::size_t>(e)]);
+  }
+}
+
+void MassMatrix::sweep(double* x) const {
+  const int n = size();
+  const int* start = start_.data();
+  const int* ancestor = ancestor_.data();
+  const double* lower = lower_.data();
+  for (int i = n - 1; i >= 0; --i) {  // L^T y = x, leaves first
+    const double xi = x[i];
+    if (xi == 0.0) continue;  // a unit impulse only reaches its own ancestors here
+    for (int e = start[i]; e < start[i + 1]; ++e)
+      x[ancestor[e]] -= lower[e] * xi;
+  }
+  for (int i = 0; i < n; ++i) {
+    double xi = x[i] * inverseDiagonal_[static_cast<std::size_t>(i)];
+    for (int e = start[i]; e < start[i + 1]; ++e)  // L x = z, root first
+      xi -= lower[e] * x[ancestor[e]];
+    x[i] = xi;
+  }
+}
+
+void MassMatrix::solve(const double* force, double* out) const {
+  if (out != force) std::copy(force, force + size(), out);
+  sweep(out);
+}
+
+void MassMatrix::solveUnit(int a, int b, double* out) const {
+  std::fill(out, out + size(), 0.0);
+  out[a] = 1.0;
+  if (b >= 0) out[b] = -1.0;
+  sweep(out);
+}
+
+}  // namespace splkit

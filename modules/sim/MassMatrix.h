@@ -1,0 +1,62 @@
+#pragma once
+
+// The mass matrix of a floating-base Bullet multibody with revolute joints, and its inverse, in the
+// coordinates Bullet's constraint rows use: base angular velocity and base centre-of-mass velocity in
+// world axes, then one velocity per joint. A row's response to a unit impulse is M^-1 J^T.
+//
+// Why: Bullet computes that response with a full articulated-body pass per row (about 15 000
+// instructions for the NAO), and a standing NAO has some fifty rows per step. Here M is built once per
+// step from composite rigid bodies and factored as L^T D L in the tree's own sparsity (entry (i, j) is
+// non-zero only if one dof is an ancestor of the other, so the factor has no fill-in; Featherstone's
+// LTDL); a row's response is then two sparse triangular sweeps, a few hundred multiply-adds.
+
+#include <Eigen/Core>
+#include <vector>
+
+class btMultiBody;
+
+namespace splkit {
+
+class MassMatrix {
+ public:
+  // The body must have a floating base and revolute joints only (std::invalid_argument otherwise).
+  explicit MassMatrix(const btMultiBody& body);
+
+  // Recomputes and factors M for the body's current configuration (its cached link rotations and
+  // offsets, which Bullet keeps current whenever joint positions change). Throws std::runtime_error if
+  // M is not positive definite (a link without mass or inertia).
+  void update();
+
+  int size() const { return static_cast<int>(m_.rows()); }
+  const Eigen::MatrixXd& matrix() const { return m_; }
+
+  // out = M^-1 force, both of size(): the velocity change a generalized impulse causes. force and out
+  // may be the same array.
+  void solve(const double* force, double* out) const;
+  // out = M^-1 (e_a - e_b), the response to a unit impulse on dof a against dof b (b < 0: none).
+  void solveUnit(int a, int b, double* out) const;
+
+ private:
+  void sweep(double* x) const;  // x = M^-1 x with the factor
+
+  const btMultiBody& body_;
+  Eigen::MatrixXd m_;
+  Eigen::MatrixXd factor_;    // L below the diagonal (unit diagonal implied), D on it
+  std::vector<int> parent_;   // each dof's parent dof in the tree (the base's six form a chain), -1
+  // L by rows, packed for the sweeps: dof i's ancestors ancestor_[start_[i]..start_[i + 1]) and their
+  // entries lower_[...], and 1 / D.
+  std::vector<int> start_;
+  std::vector<int> ancestor_;
+  std::vector<double> lower_;
+  std::vector<double> inverseDiagonal_;
+  // Per body (0: base, i + 1: link i), in world axes: rotation, centre of mass, joint motion, and the
+  // composite (subtree) inertia about the world origin as mass, first moment and rotational part.
+  std::vector<Eigen::Matrix3d> rotation_;
+  std::vector<Eigen::Vector3d> com_;
+  std::vector<Eigen::Matrix<double, 6, 1>> motion_;
+  std::vector<double> mass_;
+  std::vector<Eigen::Vector3d> moment_;
+  std::vector<Eigen::Matrix3d> rotational_;
+};
+
+}  // namespace splkit
