@@ -73,8 +73,8 @@ nlohmann::json benchSim(const BenchOptions& options, const std::filesystem::path
               standSeconds, falls, out["rtf_physics_only_1"].get<double>(),
               out["step_us_stand_1"].get<double>());
 
-  // The reference for the servo rows' responses: the same stand with Bullet's articulated-body pass per
-  // row instead of the mass matrix (same physics to rounding; only the cost differs).
+  // The reference for the rows' responses: the same stand with Bullet's articulated-body pass per servo
+  // and ground contact row instead of the mass matrix (same physics to rounding; only the cost differs).
   {
     const double referenceSeconds = options.quick ? 1.0 : 10.0;
     SimWorld referenceWorld(field);
@@ -87,12 +87,12 @@ nlohmann::json benchSim(const BenchOptions& options, const std::filesystem::path
     const double referenceWall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     out["step_us_stand_1_bullet_rows"] = referenceWall / (referenceSeconds * SimWorldOptions{}.stepHz) * 1e6;
-    out["servo_rows_speedup"] =
+    out["row_response_speedup"] =
         out["step_us_stand_1_bullet_rows"].get<double>() / out["step_us_stand_1"].get<double>();
     std::printf(
-        "  the same stand with Bullet's per-row pass for the servo rows: %.1f us per physics step "
+        "  the same stand with Bullet's pass per servo and contact row: %.1f us per physics step "
         "(the mass matrix is %.2fx as fast)\n",
-        out["step_us_stand_1_bullet_rows"].get<double>(), out["servo_rows_speedup"].get<double>());
+        out["step_us_stand_1_bullet_rows"].get<double>(), out["row_response_speedup"].get<double>());
   }
 
   // Stiffness 0: the same robot must fall.

@@ -41,7 +41,8 @@ MassMatrix::MassMatrix(const btMultiBody& body) : body_(body) {
     parent_[static_cast<std::size_t>(k)] = k - 1;
   for (int i = 0; i < body.getNumLinks(); ++i) {
     const int p = body.getLink(i).m_parent;
-    parent_[static_cast<std::size_t>(6 + body.getLink(i).m_dofOffset)] = p < 0 ? 5 : 6 + body.getLink(p).m_dofOffset;
+    parent_[static_cast<std::size_t>(6 + body.getLink(i).m_dofOffset)] =
+        p < 0 ? 5 : 6 + body.getLink(p).m_dofOffset;
   }
   start_.assign(1, 0);
   for (int i = 0; i < n; ++i) {

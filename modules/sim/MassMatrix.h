@@ -41,8 +41,8 @@ class MassMatrix {
 
   const btMultiBody& body_;
   Eigen::MatrixXd m_;
-  Eigen::MatrixXd factor_;    // L below the diagonal (unit diagonal implied), D on it
-  std::vector<int> parent_;   // each dof's parent dof in the tree (the base's six form a chain), -1
+  Eigen::MatrixXd factor_;   // L below the diagonal (unit diagonal implied), D on it
+  std::vector<int> parent_;  // each dof's parent dof in the tree (the base's six form a chain), -1
   // L by rows, packed for the sweeps: dof i's ancestors ancestor_[start_[i]..start_[i + 1]) and their
   // entries lower_[...], and 1 / D.
   std::vector<int> start_;

@@ -12,6 +12,7 @@
 
 #include "modules/sim/MassMatrix.h"
 #include "modules/sim/ServoConstraint.h"
+#include "modules/sim/SimSolver.h"
 
 namespace splkit {
 
@@ -193,11 +194,13 @@ SimRobot::SimRobot(SimWorld& world, const RobotDescription& robot, const SimRobo
   }
   for (auto& c : P.constraints)
     w.addMultiBodyConstraint(c.get());
+  if (P.mass) world_.solver().addMassMatrix(&mb, P.mass.get());
   P.preStep = world_.addPreStep([this](double dt) { applyServos(dt); });
 }
 
 SimRobot::~SimRobot() {
   world_.removePreStep(parts_->preStep);
+  world_.solver().removeMassMatrix(parts_->body.get());
   btMultiBodyDynamicsWorld& w = world_.bullet();
   for (auto& c : parts_->constraints)
     w.removeMultiBodyConstraint(c.get());

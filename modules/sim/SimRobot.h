@@ -5,7 +5,8 @@
 // HipYawPitch pair held 1:1 by a coupling row, and a position servo per joint (ServoConstraint): a
 // solver row that drives toward the target, clamped to the joint's no-load speed, with its torque capped
 // at stiffness x the joint's maximum torque (stiffness 0 is limp). Joints without a link (the hands) are
-// servoed kinematically. The servo rows take their responses from the robot's MassMatrix.
+// servoed kinematically. The servo rows and the contact rows against static objects take their
+// responses from the robot's MassMatrix (see SimSolver).
 
 #include <Eigen/Geometry>
 #include <memory>
@@ -26,9 +27,10 @@ struct SimRobotPlacement {
   // Until the first command the robot holds its starting pose at this stiffness (a switched-on robot
   // placed on the field; LoLA keeps the previous command until a new one comes).
   float stiffness = 1.0f;
-  // Where the servo rows' unit-impulse responses come from: the robot's mass matrix, built once per
-  // step (the default), or Bullet's articulated-body pass per row (the slower reference the tests and
-  // `splkit bench sim` compare against).
+  // Where the unit-impulse responses of its servo rows and of its contact rows with static objects
+  // (ground, goals) come from: the robot's mass matrix, built once per step (the default), or Bullet's
+  // articulated-body pass per row (the slower reference the tests and `splkit bench sim` compare
+  // against).
   bool bulletRowResponse = false;
 };
 

@@ -4,6 +4,8 @@
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <btBulletDynamicsCommon.h>
 
+#include "modules/sim/SimSolver.h"
+
 #include <cmath>
 #include <stdexcept>
 #include <vector>
@@ -14,7 +16,7 @@ struct SimWorld::Bullet {
   btDefaultCollisionConfiguration configuration;
   btCollisionDispatcher dispatcher{&configuration};
   btDbvtBroadphase broadphase;
-  btMultiBodyConstraintSolver solver;
+  SimSolver solver;
   btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &configuration};
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btMotionState>> motionStates;
@@ -113,6 +115,10 @@ SimWorld::~SimWorld() = default;
 
 btMultiBodyDynamicsWorld& SimWorld::bullet() {
   return bullet_->world;
+}
+
+SimSolver& SimWorld::solver() {
+  return bullet_->solver;
 }
 
 std::size_t SimWorld::addPreStep(PreStep callback) {

@@ -17,6 +17,10 @@
 #include "modules/sim/FieldDescription.h"
 
 class btMultiBodyDynamicsWorld;
+
+namespace splkit {
+class SimSolver;
+}
 class btRigidBody;
 class btCollisionObject;
 
@@ -61,6 +65,8 @@ class SimWorld {
   const FieldDescription& field() const { return field_; }
   double gravity() const { return options_.gravity; }
   btMultiBodyDynamicsWorld& bullet();
+  // Its constraint solver, where robots register their mass matrices.
+  SimSolver& solver();
   const btCollisionObject* ground() const { return ground_; }
   // Distance from `from` along the unit direction to the first thing hit, at most maxRange.
   double rayCast(const Eigen::Vector3d& from, const Eigen::Vector3d& direction, double maxRange) const;

@@ -42,7 +42,8 @@ TEST(MassMatrix, AnswersAsBulletsArticulatedBodyPassDoesInAnyPose) {
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   for (int pose = 0; pose < 5; ++pose) {
     // A tumbled torso somewhere on the field, and every joint somewhere in +-1 rad.
-    mb.setWorldToBaseRot(btQuaternion(btVector3(unit(rng), unit(rng), unit(rng)).normalized(), 3 * unit(rng)));
+    mb.setWorldToBaseRot(
+        btQuaternion(btVector3(unit(rng), unit(rng), unit(rng)).normalized(), 3 * unit(rng)));
     mb.setBasePos(btVector3(3 * unit(rng), 2 * unit(rng), 0.3 + 0.1 * unit(rng)));
     for (int i = 0; i < mb.getNumLinks(); ++i)
       mb.setJointPos(i, unit(rng));
