@@ -73,8 +73,9 @@ nlohmann::json benchSim(const BenchOptions& options, const std::filesystem::path
               standSeconds, falls, out["rtf_physics_only_1"].get<double>(),
               out["step_us_stand_1"].get<double>());
 
-  // The reference for the rows' responses: the same stand with Bullet's articulated-body pass per servo
-  // and ground contact row instead of the mass matrix (same physics to rounding; only the cost differs).
+  // The reference: the same stand with Bullet's own row setup (an articulated-body pass per servo and
+  // ground contact row) and its dense iterations instead of SimSolver's (same physics to rounding; only
+  // the cost differs).
   {
     const double referenceSeconds = options.quick ? 1.0 : 10.0;
     SimWorld referenceWorld(field);
@@ -91,7 +92,7 @@ nlohmann::json benchSim(const BenchOptions& options, const std::filesystem::path
         out["step_us_stand_1_bullet_rows"].get<double>() / out["step_us_stand_1"].get<double>();
     std::printf(
         "  the same stand with Bullet's pass per servo and contact row: %.1f us per physics step "
-        "(the mass matrix is %.2fx as fast)\n",
+        "(rows from the mass matrix, sparse iterations: %.2fx as fast)\n",
         out["step_us_stand_1_bullet_rows"].get<double>(), out["row_response_speedup"].get<double>());
   }
 

@@ -6,6 +6,7 @@
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "modules/sim/MassMatrix.h"
 
@@ -15,8 +16,10 @@ namespace {
 
 // Contact-point options whose rows this solver does not build (Bullet's conversion handles them).
 constexpr int kUnhandledPointFlags = BT_CONTACT_FLAG_HAS_CONTACT_CFM | BT_CONTACT_FLAG_HAS_CONTACT_ERP |
-                                     BT_CONTACT_FLAG_CONTACT_STIFFNESS_DAMPING | BT_CONTACT_FLAG_FRICTION_ANCHOR;
-constexpr int kUnhandledSolverModes = SOLVER_ENABLE_FRICTION_DIRECTION_CACHING | SOLVER_USE_ARTICULATED_WARMSTARTING;
+                                     BT_CONTACT_FLAG_CONTACT_STIFFNESS_DAMPING |
+                                     BT_CONTACT_FLAG_FRICTION_ANCHOR;
+constexpr int kUnhandledSolverModes =
+    SOLVER_ENABLE_FRICTION_DIRECTION_CACHING | SOLVER_USE_ARTICULATED_WARMSTARTING;
 
 }  // namespace
 
@@ -36,11 +39,15 @@ const MassMatrix* SimSolver::massOf(const btMultiBody* body) const {
   return nullptr;
 }
 
-void SimSolver::convertContacts(btPersistentManifold** manifolds, int count, const btContactSolverInfo& info) {
+void SimSolver::convertContacts(btPersistentManifold** manifolds, int count,
+                                const btContactSolverInfo& info) {
   if ((info.m_solverMode & kUnhandledSolverModes) != 0) {
     btMultiBodyConstraintSolver::convertContacts(manifolds, count, info);
     return;
   }
+  nonContactIndex_.clear();  // rebuilt at the first iteration, once the rows are complete
+  normalIndex_.clear();
+  frictionIndex_.clear();
   // As Bullet's own: the manifolds in order, then the multibody constraints' rows (not warm-started in
   // these solver modes).
   for (int i = 0; i < count; ++i) {
@@ -206,6 +213,225 @@ void SimSolver::setupRow(btMultiBodySolverConstraint& row, const btVector3& norm
   row.m_cfm = cfm * row.m_jacDiagABInv;
   row.m_appliedImpulse = 0.0;
   row.m_appliedPushImpulse = 0.0;
+}
+
+void SimSolver::indexRows(const btMultiBodyConstraintArray& rows, std::vector<SparseRow>& index) {
+  index.assign(static_cast<std::size_t>(rows.size()), SparseRow{});
+  for (int r = 0; r < rows.size(); ++r) {
+    const btMultiBodySolverConstraint& c = rows[r];
+    // Exactly one multibody side, a robot with a mass matrix, against a body that never moves here.
+    const bool onA = c.m_multiBodyA != nullptr;
+    if (onA == (c.m_multiBodyB != nullptr)) continue;
+    const btMultiBody* mb = onA ? c.m_multiBodyA : c.m_multiBodyB;
+    if (massOf(mb) == nullptr) continue;
+    const int otherId = onA ? c.m_solverBodyIdB : c.m_solverBodyIdA;
+    if (otherId >= 0 && !m_tmpSolverBodyPool[otherId].internalGetInvMass().isZero()) continue;
+    SparseRow& s = index[static_cast<std::size_t>(r)];
+    s.jacobian = onA ? c.m_jacAindex : c.m_jacBindex;
+    s.velocities = onA ? c.m_deltaVelAindex : c.m_deltaVelBindex;
+    s.dofs = mb->getNumDofs() + 6;
+    s.body = const_cast<btMultiBody*>(mb);
+    s.begin = static_cast<int>(nonZero_.size());
+    const double* jac = &m_data.m_jacobians[s.jacobian];
+    for (int i = 0; i < s.dofs; ++i) {
+      if (jac[i] != 0.0) nonZero_.push_back(i);
+    }
+    s.end = static_cast<int>(nonZero_.size());
+  }
+}
+
+double SimSolver::velocityChangeAlong(const SparseRow& sparse) const {
+  const double* jac = &m_data.m_jacobians[sparse.jacobian];
+  const double* dv = &m_data.m_deltaVelocities[sparse.velocities];
+  double dot = 0.0;
+  for (int k = sparse.begin; k < sparse.end; ++k) {
+    const int i = nonZero_[static_cast<std::size_t>(k)];
+    dot += jac[i] * dv[i];
+  }
+  return dot;
+}
+
+void SimSolver::applyImpulse(const SparseRow& sparse, double impulse) {
+  if (impulse == 0.0) return;
+  const double* response = &m_data.m_deltaVelocitiesUnitImpulse[sparse.jacobian];
+  double* dv = &m_data.m_deltaVelocities[sparse.velocities];
+  for (int i = 0; i < sparse.dofs; ++i)
+    dv[i] += response[i] * impulse;
+}
+
+double SimSolver::resolve(const btMultiBodySolverConstraint& c, const SparseRow& sparse) {
+  if (sparse.begin < 0) return resolveSingleConstraintRowGeneric(c);
+  double delta = c.m_rhs - c.m_appliedImpulse * c.m_cfm - velocityChangeAlong(sparse) * c.m_jacDiagABInv;
+  const double sum = c.m_appliedImpulse + delta;
+  if (sum < c.m_lowerLimit) {
+    delta = c.m_lowerLimit - c.m_appliedImpulse;
+    c.m_appliedImpulse = c.m_lowerLimit;
+  } else if (sum > c.m_upperLimit) {
+    delta = c.m_upperLimit - c.m_appliedImpulse;
+    c.m_appliedImpulse = c.m_upperLimit;
+  } else {
+    c.m_appliedImpulse = sum;
+  }
+  applyImpulse(sparse, delta);
+  return c.m_jacDiagABInv != 0.0 ? delta / c.m_jacDiagABInv : 0.0;
+}
+
+double SimSolver::resolveCone(const btMultiBodySolverConstraint& a, const SparseRow& sa,
+                              const btMultiBodySolverConstraint& b, const SparseRow& sb) {
+  if (sa.begin < 0 || sb.begin < 0) return resolveConeFrictionConstraintRows(a, b);
+  // Both directions' unclamped impulses from the same velocity state, then clamped together to the
+  // ellipse their limits span (Bullet's implicit friction cone).
+  double deltaB = b.m_rhs - b.m_appliedImpulse * b.m_cfm - velocityChangeAlong(sb) * b.m_jacDiagABInv;
+  double deltaA = a.m_rhs - a.m_appliedImpulse * a.m_cfm - velocityChangeAlong(sa) * a.m_jacDiagABInv;
+  const double sumA = a.m_appliedImpulse + deltaA, sumB = b.m_appliedImpulse + deltaB;
+  if (sumA * sumA + sumB * sumB >= a.m_lowerLimit * b.m_lowerLimit) {
+    const double angle = std::atan2(sumA, sumB);
+    const double clipA = std::fabs(a.m_lowerLimit * std::sin(angle));
+    const double clipB = std::fabs(b.m_lowerLimit * std::cos(angle));
+    auto clip = [](const btMultiBodySolverConstraint& c, double sum, double limit, double& delta) {
+      if (sum < -limit) {
+        delta = -limit - c.m_appliedImpulse;
+        c.m_appliedImpulse = -limit;
+      } else if (sum > limit) {
+        delta = limit - c.m_appliedImpulse;
+        c.m_appliedImpulse = limit;
+      } else {
+        c.m_appliedImpulse = sum;
+      }
+    };
+    clip(a, sumA, clipA, deltaA);
+    clip(b, sumB, clipB, deltaB);
+  } else {
+    a.m_appliedImpulse = sumA;
+    b.m_appliedImpulse = sumB;
+  }
+  applyImpulse(sa, deltaA);
+  applyImpulse(sb, deltaB);
+  return (a.m_jacDiagABInv != 0.0 ? deltaA / a.m_jacDiagABInv : 0.0) +
+         (b.m_jacDiagABInv != 0.0 ? deltaB / b.m_jacDiagABInv : 0.0);
+}
+
+btScalar SimSolver::solveGroupCacheFriendlyFinish(btCollisionObject** bodies, int numBodies,
+                                                  const btContactSolverInfo& info) {
+  // The sparse rows' impulses reach the multibodies' pending velocity change here, all at once: each
+  // row's impulse only ever moved along its own response.
+  auto flush = [this](const btMultiBodyConstraintArray& rows, const std::vector<SparseRow>& index) {
+    for (std::size_t r = 0; r < index.size(); ++r) {
+      const SparseRow& s = index[r];
+      const double impulse = rows[static_cast<int>(r)].m_appliedImpulse;
+      if (s.begin >= 0 && impulse != 0.0)
+        s.body->applyDeltaVeeMultiDof2(&m_data.m_deltaVelocitiesUnitImpulse[s.jacobian], impulse);
+    }
+  };
+  flush(m_multiBodyNonContactConstraints, nonContactIndex_);
+  flush(m_multiBodyNormalContactConstraints, normalIndex_);
+  flush(m_multiBodyFrictionContactConstraints, frictionIndex_);
+  return btMultiBodyConstraintSolver::solveGroupCacheFriendlyFinish(bodies, numBodies, info);
+}
+
+btScalar SimSolver::solveSingleIteration(int iteration, btCollisionObject** bodies, int numBodies,
+                                         btPersistentManifold** manifolds, int numManifolds,
+                                         btTypedConstraint** constraints, int numConstraints,
+                                         const btContactSolverInfo& info, btIDebugDraw* debugDrawer) {
+  if (masses_.empty()) {
+    return btMultiBodyConstraintSolver::solveSingleIteration(iteration, bodies, numBodies, manifolds,
+                                                             numManifolds, constraints, numConstraints, info,
+                                                             debugDrawer);
+  }
+  if (iteration == 0) {  // the rows are fixed for the step's iterations
+    nonZero_.clear();
+    indexRows(m_multiBodyNonContactConstraints, nonContactIndex_);
+    indexRows(m_multiBodyNormalContactConstraints, normalIndex_);
+    indexRows(m_multiBodyFrictionContactConstraints, frictionIndex_);
+  }
+  // Bullet's order: rigid bodies, then the multibody joint rows (alternating direction), the normal
+  // contacts, and the friction.
+  double residual = btSequentialImpulseConstraintSolver::solveSingleIteration(
+      iteration, bodies, numBodies, manifolds, numManifolds, constraints, numConstraints, info, debugDrawer);
+  auto touched = [](const btMultiBodySolverConstraint& c) {
+    if (c.m_multiBodyA) c.m_multiBodyA->setPosUpdated(false);
+    if (c.m_multiBodyB) c.m_multiBodyB->setPosUpdated(false);
+  };
+  const int nonContact = m_multiBodyNonContactConstraints.size();
+  double nonContactResidual = 0.0;
+  for (int inner = 0; inner < info.m_numNonContactInnerIterations; ++inner) {
+    nonContactResidual = 0.0;
+    for (int j = 0; j < nonContact; ++j) {
+      const int r = (iteration & 1) != 0 ? j : nonContact - 1 - j;
+      const btMultiBodySolverConstraint& c = m_multiBodyNonContactConstraints[r];
+      const double v = resolve(c, nonContactIndex_[static_cast<std::size_t>(r)]);
+      nonContactResidual = std::max(nonContactResidual, v * v);
+      touched(c);
+    }
+  }
+  residual = std::max(residual, nonContactResidual);
+  const bool contactIteration = iteration < info.m_numIterations;
+  for (int r = 0; r < m_multiBodyNormalContactConstraints.size(); ++r) {
+    const btMultiBodySolverConstraint& c = m_multiBodyNormalContactConstraints[r];
+    const double v = contactIteration ? resolve(c, normalIndex_[static_cast<std::size_t>(r)]) : 0.0;
+    residual = std::max(residual, v * v);
+    touched(c);
+  }
+  if (!contactIteration) return residual;
+  auto normalImpulse = [this](const btMultiBodySolverConstraint& f) {
+    return static_cast<double>(m_multiBodyNormalContactConstraints[f.m_frictionIndex].m_appliedImpulse);
+  };
+  auto limitTo = [](btMultiBodySolverConstraint& f, double impulse) {
+    f.m_lowerLimit = -(f.m_friction * impulse);
+    f.m_upperLimit = f.m_friction * impulse;
+  };
+  const bool cone = (info.m_solverMode & SOLVER_USE_2_FRICTION_DIRECTIONS) != 0 &&
+                    (info.m_solverMode & SOLVER_DISABLE_IMPLICIT_CONE_FRICTION) == 0;
+  if (cone) {
+    for (int r = 0; r < m_multiBodySpinningFrictionContactConstraints.size(); ++r) {
+      btMultiBodySolverConstraint& f = m_multiBodySpinningFrictionContactConstraints[r];
+      const double impulse = normalImpulse(f);
+      if (impulse > 0.0) {
+        limitTo(f, impulse);
+        const double v = resolveSingleConstraintRowGeneric(f);
+        residual = std::max(residual, v * v);
+        touched(f);
+      }
+    }
+    for (int r = 0; r + 1 < m_multiBodyTorsionalFrictionContactConstraints.size(); r += 2) {
+      btMultiBodySolverConstraint& f = m_multiBodyTorsionalFrictionContactConstraints[r];
+      btMultiBodySolverConstraint& g = m_multiBodyTorsionalFrictionContactConstraints[r + 1];
+      const double impulse = normalImpulse(f);
+      if (impulse > 0.0 && f.m_frictionIndex == g.m_frictionIndex) {
+        limitTo(f, impulse);
+        limitTo(g, impulse);
+        const double v = resolveConeFrictionConstraintRows(f, g);
+        residual = std::max(residual, v * v);
+        touched(f);
+        touched(g);
+      }
+    }
+    for (int r = 0; r + 1 < m_multiBodyFrictionContactConstraints.size(); r += 2) {
+      btMultiBodySolverConstraint& f = m_multiBodyFrictionContactConstraints[r];
+      btMultiBodySolverConstraint& g = m_multiBodyFrictionContactConstraints[r + 1];
+      if (f.m_frictionIndex != g.m_frictionIndex) continue;
+      const double impulse = normalImpulse(f);
+      limitTo(f, impulse);
+      limitTo(g, impulse);
+      const double v = resolveCone(f, frictionIndex_[static_cast<std::size_t>(r)], g,
+                                   frictionIndex_[static_cast<std::size_t>(r) + 1]);
+      residual = std::max(residual, v * v);
+      touched(f);
+      touched(g);
+    }
+  } else {
+    for (int r = 0; r < m_multiBodyFrictionContactConstraints.size(); ++r) {
+      btMultiBodySolverConstraint& f = m_multiBodyFrictionContactConstraints[r];
+      const double impulse = normalImpulse(f);
+      if (impulse > 0.0) {
+        limitTo(f, impulse);
+        const double v = resolve(f, frictionIndex_[static_cast<std::size_t>(r)]);
+        residual = std::max(residual, v * v);
+        touched(f);
+      }
+    }
+  }
+  return residual;
 }
 
 }  // namespace splkit

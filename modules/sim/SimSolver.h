@@ -9,6 +9,12 @@
 // same order, so a run differs from one with Bullet's own conversion only by rounding (a test checks
 // this). Anything outside those settings, and every other contact (ball, robot against robot), goes to
 // Bullet's conversion unchanged.
+//
+// The iterations are Bullet's too (same order, same clamping, the same implicit friction cone), except
+// that a row between one such robot and a static body reads the robot's velocity change only where its
+// Jacobian is non-zero (one entry for a servo, about a dozen for a contact, of 31) and skips the static
+// side, whose velocity never changes. Bullet also adds every impulse to the multibody's pending velocity
+// change as it iterates; for these rows that happens once, with each row's final impulse, at the end.
 
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 
@@ -28,6 +34,12 @@ class SimSolver final : public btMultiBodyConstraintSolver {
 
  protected:
   void convertContacts(btPersistentManifold** manifolds, int count, const btContactSolverInfo& info) override;
+  btScalar solveSingleIteration(int iteration, btCollisionObject** bodies, int numBodies,
+                                btPersistentManifold** manifolds, int numManifolds,
+                                btTypedConstraint** constraints, int numConstraints,
+                                const btContactSolverInfo& info, btIDebugDraw* debugDrawer) override;
+  btScalar solveGroupCacheFriendlyFinish(btCollisionObject** bodies, int numBodies,
+                                         const btContactSolverInfo& info) override;
 
  private:
   const MassMatrix* massOf(const btMultiBody* body) const;
@@ -43,7 +55,23 @@ class SimSolver final : public btMultiBodyConstraintSolver {
   void setupRow(btMultiBodySolverConstraint& row, const btVector3& normal, btManifoldPoint& cp,
                 const RobotSide& robot, const btContactSolverInfo& info, bool friction);
 
+  // A row the iterations solve on the sparse path: where its robot side's Jacobian, response and
+  // velocity changes sit, and its non-zero Jacobian entries nonZero_[begin..end). begin < 0: Bullet's.
+  struct SparseRow {
+    int begin = -1, end = -1;
+    int jacobian = 0, velocities = 0, dofs = 0;
+    btMultiBody* body = nullptr;
+  };
+  void indexRows(const btMultiBodyConstraintArray& rows, std::vector<SparseRow>& index);
+  double resolve(const btMultiBodySolverConstraint& row, const SparseRow& sparse);
+  double resolveCone(const btMultiBodySolverConstraint& a, const SparseRow& sa,
+                     const btMultiBodySolverConstraint& b, const SparseRow& sb);
+  double velocityChangeAlong(const SparseRow& sparse) const;
+  void applyImpulse(const SparseRow& sparse, double impulse);
+
   std::vector<std::pair<const btMultiBody*, const MassMatrix*>> masses_;
+  std::vector<int> nonZero_;
+  std::vector<SparseRow> nonContactIndex_, normalIndex_, frictionIndex_;
 };
 
 }  // namespace splkit
