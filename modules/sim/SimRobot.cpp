@@ -2,7 +2,6 @@
 
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
-#include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 #include <btBulletDynamicsCommon.h>
 
@@ -10,8 +9,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "modules/sim/JointRows.h"
 #include "modules/sim/MassMatrix.h"
-#include "modules/sim/ServoConstraint.h"
 #include "modules/sim/SimSolver.h"
 
 namespace splkit {
@@ -58,7 +57,8 @@ struct SimRobot::Parts {
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
   std::vector<std::unique_ptr<btMultiBodyConstraint>> constraints;
-  std::array<ServoConstraint*, kJointCount> motors{};
+  JointRows* joints = nullptr;
+  std::array<int, kJointCount> servo{};   // index in joints per LoLA joint, -1: no link
   std::unique_ptr<MassMatrix> mass;       // null: the servo rows use Bullet's articulated-body pass
   std::array<int, kJointCount> linkOf{};  // multibody link index per LoLA joint, -1: no link
   std::array<const btCollisionObject*, 2> footCollider{};  // left, right (links named LAnkleRoll, RAnkleRoll)
@@ -102,6 +102,7 @@ SimRobot::SimRobot(SimWorld& world, const RobotDescription& robot, const SimRobo
   const int n = static_cast<int>(links.size()) - 1;
   Parts& P = *parts_;
   P.linkOf.fill(-1);
+  P.servo.fill(-1);
 
   std::vector<btCollisionShape*> shapeOf(links.size(), nullptr);
   std::vector<std::unique_ptr<btCompoundShape>> compounds(links.size());
@@ -171,27 +172,24 @@ SimRobot::SimRobot(SimWorld& world, const RobotDescription& robot, const SimRobo
     w.addCollisionObject(c.get(), btBroadphaseProxy::DefaultFilter, btBroadphaseProxy::AllFilter);
 
   if (!placement.bulletRowResponse) P.mass = std::make_unique<MassMatrix>(mb);
+  auto joints = std::make_unique<JointRows>(&mb, P.mass.get());
   for (int i = 1; i <= n; ++i) {
     const LinkDescription& l = links[static_cast<std::size_t>(i)];
     const int source = l.gearedTo > 0 ? l.gearedTo : i;
     const auto joint = links[static_cast<std::size_t>(source)].joint;
     if (!joint) continue;
     const JointDescription& jd = robot_.joints[static_cast<std::size_t>(*joint)];
-    P.constraints.push_back(
-        std::make_unique<btMultiBodyJointLimitConstraint>(&mb, i - 1, jd.lower, jd.upper));
     if (l.gearedTo > 0) {
       // The robot drives both hip yaw-pitch joints with one motor: the geared joint is held to its
       // source by a stiff coupling row (position-corrected, so the pair cannot drift apart the way it
       // did with Bullet's velocity-only gear constraint), and only the source has a servo.
-      auto coupling = std::make_unique<ServoConstraint>(&mb, i - 1, source - 1, P.mass.get());
-      coupling->setTarget(0.0, 1e9, 1e9, 1.0);
-      P.constraints.push_back(std::move(coupling));
-      continue;
+      joints->addCoupling(i - 1, source - 1, jd.lower, jd.upper);
+    } else {
+      P.servo[static_cast<std::size_t>(*joint)] = joints->addServo(i - 1, jd.lower, jd.upper);
     }
-    auto motor = std::make_unique<ServoConstraint>(&mb, i - 1, -1, P.mass.get());
-    { P.motors[static_cast<std::size_t>(*joint)] = motor.get(); }
-    P.constraints.push_back(std::move(motor));
   }
+  P.joints = joints.get();
+  P.constraints.push_back(std::move(joints));
   for (auto& c : P.constraints)
     w.addMultiBodyConstraint(c.get());
   if (P.mass) world_.solver().addMassMatrix(&mb, P.mass.get());
@@ -230,10 +228,10 @@ void SimRobot::applyServos(double dt) {
     const double target =
         std::clamp(static_cast<double>(command_.position[j]), double{jd.lower}, double{jd.upper});
     const double stiffness = command_.stiffness[j];
-    if (ServoConstraint* motor = parts_->motors[j]) {
+    if (const int servo = parts_->servo[j]; servo >= 0) {
       // Drive toward the target (a fifth of the error per step), at most at no-load speed, with at most
       // stiffness x the joint's maximum torque.
-      motor->setTarget(target, jd.maxSpeed, stiffness * jd.maxTorque * dt, 0.2);
+      parts_->joints->setServo(servo, target, jd.maxSpeed, stiffness * jd.maxTorque * dt, 0.2);
     } else if (stiffness > 0.0) {
       const double step = jd.maxSpeed * stiffness * dt;
       virtualJoints_[j] += static_cast<float>(std::clamp(target - virtualJoints_[j], -step, step));

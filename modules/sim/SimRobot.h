@@ -2,7 +2,7 @@
 
 // A NAO (or any robot the description gives) in the Bullet world: a floating-base btMultiBody built
 // from the robot description's link tree, with primitive collision shapes, joint limits, the geared
-// HipYawPitch pair held 1:1 by a coupling row, and a position servo per joint (ServoConstraint): a
+// HipYawPitch pair held 1:1 by a coupling row, and a position servo per joint (JointRows): a
 // solver row that drives toward the target, clamped to the joint's no-load speed, with its torque capped
 // at stiffness x the joint's maximum torque (stiffness 0 is limp). Joints without a link (the hands) are
 // servoed kinematically. The servo rows and the contact rows against static objects take their
