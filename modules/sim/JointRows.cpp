@@ -10,7 +10,8 @@
 namespace splkit {
 
 JointRows::JointRows(btMultiBody* body, const MassMatrix* mass)
-    : btMultiBodyConstraint(body, nullptr, -1, -1, 1, false, MULTIBODY_CONSTRAINT_1DOF_JOINT_MOTOR), mass_(mass) {
+    : btMultiBodyConstraint(body, nullptr, -1, -1, 1, false, MULTIBODY_CONSTRAINT_1DOF_JOINT_MOTOR),
+      mass_(mass) {
   m_maxAppliedImpulse = 0.0;
 }
 
@@ -49,9 +50,10 @@ int JointRows::getIslandIdA() const {
   return -1;
 }
 
-btMultiBodySolverConstraint& JointRows::addRow(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
-                                               const btContactSolverInfo& info, int a, int b, double sign,
-                                               double lower, double upper, double desired) {
+btMultiBodySolverConstraint& JointRows::addRow(btMultiBodyConstraintArray& rows,
+                                               btMultiBodyJacobianData& data, const btContactSolverInfo& info,
+                                               int a, int b, double sign, double lower, double upper,
+                                               double desired) {
   btMultiBody* mb = m_bodyA;
   const int ndof = 6 + mb->getNumDofs();
   btMultiBodySolverConstraint& row = rows.expandNonInitializing();
@@ -128,7 +130,8 @@ void JointRows::createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBo
     for (int side = 0; side < 2; ++side) {
       const double penetration = side == 0 ? q - j.lower : j.upper - q;
       if (penetration > 0) continue;
-      btMultiBodySolverConstraint& row = addRow(rows, data, info, a, -1, side == 0 ? 1.0 : -1.0, 0.0, 100.0, 0.0);
+      btMultiBodySolverConstraint& row =
+          addRow(rows, data, info, a, -1, side == 0 ? 1.0 : -1.0, 0.0, 100.0, 0.0);
       const bool split = info.m_splitImpulse && penetration <= info.m_splitImpulsePenetrationThreshold;
       const double erp = split ? info.m_erp2 : info.m_erp;
       const double rel = side == 0 ? mb->getJointVel(j.link) : -mb->getJointVel(j.link);

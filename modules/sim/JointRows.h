@@ -51,8 +51,8 @@ class JointRows final : public btMultiBodyConstraint {
   };
   // A one-body row along +-e_a (- e_b), with the solver's velocity target and impulse limits.
   btMultiBodySolverConstraint& addRow(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
-                                      const btContactSolverInfo& info, int a, int b, double sign, double lower,
-                                      double upper, double desired);
+                                      const btContactSolverInfo& info, int a, int b, double sign,
+                                      double lower, double upper, double desired);
 
   const MassMatrix* mass_;
   std::vector<Joint> joints_;

@@ -51,6 +51,15 @@ MassMatrix::MassMatrix(const btMultiBody& body) : body_(body) {
     start_.push_back(static_cast<int>(ancestor_.size()));
   }
   lower_.assign(ancestor_.size(), 0.0);
+  unlower_.assign(ancestor_.size(), 0.0);
+  descendants_.resize(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    for (int e = start_[static_cast<std::size_t>(i)]; e < start_[static_cast<std::size_t>(i) + 1]; ++e)
+      descendants_[static_cast<std::size_t>(ancestor_[static_cast<std::size_t>(e)])].emplace_back(i, e);
+  }
+  inverse_.setZero(n, n);
+  index_.assign(static_cast<std::size_t>(n), 0);
+  value_.assign(static_cast<std::size_t>(n), 0.0);
   inverseDiagonal_.assign(static_cast<std::size_t>(n), 0.0);
   rotation_.resize(static_cast<std::size_t>(bodies));
   com_.resize(static_cast<std::size_t>(bodies));
@@ -148,37 +157,65 @@ void MassMatrix::update() {
     for (int e = start_[static_cast<std::size_t>(i)]; e < start_[static_cast<std::size_t>(i) + 1]; ++e)
       lower_[static_cast<std::size_t>(e)] = h(i, ancestor_[static_cast<std::size_t>(e)]);
   }
-}
-
-void MassMatrix::sweep(double* x) const {
-  const int n = size();
-  const int* start = start_.data();
-  const int* ancestor = ancestor_.data();
-  const double* lower = lower_.data();
-  for (int i = n - 1; i >= 0; --i) {  // L^T y = x, leaves first
-    const double xi = x[i];
-    if (xi == 0.0) continue;  // a unit impulse only reaches its own ancestors here
-    for (int e = start[i]; e < start[i + 1]; ++e)
-      x[ancestor[e]] -= lower[e] * xi;
+  // W = L^-1 has L's pattern too. With i's ancestors p_1 (its parent) .. p_m (the root), and p_t at
+  // place t - s - 1 among p_s's ancestors: W(i, p_t) = -sum_{s <= t} L(i, p_s) W(p_s, p_t), W(p, p) = 1.
+  for (int i = 0; i < size(); ++i) {
+    const int e0 = start_[static_cast<std::size_t>(i)];
+    const int m = start_[static_cast<std::size_t>(i) + 1] - e0;
+    for (int t = 1; t <= m; ++t) {
+      double sum = lower_[static_cast<std::size_t>(e0 + t - 1)];
+      for (int s = 1; s < t; ++s) {
+        const int ps = ancestor_[static_cast<std::size_t>(e0 + s - 1)];
+        sum += lower_[static_cast<std::size_t>(e0 + s - 1)] *
+               unlower_[static_cast<std::size_t>(start_[static_cast<std::size_t>(ps)] + t - s - 1)];
+      }
+      unlower_[static_cast<std::size_t>(e0 + t - 1)] = -sum;
+    }
   }
-  for (int i = 0; i < n; ++i) {
-    double xi = x[i] * inverseDiagonal_[static_cast<std::size_t>(i)];
-    for (int e = start[i]; e < start[i + 1]; ++e)  // L x = z, root first
-      xi -= lower[e] * x[ancestor[e]];
-    x[i] = xi;
+  // M^-1 = W D^-1 W^T: a rank-one term per dof k over k and its descendants (column k of W).
+  inverse_.setZero();
+  double* inv = inverse_.data();  // column-major, symmetric
+  const int n = size();
+  for (int k = 0; k < n; ++k) {
+    const auto& column = descendants_[static_cast<std::size_t>(k)];
+    const std::size_t len = column.size() + 1;
+    index_[0] = k;
+    value_[0] = 1.0;
+    for (std::size_t c = 0; c < column.size(); ++c) {
+      index_[c + 1] = column[c].first;
+      value_[c + 1] = unlower_[static_cast<std::size_t>(column[c].second)];
+    }
+    const double d = inverseDiagonal_[static_cast<std::size_t>(k)];
+    if (index_[len - 1] - k == static_cast<int>(len) - 1) {
+      // A subtree numbered contiguously (links are numbered depth first): a dense block update.
+      const Eigen::Map<const Eigen::VectorXd> v(value_.data(), static_cast<Eigen::Index>(len));
+      const auto l = static_cast<Eigen::Index>(len);
+      inverse_.block(k, k, l, l).noalias() += (d * v) * v.transpose();
+      continue;
+    }
+    for (std::size_t a = 0; a < len; ++a) {
+      double* col = inv + static_cast<std::ptrdiff_t>(index_[a]) * n;
+      const double va = value_[a] * d;
+      for (std::size_t b = 0; b < len; ++b)
+        col[index_[b]] += va * value_[b];
+    }
   }
 }
 
 void MassMatrix::solve(const double* force, double* out) const {
-  if (out != force) std::copy(force, force + size(), out);
-  sweep(out);
+  const Eigen::Map<const Eigen::VectorXd> f(force, size());
+  if (out == force) {
+    const Eigen::VectorXd copy = f;
+    Eigen::Map<Eigen::VectorXd>(out, size()).noalias() = inverse_ * copy;
+  } else {
+    Eigen::Map<Eigen::VectorXd>(out, size()).noalias() = inverse_ * f;
+  }
 }
 
 void MassMatrix::solveUnit(int a, int b, double* out) const {
-  std::fill(out, out + size(), 0.0);
-  out[a] = 1.0;
-  if (b >= 0) out[b] = -1.0;
-  sweep(out);
+  Eigen::Map<Eigen::VectorXd> x(out, size());
+  x = inverse_.col(a);
+  if (b >= 0) x -= inverse_.col(b);
 }
 
 }  // namespace splkit

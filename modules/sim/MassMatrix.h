@@ -8,7 +8,8 @@
 // instructions for the NAO), and a standing NAO has some fifty rows per step. Here M is built once per
 // step from composite rigid bodies and factored as L^T D L in the tree's own sparsity (entry (i, j) is
 // non-zero only if one dof is an ancestor of the other, so the factor has no fill-in; Featherstone's
-// LTDL); a row's response is then two sparse triangular sweeps, a few hundred multiply-adds.
+// LTDL). L^-1 has the same pattern, so M^-1 = L^-1 D^-1 L^-T comes out of it in a few thousand
+// multiply-adds: a joint-space row's response is then a column of it, any other row's one product.
 
 #include <Eigen/Core>
 #include <vector>
@@ -29,6 +30,7 @@ class MassMatrix {
 
   int size() const { return static_cast<int>(m_.rows()); }
   const Eigen::MatrixXd& matrix() const { return m_; }
+  const Eigen::MatrixXd& inverse() const { return inverse_; }
 
   // out = M^-1 force, both of size(): the velocity change a generalized impulse causes. force and out
   // may be the same array.
@@ -37,8 +39,6 @@ class MassMatrix {
   void solveUnit(int a, int b, double* out) const;
 
  private:
-  void sweep(double* x) const;  // x = M^-1 x with the factor
-
   const btMultiBody& body_;
   Eigen::MatrixXd m_;
   Eigen::MatrixXd factor_;   // L below the diagonal (unit diagonal implied), D on it
@@ -49,6 +49,11 @@ class MassMatrix {
   std::vector<int> ancestor_;
   std::vector<double> lower_;
   std::vector<double> inverseDiagonal_;
+  std::vector<double> unlower_;                                // L^-1 in the same packing
+  std::vector<std::vector<std::pair<int, int>>> descendants_;  // per dof: (descendant, its packed entry)
+  Eigen::MatrixXd inverse_;
+  std::vector<int> index_;  // scratch: one column of W, packed
+  std::vector<double> value_;
   // Per body (0: base, i + 1: link i), in world axes: rotation, centre of mass, joint motion, and the
   // composite (subtree) inertia about the world origin as mass, first moment and rotational part.
   std::vector<Eigen::Matrix3d> rotation_;

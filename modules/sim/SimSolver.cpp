@@ -89,8 +89,12 @@ bool SimSolver::convertRobotContact(btPersistentManifold* manifold, const btCont
       return false;
     }
   }
-  const RobotSide side{robot->m_multiBody, robot->m_link, mass, robotIsA,
-                       getOrInitSolverBody(*other, info.m_timeStep)};
+  RobotSide side{robot->m_multiBody, robot->m_link, mass, robotIsA,
+                 getOrInitSolverBody(*other, info.m_timeStep)};
+  int points = 0;
+  for (int j = 0; j < manifold->getNumContacts(); ++j)
+    points += manifold->getContactPoint(j).getDistance() <= manifold->getContactProcessingThreshold() ? 1 : 0;
+  if (points >= 2) buildBasis(side);  // 6 passes instead of 3 per point
   for (int j = 0; j < manifold->getNumContacts(); ++j) {
     btManifoldPoint& cp = manifold->getContactPoint(j);
     if (!(cp.getDistance() <= manifold->getContactProcessingThreshold())) {
@@ -115,6 +119,24 @@ bool SimSolver::convertRobotContact(btPersistentManifold* manifold, const btCont
       cp.m_contactPointFlags |= BT_CONTACT_FLAG_LATERAL_FRICTION_INITIALIZED;
   }
   return true;
+}
+
+void SimSolver::buildBasis(RobotSide& robot) {
+  btMultiBody* mb = robot.body;
+  const int ndof = 6 + mb->getNumDofs();
+  basis_.assign(static_cast<std::size_t>(12 * ndof), 0.0);
+  const btVector3 centre =
+      robot.link < 0 ? mb->getBasePos() : mb->getLink(robot.link).m_cachedWorldTransform.getOrigin();
+  const btVector3 zero(0, 0, 0);
+  for (int k = 0; k < 6; ++k) {
+    btVector3 axis(0, 0, 0);
+    axis[k % 3] = 1.0;
+    double* jac = &basis_[static_cast<std::size_t>(k * ndof)];
+    mb->fillConstraintJacobianMultiDof(robot.link, centre, k < 3 ? axis : zero, k < 3 ? zero : axis, jac,
+                                       m_data.scratch_r, m_data.scratch_v, m_data.scratch_m);
+    robot.mass->solve(jac, &basis_[static_cast<std::size_t>((6 + k) * ndof)]);
+  }
+  robot.basis = basis_.data();
 }
 
 void SimSolver::setupRow(btMultiBodySolverConstraint& row, const btVector3& normal, btManifoldPoint& cp,
@@ -152,9 +174,25 @@ void SimSolver::setupRow(btMultiBodySolverConstraint& row, const btVector3& norm
   m_data.m_deltaVelocitiesUnitImpulse.resize(jacobian + ndof, 0.0);
   double* jac = &m_data.m_jacobians[jacobian];
   double* response = &m_data.m_deltaVelocitiesUnitImpulse[jacobian];
-  mb->fillContactJacobianMultiDof(robot.link, position, robot.isA ? normal : -normal, jac, m_data.scratch_r,
-                                  m_data.scratch_v, m_data.scratch_m);
-  robot.mass->solve(jac, response);
+  const btVector3 direction = robot.isA ? normal : -normal;
+  if (robot.basis != nullptr) {
+    // d . v(p) = ((p - c) x d) . omega + d . v(c): six weights on the basis rows.
+    const btVector3 arm = (position - centre).cross(direction);
+    const double w[6] = {arm.x(), arm.y(), arm.z(), direction.x(), direction.y(), direction.z()};
+    for (int i = 0; i < ndof; ++i) {
+      double j = 0.0, r = 0.0;
+      for (int k = 0; k < 6; ++k) {
+        j += w[k] * robot.basis[k * ndof + i];
+        r += w[k] * robot.basis[(6 + k) * ndof + i];
+      }
+      jac[i] = j;
+      response[i] = r;
+    }
+  } else {
+    mb->fillContactJacobianMultiDof(robot.link, position, direction, jac, m_data.scratch_r, m_data.scratch_v,
+                                    m_data.scratch_m);
+    robot.mass->solve(jac, response);
+  }
   double denominator = 0.0, relativeVelocity = 0.0;
   const double* v = mb->getVelocityVector();
   for (int i = 0; i < ndof; ++i) {
@@ -285,9 +323,18 @@ double SimSolver::resolveCone(const btMultiBodySolverConstraint& a, const Sparse
   double deltaA = a.m_rhs - a.m_appliedImpulse * a.m_cfm - velocityChangeAlong(sa) * a.m_jacDiagABInv;
   const double sumA = a.m_appliedImpulse + deltaA, sumB = b.m_appliedImpulse + deltaB;
   if (sumA * sumA + sumB * sumB >= a.m_lowerLimit * b.m_lowerLimit) {
-    const double angle = std::atan2(sumA, sumB);
-    const double clipA = std::fabs(a.m_lowerLimit * std::sin(angle));
-    const double clipB = std::fabs(b.m_lowerLimit * std::cos(angle));
+    double clipA, clipB;
+    const double r = std::hypot(sumA, sumB);
+    if (a.m_lowerLimit == b.m_lowerLimit && r > 0.0) {
+      // Equal limits (one contact's two directions): the cone is a circle, and Bullet's
+      // |limit sin(atan2(A, B))|, |limit cos(...)| are |limit A / r|, |limit B / r|.
+      clipA = std::fabs(a.m_lowerLimit * sumA / r);
+      clipB = std::fabs(b.m_lowerLimit * sumB / r);
+    } else {
+      const double angle = std::atan2(sumA, sumB);
+      clipA = std::fabs(a.m_lowerLimit * std::sin(angle));
+      clipB = std::fabs(b.m_lowerLimit * std::cos(angle));
+    }
     auto clip = [](const btMultiBodySolverConstraint& c, double sum, double limit, double& delta) {
       if (sum < -limit) {
         delta = -limit - c.m_appliedImpulse;

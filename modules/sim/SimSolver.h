@@ -51,7 +51,12 @@ class SimSolver final : public btMultiBodyConstraintSolver {
     const MassMatrix* mass;
     bool isA;     // the robot is the manifold's body 0
     int otherId;  // the static side's solver body
+    // With two or more points on the link: the Jacobians of a unit torque about and a unit force at
+    // the link's centre of mass along each world axis, then their responses (12 x dofs values), so that
+    // a row's Jacobian and response are combinations of six each.
+    const double* basis = nullptr;
   };
+  void buildBasis(RobotSide& robot);
   void setupRow(btMultiBodySolverConstraint& row, const btVector3& normal, btManifoldPoint& cp,
                 const RobotSide& robot, const btContactSolverInfo& info, bool friction);
 
@@ -71,6 +76,7 @@ class SimSolver final : public btMultiBodyConstraintSolver {
 
   std::vector<std::pair<const btMultiBody*, const MassMatrix*>> masses_;
   std::vector<int> nonZero_;
+  std::vector<double> basis_;
   std::vector<SparseRow> nonContactIndex_, normalIndex_, frictionIndex_;
 };
 

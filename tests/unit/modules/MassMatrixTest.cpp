@@ -50,6 +50,8 @@ TEST(MassMatrix, AnswersAsBulletsArticulatedBodyPassDoesInAnyPose) {
     refreshBullet(mb);
     mass.update();
     EXPECT_LT((mass.matrix() - mass.matrix().transpose()).cwiseAbs().maxCoeff(), 1e-12);
+    const Eigen::MatrixXd identity = mass.inverse() * mass.matrix();
+    EXPECT_LT((identity - Eigen::MatrixXd::Identity(mass.size(), mass.size())).cwiseAbs().maxCoeff(), 1e-9);
     for (int trial = 0; trial < 8; ++trial) {
       Eigen::VectorXd f(mass.size());
       for (int k = 0; k < f.size(); ++k)
