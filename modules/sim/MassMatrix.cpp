@@ -44,6 +44,9 @@ MassMatrix::MassMatrix(const btMultiBody& body) : body_(body) {
     parent_[static_cast<std::size_t>(6 + body.getLink(i).m_dofOffset)] =
         p < 0 ? 5 : 6 + body.getLink(p).m_dofOffset;
   }
+  linkOfDof_.assign(static_cast<std::size_t>(n), -1);
+  for (int i = 0; i < body.getNumLinks(); ++i)
+    linkOfDof_[static_cast<std::size_t>(6 + body.getLink(i).m_dofOffset)] = i;
   start_.assign(1, 0);
   for (int i = 0; i < n; ++i) {
     for (int j = parent_[static_cast<std::size_t>(i)]; j >= 0; j = parent_[static_cast<std::size_t>(j)])
@@ -58,6 +61,8 @@ MassMatrix::MassMatrix(const btMultiBody& body) : body_(body) {
       descendants_[static_cast<std::size_t>(ancestor_[static_cast<std::size_t>(e)])].emplace_back(i, e);
   }
   inverse_.setZero(n, n);
+  baseColumns_.setZero(n, 6);
+  baseScale_.setZero();
   index_.assign(static_cast<std::size_t>(n), 0);
   value_.assign(static_cast<std::size_t>(n), 0.0);
   inverseDiagonal_.assign(static_cast<std::size_t>(n), 0.0);
@@ -172,11 +177,18 @@ void MassMatrix::update() {
       unlower_[static_cast<std::size_t>(e0 + t - 1)] = -sum;
     }
   }
-  // M^-1 = W D^-1 W^T: a rank-one term per dof k over k and its descendants (column k of W).
-  inverse_.setZero();
-  double* inv = inverse_.data();  // column-major, symmetric
+  // M^-1 = W D^-1 W^T: a rank-one term per dof k over k and its descendants (column k of W). The base's
+  // six reach every dof: together they are one rank-6 product. The joints' terms are small blocks.
   const int n = size();
-  for (int k = 0; k < n; ++k) {
+  for (int k = 0; k < 6; ++k) {
+    baseColumns_(k, k) = 1.0;
+    for (const auto& [p, e] : descendants_[static_cast<std::size_t>(k)])
+      baseColumns_(p, k) = unlower_[static_cast<std::size_t>(e)];
+    baseScale_(k) = inverseDiagonal_[static_cast<std::size_t>(k)];
+  }
+  inverse_.noalias() = baseColumns_ * baseScale_.asDiagonal() * baseColumns_.transpose();
+  double* inv = inverse_.data();  // column-major, symmetric
+  for (int k = 6; k < n; ++k) {
     const auto& column = descendants_[static_cast<std::size_t>(k)];
     const std::size_t len = column.size() + 1;
     index_[0] = k;
@@ -186,13 +198,6 @@ void MassMatrix::update() {
       value_[c + 1] = unlower_[static_cast<std::size_t>(column[c].second)];
     }
     const double d = inverseDiagonal_[static_cast<std::size_t>(k)];
-    if (index_[len - 1] - k == static_cast<int>(len) - 1) {
-      // A subtree numbered contiguously (links are numbered depth first): a dense block update.
-      const Eigen::Map<const Eigen::VectorXd> v(value_.data(), static_cast<Eigen::Index>(len));
-      const auto l = static_cast<Eigen::Index>(len);
-      inverse_.block(k, k, l, l).noalias() += (d * v) * v.transpose();
-      continue;
-    }
     for (std::size_t a = 0; a < len; ++a) {
       double* col = inv + static_cast<std::ptrdiff_t>(index_[a]) * n;
       const double va = value_[a] * d;
@@ -209,6 +214,41 @@ void MassMatrix::solve(const double* force, double* out) const {
     Eigen::Map<Eigen::VectorXd>(out, size()).noalias() = inverse_ * copy;
   } else {
     Eigen::Map<Eigen::VectorXd>(out, size()).noalias() = inverse_ * f;
+  }
+}
+
+void MassMatrix::wrenchBasis(int link, double* jac, double* response) const {
+  const int n = size();
+  const auto b = static_cast<std::size_t>(link + 1);
+  const Eigen::Vector3d& c = com_[b];
+  const Eigen::Vector3d& base = com_[0];
+  // The dofs a force on this link reaches: its own joint and its ancestors (the base's six included).
+  const int own = link < 0 ? 5 : 6 + body_.getLink(link).m_dofOffset;
+  const auto forEachDof = [&](auto&& visit) {
+    visit(own);
+    for (int e = start_[static_cast<std::size_t>(own)]; e < start_[static_cast<std::size_t>(own) + 1]; ++e)
+      visit(ancestor_[static_cast<std::size_t>(e)]);
+  };
+  std::fill(jac, jac + 6 * n, 0.0);
+  for (int k = 0; k < 6; ++k) {
+    // The wrench in Plücker coordinates about the world origin: [moment; force].
+    const Eigen::Vector3d e = Eigen::Vector3d::Unit(k % 3);
+    const Eigen::Vector3d f = k < 3 ? Eigen::Vector3d::Zero() : e;
+    const Eigen::Vector3d moment = k < 3 ? e : c.cross(e);
+    double* row = jac + k * n;
+    forEachDof([&](int d) {
+      if (d < 3) {
+        row[d] = (moment - base.cross(f))[d];  // torque about the base's centre of mass
+      } else if (d < 6) {
+        row[d] = f[d - 3];
+      } else {
+        const auto& s = motion_[static_cast<std::size_t>(linkOfDof_[static_cast<std::size_t>(d)] + 1)];
+        row[d] = s.head<3>().dot(moment) + s.tail<3>().dot(f);
+      }
+    });
+    Eigen::Map<Eigen::VectorXd> out(response + k * n, n);
+    out.setZero();
+    forEachDof([&](int d) { out.noalias() += inverse_.col(d) * row[d]; });
   }
 }
 

@@ -37,12 +37,18 @@ class MassMatrix {
   void solve(const double* force, double* out) const;
   // out = M^-1 (e_a - e_b), the response to a unit impulse on dof a against dof b (b < 0: none).
   void solveUnit(int a, int b, double* out) const;
+  // For `link` (-1: the base), as of the last update: the generalized forces of a unit torque about each
+  // world axis, then of a unit force along each at the link's centre of mass (jac, 6 x size() values),
+  // and the velocity changes they cause (response, 6 x size()). Any point force on the link is a
+  // combination of these six.
+  void wrenchBasis(int link, double* jac, double* response) const;
 
  private:
   const btMultiBody& body_;
   Eigen::MatrixXd m_;
-  Eigen::MatrixXd factor_;   // L below the diagonal (unit diagonal implied), D on it
-  std::vector<int> parent_;  // each dof's parent dof in the tree (the base's six form a chain), -1
+  Eigen::MatrixXd factor_;      // L below the diagonal (unit diagonal implied), D on it
+  std::vector<int> linkOfDof_;  // the link a joint dof moves (-1: base dofs)
+  std::vector<int> parent_;     // each dof's parent dof in the tree (the base's six form a chain), -1
   // L by rows, packed for the sweeps: dof i's ancestors ancestor_[start_[i]..start_[i + 1]) and their
   // entries lower_[...], and 1 / D.
   std::vector<int> start_;
@@ -52,7 +58,9 @@ class MassMatrix {
   std::vector<double> unlower_;                                // L^-1 in the same packing
   std::vector<std::vector<std::pair<int, int>>> descendants_;  // per dof: (descendant, its packed entry)
   Eigen::MatrixXd inverse_;
-  std::vector<int> index_;  // scratch: one column of W, packed
+  Eigen::Matrix<double, Eigen::Dynamic, 6> baseColumns_;  // W's first six columns
+  Eigen::Matrix<double, 6, 1> baseScale_;                 // their 1 / D
+  std::vector<int> index_;                                // scratch: one column of W, packed
   std::vector<double> value_;
   // Per body (0: base, i + 1: link i), in world axes: rotation, centre of mass, joint motion, and the
   // composite (subtree) inertia about the world origin as mass, first moment and rotational part.

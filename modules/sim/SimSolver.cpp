@@ -122,20 +122,9 @@ bool SimSolver::convertRobotContact(btPersistentManifold* manifold, const btCont
 }
 
 void SimSolver::buildBasis(RobotSide& robot) {
-  btMultiBody* mb = robot.body;
-  const int ndof = 6 + mb->getNumDofs();
-  basis_.assign(static_cast<std::size_t>(12 * ndof), 0.0);
-  const btVector3 centre =
-      robot.link < 0 ? mb->getBasePos() : mb->getLink(robot.link).m_cachedWorldTransform.getOrigin();
-  const btVector3 zero(0, 0, 0);
-  for (int k = 0; k < 6; ++k) {
-    btVector3 axis(0, 0, 0);
-    axis[k % 3] = 1.0;
-    double* jac = &basis_[static_cast<std::size_t>(k * ndof)];
-    mb->fillConstraintJacobianMultiDof(robot.link, centre, k < 3 ? axis : zero, k < 3 ? zero : axis, jac,
-                                       m_data.scratch_r, m_data.scratch_v, m_data.scratch_m);
-    robot.mass->solve(jac, &basis_[static_cast<std::size_t>((6 + k) * ndof)]);
-  }
+  const int ndof = 6 + robot.body->getNumDofs();
+  basis_.resize(static_cast<std::size_t>(12 * ndof));
+  robot.mass->wrenchBasis(robot.link, basis_.data(), basis_.data() + 6 * ndof);
   robot.basis = basis_.data();
 }
 

@@ -23,6 +23,9 @@ Eigen::VectorXd bulletResponse(btMultiBody& mb, const Eigen::VectorXd& force) {
 }
 
 void refreshBullet(btMultiBody& mb) {
+  btAlignedObjectArray<btQuaternion> q;
+  btAlignedObjectArray<btVector3> o;
+  mb.forwardKinematics(q, o);  // the links' world transforms, as the solver sees them
   btAlignedObjectArray<btScalar> r;
   btAlignedObjectArray<btVector3> v;
   btAlignedObjectArray<btMatrix3x3> m;
@@ -52,6 +55,26 @@ TEST(MassMatrix, AnswersAsBulletsArticulatedBodyPassDoesInAnyPose) {
     EXPECT_LT((mass.matrix() - mass.matrix().transpose()).cwiseAbs().maxCoeff(), 1e-12);
     const Eigen::MatrixXd identity = mass.inverse() * mass.matrix();
     EXPECT_LT((identity - Eigen::MatrixXd::Identity(mass.size(), mass.size())).cwiseAbs().maxCoeff(), 1e-9);
+    // A unit torque and a unit force on a link, as Bullet's Jacobian of the matching constraint row.
+    for (int link : {-1, 3, mb.getNumLinks() - 1}) {
+      Eigen::MatrixXd jac(mass.size(), 6), response(mass.size(), 6);
+      mass.wrenchBasis(link, jac.data(), response.data());
+      const btVector3 centre =
+          link < 0 ? mb.getBasePos() : mb.getLink(link).m_cachedWorldTransform.getOrigin();
+      for (int k = 0; k < 6; ++k) {
+        btVector3 axis(0, 0, 0), zero(0, 0, 0);
+        axis[k % 3] = 1.0;
+        Eigen::VectorXd expected(mass.size());
+        btAlignedObjectArray<btScalar> r;
+        btAlignedObjectArray<btVector3> v;
+        btAlignedObjectArray<btMatrix3x3> m;
+        mb.fillConstraintJacobianMultiDof(link, centre, k < 3 ? axis : zero, k < 3 ? zero : axis,
+                                          expected.data(), r, v, m);
+        EXPECT_LT((jac.col(k) - expected).cwiseAbs().maxCoeff(), 1e-12) << "link " << link << " row " << k;
+        EXPECT_LT((response.col(k) - bulletResponse(mb, expected)).cwiseAbs().maxCoeff(),
+                  1e-8 * (1.0 + response.col(k).cwiseAbs().maxCoeff()));
+      }
+    }
     for (int trial = 0; trial < 8; ++trial) {
       Eigen::VectorXd f(mass.size());
       for (int k = 0; k < f.size(); ++k)
