@@ -72,6 +72,13 @@ MassMatrix::MassMatrix(const btMultiBody& body) : body_(body) {
   mass_.resize(static_cast<std::size_t>(bodies));
   moment_.resize(static_cast<std::size_t>(bodies));
   rotational_.resize(static_cast<std::size_t>(bodies));
+  ownMass_.resize(static_cast<std::size_t>(bodies));
+  ownMoment_.resize(static_cast<std::size_t>(bodies));
+  ownRotational_.resize(static_cast<std::size_t>(bodies));
+  velocity_.resize(static_cast<std::size_t>(bodies));
+  bias_.resize(static_cast<std::size_t>(bodies));
+  force_.resize(static_cast<std::size_t>(bodies));
+  generalized_.setZero(n);
 }
 
 void MassMatrix::update() {
@@ -86,6 +93,9 @@ void MassMatrix::update() {
     moment_[b] = mass * c;
     rotational_[b] = R * inertia.asDiagonal() * R.transpose() +
                      mass * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
+    ownMass_[b] = mass;
+    ownMoment_[b] = moment_[b];
+    ownRotational_[b] = rotational_[b];
   };
   rotation_[0] = eig(btMatrix3x3(mb.getWorldToBaseRot().inverse()));
   com_[0] = eig(mb.getBasePos());
@@ -250,6 +260,64 @@ void MassMatrix::wrenchBasis(int link, double* jac, double* response) const {
     out.setZero();
     forEachDof([&](int d) { out.noalias() += inverse_.col(d) * row[d]; });
   }
+}
+
+void MassMatrix::freeMotion(double dt, double* du) const {
+  using Vec6 = Eigen::Matrix<double, 6, 1>;
+  const btMultiBody& mb = body_;
+  const double* u = mb.getVelocityVector();
+  const int links = mb.getNumLinks();
+  // Spatial vectors in Plücker coordinates about the world origin: motion [w; v], force [n; f].
+  const auto motionCross = [](const Vec6& a, const Vec6& b) {
+    Vec6 r;
+    r << a.head<3>().cross(b.head<3>()), a.head<3>().cross(b.tail<3>()) + a.tail<3>().cross(b.head<3>());
+    return r;
+  };
+  const auto forceCross = [](const Vec6& v, const Vec6& h) {
+    Vec6 r;
+    r << v.head<3>().cross(h.head<3>()) + v.tail<3>().cross(h.tail<3>()), v.head<3>().cross(h.tail<3>());
+    return r;
+  };
+  const auto inertiaTimes = [this](std::size_t b, const Vec6& x) {
+    Vec6 r;
+    r << ownRotational_[b] * x.head<3>() + ownMoment_[b].cross(x.tail<3>()),
+        ownMass_[b] * x.tail<3>() - ownMoment_[b].cross(x.head<3>());
+    return r;
+  };
+  const auto external = [this](std::size_t b, const btVector3& force, const btVector3& torque) {
+    Vec6 w;
+    const Eigen::Vector3d f = eig(force);
+    w << eig(torque) + com_[b].cross(f), f;
+    return w;
+  };
+  // Velocities outwards (the base's: rotation about its centre of mass, which moves at v_c), with the
+  // accelerations the velocities alone cause: the base frame's axes are the world's, so only its
+  // centre moves (v_c x w); a joint's axis moves with its parent (v_parent x S).
+  const Eigen::Vector3d w(u[0], u[1], u[2]), vc(u[3], u[4], u[5]);
+  velocity_[0] << w, vc + com_[0].cross(w);
+  bias_[0] << Eigen::Vector3d::Zero(), vc.cross(w);
+  force_[0] = inertiaTimes(0, bias_[0]) + forceCross(velocity_[0], inertiaTimes(0, velocity_[0])) -
+              external(0, mb.getBaseForce(), mb.getBaseTorque());
+  for (int i = 0; i < links; ++i) {
+    const auto b = static_cast<std::size_t>(i + 1);
+    const auto p = static_cast<std::size_t>(mb.getLink(i).m_parent + 1);
+    const double qd = u[6 + mb.getLink(i).m_dofOffset];
+    velocity_[b] = velocity_[p] + motion_[b] * qd;
+    bias_[b] = bias_[p] + motionCross(velocity_[p], motion_[b]) * qd;
+    force_[b] = inertiaTimes(b, bias_[b]) + forceCross(velocity_[b], inertiaTimes(b, velocity_[b])) -
+                external(b, mb.getLinkForce(i), mb.getLinkTorque(i));
+  }
+  // Inwards: each joint carries its subtree; the generalized forces that hold it at zero acceleration.
+  for (int i = links - 1; i >= 0; --i) {
+    const auto b = static_cast<std::size_t>(i + 1);
+    force_[static_cast<std::size_t>(mb.getLink(i).m_parent + 1)] += force_[b];
+    generalized_[6 + mb.getLink(i).m_dofOffset] = motion_[b].dot(force_[b]);
+  }
+  const Vec6& total = force_[0];
+  generalized_.head<3>() =
+      total.head<3>() - com_[0].cross(total.tail<3>());  // torque about the base's centre
+  generalized_.segment<3>(3) = total.tail<3>();
+  Eigen::Map<Eigen::VectorXd>(du, size()).noalias() = -dt * (inverse_ * generalized_);
 }
 
 void MassMatrix::solveUnit(int a, int b, double* out) const {

@@ -42,6 +42,11 @@ class MassMatrix {
   // and the velocity changes they cause (response, 6 x size()). Any point force on the link is a
   // combination of these six.
   void wrenchBasis(int link, double* jac, double* response) const;
+  // The velocity change over dt from the forces and torques accumulated on the body (world frame, at
+  // the centres of mass) and its velocity-product terms (Coriolis, centrifugal, gyroscopic), with no
+  // joint torques and no damping: Bullet's articulated-body pass, from M^-1 and one recursive Newton-
+  // Euler pass instead. du has size() values.
+  void freeMotion(double dt, double* du) const;
 
  private:
   const btMultiBody& body_;
@@ -70,6 +75,11 @@ class MassMatrix {
   std::vector<double> mass_;
   std::vector<Eigen::Vector3d> moment_;
   std::vector<Eigen::Matrix3d> rotational_;
+  std::vector<double> ownMass_;  // each body's own inertia, before the subtree sums
+  std::vector<Eigen::Vector3d> ownMoment_;
+  std::vector<Eigen::Matrix3d> ownRotational_;
+  mutable std::vector<Eigen::Matrix<double, 6, 1>> velocity_, bias_, force_;  // freeMotion's scratch
+  mutable Eigen::VectorXd generalized_;
 };
 
 }  // namespace splkit

@@ -31,6 +31,9 @@ class SimSolver final : public btMultiBodyConstraintSolver {
   // The mass matrix must be current at every step while registered (SimRobot updates it before each).
   void addMassMatrix(const btMultiBody* body, const MassMatrix* mass);
   void removeMassMatrix(const btMultiBody* body);
+  const std::vector<std::pair<const btMultiBody*, const MassMatrix*>>& massMatrices() const {
+    return masses_;
+  }
 
  protected:
   void convertContacts(btPersistentManifold** manifolds, int count, const btContactSolverInfo& info) override;

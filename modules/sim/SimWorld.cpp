@@ -1,9 +1,12 @@
 #include "modules/sim/SimWorld.h"
 
+#include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 #include <btBulletDynamicsCommon.h>
 
+#include "modules/sim/MassMatrix.h"
 #include "modules/sim/SimSolver.h"
 
 #include <cmath>
@@ -12,12 +15,81 @@
 
 namespace splkit {
 
+#ifndef BT_USE_VIRTUAL_CLEARFORCES_AND_GRAVITY
+#error "DynamicsWorld expects Bullet to apply gravity in applyGravity() and clear forces in clearForces()"
+#endif
+
+namespace {
+
+// Bullet's multibody world, except that a robot with a mass matrix that touches nothing but static
+// bodies this step gets its free motion (gravity, pushes, velocity-product terms) from the matrix and a
+// Newton-Euler pass instead of Bullet's articulated-body pass (the same velocities to rounding, a test
+// checks; about a sixth of a step). A robot touching the ball or another robot keeps Bullet's pass,
+// whose caches Bullet's own contact rows need.
+class DynamicsWorld final : public btMultiBodyDynamicsWorld {
+ public:
+  DynamicsWorld(btDispatcher* dispatcher, btBroadphaseInterface* broadphase, SimSolver* solver,
+                btCollisionConfiguration* configuration)
+      : btMultiBodyDynamicsWorld(dispatcher, broadphase, solver, configuration), solver_(solver) {}
+
+  void solveExternalForces(btContactSolverInfo& info) override {
+    own_.clear();
+    for (const auto& [body, mass] : solver_->massMatrices()) {
+      auto* mb = const_cast<btMultiBody*>(body);
+      if (mb->getLinearDamping() == 0 && mb->getAngularDamping() == 0 && mb->getUseGyroTerm() &&
+          mb->getBaseCollider() != nullptr && !touchesMovable(mb)) {
+        own_.push_back({mb, mass, mb->getBaseCollider()->getActivationState()});
+      }
+    }
+    // Bullet skips the forces and the pass for sleeping bodies; these look asleep for the call.
+    for (const Own& o : own_)
+      o.body->getBaseCollider()->forceActivationState(ISLAND_SLEEPING);
+    btMultiBodyDynamicsWorld::solveExternalForces(info);
+    for (const Own& o : own_) {
+      o.body->getBaseCollider()->forceActivationState(o.state);
+      // Gravity is already among the body's forces (applyGravity, at the start of the step), and Bullet
+      // clears them at its end.
+      btMultiBody& mb = *o.body;
+      du_.resize(static_cast<std::size_t>(6 + mb.getNumDofs()));
+      o.mass->freeMotion(info.m_timeStep, du_.data());
+      mb.applyDeltaVeeMultiDof(du_.data(), 1.0);
+    }
+  }
+
+ private:
+  struct Own {
+    btMultiBody* body;
+    const MassMatrix* mass;
+    int state;
+  };
+  bool touchesMovable(const btMultiBody* mb) {
+    btDispatcher* d = getDispatcher();
+    for (int m = 0; m < d->getNumManifolds(); ++m) {
+      const btPersistentManifold* manifold = d->getManifoldByIndexInternal(m);
+      if (manifold->getNumContacts() == 0) continue;
+      const auto* a = btMultiBodyLinkCollider::upcast(manifold->getBody0());
+      const auto* b = btMultiBodyLinkCollider::upcast(manifold->getBody1());
+      const bool onA = a != nullptr && a->m_multiBody == mb, onB = b != nullptr && b->m_multiBody == mb;
+      if (!onA && !onB) continue;
+      const btCollisionObject* other = onA ? manifold->getBody1() : manifold->getBody0();
+      if (!other->isStaticObject() || btMultiBodyLinkCollider::upcast(other) != nullptr) return true;
+    }
+    return false;
+  }
+
+  SimSolver* solver_;
+  std::vector<Own> own_;
+  std::vector<double> du_;
+};
+
+}  // namespace
+
 struct SimWorld::Bullet {
   btDefaultCollisionConfiguration configuration;
   btCollisionDispatcher dispatcher{&configuration};
   btDbvtBroadphase broadphase;
   SimSolver solver;
-  btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &configuration};
+  DynamicsWorld world{&dispatcher, &broadphase, &solver, &configuration};
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btMotionState>> motionStates;
   std::vector<std::unique_ptr<btRigidBody>> bodies;

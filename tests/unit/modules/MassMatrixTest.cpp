@@ -125,3 +125,50 @@ TEST(MassMatrix, ServoRowsFromItMoveTheRobotAsBulletsOwnRowsDo) {
   EXPECT_NEAR(qf[static_cast<std::size_t>(Joint::HeadYaw)], 1.0, 0.01);
   EXPECT_LT((fast.torsoPose().translation() - reference.torsoPose().translation()).norm(), 1e-6);
 }
+
+TEST(MassMatrix, FreeMotionIsBulletsArticulatedBodyStep) {
+  // A tumbling robot with every joint moving, under gravity and a push: the velocity change of one step
+  // from M^-1 and the Newton-Euler pass against Bullet's articulated-body pass.
+  test::SimRig rig;
+  SimWorld world(rig.field);
+  SimRobot nao(world, rig.robot, {{-1.0, 0.0}, 0.0, "stand"});
+  btMultiBody& mb = nao.bullet();
+  MassMatrix mass(mb);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (int trial = 0; trial < 5; ++trial) {
+    mb.setWorldToBaseRot(
+        btQuaternion(btVector3(unit(rng), unit(rng), unit(rng)).normalized(), 3 * unit(rng)));
+    mb.setBasePos(btVector3(unit(rng), unit(rng), 0.3));
+    mb.setBaseVel(btVector3(unit(rng), unit(rng), unit(rng)));
+    mb.setBaseOmega(btVector3(3 * unit(rng), 3 * unit(rng), 3 * unit(rng)));
+    for (int i = 0; i < mb.getNumLinks(); ++i) {
+      mb.setJointPos(i, unit(rng));
+      mb.setJointVel(i, 4 * unit(rng));
+    }
+    auto forces = [&] {
+      mb.clearForcesAndTorques();
+      const btVector3 g(0, 0, -9.81);
+      mb.addBaseForce(g * mb.getBaseMass() + btVector3(unit(rng), 0, 0) * 20.0);
+      mb.addBaseTorque(btVector3(0, unit(rng), 0));
+      for (int i = 0; i < mb.getNumLinks(); ++i)
+        mb.addLinkForce(i, g * mb.getLinkMass(i));
+    };
+    std::mt19937 replay = rng;
+    forces();
+    mass.update();
+    Eigen::VectorXd du(mass.size());
+    mass.freeMotion(0.002, du.data());
+    const Eigen::VectorXd before = Eigen::Map<const Eigen::VectorXd>(mb.getVelocityVector(), mass.size());
+    rng = replay;
+    forces();
+    refreshBullet(mb);  // Bullet's pass, which also steps the velocities
+    const Eigen::VectorXd after = Eigen::Map<const Eigen::VectorXd>(mb.getVelocityVector(), mass.size());
+    EXPECT_LT((du - (after - before)).cwiseAbs().maxCoeff(), 1e-9 * (1.0 + du.cwiseAbs().maxCoeff()))
+        << "trial " << trial << "\n"
+        << du.transpose() << "\n"
+        << (after - before).transpose();
+    for (int i = 0; i < mb.getNumLinks(); ++i)
+      mb.setJointVel(i, 0.0);
+  }
+}
