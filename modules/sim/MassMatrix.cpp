@@ -35,7 +35,7 @@ MassMatrix::MassMatrix(const btMultiBody& body) : body_(body) {
   const int bodies = body.getNumLinks() + 1;
   const int n = 6 + body.getNumDofs();
   m_.setZero(n, n);
-  factor_.setZero(n, n);
+  diagonal_.assign(static_cast<std::size_t>(n), 0.0);
   parent_.assign(static_cast<std::size_t>(n), -1);
   for (int k = 1; k < 6; ++k)
     parent_[static_cast<std::size_t>(k)] = k - 1;
@@ -154,24 +154,33 @@ void MassMatrix::update() {
     m_.block(0, col, 6, 1) = onBase;
     m_.block(col, 0, 1, 6) = onBase.transpose();
   }
-  // L^T D L, eliminating from the leaves up: each dof only updates entries among its ancestors.
-  factor_ = m_;
-  Eigen::MatrixXd& h = factor_;
-  const auto up = [this](int k) { return parent_[static_cast<std::size_t>(k)]; };
-  for (int k = size() - 1; k >= 0; --k) {
-    if (!(h(k, k) > 0.0)) throw std::runtime_error("MassMatrix: M is not positive definite");
-    for (int i = up(k); i >= 0; i = up(i)) {
-      const double a = h(k, i) / h(k, k);
-      for (int j = i; j >= 0; j = up(j))
-        h(i, j) -= h(k, j) * a;
-      h(k, i) = a;
+  // L^T D L, eliminating from the leaves up: each dof only updates entries among its ancestors, so the
+  // factor lives in the packed ancestor rows (entry (i, p_t) at start_[i] + t - 1, p_1 the parent).
+  const int n = size();
+  for (int i = 0; i < n; ++i) {
+    diagonal_[static_cast<std::size_t>(i)] = m_(i, i);
+    for (int e = start_[static_cast<std::size_t>(i)]; e < start_[static_cast<std::size_t>(i) + 1]; ++e)
+      lower_[static_cast<std::size_t>(e)] = m_(i, ancestor_[static_cast<std::size_t>(e)]);
+  }
+  double* L = lower_.data();
+  for (int k = n - 1; k >= 0; --k) {
+    const double dk = diagonal_[static_cast<std::size_t>(k)];
+    if (!(dk > 0.0)) throw std::runtime_error("MassMatrix: M is not positive definite");
+    const int ek = start_[static_cast<std::size_t>(k)];
+    const int m = start_[static_cast<std::size_t>(k) + 1] - ek;
+    for (int t = 0; t < m; ++t) {
+      const int pt = ancestor_[static_cast<std::size_t>(ek + t)];
+      const double hkt = L[ek + t];
+      const double a = hkt / dk;
+      diagonal_[static_cast<std::size_t>(pt)] -= hkt * a;
+      double* row = L + start_[static_cast<std::size_t>(pt)];  // p_t's ancestors are p_{t+1}.. p_m
+      for (int u = t + 1; u < m; ++u)
+        row[u - t - 1] -= L[ek + u] * a;
+      L[ek + t] = a;
     }
   }
-  for (int i = 0; i < size(); ++i) {
-    inverseDiagonal_[static_cast<std::size_t>(i)] = 1.0 / h(i, i);
-    for (int e = start_[static_cast<std::size_t>(i)]; e < start_[static_cast<std::size_t>(i) + 1]; ++e)
-      lower_[static_cast<std::size_t>(e)] = h(i, ancestor_[static_cast<std::size_t>(e)]);
-  }
+  for (int i = 0; i < n; ++i)
+    inverseDiagonal_[static_cast<std::size_t>(i)] = 1.0 / diagonal_[static_cast<std::size_t>(i)];
   // W = L^-1 has L's pattern too. With i's ancestors p_1 (its parent) .. p_m (the root), and p_t at
   // place t - s - 1 among p_s's ancestors: W(i, p_t) = -sum_{s <= t} L(i, p_s) W(p_s, p_t), W(p, p) = 1.
   for (int i = 0; i < size(); ++i) {
@@ -189,7 +198,6 @@ void MassMatrix::update() {
   }
   // M^-1 = W D^-1 W^T: a rank-one term per dof k over k and its descendants (column k of W). The base's
   // six reach every dof: together they are one rank-6 product. The joints' terms are small blocks.
-  const int n = size();
   for (int k = 0; k < 6; ++k) {
     baseColumns_(k, k) = 1.0;
     for (const auto& [p, e] : descendants_[static_cast<std::size_t>(k)])

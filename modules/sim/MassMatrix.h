@@ -51,7 +51,6 @@ class MassMatrix {
  private:
   const btMultiBody& body_;
   Eigen::MatrixXd m_;
-  Eigen::MatrixXd factor_;      // L below the diagonal (unit diagonal implied), D on it
   std::vector<int> linkOfDof_;  // the link a joint dof moves (-1: base dofs)
   std::vector<int> parent_;     // each dof's parent dof in the tree (the base's six form a chain), -1
   // L by rows, packed for the sweeps: dof i's ancestors ancestor_[start_[i]..start_[i + 1]) and their
@@ -59,6 +58,7 @@ class MassMatrix {
   std::vector<int> start_;
   std::vector<int> ancestor_;
   std::vector<double> lower_;
+  std::vector<double> diagonal_;  // D
   std::vector<double> inverseDiagonal_;
   std::vector<double> unlower_;                                // L^-1 in the same packing
   std::vector<std::vector<std::pair<int, int>>> descendants_;  // per dof: (descendant, its packed entry)

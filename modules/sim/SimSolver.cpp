@@ -5,6 +5,7 @@
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 
@@ -167,16 +168,11 @@ void SimSolver::setupRow(btMultiBodySolverConstraint& row, const btVector3& norm
   if (robot.basis != nullptr) {
     // d . v(p) = ((p - c) x d) . omega + d . v(c): six weights on the basis rows.
     const btVector3 arm = (position - centre).cross(direction);
-    const double w[6] = {arm.x(), arm.y(), arm.z(), direction.x(), direction.y(), direction.z()};
-    for (int i = 0; i < ndof; ++i) {
-      double j = 0.0, r = 0.0;
-      for (int k = 0; k < 6; ++k) {
-        j += w[k] * robot.basis[k * ndof + i];
-        r += w[k] * robot.basis[(6 + k) * ndof + i];
-      }
-      jac[i] = j;
-      response[i] = r;
-    }
+    Eigen::Matrix<double, 6, 1> w;
+    w << arm.x(), arm.y(), arm.z(), direction.x(), direction.y(), direction.z();
+    using Basis = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 6>>;
+    Eigen::Map<Eigen::VectorXd>(jac, ndof).noalias() = Basis(robot.basis, ndof, 6) * w;
+    Eigen::Map<Eigen::VectorXd>(response, ndof).noalias() = Basis(robot.basis + 6 * ndof, ndof, 6) * w;
   } else {
     mb->fillContactJacobianMultiDof(robot.link, position, direction, jac, m_data.scratch_r, m_data.scratch_v,
                                     m_data.scratch_m);
