@@ -82,6 +82,38 @@ class DynamicsWorld final : public btMultiBodyDynamicsWorld {
   std::vector<double> du_;
 };
 
+// The narrow phase, except that a robot link whose bounding box is well clear of the ground plane skips
+// its test against the plane (a standing robot has some 25 links up in the air, each paired with the
+// plane's infinite box). Its contact points are dropped instead, as the test would have dropped them.
+void nearCallback(btBroadphasePair& pair, btCollisionDispatcher& dispatcher, const btDispatcherInfo& info) {
+  constexpr double kClearance = 0.05;  // m between the box (margins included) and the plane: no contact
+  const auto* a = static_cast<const btCollisionObject*>(pair.m_pProxy0->m_clientObject);
+  const auto* b = static_cast<const btCollisionObject*>(pair.m_pProxy1->m_clientObject);
+  const bool aPlane = a->getCollisionShape()->getShapeType() == STATIC_PLANE_PROXYTYPE;
+  const bool bPlane = b->getCollisionShape()->getShapeType() == STATIC_PLANE_PROXYTYPE;
+  if (aPlane != bPlane) {
+    const btCollisionObject* other = aPlane ? b : a;
+    const btCollisionObject* plane = aPlane ? a : b;
+    const auto* shape = static_cast<const btStaticPlaneShape*>(plane->getCollisionShape());
+    if (btMultiBodyLinkCollider::upcast(other) != nullptr && shape->getPlaneNormal() == btVector3(0, 0, 1) &&
+        plane->getWorldTransform().getBasis() == btMatrix3x3::getIdentity() &&
+        other->getBroadphaseHandle()->m_aabbMin.z() -
+                (plane->getWorldTransform().getOrigin().z() + shape->getPlaneConstant()) >
+            kClearance) {
+      if (pair.m_algorithm != nullptr) {
+        thread_local btManifoldArray
+            manifolds;  // kept: an allocation per pair and step showed in the profile
+        manifolds.resize(0);
+        pair.m_algorithm->getAllContactManifolds(manifolds);
+        for (int i = 0; i < manifolds.size(); ++i)
+          manifolds[i]->clearManifold();
+      }
+      return;
+    }
+  }
+  btCollisionDispatcher::defaultNearCallback(pair, dispatcher, info);
+}
+
 }  // namespace
 
 struct SimWorld::Bullet {
@@ -93,6 +125,8 @@ struct SimWorld::Bullet {
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btMotionState>> motionStates;
   std::vector<std::unique_ptr<btRigidBody>> bodies;
+
+  Bullet() { dispatcher.setNearCallback(nearCallback); }
 
   btRigidBody* addStatic(std::unique_ptr<btCollisionShape> shape, const btVector3& origin, double friction,
                          double restitution = 0.3) {
