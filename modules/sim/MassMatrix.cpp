@@ -235,11 +235,31 @@ void MassMatrix::solve(const double* force, double* out) const {
   }
 }
 
+namespace {
+
+// The generalized force of a wrench [moment about the world origin; force] on `link` of a tree whose
+// motion vectors (Plücker, about the origin) are `motion`, written into the dofs `visit` walks.
+template <typename Dofs>
+void wrenchForce(const Eigen::Vector3d& moment, const Eigen::Vector3d& force, const Eigen::Vector3d& base,
+                 const std::vector<Eigen::Matrix<double, 6, 1>>& motion, const std::vector<int>& linkOfDof,
+                 Dofs&& forEachDof, double* row) {
+  forEachDof([&](int d) {
+    if (d < 3) {
+      row[d] = (moment - base.cross(force))[d];  // torque about the base's centre of mass
+    } else if (d < 6) {
+      row[d] = force[d - 3];
+    } else {
+      const auto& s = motion[static_cast<std::size_t>(linkOfDof[static_cast<std::size_t>(d)] + 1)];
+      row[d] = s.head<3>().dot(moment) + s.tail<3>().dot(force);
+    }
+  });
+}
+
+}  // namespace
+
 void MassMatrix::wrenchBasis(int link, double* jac, double* response) const {
   const int n = size();
-  const auto b = static_cast<std::size_t>(link + 1);
-  const Eigen::Vector3d& c = com_[b];
-  const Eigen::Vector3d& base = com_[0];
+  const Eigen::Vector3d& c = com_[static_cast<std::size_t>(link + 1)];
   // The dofs a force on this link reaches: its own joint and its ancestors (the base's six included).
   const int own = link < 0 ? 5 : 6 + body_.getLink(link).m_dofOffset;
   const auto forEachDof = [&](auto&& visit) {
@@ -249,25 +269,30 @@ void MassMatrix::wrenchBasis(int link, double* jac, double* response) const {
   };
   std::fill(jac, jac + 6 * n, 0.0);
   for (int k = 0; k < 6; ++k) {
-    // The wrench in Plücker coordinates about the world origin: [moment; force].
     const Eigen::Vector3d e = Eigen::Vector3d::Unit(k % 3);
     const Eigen::Vector3d f = k < 3 ? Eigen::Vector3d::Zero() : e;
-    const Eigen::Vector3d moment = k < 3 ? e : c.cross(e);
     double* row = jac + k * n;
-    forEachDof([&](int d) {
-      if (d < 3) {
-        row[d] = (moment - base.cross(f))[d];  // torque about the base's centre of mass
-      } else if (d < 6) {
-        row[d] = f[d - 3];
-      } else {
-        const auto& s = motion_[static_cast<std::size_t>(linkOfDof_[static_cast<std::size_t>(d)] + 1)];
-        row[d] = s.head<3>().dot(moment) + s.tail<3>().dot(f);
-      }
-    });
+    wrenchForce(k < 3 ? e : c.cross(e), f, com_[0], motion_, linkOfDof_, forEachDof, row);
     Eigen::Map<Eigen::VectorXd> out(response + k * n, n);
     out.setZero();
     forEachDof([&](int d) { out.noalias() += inverse_.col(d) * row[d]; });
   }
+}
+
+void MassMatrix::pointForce(int link, const Eigen::Vector3d& point, const Eigen::Vector3d& direction,
+                            double* jac, double* response) const {
+  const int n = size();
+  const int own = link < 0 ? 5 : 6 + body_.getLink(link).m_dofOffset;
+  const auto forEachDof = [&](auto&& visit) {
+    visit(own);
+    for (int e = start_[static_cast<std::size_t>(own)]; e < start_[static_cast<std::size_t>(own) + 1]; ++e)
+      visit(ancestor_[static_cast<std::size_t>(e)]);
+  };
+  std::fill(jac, jac + n, 0.0);
+  wrenchForce(point.cross(direction), direction, com_[0], motion_, linkOfDof_, forEachDof, jac);
+  Eigen::Map<Eigen::VectorXd> out(response, n);
+  out.setZero();
+  forEachDof([&](int d) { out.noalias() += inverse_.col(d) * jac[d]; });
 }
 
 void MassMatrix::freeMotion(double dt, double* du) const {

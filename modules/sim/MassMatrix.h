@@ -42,6 +42,9 @@ class MassMatrix {
   // and the velocity changes they cause (response, 6 x size()). Any point force on the link is a
   // combination of these six.
   void wrenchBasis(int link, double* jac, double* response) const;
+  // The same for one force of unit size along `direction` at the world point `point` on `link`.
+  void pointForce(int link, const Eigen::Vector3d& point, const Eigen::Vector3d& direction, double* jac,
+                  double* response) const;
   // The velocity change over dt from the forces and torques accumulated on the body (world frame, at
   // the centres of mass) and its velocity-product terms (Coriolis, centrifugal, gyroscopic), with no
   // joint torques and no damping: Bullet's articulated-body pass, from M^-1 and one recursive Newton-

@@ -174,9 +174,10 @@ void SimSolver::setupRow(btMultiBodySolverConstraint& row, const btVector3& norm
     Eigen::Map<Eigen::VectorXd>(jac, ndof).noalias() = Basis(robot.basis, ndof, 6) * w;
     Eigen::Map<Eigen::VectorXd>(response, ndof).noalias() = Basis(robot.basis + 6 * ndof, ndof, 6) * w;
   } else {
-    mb->fillContactJacobianMultiDof(robot.link, position, direction, jac, m_data.scratch_r, m_data.scratch_v,
-                                    m_data.scratch_m);
-    robot.mass->solve(jac, response);
+    // Not Bullet's fillContactJacobianMultiDof: it reads caches of Bullet's articulated-body pass,
+    // which robots that touch only static bodies skip (see SimWorld).
+    robot.mass->pointForce(robot.link, {position.x(), position.y(), position.z()},
+                           {direction.x(), direction.y(), direction.z()}, jac, response);
   }
   double denominator = 0.0, relativeVelocity = 0.0;
   const double* v = mb->getVelocityVector();
@@ -309,7 +310,7 @@ double SimSolver::resolveCone(const btMultiBodySolverConstraint& a, const Sparse
   const double sumA = a.m_appliedImpulse + deltaA, sumB = b.m_appliedImpulse + deltaB;
   if (sumA * sumA + sumB * sumB >= a.m_lowerLimit * b.m_lowerLimit) {
     double clipA, clipB;
-    const double r = std::hypot(sumA, sumB);
+    const double r = std::sqrt(sumA * sumA + sumB * sumB);  // no overflow to guard against here
     if (a.m_lowerLimit == b.m_lowerLimit && r > 0.0) {
       // Equal limits (one contact's two directions): the cone is a circle, and Bullet's
       // |limit sin(atan2(A, B))|, |limit cos(...)| are |limit A / r|, |limit B / r|.

@@ -64,3 +64,23 @@ TEST(SimSolver, AFallingRobotLandsAsWithBulletsOwnRows) {
   for (std::size_t j = 0; j < kJointCount; ++j)
     EXPECT_NEAR(qf[j], qr[j], 1e-3) << "joint " << j;
 }
+
+TEST(SimSolver, ABallRollingIntoTheFeetMeetsTheSameRobotEitherWay) {
+  // The ball's contacts with the robot stay Bullet's rows (and the robot Bullet's articulated-body pass
+  // while it touches the ball), mixed in one iteration with the robot's own ground and servo rows.
+  Twins t(1.0f, 0.0);
+  t.command(t.rig.hold("stand", 1.0f));
+  t.advanceTo(0.2);
+  const Eigen::Vector2d from(-0.5, 0.55), velocity(-1.2, 0.0);  // towards the robot at (-1.0, 0.5)
+  t.fastWorld.rollBall(from, velocity);
+  t.referenceWorld.rollBall(from, velocity);
+  t.advanceTo(1.5);
+  const BallState fb = t.fastWorld.ball(), rb = t.referenceWorld.ball();
+  EXPECT_GT(fb.position.x(), -0.95);  // stopped or turned back by the feet, not through them
+  // Not to rounding here: the robot's touchdown is discontinuous (in Bullet's own rows alone, joint
+  // velocities changed by 1e-15 change one step's velocities by 0.15 rad/s), so the two runs part at
+  // the first contact; measured 1.1 mm for the ball and 0.15 mm for the torso after 1.5 s.
+  EXPECT_LT((fb.position - rb.position).norm(), 5e-3);
+  EXPECT_LT((t.fast->torsoPose().translation() - t.reference->torsoPose().translation()).norm(), 1e-3);
+  EXPECT_FALSE(t.fast->fallen());
+}
