@@ -12,7 +12,7 @@
 //
 // The iterations are Bullet's too (same order, same clamping, the same implicit friction cone), except
 // that a row between one such robot and a static body reads the robot's velocity change only where its
-// Jacobian is non-zero (one entry for a servo, about a dozen for a contact, of 31) and skips the static
+// Jacobian is non-zero (one entry for a servo, about a dozen for a contact, of 30) and skips the static
 // side, whose velocity never changes. Bullet also adds every impulse to the multibody's pending velocity
 // change as it iterates; for these rows that happens once, with each row's final impulse, at the end.
 
