@@ -36,12 +36,12 @@ MassMatrix::MassMatrix(const btMultiBody& body) : body_(body) {
   const int n = 6 + body.getNumDofs();
   m_.setZero(n, n);
   diagonal_.assign(static_cast<std::size_t>(n), 0.0);
-  parent_.assign(static_cast<std::size_t>(n), -1);
+  std::vector<int> parent(static_cast<std::size_t>(n), -1);  // each dof's parent dof
   for (int k = 1; k < 6; ++k)
-    parent_[static_cast<std::size_t>(k)] = k - 1;
+    parent[static_cast<std::size_t>(k)] = k - 1;
   for (int i = 0; i < body.getNumLinks(); ++i) {
     const int p = body.getLink(i).m_parent;
-    parent_[static_cast<std::size_t>(6 + body.getLink(i).m_dofOffset)] =
+    parent[static_cast<std::size_t>(6 + body.getLink(i).m_dofOffset)] =
         p < 0 ? 5 : 6 + body.getLink(p).m_dofOffset;
   }
   linkOfDof_.assign(static_cast<std::size_t>(n), -1);
@@ -49,7 +49,7 @@ MassMatrix::MassMatrix(const btMultiBody& body) : body_(body) {
     linkOfDof_[static_cast<std::size_t>(6 + body.getLink(i).m_dofOffset)] = i;
   start_.assign(1, 0);
   for (int i = 0; i < n; ++i) {
-    for (int j = parent_[static_cast<std::size_t>(i)]; j >= 0; j = parent_[static_cast<std::size_t>(j)])
+    for (int j = parent[static_cast<std::size_t>(i)]; j >= 0; j = parent[static_cast<std::size_t>(j)])
       ancestor_.push_back(j);
     start_.push_back(static_cast<int>(ancestor_.size()));
   }
@@ -226,62 +226,14 @@ void MassMatrix::update() {
 }
 
 void MassMatrix::solve(const double* force, double* out) const {
-  const Eigen::Map<const Eigen::VectorXd> f(force, size());
-  if (out == force) {
-    const Eigen::VectorXd copy = f;
-    Eigen::Map<Eigen::VectorXd>(out, size()).noalias() = inverse_ * copy;
-  } else {
-    Eigen::Map<Eigen::VectorXd>(out, size()).noalias() = inverse_ * f;
-  }
+  Eigen::Map<Eigen::VectorXd>(out, size()).noalias() =
+      inverse_ * Eigen::Map<const Eigen::VectorXd>(force, size());
 }
 
-namespace {
-
-// The generalized force of a wrench [moment about the world origin; force] on `link` of a tree whose
-// motion vectors (Plücker, about the origin) are `motion`, written into the dofs `visit` walks.
-template <typename Dofs>
-void wrenchForce(const Eigen::Vector3d& moment, const Eigen::Vector3d& force, const Eigen::Vector3d& base,
-                 const std::vector<Eigen::Matrix<double, 6, 1>>& motion, const std::vector<int>& linkOfDof,
-                 Dofs&& forEachDof, double* row) {
-  forEachDof([&](int d) {
-    if (d < 3) {
-      row[d] = (moment - base.cross(force))[d];  // torque about the base's centre of mass
-    } else if (d < 6) {
-      row[d] = force[d - 3];
-    } else {
-      const auto& s = motion[static_cast<std::size_t>(linkOfDof[static_cast<std::size_t>(d)] + 1)];
-      row[d] = s.head<3>().dot(moment) + s.tail<3>().dot(force);
-    }
-  });
-}
-
-}  // namespace
-
-void MassMatrix::wrenchBasis(int link, double* jac, double* response) const {
+void MassMatrix::wrench(int link, const Eigen::Vector3d& moment, const Eigen::Vector3d& force, double* jac,
+                        double* response) const {
   const int n = size();
-  const Eigen::Vector3d& c = com_[static_cast<std::size_t>(link + 1)];
-  // The dofs a force on this link reaches: its own joint and its ancestors (the base's six included).
-  const int own = link < 0 ? 5 : 6 + body_.getLink(link).m_dofOffset;
-  const auto forEachDof = [&](auto&& visit) {
-    visit(own);
-    for (int e = start_[static_cast<std::size_t>(own)]; e < start_[static_cast<std::size_t>(own) + 1]; ++e)
-      visit(ancestor_[static_cast<std::size_t>(e)]);
-  };
-  std::fill(jac, jac + 6 * n, 0.0);
-  for (int k = 0; k < 6; ++k) {
-    const Eigen::Vector3d e = Eigen::Vector3d::Unit(k % 3);
-    const Eigen::Vector3d f = k < 3 ? Eigen::Vector3d::Zero() : e;
-    double* row = jac + k * n;
-    wrenchForce(k < 3 ? e : c.cross(e), f, com_[0], motion_, linkOfDof_, forEachDof, row);
-    Eigen::Map<Eigen::VectorXd> out(response + k * n, n);
-    out.setZero();
-    forEachDof([&](int d) { out.noalias() += inverse_.col(d) * row[d]; });
-  }
-}
-
-void MassMatrix::pointForce(int link, const Eigen::Vector3d& point, const Eigen::Vector3d& direction,
-                            double* jac, double* response) const {
-  const int n = size();
+  // The dofs a wrench on this link reaches: its own joint and its ancestors (the base's six included).
   const int own = link < 0 ? 5 : 6 + body_.getLink(link).m_dofOffset;
   const auto forEachDof = [&](auto&& visit) {
     visit(own);
@@ -289,10 +241,37 @@ void MassMatrix::pointForce(int link, const Eigen::Vector3d& point, const Eigen:
       visit(ancestor_[static_cast<std::size_t>(e)]);
   };
   std::fill(jac, jac + n, 0.0);
-  wrenchForce(point.cross(direction), direction, com_[0], motion_, linkOfDof_, forEachDof, jac);
+  forEachDof([&](int d) {
+    if (d < 3) {
+      jac[d] = (moment - com_[0].cross(force))[d];  // torque about the base's centre of mass
+    } else if (d < 6) {
+      jac[d] = force[d - 3];
+    } else {
+      const auto& s = motion_[static_cast<std::size_t>(linkOfDof_[static_cast<std::size_t>(d)] + 1)];
+      jac[d] = s.head<3>().dot(moment) + s.tail<3>().dot(force);
+    }
+  });
   Eigen::Map<Eigen::VectorXd> out(response, n);
   out.setZero();
   forEachDof([&](int d) { out.noalias() += inverse_.col(d) * jac[d]; });
+}
+
+void MassMatrix::wrenchBasis(int link, double* jac, double* response) const {
+  const int n = size();
+  const Eigen::Vector3d& c = centreOfMass(link);
+  for (int k = 0; k < 6; ++k) {
+    const Eigen::Vector3d e = Eigen::Vector3d::Unit(k % 3);
+    if (k < 3) {
+      wrench(link, e, Eigen::Vector3d::Zero(), jac + k * n, response + k * n);  // a pure torque
+    } else {
+      wrench(link, c.cross(e), e, jac + k * n, response + k * n);  // a force at the centre of mass
+    }
+  }
+}
+
+void MassMatrix::pointForce(int link, const Eigen::Vector3d& point, const Eigen::Vector3d& direction,
+                            double* jac, double* response) const {
+  wrench(link, point.cross(direction), direction, jac, response);
 }
 
 void MassMatrix::freeMotion(double dt, double* du) const {

@@ -32,8 +32,7 @@ class MassMatrix {
   const Eigen::MatrixXd& matrix() const { return m_; }
   const Eigen::MatrixXd& inverse() const { return inverse_; }
 
-  // out = M^-1 force, both of size(): the velocity change a generalized impulse causes. force and out
-  // may be the same array.
+  // out = M^-1 force, both of size() (distinct arrays): the velocity change a generalized impulse causes.
   void solve(const double* force, double* out) const;
   // out = M^-1 (e_a - e_b), the response to a unit impulse on dof a against dof b (b < 0: none).
   void solveUnit(int a, int b, double* out) const;
@@ -50,14 +49,21 @@ class MassMatrix {
   // joint torques and no damping: Bullet's articulated-body pass, from M^-1 and one recursive Newton-
   // Euler pass instead. du has size() values.
   void freeMotion(double dt, double* du) const;
+  // The world centre of mass of `link` (-1: the base) as of the last update: the point wrenchBasis's
+  // forces act at.
+  const Eigen::Vector3d& centreOfMass(int link) const { return com_[static_cast<std::size_t>(link + 1)]; }
 
  private:
+  // The generalized force of the wrench [moment about the world origin; force] on `link` (jac, size()
+  // values) and the velocity change it causes (response).
+  void wrench(int link, const Eigen::Vector3d& moment, const Eigen::Vector3d& force, double* jac,
+              double* response) const;
+
   const btMultiBody& body_;
   Eigen::MatrixXd m_;
   std::vector<int> linkOfDof_;  // the link a joint dof moves (-1: base dofs)
-  std::vector<int> parent_;     // each dof's parent dof in the tree (the base's six form a chain), -1
-  // L by rows, packed for the sweeps: dof i's ancestors ancestor_[start_[i]..start_[i + 1]) and their
-  // entries lower_[...], and 1 / D.
+  // L by rows, packed: dof i's ancestors (parent first; the base's six form a chain)
+  // ancestor_[start_[i]..start_[i + 1]) and their entries lower_[...], and 1 / D.
   std::vector<int> start_;
   std::vector<int> ancestor_;
   std::vector<double> lower_;

@@ -150,8 +150,8 @@ void SimSolver::setupRow(btMultiBodySolverConstraint& row, const btVector3& norm
 
   // Robot side: Jacobian along the normal as seen from it (+normal on A, -normal on B).
   const btVector3& position = robot.isA ? cp.getPositionWorldOnA() : cp.getPositionWorldOnB();
-  const btVector3 centre =
-      robot.link < 0 ? mb->getBasePos() : mb->getLink(robot.link).m_cachedWorldTransform.getOrigin();
+  const Eigen::Vector3d& com = robot.mass->centreOfMass(robot.link);  // the basis's reference point
+  const btVector3 centre(com.x(), com.y(), com.z());
   const btVector3 torqueAxis = (position - centre).cross(normal);
   int velocities = mb->getCompanionId();
   if (velocities < 0) {
@@ -190,26 +190,13 @@ void SimSolver::setupRow(btMultiBodySolverConstraint& row, const btVector3& norm
   const btSolverBody& other = m_tmpSolverBodyPool[robot.otherId];
   const btVector3& otherPosition = robot.isA ? cp.getPositionWorldOnB() : cp.getPositionWorldOnA();
   const btVector3 otherTorqueAxis = (otherPosition - other.getWorldTransform().getOrigin()).cross(normal);
-  const btVector3 zero(0, 0, 0);
-  if (robot.isA) {
-    row.m_deltaVelAindex = velocities;
-    row.m_jacAindex = jacobian;
-    row.m_relpos1CrossNormal = torqueAxis;
-    row.m_contactNormal1 = normal;
-    row.m_angularComponentA = zero;
-    row.m_relpos2CrossNormal = -otherTorqueAxis;
-    row.m_contactNormal2 = -normal;
-    row.m_angularComponentB = zero;
-  } else {
-    row.m_deltaVelBindex = velocities;
-    row.m_jacBindex = jacobian;
-    row.m_relpos1CrossNormal = otherTorqueAxis;
-    row.m_contactNormal1 = normal;
-    row.m_angularComponentA = zero;
-    row.m_relpos2CrossNormal = -torqueAxis;
-    row.m_contactNormal2 = -normal;
-    row.m_angularComponentB = zero;
-  }
+  (robot.isA ? row.m_deltaVelAindex : row.m_deltaVelBindex) = velocities;
+  (robot.isA ? row.m_jacAindex : row.m_jacBindex) = jacobian;
+  row.m_relpos1CrossNormal = robot.isA ? torqueAxis : otherTorqueAxis;
+  row.m_relpos2CrossNormal = -(robot.isA ? otherTorqueAxis : torqueAxis);
+  row.m_contactNormal1 = normal;
+  row.m_contactNormal2 = -normal;
+  row.m_angularComponentA = row.m_angularComponentB = btVector3(0, 0, 0);
 
   const double d = denominator + cfm;
   row.m_jacDiagABInv = d > SIMD_EPSILON ? info.m_sor / d : 0.0;

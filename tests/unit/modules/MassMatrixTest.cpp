@@ -32,14 +32,20 @@ void refreshBullet(btMultiBody& mb) {
   mb.computeAccelerationsArticulatedBodyAlgorithmMultiDof(0.002, r, v, m, false, false, false);
 }
 
+// One NAO in a world, with the mass matrix of its multibody.
+struct Nao {
+  test::SimRig rig;
+  SimWorld world{rig.field};
+  SimRobot robot{world, rig.robot, {{-1.0, 0.0}, 0.0, "stand"}};
+  MassMatrix mass{robot.bullet()};
+};
+
 }  // namespace
 
 TEST(MassMatrix, AnswersAsBulletsArticulatedBodyPassDoesInAnyPose) {
-  test::SimRig rig;
-  SimWorld world(rig.field);
-  SimRobot nao(world, rig.robot, {{-1.0, 0.0}, 0.0, "stand"});
-  btMultiBody& mb = nao.bullet();
-  MassMatrix mass(mb);
+  Nao nao;
+  btMultiBody& mb = nao.robot.bullet();
+  MassMatrix& mass = nao.mass;
   ASSERT_EQ(mass.size(), 6 + mb.getNumDofs());
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
@@ -129,11 +135,9 @@ TEST(MassMatrix, ServoRowsFromItMoveTheRobotAsBulletsOwnRowsDo) {
 TEST(MassMatrix, FreeMotionIsBulletsArticulatedBodyStep) {
   // A tumbling robot with every joint moving, under gravity and a push: the velocity change of one step
   // from M^-1 and the Newton-Euler pass against Bullet's articulated-body pass.
-  test::SimRig rig;
-  SimWorld world(rig.field);
-  SimRobot nao(world, rig.robot, {{-1.0, 0.0}, 0.0, "stand"});
-  btMultiBody& mb = nao.bullet();
-  MassMatrix mass(mb);
+  Nao nao;
+  btMultiBody& mb = nao.robot.bullet();
+  MassMatrix& mass = nao.mass;
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   for (int trial = 0; trial < 5; ++trial) {
