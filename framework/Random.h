@@ -19,17 +19,28 @@ class Random {
   // Uniform in [0, 1).
   double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
-  // Standard normal (Box-Muller; the second value is dropped to keep the state simple).
+  // Standard normal (Box-Muller). Each pair of uniforms gives two independent values; the second is
+  // kept for the next call (the logarithm and the cosine were a tenth of a kinematic run).
   double normal() {
+    if (spare_) {
+      spare_ = false;
+      return spareValue_;
+    }
     double u1 = uniform();
     if (u1 < 1e-300) u1 = 1e-300;
     const double u2 = uniform();
-    return std::sqrt(-2.0 * std::log(u1)) * std::cos(6.283185307179586 * u2);
+    const double r = std::sqrt(-2.0 * std::log(u1));
+    const double angle = 6.283185307179586 * u2;
+    spareValue_ = r * std::sin(angle);
+    spare_ = true;
+    return r * std::cos(angle);
   }
   double normal(double mean, double sigma) { return mean + sigma * normal(); }
 
  private:
   std::uint64_t state_;
+  bool spare_ = false;
+  double spareValue_ = 0.0;
 };
 
 }  // namespace splkit

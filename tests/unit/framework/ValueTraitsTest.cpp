@@ -58,6 +58,23 @@ TEST(Hasher, ByteStreamsOfDifferentLengthDiffer) {
   EXPECT_EQ(toHex(0x1234abcdULL), "000000001234abcd");
 }
 
+TEST(Hasher, WordOrderAndLanePositionsMatter) {
+  // Words go to four lanes round-robin: swapping neighbours (different lanes) and swapping words four
+  // apart (the same lane) must both change the digest, as must a word moved to the end.
+  auto digest = [](std::initializer_list<std::uint64_t> words) {
+    Hasher h;
+    for (std::uint64_t w : words)
+      h.u64(w);
+    return h.digest();
+  };
+  const std::uint64_t base = digest({1, 2, 3, 4, 5, 6, 7, 8});
+  EXPECT_NE(base, digest({2, 1, 3, 4, 5, 6, 7, 8}));
+  EXPECT_NE(base, digest({5, 2, 3, 4, 1, 6, 7, 8}));
+  EXPECT_NE(base, digest({1, 2, 3, 4, 5, 6, 7, 8, 0}));
+  EXPECT_NE(digest({}), digest({0}));
+  EXPECT_EQ(base, digest({1, 2, 3, 4, 5, 6, 7, 8}));
+}
+
 TEST(LatencyHistogram, PercentilesAreWithinABucketOfTheTruth) {
   LatencyHistogram h;
   for (int i = 1; i <= 1000; ++i)
@@ -87,4 +104,17 @@ TEST(Random, SameSeedSameSequenceAndSaneMoments) {
   }
   EXPECT_NEAR(sum / n, 0.0, 0.02);
   EXPECT_NEAR(sq / n, 1.0, 0.02);
+}
+
+TEST(Random, NormalPairsAreUncorrelated) {
+  // normal() hands out both values of each Box-Muller pair: consecutive values must not be correlated.
+  Random r(3);
+  double product = 0;
+  const int n = 100000;
+  for (int i = 0; i < n; ++i)
+    product += r.normal() * r.normal();
+  EXPECT_NEAR(product / n, 0.0, 0.02);
+  Random a(5), b(5);
+  for (int i = 0; i < 7; ++i)
+    EXPECT_EQ(a.normal(), b.normal());
 }
