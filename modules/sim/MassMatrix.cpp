@@ -1,5 +1,7 @@
 #include "modules/sim/MassMatrix.h"
 
+#include "modules/sim/Kernels.h"
+
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 
 #include <Eigen/Geometry>
@@ -204,18 +206,15 @@ void MassMatrix::update() {
       baseColumns_(p, k) = unlower_[static_cast<std::size_t>(e)];
     baseScale_(k) = inverseDiagonal_[static_cast<std::size_t>(k)];
   }
-  // Column j of the rank-6 term is the six columns of W weighted by D^-1 W(j, :). Written out: Eigen's
-  // general product packs and zero-fills for a 30 x 6 x 30 product, which cost three times the arithmetic.
+  // Column j of the rank-6 term is the six columns of W weighted by D^-1 W(j, :) (Eigen's general
+  // product packed and zero-filled for this 30 x 6 x 30 product, which cost three times the arithmetic).
   const double* w = baseColumns_.data();  // column-major, n x 6
   double* inv = inverse_.data();          // column-major, symmetric
   for (int j = 0; j < n; ++j) {
     double c[6];
     for (int k = 0; k < 6; ++k)
       c[k] = w[k * n + j] * baseScale_(k);
-    double* col = inv + static_cast<std::ptrdiff_t>(j) * n;
-    for (int i = 0; i < n; ++i)
-      col[i] = c[0] * w[i] + c[1] * w[n + i] + c[2] * w[2 * n + i] + c[3] * w[3 * n + i] +
-               c[4] * w[4 * n + i] + c[5] * w[5 * n + i];
+    combineSix(n, w, c, inv + static_cast<std::ptrdiff_t>(j) * n);
   }
   for (int k = 6; k < n; ++k) {
     const auto& column = descendants_[static_cast<std::size_t>(k)];
@@ -262,9 +261,8 @@ void MassMatrix::wrench(int link, const Eigen::Vector3d& moment, const Eigen::Ve
       jac[d] = s.head<3>().dot(moment) + s.tail<3>().dot(force);
     }
   });
-  Eigen::Map<Eigen::VectorXd> out(response, n);
-  out.setZero();
-  forEachDof([&](int d) { out.noalias() += inverse_.col(d) * jac[d]; });
+  std::fill(response, response + n, 0.0);
+  forEachDof([&](int d) { addScaled(n, jac[d], inverse_.col(d).data(), response); });
 }
 
 void MassMatrix::wrenchBasis(int link, double* jac, double* response) const {

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "modules/sim/Kernels.h"
 #include "modules/sim/MassMatrix.h"
 
 namespace splkit {
@@ -168,11 +169,9 @@ void SimSolver::setupRow(btMultiBodySolverConstraint& row, const btVector3& norm
   if (robot.basis != nullptr) {
     // d . v(p) = ((p - c) x d) . omega + d . v(c): six weights on the basis rows.
     const btVector3 arm = (position - centre).cross(direction);
-    Eigen::Matrix<double, 6, 1> w;
-    w << arm.x(), arm.y(), arm.z(), direction.x(), direction.y(), direction.z();
-    using Basis = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 6>>;
-    Eigen::Map<Eigen::VectorXd>(jac, ndof).noalias() = Basis(robot.basis, ndof, 6) * w;
-    Eigen::Map<Eigen::VectorXd>(response, ndof).noalias() = Basis(robot.basis + 6 * ndof, ndof, 6) * w;
+    const double w[6] = {arm.x(), arm.y(), arm.z(), direction.x(), direction.y(), direction.z()};
+    combineSix(ndof, robot.basis, w, jac);
+    combineSix(ndof, robot.basis + 6 * ndof, w, response);
   } else {
     // Not Bullet's fillContactJacobianMultiDof: it reads caches of Bullet's articulated-body pass,
     // which robots that touch only static bodies skip (see SimWorld).
@@ -252,11 +251,13 @@ void SimSolver::indexRows(const btMultiBodyConstraintArray& rows, std::vector<Sp
 }
 
 double SimSolver::velocityChangeAlong(const SparseRow& sparse) const {
-  const double* jac = &m_data.m_jacobians[sparse.jacobian];
-  const double* dv = &m_data.m_deltaVelocities[sparse.velocities];
+  const double* __restrict jac = &m_data.m_jacobians[sparse.jacobian];
+  const double* __restrict dv = &m_data.m_deltaVelocities[sparse.velocities];
+  const int* __restrict nonZero = nonZero_.data();
+  const int begin = sparse.begin, end = sparse.end;
   double dot = 0.0;
-  for (int k = sparse.begin; k < sparse.end; ++k) {
-    const int i = nonZero_[static_cast<std::size_t>(k)];
+  for (int k = begin; k < end; ++k) {
+    const int i = nonZero[k];
     dot += jac[i] * dv[i];
   }
   return dot;
@@ -264,10 +265,8 @@ double SimSolver::velocityChangeAlong(const SparseRow& sparse) const {
 
 void SimSolver::applyImpulse(const SparseRow& sparse, double impulse) {
   if (impulse == 0.0) return;
-  const double* response = &m_data.m_deltaVelocitiesUnitImpulse[sparse.jacobian];
-  double* dv = &m_data.m_deltaVelocities[sparse.velocities];
-  for (int i = 0; i < sparse.dofs; ++i)
-    dv[i] += response[i] * impulse;
+  addScaled(sparse.dofs, impulse, &m_data.m_deltaVelocitiesUnitImpulse[sparse.jacobian],
+            &m_data.m_deltaVelocities[sparse.velocities]);
 }
 
 double SimSolver::resolve(const btMultiBodySolverConstraint& c, const SparseRow& sparse) {
