@@ -4,6 +4,7 @@
 // Each is built twice, and the loader picks the AVX2 copy where the processor has it (four values per
 // instruction instead of two). Without FMA every value is still one multiply and one add, rounded as
 // in the baseline copy, so a run gives the same bits on every x86-64 machine (a test compares the two).
+// Sanitizer builds have the baseline copy only.
 
 namespace splkit {
 

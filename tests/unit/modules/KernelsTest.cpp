@@ -33,7 +33,8 @@ TEST(Kernels, PickedCopyMatchesTheBaselineBitForBit) {
     addScaledBaseline(n, a, x.data(), yBaseline.data());
     EXPECT_TRUE(sameBits(y, yBaseline)) << "addScaled, n = " << n;
     for (int i = 0; i < n; ++i)
-      EXPECT_EQ(y[static_cast<std::size_t>(i)], y0[static_cast<std::size_t>(i)] + x[static_cast<std::size_t>(i)] * a);
+      EXPECT_EQ(y[static_cast<std::size_t>(i)],
+                y0[static_cast<std::size_t>(i)] + x[static_cast<std::size_t>(i)] * a);
 
     const std::vector<double> b = randomValues(r, 6 * n), w = randomValues(r, 6);
     std::vector<double> out(static_cast<std::size_t>(n)), outBaseline(static_cast<std::size_t>(n));
@@ -43,8 +44,9 @@ TEST(Kernels, PickedCopyMatchesTheBaselineBitForBit) {
     for (int i = 0; i < n; ++i) {
       double expected = 0.0;
       for (int k = 0; k < 6; ++k)
-        expected = k == 0 ? b[static_cast<std::size_t>(i)] * w[0]
-                          : expected + b[static_cast<std::size_t>(k * n + i)] * w[static_cast<std::size_t>(k)];
+        expected = k == 0
+                       ? b[static_cast<std::size_t>(i)] * w[0]
+                       : expected + b[static_cast<std::size_t>(k * n + i)] * w[static_cast<std::size_t>(k)];
       EXPECT_EQ(out[static_cast<std::size_t>(i)], expected) << "combineSix, n = " << n << ", i = " << i;
     }
   }
