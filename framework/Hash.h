@@ -12,9 +12,9 @@ namespace splkit {
 class Hasher {
  public:
   // Words go round-robin into four independent lanes, so that consecutive words do not wait for each
-  // other's multiplies (one chain cost some 12 cycles a word; a 14-robot kinematic run spent a fifth of
-  // its time here). A word's lane and its place in the lane both follow from its position, so the
-  // digest still depends on the order of the words.
+  // other's multiplies (with one chain, a 14-robot kinematic run spent a fifth of its time here). A word's
+  // lane and its place in the lane both follow from its position, so the digest still depends on the order of
+  // the words.
   void u64(std::uint64_t v) {
     std::uint64_t& lane = lanes_[count_ & 3];
     lane = rotl(lane + v * kPrime2, 31) * kPrime1;

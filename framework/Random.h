@@ -20,7 +20,7 @@ class Random {
   double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
   // Standard normal (Box-Muller). Each pair of uniforms gives two independent values; the second is
-  // kept for the next call (the logarithm and the cosine were a tenth of a kinematic run).
+  // kept for the next call (the logarithm and the cosine were about a tenth of a kinematic run).
   double normal() {
     if (spare_) {
       spare_ = false;

@@ -251,13 +251,11 @@ void SimSolver::indexRows(const btMultiBodyConstraintArray& rows, std::vector<Sp
 }
 
 double SimSolver::velocityChangeAlong(const SparseRow& sparse) const {
-  const double* __restrict jac = &m_data.m_jacobians[sparse.jacobian];
-  const double* __restrict dv = &m_data.m_deltaVelocities[sparse.velocities];
-  const int* __restrict nonZero = nonZero_.data();
-  const int begin = sparse.begin, end = sparse.end;
+  const double* jac = &m_data.m_jacobians[sparse.jacobian];
+  const double* dv = &m_data.m_deltaVelocities[sparse.velocities];
   double dot = 0.0;
-  for (int k = begin; k < end; ++k) {
-    const int i = nonZero[k];
+  for (int k = sparse.begin; k < sparse.end; ++k) {
+    const int i = nonZero_[static_cast<std::size_t>(k)];
     dot += jac[i] * dv[i];
   }
   return dot;

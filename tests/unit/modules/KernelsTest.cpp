@@ -44,11 +44,10 @@ TEST(Kernels, PickedCopyMatchesTheBaselineBitForBit) {
     combineSixBaseline(n, b.data(), w.data(), outBaseline.data());
     EXPECT_TRUE(sameBits(out, outBaseline)) << "combineSix, n = " << n;
     for (int i = 0; i < n; ++i) {
-      double expected = 0.0;
-      for (int k = 0; k < 6; ++k)
-        expected = k == 0
-                       ? b[static_cast<std::size_t>(i)] * w[0]
-                       : expected + b[static_cast<std::size_t>(k * n + i)] * w[static_cast<std::size_t>(k)];
+      const auto at = [n, i](int k) { return static_cast<std::size_t>(k * n + i); };
+      double expected = b[at(0)] * w[0];
+      for (int k = 1; k < 6; ++k)
+        expected += b[at(k)] * w[static_cast<std::size_t>(k)];
       EXPECT_EQ(out[static_cast<std::size_t>(i)], expected) << "combineSix, n = " << n << ", i = " << i;
     }
   }
