@@ -1,6 +1,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <memory>
+#include <vector>
 
 #include "modules/app/Benchmarks.h"
 #include "modules/app/SimRun.h"
@@ -96,6 +98,51 @@ nlohmann::json benchSim(const BenchOptions& options, const std::filesystem::path
         out["step_us_stand_1_bullet_rows"].get<double>(), out["row_response_speedup"].get<double>());
   }
 
+  // Fourteen NAOs standing, physics alone, on one thread and on two: two identical worlds stepped in
+  // turns of 25 steps, so that both see the same machine (this VM's speed drifts by a third within
+  // minutes). Same states to the bit (a test checks); only the wall time differs.
+  {
+    const double seconds = options.quick ? 0.5 : 5.0;
+    const int threads = std::max(2, defaultPhysicsThreads());
+    struct Team {
+      Team(const FieldDescription& f, const SimWorldOptions& o) : world(f, o) {}
+      SimWorld world;
+      std::vector<std::unique_ptr<SimRobot>> robots;
+      double wall = 0.0;
+    };
+    auto makeTeam = [&](int n) {
+      SimWorldOptions o;
+      o.threads = n;
+      auto team = std::make_unique<Team>(field, o);
+      for (int i = 0; i < 14; ++i) {
+        const double x = -4.0 + 0.6 * (i % 7) + (i >= 7 ? 4.3 : 0.0), y = i % 2 == 0 ? 1.0 : -1.0;
+        team->robots.push_back(
+            std::make_unique<SimRobot>(team->world, robot, SimRobotPlacement{{x, y}, 0.0, "stand"}));
+        team->robots.back()->command(hold);
+      }
+      return team;
+    };
+    auto one = makeTeam(1), two = makeTeam(threads);
+    while (one->world.time() < fromSeconds(seconds)) {
+      for (Team* t : {one.get(), two.get()}) {
+        const auto start = std::chrono::steady_clock::now();
+        for (int k = 0; k < 25; ++k)
+          t->world.step();
+        t->wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      }
+    }
+    const double steps = seconds * SimWorldOptions{}.stepHz;
+    out["step_us_stand_14_1_thread"] = one->wall / steps * 1e6;
+    out["step_us_stand_14_threads"] = two->wall / steps * 1e6;
+    out["physics_threads"] = threads;
+    out["physics_threads_speedup_14"] = one->wall / two->wall;
+    std::printf(
+        "  14 NAOs standing, physics alone: %.0f us per physics step on 1 thread, %.0f us on %d (%.2fx as "
+        "fast), interleaved\n",
+        out["step_us_stand_14_1_thread"].get<double>(), out["step_us_stand_14_threads"].get<double>(),
+        threads, out["physics_threads_speedup_14"].get<double>());
+  }
+
   // Stiffness 0: the same robot must fall.
   {
     SimWorld limpWorld(field);
@@ -123,6 +170,7 @@ nlohmann::json benchSim(const BenchOptions& options, const std::filesystem::path
     o.scenario = (configDir / "bench" / file).string();
     o.duration = seconds;
     o.parallel = false;
+    o.physicsThreads = defaultPhysicsThreads();
     const nlohmann::json s = runSimulation(o);
     out[key] = s["rtf"];
     out[std::string(key) + "_falls"] = s["falls"];

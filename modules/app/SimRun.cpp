@@ -52,6 +52,10 @@ nlohmann::json vec(const Eigen::Vector2d& v) {
 
 }  // namespace
 
+int defaultPhysicsThreads() {
+  return std::thread::hardware_concurrency() >= 2 ? 2 : 1;
+}
+
 nlohmann::json runSimulation(const SimOptions& options) {
   const Scenario scenario = loadScenario(options.configDir, options.scenario);
   const double duration = options.duration.value_or(scenario.duration);
@@ -72,6 +76,7 @@ nlohmann::json runSimulation(const SimOptions& options) {
 
   SimWorldOptions worldOptions;
   worldOptions.stepHz = scenario.physicsHz;
+  worldOptions.threads = options.physicsThreads;
   SimWorld world(field, worldOptions);
   world.rollBall(scenario.ball, scenario.ballVelocity);
   std::optional<Referee> referee;
@@ -356,6 +361,7 @@ nlohmann::json runSimulation(const SimOptions& options) {
       {"seed", seed},
       {"fidelity", fidelity},
       {"physics_hz", scenario.physicsHz},
+      {"physics_threads", options.physicsThreads},
       {"sim_seconds", simSeconds},
       {"wall_seconds", wall},
       {"rtf", wall > 0 ? simSeconds / wall : 0.0},

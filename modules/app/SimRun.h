@@ -18,10 +18,15 @@ struct SimOptions {
   std::optional<std::uint64_t> seed;
   std::optional<std::string> fidelity;  // overrides the scenario's
   bool parallel = true;                 // lockstep threads on their own OS threads (same results either way)
+  int physicsThreads = 1;               // SimWorldOptions::threads (same results for any number)
   bool realtime = false;  // pace the lockstep run on the wall clock (for watching; results do not change)
   // Called about every simulated second with (simulated seconds, total seconds).
   std::function<void(double, double)> progress;
 };
+
+// Threads for the physics step by default: two where the machine has them (one robot's step is too
+// short to share among more than the robots' count allows, and CI machines have two cores).
+int defaultPhysicsThreads();
 
 // Throws ConfigError / ControllerError / std::runtime_error on bad input, before anything runs.
 nlohmann::json runSimulation(const SimOptions& options);

@@ -34,8 +34,9 @@ void writeJson(const std::string& file, const nlohmann::json& j) {
 
 int runSim(const std::string& configDir, const std::string& scenario, std::optional<double> duration,
            std::optional<std::uint64_t> seed, std::optional<std::string> fidelity, const std::string& outDir,
-           bool sequential, bool realtime, bool quiet) {
+           bool sequential, bool realtime, bool quiet, int physicsThreads) {
   SimOptions options;
+  options.physicsThreads = physicsThreads;
   options.configDir = findConfigDir(configDir);
   options.scenario = scenario;
   options.duration = duration;
@@ -99,6 +100,7 @@ int main(int argc, char** argv) {
   std::optional<std::string> fidelity;
   std::string perception = "truth";
   bool realtime = false, sequential = false, quiet = false;
+  int physicsThreads = defaultPhysicsThreads();
   sim->add_option("--scenario", scenario, "Built-in scenario name or a YAML file")->capture_default_str();
   sim->add_option("--duration", duration, "Simulated seconds (default: the scenario's)")
       ->check(CLI::PositiveNumber);
@@ -112,6 +114,10 @@ int main(int argc, char** argv) {
                 "Pace the lockstep run on the wall clock (to watch it; the results do not change)");
   sim->add_flag("--sequential", sequential, "Run lockstep threads one after another on one OS thread");
   sim->add_flag("--quiet", quiet, "No progress output");
+  sim->add_option("--physics-threads", physicsThreads,
+                  "Threads for the physics step's per-robot work (default: 2 on a machine with two or more "
+                  "cores; the results do not change)")
+      ->check(CLI::Range(1, 64));
 
   auto* scenarios = app.add_subcommand("scenarios", "List the built-in scenarios");
 
@@ -148,7 +154,8 @@ int main(int argc, char** argv) {
                      "vision issue; use --perception truth\n";
         return 2;
       }
-      return runSim(configDir, scenario, duration, seed, fidelity, outDir, sequential, realtime, quiet);
+      return runSim(configDir, scenario, duration, seed, fidelity, outDir, sequential, realtime, quiet,
+                    physicsThreads);
     }
     if (*scenarios) {
       for (const auto& s : listScenarios(findConfigDir(configDir))) {

@@ -193,7 +193,7 @@ SimRobot::SimRobot(SimWorld& world, const RobotDescription& robot, const SimRobo
   for (auto& c : P.constraints)
     w.addMultiBodyConstraint(c.get());
   if (P.mass) world_.solver().addMassMatrix(&mb, P.mass.get());
-  P.preStep = world_.addPreStep([this](double dt) { applyServos(dt); });
+  P.preStep = world_.addPreStep([this](double dt) { applyServos(dt); }, true);
 }
 
 SimRobot::~SimRobot() {

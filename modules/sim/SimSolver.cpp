@@ -47,9 +47,9 @@ void SimSolver::convertContacts(btPersistentManifold** manifolds, int count,
     btMultiBodyConstraintSolver::convertContacts(manifolds, count, info);
     return;
   }
-  nonContactIndex_.clear();  // rebuilt at the first iteration, once the rows are complete
-  normalIndex_.clear();
-  frictionIndex_.clear();
+  nonContactRows_.clear();  // rebuilt at the first iteration, once the rows are complete
+  normalRows_.clear();
+  frictionRows_.clear();
   // As Bullet's own: the manifolds in order, then the multibody constraints' rows (not warm-started in
   // these solver modes).
   for (int i = 0; i < count; ++i) {
@@ -225,124 +225,159 @@ void SimSolver::setupRow(btMultiBodySolverConstraint& row, const btVector3& norm
   row.m_appliedPushImpulse = 0.0;
 }
 
-void SimSolver::indexRows(const btMultiBodyConstraintArray& rows, std::vector<SparseRow>& index) {
-  index.assign(static_cast<std::size_t>(rows.size()), SparseRow{});
+void SimSolver::indexRows(btMultiBodyConstraintArray& rows, std::vector<FastRow>& index) {
+  index.assign(static_cast<std::size_t>(rows.size()), FastRow{});
   for (int r = 0; r < rows.size(); ++r) {
-    const btMultiBodySolverConstraint& c = rows[r];
+    btMultiBodySolverConstraint& c = rows[r];
     // Exactly one multibody side, a robot with a mass matrix, against a body that never moves here.
     const bool onA = c.m_multiBodyA != nullptr;
     if (onA == (c.m_multiBodyB != nullptr)) continue;
-    const btMultiBody* mb = onA ? c.m_multiBodyA : c.m_multiBodyB;
+    btMultiBody* mb = onA ? c.m_multiBodyA : c.m_multiBodyB;
     if (massOf(mb) == nullptr) continue;
     const int otherId = onA ? c.m_solverBodyIdB : c.m_solverBodyIdA;
     if (otherId >= 0 && !m_tmpSolverBodyPool[otherId].internalGetInvMass().isZero()) continue;
-    SparseRow& s = index[static_cast<std::size_t>(r)];
-    s.jacobian = onA ? c.m_jacAindex : c.m_jacBindex;
-    s.velocities = onA ? c.m_deltaVelAindex : c.m_deltaVelBindex;
-    s.dofs = mb->getNumDofs() + 6;
-    s.body = const_cast<btMultiBody*>(mb);
-    s.begin = static_cast<int>(nonZero_.size());
-    const double* jac = &m_data.m_jacobians[s.jacobian];
-    for (int i = 0; i < s.dofs; ++i) {
-      if (jac[i] != 0.0) nonZero_.push_back(i);
+    FastRow& f = index[static_cast<std::size_t>(r)];
+    const int jacobian = onA ? c.m_jacAindex : c.m_jacBindex;
+    f.jacobian = &m_data.m_jacobians[jacobian];
+    f.response = &m_data.m_deltaVelocitiesUnitImpulse[jacobian];
+    f.velocities = &m_data.m_deltaVelocities[onA ? c.m_deltaVelAindex : c.m_deltaVelBindex];
+    f.dofs = mb->getNumDofs() + 6;
+    f.body = mb;
+    fromBullet(c, f);
+    f.rhs = c.m_rhs;
+    f.cfm = c.m_cfm;
+    f.inverse = c.m_jacDiagABInv;
+    f.friction = c.m_friction;
+    f.begin = static_cast<int>(nonZero_.size());
+    for (int i = 0; i < f.dofs; ++i) {
+      if (f.jacobian[i] != 0.0) nonZero_.push_back(i);
     }
-    s.end = static_cast<int>(nonZero_.size());
+    f.end = static_cast<int>(nonZero_.size());
+    // Bullet marks the bodies of every row it touches, at every iteration; nothing clears the mark
+    // while they run, so once is the same.
+    mb->setPosUpdated(false);
   }
 }
 
-double SimSolver::velocityChangeAlong(const SparseRow& sparse) const {
-  const double* jac = &m_data.m_jacobians[sparse.jacobian];
-  const double* dv = &m_data.m_deltaVelocities[sparse.velocities];
+void SimSolver::toBullet(const FastRow& fast, btMultiBodySolverConstraint& row) {
+  row.m_appliedImpulse = fast.applied;
+  row.m_lowerLimit = fast.lower;
+  row.m_upperLimit = fast.upper;
+}
+
+void SimSolver::fromBullet(const btMultiBodySolverConstraint& row, FastRow& fast) {
+  fast.applied = row.m_appliedImpulse;
+  fast.lower = row.m_lowerLimit;
+  fast.upper = row.m_upperLimit;
+}
+
+double SimSolver::normalImpulse(int r) const {
+  const FastRow& n = normalRows_[static_cast<std::size_t>(r)];
+  return n.begin >= 0 ? n.applied
+                      : static_cast<double>(m_multiBodyNormalContactConstraints[r].m_appliedImpulse);
+}
+
+namespace {
+
+// The row's Jacobian times the pending velocity change, over its non-zero entries only.
+inline double velocityChangeAlong(const double* jacobian, const double* velocities, const int* index,
+                                  int begin, int end) {
   double dot = 0.0;
-  for (int k = sparse.begin; k < sparse.end; ++k) {
-    const int i = nonZero_[static_cast<std::size_t>(k)];
-    dot += jac[i] * dv[i];
+  for (int k = begin; k < end; ++k) {
+    const int i = index[k];
+    dot += jacobian[i] * velocities[i];
   }
   return dot;
 }
 
-void SimSolver::applyImpulse(const SparseRow& sparse, double impulse) {
-  if (impulse == 0.0) return;
-  addScaled(sparse.dofs, impulse, &m_data.m_deltaVelocitiesUnitImpulse[sparse.jacobian],
-            &m_data.m_deltaVelocities[sparse.velocities]);
-}
+}  // namespace
 
-double SimSolver::resolve(const btMultiBodySolverConstraint& c, const SparseRow& sparse) {
-  if (sparse.begin < 0) return resolveSingleConstraintRowGeneric(c);
-  double delta = c.m_rhs - c.m_appliedImpulse * c.m_cfm - velocityChangeAlong(sparse) * c.m_jacDiagABInv;
-  const double sum = c.m_appliedImpulse + delta;
-  if (sum < c.m_lowerLimit) {
-    delta = c.m_lowerLimit - c.m_appliedImpulse;
-    c.m_appliedImpulse = c.m_lowerLimit;
-  } else if (sum > c.m_upperLimit) {
-    delta = c.m_upperLimit - c.m_appliedImpulse;
-    c.m_appliedImpulse = c.m_upperLimit;
+double SimSolver::resolve(btMultiBodySolverConstraint& c, FastRow& f) {
+  if (f.begin < 0) return resolveSingleConstraintRowGeneric(c);
+  const double dot = velocityChangeAlong(f.jacobian, f.velocities, nonZero_.data(), f.begin, f.end);
+  double delta = f.rhs - f.applied * f.cfm - dot * f.inverse;
+  const double sum = f.applied + delta;
+  if (sum < f.lower) {
+    delta = f.lower - f.applied;
+    f.applied = f.lower;
+  } else if (sum > f.upper) {
+    delta = f.upper - f.applied;
+    f.applied = f.upper;
   } else {
-    c.m_appliedImpulse = sum;
+    f.applied = sum;
   }
-  applyImpulse(sparse, delta);
-  return c.m_jacDiagABInv != 0.0 ? delta / c.m_jacDiagABInv : 0.0;
+  if (delta != 0.0) addScaled(f.dofs, delta, f.response, f.velocities);
+  return f.inverse != 0.0 ? delta / f.inverse : 0.0;
 }
 
-double SimSolver::resolveCone(const btMultiBodySolverConstraint& a, const SparseRow& sa,
-                              const btMultiBodySolverConstraint& b, const SparseRow& sb) {
-  if (sa.begin < 0 || sb.begin < 0) return resolveConeFrictionConstraintRows(a, b);
+double SimSolver::resolveCone(btMultiBodySolverConstraint& a, FastRow& fa, btMultiBodySolverConstraint& b,
+                              FastRow& fb) {
+  if (fa.begin < 0 || fb.begin < 0) {
+    if (fa.begin >= 0) toBullet(fa, a);
+    if (fb.begin >= 0) toBullet(fb, b);
+    const double v = resolveConeFrictionConstraintRows(a, b);
+    if (fa.begin >= 0) fromBullet(a, fa);
+    if (fb.begin >= 0) fromBullet(b, fb);
+    return v;
+  }
   // Both directions' unclamped impulses from the same velocity state, then clamped together to the
   // ellipse their limits span (Bullet's implicit friction cone).
-  double deltaB = b.m_rhs - b.m_appliedImpulse * b.m_cfm - velocityChangeAlong(sb) * b.m_jacDiagABInv;
-  double deltaA = a.m_rhs - a.m_appliedImpulse * a.m_cfm - velocityChangeAlong(sa) * a.m_jacDiagABInv;
-  const double sumA = a.m_appliedImpulse + deltaA, sumB = b.m_appliedImpulse + deltaB;
-  if (sumA * sumA + sumB * sumB >= a.m_lowerLimit * b.m_lowerLimit) {
+  const int* index = nonZero_.data();
+  double deltaB = fb.rhs - fb.applied * fb.cfm -
+                  velocityChangeAlong(fb.jacobian, fb.velocities, index, fb.begin, fb.end) * fb.inverse;
+  double deltaA = fa.rhs - fa.applied * fa.cfm -
+                  velocityChangeAlong(fa.jacobian, fa.velocities, index, fa.begin, fa.end) * fa.inverse;
+  const double sumA = fa.applied + deltaA, sumB = fb.applied + deltaB;
+  if (sumA * sumA + sumB * sumB >= fa.lower * fb.lower) {
     double clipA, clipB;
     const double r = std::sqrt(sumA * sumA + sumB * sumB);  // no overflow to guard against here
-    if (a.m_lowerLimit == b.m_lowerLimit && r > 0.0) {
+    if (fa.lower == fb.lower && r > 0.0) {
       // Equal limits (one contact's two directions): the cone is a circle, and Bullet's
       // |limit sin(atan2(A, B))|, |limit cos(...)| are |limit A / r|, |limit B / r|.
-      clipA = std::fabs(a.m_lowerLimit * sumA / r);
-      clipB = std::fabs(b.m_lowerLimit * sumB / r);
+      clipA = std::fabs(fa.lower * sumA / r);
+      clipB = std::fabs(fb.lower * sumB / r);
     } else {
       const double angle = std::atan2(sumA, sumB);
-      clipA = std::fabs(a.m_lowerLimit * std::sin(angle));
-      clipB = std::fabs(b.m_lowerLimit * std::cos(angle));
+      clipA = std::fabs(fa.lower * std::sin(angle));
+      clipB = std::fabs(fb.lower * std::cos(angle));
     }
-    auto clip = [](const btMultiBodySolverConstraint& c, double sum, double limit, double& delta) {
+    auto clip = [](FastRow& f, double sum, double limit, double& delta) {
       if (sum < -limit) {
-        delta = -limit - c.m_appliedImpulse;
-        c.m_appliedImpulse = -limit;
+        delta = -limit - f.applied;
+        f.applied = -limit;
       } else if (sum > limit) {
-        delta = limit - c.m_appliedImpulse;
-        c.m_appliedImpulse = limit;
+        delta = limit - f.applied;
+        f.applied = limit;
       } else {
-        c.m_appliedImpulse = sum;
+        f.applied = sum;
       }
     };
-    clip(a, sumA, clipA, deltaA);
-    clip(b, sumB, clipB, deltaB);
+    clip(fa, sumA, clipA, deltaA);
+    clip(fb, sumB, clipB, deltaB);
   } else {
-    a.m_appliedImpulse = sumA;
-    b.m_appliedImpulse = sumB;
+    fa.applied = sumA;
+    fb.applied = sumB;
   }
-  applyImpulse(sa, deltaA);
-  applyImpulse(sb, deltaB);
-  return (a.m_jacDiagABInv != 0.0 ? deltaA / a.m_jacDiagABInv : 0.0) +
-         (b.m_jacDiagABInv != 0.0 ? deltaB / b.m_jacDiagABInv : 0.0);
+  if (deltaA != 0.0) addScaled(fa.dofs, deltaA, fa.response, fa.velocities);
+  if (deltaB != 0.0) addScaled(fb.dofs, deltaB, fb.response, fb.velocities);
+  return (fa.inverse != 0.0 ? deltaA / fa.inverse : 0.0) + (fb.inverse != 0.0 ? deltaB / fb.inverse : 0.0);
 }
 
 btScalar SimSolver::solveGroupCacheFriendlyFinish(btCollisionObject** bodies, int numBodies,
                                                   const btContactSolverInfo& info) {
-  // The sparse rows' impulses reach the multibodies' pending velocity change here, all at once: each
-  // row's impulse only ever moved along its own response.
-  auto flush = [this](const btMultiBodyConstraintArray& rows, const std::vector<SparseRow>& index) {
+  // The fast rows' impulses go back to Bullet's rows, and reach the multibodies' pending velocity
+  // change here, all at once: each row's impulse only ever moved along its own response.
+  auto flush = [](btMultiBodyConstraintArray& rows, const std::vector<FastRow>& index) {
     for (std::size_t r = 0; r < index.size(); ++r) {
-      const SparseRow& s = index[r];
-      const double impulse = rows[static_cast<int>(r)].m_appliedImpulse;
-      if (s.begin >= 0 && impulse != 0.0)
-        s.body->applyDeltaVeeMultiDof2(&m_data.m_deltaVelocitiesUnitImpulse[s.jacobian], impulse);
+      const FastRow& f = index[r];
+      if (f.begin < 0) continue;
+      toBullet(f, rows[static_cast<int>(r)]);
+      if (f.applied != 0.0) f.body->applyDeltaVeeMultiDof2(f.response, f.applied);
     }
   };
-  flush(m_multiBodyNonContactConstraints, nonContactIndex_);
-  flush(m_multiBodyNormalContactConstraints, normalIndex_);
-  flush(m_multiBodyFrictionContactConstraints, frictionIndex_);
+  flush(m_multiBodyNonContactConstraints, nonContactRows_);
+  flush(m_multiBodyNormalContactConstraints, normalRows_);
+  flush(m_multiBodyFrictionContactConstraints, frictionRows_);
   return btMultiBodyConstraintSolver::solveGroupCacheFriendlyFinish(bodies, numBodies, info);
 }
 
@@ -357,15 +392,17 @@ btScalar SimSolver::solveSingleIteration(int iteration, btCollisionObject** bodi
   }
   if (iteration == 0) {  // the rows are fixed for the step's iterations
     nonZero_.clear();
-    indexRows(m_multiBodyNonContactConstraints, nonContactIndex_);
-    indexRows(m_multiBodyNormalContactConstraints, normalIndex_);
-    indexRows(m_multiBodyFrictionContactConstraints, frictionIndex_);
+    indexRows(m_multiBodyNonContactConstraints, nonContactRows_);
+    indexRows(m_multiBodyNormalContactConstraints, normalRows_);
+    indexRows(m_multiBodyFrictionContactConstraints, frictionRows_);
   }
   // Bullet's order: rigid bodies, then the multibody joint rows (alternating direction), the normal
   // contacts, and the friction.
   double residual = btSequentialImpulseConstraintSolver::solveSingleIteration(
       iteration, bodies, numBodies, manifolds, numManifolds, constraints, numConstraints, info, debugDrawer);
-  auto touched = [](const btMultiBodySolverConstraint& c) {
+  // Bullet's rows mark their bodies (the fast rows did so once, when indexed).
+  auto touched = [](const btMultiBodySolverConstraint& c, const FastRow& f) {
+    if (f.begin >= 0) return;
     if (c.m_multiBodyA) c.m_multiBodyA->setPosUpdated(false);
     if (c.m_multiBodyB) c.m_multiBodyB->setPosUpdated(false);
   };
@@ -375,76 +412,90 @@ btScalar SimSolver::solveSingleIteration(int iteration, btCollisionObject** bodi
     nonContactResidual = 0.0;
     for (int j = 0; j < nonContact; ++j) {
       const int r = (iteration & 1) != 0 ? j : nonContact - 1 - j;
-      const btMultiBodySolverConstraint& c = m_multiBodyNonContactConstraints[r];
-      const double v = resolve(c, nonContactIndex_[static_cast<std::size_t>(r)]);
+      btMultiBodySolverConstraint& c = m_multiBodyNonContactConstraints[r];
+      FastRow& f = nonContactRows_[static_cast<std::size_t>(r)];
+      const double v = resolve(c, f);
       nonContactResidual = std::max(nonContactResidual, v * v);
-      touched(c);
+      touched(c, f);
     }
   }
   residual = std::max(residual, nonContactResidual);
   const bool contactIteration = iteration < info.m_numIterations;
   for (int r = 0; r < m_multiBodyNormalContactConstraints.size(); ++r) {
-    const btMultiBodySolverConstraint& c = m_multiBodyNormalContactConstraints[r];
-    const double v = contactIteration ? resolve(c, normalIndex_[static_cast<std::size_t>(r)]) : 0.0;
+    btMultiBodySolverConstraint& c = m_multiBodyNormalContactConstraints[r];
+    FastRow& f = normalRows_[static_cast<std::size_t>(r)];
+    const double v = contactIteration ? resolve(c, f) : 0.0;
     residual = std::max(residual, v * v);
-    touched(c);
+    touched(c, f);
   }
   if (!contactIteration) return residual;
-  auto normalImpulse = [this](const btMultiBodySolverConstraint& f) {
-    return static_cast<double>(m_multiBodyNormalContactConstraints[f.m_frictionIndex].m_appliedImpulse);
-  };
   auto limitTo = [](btMultiBodySolverConstraint& f, double impulse) {
     f.m_lowerLimit = -(f.m_friction * impulse);
     f.m_upperLimit = f.m_friction * impulse;
+  };
+  auto limitFastTo = [](FastRow& f, double impulse) {
+    f.lower = -(f.friction * impulse);
+    f.upper = f.friction * impulse;
   };
   const bool cone = (info.m_solverMode & SOLVER_USE_2_FRICTION_DIRECTIONS) != 0 &&
                     (info.m_solverMode & SOLVER_DISABLE_IMPLICIT_CONE_FRICTION) == 0;
   if (cone) {
     for (int r = 0; r < m_multiBodySpinningFrictionContactConstraints.size(); ++r) {
       btMultiBodySolverConstraint& f = m_multiBodySpinningFrictionContactConstraints[r];
-      const double impulse = normalImpulse(f);
+      const double impulse = normalImpulse(f.m_frictionIndex);
       if (impulse > 0.0) {
         limitTo(f, impulse);
         const double v = resolveSingleConstraintRowGeneric(f);
         residual = std::max(residual, v * v);
-        touched(f);
+        touched(f, FastRow{});
       }
     }
     for (int r = 0; r + 1 < m_multiBodyTorsionalFrictionContactConstraints.size(); r += 2) {
       btMultiBodySolverConstraint& f = m_multiBodyTorsionalFrictionContactConstraints[r];
       btMultiBodySolverConstraint& g = m_multiBodyTorsionalFrictionContactConstraints[r + 1];
-      const double impulse = normalImpulse(f);
+      const double impulse = normalImpulse(f.m_frictionIndex);
       if (impulse > 0.0 && f.m_frictionIndex == g.m_frictionIndex) {
         limitTo(f, impulse);
         limitTo(g, impulse);
         const double v = resolveConeFrictionConstraintRows(f, g);
         residual = std::max(residual, v * v);
-        touched(f);
-        touched(g);
+        touched(f, FastRow{});
+        touched(g, FastRow{});
       }
     }
     for (int r = 0; r + 1 < m_multiBodyFrictionContactConstraints.size(); r += 2) {
       btMultiBodySolverConstraint& f = m_multiBodyFrictionContactConstraints[r];
       btMultiBodySolverConstraint& g = m_multiBodyFrictionContactConstraints[r + 1];
       if (f.m_frictionIndex != g.m_frictionIndex) continue;
-      const double impulse = normalImpulse(f);
-      limitTo(f, impulse);
-      limitTo(g, impulse);
-      const double v = resolveCone(f, frictionIndex_[static_cast<std::size_t>(r)], g,
-                                   frictionIndex_[static_cast<std::size_t>(r) + 1]);
+      FastRow& ff = frictionRows_[static_cast<std::size_t>(r)];
+      FastRow& fg = frictionRows_[static_cast<std::size_t>(r) + 1];
+      const double impulse = normalImpulse(f.m_frictionIndex);
+      if (ff.begin >= 0)
+        limitFastTo(ff, impulse);
+      else
+        limitTo(f, impulse);
+      if (fg.begin >= 0)
+        limitFastTo(fg, impulse);
+      else
+        limitTo(g, impulse);
+      const double v = resolveCone(f, ff, g, fg);
       residual = std::max(residual, v * v);
-      touched(f);
-      touched(g);
+      touched(f, ff);
+      touched(g, fg);
     }
   } else {
     for (int r = 0; r < m_multiBodyFrictionContactConstraints.size(); ++r) {
       btMultiBodySolverConstraint& f = m_multiBodyFrictionContactConstraints[r];
-      const double impulse = normalImpulse(f);
+      FastRow& ff = frictionRows_[static_cast<std::size_t>(r)];
+      const double impulse = normalImpulse(f.m_frictionIndex);
       if (impulse > 0.0) {
-        limitTo(f, impulse);
-        const double v = resolve(f, frictionIndex_[static_cast<std::size_t>(r)]);
+        if (ff.begin >= 0)
+          limitFastTo(ff, impulse);
+        else
+          limitTo(f, impulse);
+        const double v = resolve(f, ff);
         residual = std::max(residual, v * v);
-        touched(f);
+        touched(f, ff);
       }
     }
   }

@@ -34,6 +34,10 @@ class SimSolver final : public btMultiBodyConstraintSolver {
   const std::vector<std::pair<const btMultiBody*, const MassMatrix*>>& massMatrices() const {
     return masses_;
   }
+  // All registrations at once (a second solver for the same world's islands takes the first's).
+  void setMassMatrices(const std::vector<std::pair<const btMultiBody*, const MassMatrix*>>& masses) {
+    masses_ = masses;
+  }
 
  protected:
   void convertContacts(btPersistentManifold** manifolds, int count, const btContactSolverInfo& info) override;
@@ -63,24 +67,33 @@ class SimSolver final : public btMultiBodyConstraintSolver {
   void setupRow(btMultiBodySolverConstraint& row, const btVector3& normal, btManifoldPoint& cp,
                 const RobotSide& robot, const btContactSolverInfo& info, bool friction);
 
-  // A row the iterations solve on the sparse path: where its robot side's Jacobian, response and
-  // velocity changes sit, and its non-zero Jacobian entries nonZero_[begin..end). begin < 0: Bullet's.
-  struct SparseRow {
-    int begin = -1, end = -1;
-    int jacobian = 0, velocities = 0, dofs = 0;
+  // A row the iterations solve on the sparse path, copied out of Bullet's row (352 bytes, most of it
+  // unused here) into what the iterations read: its impulse lives here until the finish writes it back.
+  // begin < 0: a row of Bullet's, solved by Bullet's code on Bullet's row.
+  struct FastRow {
+    double rhs = 0.0, cfm = 0.0, inverse = 0.0;  // inverse: the row's m_jacDiagABInv
+    double lower = 0.0, upper = 0.0, friction = 0.0, applied = 0.0;
+    const double* jacobian = nullptr;
+    const double* response = nullptr;
+    double* velocities = nullptr;
+    int begin = -1, end = -1;  // its non-zero Jacobian entries nonZero_[begin..end)
+    int dofs = 0;
     btMultiBody* body = nullptr;
   };
-  void indexRows(const btMultiBodyConstraintArray& rows, std::vector<SparseRow>& index);
-  double resolve(const btMultiBodySolverConstraint& row, const SparseRow& sparse);
-  double resolveCone(const btMultiBodySolverConstraint& a, const SparseRow& sa,
-                     const btMultiBodySolverConstraint& b, const SparseRow& sb);
-  double velocityChangeAlong(const SparseRow& sparse) const;
-  void applyImpulse(const SparseRow& sparse, double impulse);
+  void indexRows(btMultiBodyConstraintArray& rows, std::vector<FastRow>& index);
+  double resolve(btMultiBodySolverConstraint& row, FastRow& fast);
+  double resolveCone(btMultiBodySolverConstraint& a, FastRow& fa, btMultiBodySolverConstraint& b,
+                     FastRow& fb);
+  // The impulse of normal row r as the iterations see it.
+  double normalImpulse(int r) const;
+  // Copies a fast row's impulse and limits to Bullet's row, or takes them back from it.
+  static void toBullet(const FastRow& fast, btMultiBodySolverConstraint& row);
+  static void fromBullet(const btMultiBodySolverConstraint& row, FastRow& fast);
 
   std::vector<std::pair<const btMultiBody*, const MassMatrix*>> masses_;
   std::vector<int> nonZero_;
   std::vector<double> basis_;
-  std::vector<SparseRow> nonContactIndex_, normalIndex_, frictionIndex_;
+  std::vector<FastRow> nonContactRows_, normalRows_, frictionRows_;
 };
 
 }  // namespace splkit

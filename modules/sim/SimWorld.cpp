@@ -8,7 +8,9 @@
 
 #include "modules/sim/MassMatrix.h"
 #include "modules/sim/SimSolver.h"
+#include "modules/sim/StepWorkers.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
@@ -20,7 +22,6 @@ namespace splkit {
 #endif
 
 namespace {
-
 // Bullet's multibody world, except that a robot with a mass matrix that touches nothing but static
 // bodies this step gets its free motion (gravity, pushes, velocity-product terms) from the matrix and a
 // Newton-Euler pass instead of Bullet's articulated-body pass (the same velocities to rounding, a test
@@ -29,8 +30,14 @@ namespace {
 class DynamicsWorld final : public btMultiBodyDynamicsWorld {
  public:
   DynamicsWorld(btDispatcher* dispatcher, btBroadphaseInterface* broadphase, SimSolver* solver,
-                btCollisionConfiguration* configuration)
-      : btMultiBodyDynamicsWorld(dispatcher, broadphase, solver, configuration), solver_(solver) {}
+                btCollisionConfiguration* configuration, StepWorkers* workers)
+      : btMultiBodyDynamicsWorld(dispatcher, broadphase, solver, configuration),
+        solver_(solver),
+        workers_(workers) {
+    for (int w = 1; w < workers_->threads(); ++w)
+      helperSolvers_.push_back(std::make_unique<SimSolver>());
+    du_.resize(static_cast<std::size_t>(workers_->threads()));
+  }
 
   void solveExternalForces(btContactSolverInfo& info) override {
     own_.clear();
@@ -45,15 +52,80 @@ class DynamicsWorld final : public btMultiBodyDynamicsWorld {
     for (const Own& o : own_)
       o.body->getBaseCollider()->forceActivationState(ISLAND_SLEEPING);
     btMultiBodyDynamicsWorld::solveExternalForces(info);
-    for (const Own& o : own_) {
+    for (const Own& o : own_)
       o.body->getBaseCollider()->forceActivationState(o.state);
-      // Gravity is already among the body's forces (applyGravity, at the start of the step), and Bullet
-      // clears them at its end.
-      btMultiBody& mb = *o.body;
-      du_.resize(static_cast<std::size_t>(6 + mb.getNumDofs()));
-      o.mass->freeMotion(info.m_timeStep, du_.data());
-      mb.applyDeltaVeeMultiDof(du_.data(), 1.0);
-    }
+    const double dt = info.m_timeStep;
+    lanes_.clear();
+    for (const Own& o : own_)
+      lanes_.push_back(o.body->getUserIndex2());
+    run(
+        static_cast<int>(own_.size()),
+        [this, dt](int i, int worker) {
+          // Gravity is already among the body's forces (applyGravity, at the start of the step), and Bullet
+          // clears them at its end.
+          const Own& o = own_[static_cast<std::size_t>(i)];
+          std::vector<double>& du = du_[static_cast<std::size_t>(worker)];
+          du.resize(static_cast<std::size_t>(6 + o.body->getNumDofs()));
+          o.mass->freeMotion(dt, du.data());
+          o.body->applyDeltaVeeMultiDof(du.data(), 1.0);
+        },
+        lanes_.data());
+  }
+
+  // Bullet's, except that each island is solved on its own (Bullet batches small islands into one
+  // solver call; their rows are independent, so only the grouping differs) and the islands are shared
+  // among the step's threads, each with a solver of its own.
+  void solveConstraints(btContactSolverInfo& info) override {
+    solveExternalForces(info);
+    collectIslands();
+    for (auto& helper : helperSolvers_)
+      helper->setMassMatrices(solver_->massMatrices());
+    lanes_.clear();
+    for (const Island& island : islands_)
+      lanes_.push_back(island.lane);
+    run(
+        static_cast<int>(islands_.size()),
+        [this, &info](int i, int worker) {
+          Island& island = islands_[static_cast<std::size_t>(i)];
+          SimSolver& solver = worker == 0 ? *solver_ : *helperSolvers_[static_cast<std::size_t>(worker - 1)];
+          solver.solveMultiBodyGroup(
+              island.bodies.data(), static_cast<int>(island.bodies.size()), island.manifolds.data(),
+              static_cast<int>(island.manifolds.size()), island.constraints.data(),
+              static_cast<int>(island.constraints.size()), island.multiBodyConstraints.data(),
+              static_cast<int>(island.multiBodyConstraints.size()), info, m_debugDrawer, getDispatcher());
+        },
+        lanes_.data());
+    // Bullet's own island callback has nothing batched; this is its velocity and feedback pass.
+    solveInternalConstraints(info);
+  }
+
+  // Bullet's, the multibodies one per job (each touches only its own links and colliders). The rigid
+  // bodies come first, as in Bullet: the ball's swept test sees the robots where they were.
+  void predictUnconstraintMotion(btScalar dt) override {
+    // The step's first per-body pass: each multibody's lane, the thread that prefers its jobs.
+    for (int i = 0; i < m_multiBodies.size(); ++i)
+      m_multiBodies[i]->setUserIndex2(i);
+    btDiscreteDynamicsWorld::predictUnconstraintMotion(dt);
+    forEachAwakeMultiBody([dt](btMultiBody& mb, Scratch& s) {
+      mb.predictPositionsMultiDof(dt);
+      mb.updateCollisionObjectInterpolationWorldTransforms(s.rotations, s.origins);
+    });
+  }
+  void integrateTransforms(btScalar dt) override {
+    btDiscreteDynamicsWorld::integrateTransforms(dt);
+    forEachAwakeMultiBody([dt](btMultiBody& mb, Scratch& s) {
+      if (mb.isPosUpdated()) {
+        // A body whose solver already integrated its positions (Bullet's RK4 path) left the change
+        // behind its velocity, mass-matrix and delta-velocity blocks.
+        btScalar* change = const_cast<btScalar*>(mb.getVelocityVector()) + 6 + mb.getNumDofs() +
+                           mb.getNumDofs() * mb.getNumDofs();
+        mb.stepPositionsMultiDof(1, nullptr, change);
+        mb.setPosUpdated(false);
+      } else {
+        mb.stepPositionsMultiDof(dt);
+      }
+      mb.updateCollisionObjectWorldTransforms(s.rotations, s.origins);
+    });
   }
 
  private:
@@ -62,6 +134,105 @@ class DynamicsWorld final : public btMultiBodyDynamicsWorld {
     const MassMatrix* mass;
     int state;
   };
+  struct Island {
+    int id = -1;
+    int lane = 0;
+    std::vector<btCollisionObject*> bodies;
+    std::vector<btPersistentManifold*> manifolds;
+    std::vector<btTypedConstraint*> constraints;
+    std::vector<btMultiBodyConstraint*> multiBodyConstraints;
+  };
+  // Bullet's islands that are awake, in its order, each with its constraints in the order Bullet's
+  // island callback would give them (the island-sorted lists of solveExternalForces).
+  class Collector final : public btSimulationIslandManager::IslandCallback {
+   public:
+    explicit Collector(DynamicsWorld& world) : world_(world) {}
+    void processIsland(btCollisionObject** bodies, int numBodies, btPersistentManifold** manifolds,
+                       int numManifolds, int islandId) override {
+      // islandId < 0: Bullet is not splitting islands, and this is everything, in one call.
+      auto& list = world_.islands_;
+      if (world_.used_ == list.size()) list.emplace_back();
+      Island& island = list[world_.used_++];
+      island.id = islandId;
+      island.bodies.assign(bodies, bodies + numBodies);
+      island.manifolds.assign(manifolds, manifolds + numManifolds);
+      island.constraints.clear();
+      island.multiBodyConstraints.clear();
+      island.lane = 0;  // no multibody (the ball alone): any thread
+      for (int b = 0; b < numBodies; ++b) {
+        if (const auto* link = btMultiBodyLinkCollider::upcast(bodies[b])) {
+          island.lane = link->m_multiBody->getUserIndex2();
+          break;
+        }
+      }
+    }
+
+   private:
+    DynamicsWorld& world_;
+  };
+  void collectIslands() {
+    used_ = 0;
+    Collector collector(*this);
+    m_islandManager->buildAndProcessIslands(getDispatcher(), this, &collector);
+    islands_.resize(used_);
+    auto islandOf = [this](int id) -> Island* {
+      if (islands_.size() == 1 && islands_[0].id < 0) return &islands_[0];  // not split: all of them
+      // Islands come in increasing id order.
+      auto it = std::lower_bound(islands_.begin(), islands_.end(), id,
+                                 [](const Island& a, int b) { return a.id < b; });
+      return it != islands_.end() && it->id == id ? &*it : nullptr;
+    };
+    for (int i = 0; i < m_sortedConstraints.size(); ++i) {
+      btTypedConstraint* c = m_sortedConstraints[i];
+      const int a = c->getRigidBodyA().getIslandTag();
+      if (Island* island = islandOf(a >= 0 ? a : c->getRigidBodyB().getIslandTag()))
+        island->constraints.push_back(c);
+    }
+    for (int i = 0; i < m_sortedMultiBodyConstraints.size(); ++i) {
+      btMultiBodyConstraint* c = m_sortedMultiBodyConstraints[i];
+      const int a = c->getIslandIdA();
+      if (Island* island = islandOf(a >= 0 ? a : c->getIslandIdB()))
+        island->multiBodyConstraints.push_back(c);
+    }
+  }
+  // A step's per-robot jobs on the step's threads, once there are two robots to share; with one, the
+  // helpers would only pull its data from core to core.
+  void run(int count, const std::function<void(int, int)>& job, const int* lanes = nullptr) {
+    if (m_multiBodies.size() >= 2) {
+      workers_->run(count, job, lanes);
+    } else {
+      for (int i = 0; i < count; ++i)
+        job(i, 0);
+    }
+  }
+  struct Scratch {
+    btAlignedObjectArray<btQuaternion> rotations;
+    btAlignedObjectArray<btVector3> origins;
+  };
+  // Bullet clears a sleeping body's velocities instead (serially: it is rare and cheap).
+  template <class F>
+  void forEachAwakeMultiBody(F&& f) {
+    scratch_.resize(static_cast<std::size_t>(workers_->threads()));
+    run(m_multiBodies.size(), [this, &f](int i, int worker) {
+      btMultiBody& mb = *m_multiBodies[i];
+      if (asleep(mb)) return;
+      Scratch& s = scratch_[static_cast<std::size_t>(worker)];
+      s.rotations.resize(mb.getNumLinks() + 1);
+      s.origins.resize(mb.getNumLinks() + 1);
+      f(mb, s);
+    });
+    for (int i = 0; i < m_multiBodies.size(); ++i) {
+      if (asleep(*m_multiBodies[i])) m_multiBodies[i]->clearVelocities();
+    }
+  }
+  static bool asleep(const btMultiBody& mb) {
+    if (mb.getBaseCollider() && mb.getBaseCollider()->getActivationState() == ISLAND_SLEEPING) return true;
+    for (int l = 0; l < mb.getNumLinks(); ++l) {
+      const btMultiBodyLinkCollider* c = mb.getLink(l).m_collider;
+      if (c && c->getActivationState() == ISLAND_SLEEPING) return true;
+    }
+    return false;
+  }
   bool touchesMovable(const btMultiBody* mb) {
     btDispatcher* d = getDispatcher();
     for (int m = 0; m < d->getNumManifolds(); ++m) {
@@ -78,8 +249,14 @@ class DynamicsWorld final : public btMultiBodyDynamicsWorld {
   }
 
   SimSolver* solver_;
+  StepWorkers* workers_;
+  std::vector<std::unique_ptr<SimSolver>> helperSolvers_;
   std::vector<Own> own_;
-  std::vector<double> du_;
+  std::vector<std::vector<double>> du_;  // per thread
+  std::vector<Island> islands_;          // reused from step to step
+  std::vector<Scratch> scratch_;         // per thread
+  std::vector<int> lanes_;               // the current parallel section's
+  std::size_t used_ = 0;
 };
 
 // The narrow phase, except that a robot link whose bounding box is well clear of the ground plane skips
@@ -117,16 +294,17 @@ void nearCallback(btBroadphasePair& pair, btCollisionDispatcher& dispatcher, con
 }  // namespace
 
 struct SimWorld::Bullet {
+  StepWorkers workers;
   btDefaultCollisionConfiguration configuration;
   btCollisionDispatcher dispatcher{&configuration};
   btDbvtBroadphase broadphase;
   SimSolver solver;
-  DynamicsWorld world{&dispatcher, &broadphase, &solver, &configuration};
+  DynamicsWorld world{&dispatcher, &broadphase, &solver, &configuration, &workers};
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btMotionState>> motionStates;
   std::vector<std::unique_ptr<btRigidBody>> bodies;
 
-  Bullet() { dispatcher.setNearCallback(nearCallback); }
+  explicit Bullet(int threads) : workers(threads) { dispatcher.setNearCallback(nearCallback); }
 
   btRigidBody* addStatic(std::unique_ptr<btCollisionShape> shape, const btVector3& origin, double friction,
                          double restitution = 0.3) {
@@ -150,11 +328,20 @@ struct SimWorld::Bullet {
   }
 };
 
-SimWorld::SimWorld(const FieldDescription& field, const SimWorldOptions& options)
-    : field_(field), options_(options), bullet_(std::make_unique<Bullet>()) {
-  if (!(options_.stepHz >= 100.0 && options_.stepHz <= 100000.0)) {
+namespace {
+
+int checkedThreads(const SimWorldOptions& options) {
+  if (!(options.stepHz >= 100.0 && options.stepHz <= 100000.0))
     throw std::invalid_argument("SimWorld: step rate must be within 100..100000 Hz");
-  }
+  if (options.threads < 1 || options.threads > 64)
+    throw std::invalid_argument("SimWorld: threads must be within 1..64");
+  return options.threads;
+}
+
+}  // namespace
+
+SimWorld::SimWorld(const FieldDescription& field, const SimWorldOptions& options)
+    : field_(field), options_(options), bullet_(std::make_unique<Bullet>(checkedThreads(options))) {
   stepTime_ = fromSeconds(1.0 / options_.stepHz);
   btMultiBodyDynamicsWorld& w = bullet_->world;
   w.setGravity(btVector3(0, 0, -options_.gravity));
@@ -227,18 +414,29 @@ SimSolver& SimWorld::solver() {
   return bullet_->solver;
 }
 
-std::size_t SimWorld::addPreStep(PreStep callback) {
-  preSteps_.emplace_back(nextPreStep_, std::move(callback));
+std::size_t SimWorld::addPreStep(PreStep callback, bool independent) {
+  preSteps_.push_back({nextPreStep_, std::move(callback), independent});
   return nextPreStep_++;
 }
 
 void SimWorld::removePreStep(std::size_t id) {
-  std::erase_if(preSteps_, [id](const auto& p) { return p.first == id; });
+  std::erase_if(preSteps_, [id](const PreStepEntry& p) { return p.id == id; });
 }
 
 void SimWorld::step() {
-  for (auto& [id, callback] : preSteps_)
-    callback(toSeconds(stepTime_));
+  const double dt = toSeconds(stepTime_);
+  // In registration order, each run of independent callbacks shared among the step's threads.
+  for (std::size_t i = 0; i < preSteps_.size();) {
+    std::size_t end = i + 1;
+    if (preSteps_[i].independent) {
+      while (end < preSteps_.size() && preSteps_[end].independent)
+        ++end;
+    }
+    bullet_->workers.run(static_cast<int>(end - i), [this, i, dt](int k, int) {
+      preSteps_[i + static_cast<std::size_t>(k)].callback(dt);
+    });
+    i = end;
+  }
   const btVector3 before = ball_->getWorldTransform().getOrigin();
   bullet_->world.stepSimulation(toSeconds(stepTime_), 0, toSeconds(stepTime_));
   const btVector3 after = ball_->getWorldTransform().getOrigin();

@@ -40,6 +40,9 @@ struct BallState {
 struct SimWorldOptions {
   double stepHz = 500.0;
   double gravity = 9.81;
+  // Threads a step's per-robot work runs on (mass matrices and servos, free motion, each constraint
+  // island's solve), the caller's included. Results are bit-identical for any number.
+  int threads = 1;
 };
 
 class SimWorld {
@@ -70,9 +73,11 @@ class SimWorld {
   const btCollisionObject* ground() const { return ground_; }
   // Distance from `from` along the unit direction to the first thing hit, at most maxRange.
   double rayCast(const Eigen::Vector3d& from, const Eigen::Vector3d& direction, double maxRange) const;
-  // Called with the step length before every physics step (robots drive their servos here).
+  // Called with the step length before every physics step (robots drive their servos here). An
+  // independent callback touches only its own robot, so that it may run on any of the step's threads,
+  // at the same time as other independent ones.
   using PreStep = std::function<void(double)>;
-  std::size_t addPreStep(PreStep callback);
+  std::size_t addPreStep(PreStep callback, bool independent = false);
   void removePreStep(std::size_t id);
 
  private:
@@ -86,7 +91,12 @@ class SimWorld {
   Time stepTime_;
   double rollingFriction_ = 0.0;
   double ballDistance_ = 0.0;
-  std::vector<std::pair<std::size_t, PreStep>> preSteps_;
+  struct PreStepEntry {
+    std::size_t id;
+    PreStep callback;
+    bool independent;
+  };
+  std::vector<PreStepEntry> preSteps_;
   std::size_t nextPreStep_ = 1;
 };
 

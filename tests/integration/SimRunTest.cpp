@@ -267,3 +267,45 @@ TEST(SimRun, APenalisedRobotLeavesTheFieldAndComesBackAfterItsPenalty) {
   EXPECT_EQ(back["game_packet"]["penalty"], 0);
   EXPECT_LT(std::abs(back["final_pose"][1].get<double>()), 3.0);  // on the field again
 }
+
+TEST(SimRun, PhysicsThreadsDoNotChangeADynamicRun) {
+  // Robots that touch each other (one reaches into its neighbour, one falls onto another), the ball
+  // rolling into a robot, a kidnap: the islands that merge and split are what the threads share.
+  const auto file = writeTemp("threads.yaml",
+                              "name: threads\n"
+                              "duration: 3\n"
+                              "seed: 3\n"
+                              "fidelity: dynamic\n"
+                              "game: {state: playing}\n"
+                              "ball: {at: [-1.8, 0.05], velocity: [1.5, 0.0]}\n"
+                              "teams:\n"
+                              "  - number: 5\n"
+                              "    robots:\n"
+                              "      - {player: 1, at: [-1.0, 0.0, 0.0], pose: stand}\n"
+                              "      - {player: 2, at: [-1.0, 0.3, -1.5708], pose: stand}\n"
+                              "      - {player: 3, at: [1.0, 0.0, 0.0], pose: stand}\n"
+                              "      - {player: 4, at: [2.0, 1.0, 0.0], pose: stand}\n"
+                              "      - {player: 5, at: [1.35, 0.0, 3.1416], pose: stand}\n"
+                              "events:\n"
+                              "  - {at: 1.0, robot: 3, fall: front}\n"
+                              "  - {at: 2.0, robot: 4, kidnap: [2.0, -1.0, 0.0]}\n"
+                              "modules:\n"
+                              "  MotionScript:\n"
+                              "    steps:\n"
+                              "      - {at: 0.5, pose: reach, duration: 0.5}\n"
+                              "      - {at: 2.0, pose: stand, duration: 0.5}\n");
+  auto one = options(file.string());
+  one.parallel = false;
+  const auto reference = runSimulation(one);
+  // The interactions happened: the ball stopped at robot 1, robot 3 fell and took robot 5 down.
+  EXPECT_LT(reference["ball_distance_m"].get<double>(), 2.0);
+  EXPECT_EQ(reference["falls"], 2);
+  for (int threads : {2, 3}) {
+    auto many = options(file.string());
+    many.parallel = false;
+    many.physicsThreads = threads;
+    const auto run = runSimulation(many);
+    EXPECT_EQ(run["physics_threads"], threads);
+    EXPECT_EQ(run["log_digest"], reference["log_digest"]) << threads << " threads";
+  }
+}
