@@ -82,7 +82,8 @@ btMultiBodySolverConstraint& JointRows::addRow(btMultiBodyConstraintArray& rows,
     row.m_deltaVelAindex = velocities;
     row.m_jacAindex = data.m_jacobians.size();
     data.m_jacobians.resize(row.m_jacAindex + ndof, 0.0);
-    data.m_deltaVelocitiesUnitImpulse.resize(row.m_jacAindex + ndof, 0.0);
+    data.m_deltaVelocitiesUnitImpulse.resizeNoInitialize(row.m_jacAindex +
+                                                         ndof);  // solveUnit writes it whole
     double* jac = &data.m_jacobians[row.m_jacAindex];
     double* response = &data.m_deltaVelocitiesUnitImpulse[row.m_jacAindex];
     jac[a] = sign;

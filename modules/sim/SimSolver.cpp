@@ -161,8 +161,9 @@ void SimSolver::setupRow(btMultiBodySolverConstraint& row, const btVector3& norm
     m_data.m_deltaVelocities.resize(velocities + ndof, 0.0);
   }
   const int jacobian = m_data.m_jacobians.size();
-  m_data.m_jacobians.resize(jacobian + ndof, 0.0);
-  m_data.m_deltaVelocitiesUnitImpulse.resize(jacobian + ndof, 0.0);
+  // Both written whole below (the basis combination, or pointForce's own fill): no zeroing first.
+  m_data.m_jacobians.resizeNoInitialize(jacobian + ndof);
+  m_data.m_deltaVelocitiesUnitImpulse.resizeNoInitialize(jacobian + ndof);
   double* jac = &m_data.m_jacobians[jacobian];
   double* response = &m_data.m_deltaVelocitiesUnitImpulse[jacobian];
   const btVector3 direction = robot.isA ? normal : -normal;

@@ -60,9 +60,8 @@ void StepWorkers::work(std::uint32_t batch, int worker) {
   auto attempt = [&](int i) {
     std::uint64_t expected = offered;
     // Acquire on success: the job and what the caller wrote before offering it.
-    if (!claims_[static_cast<std::size_t>(i)].compare_exchange_strong(expected, offered + 1,
-                                                                       std::memory_order_acq_rel,
-                                                                       std::memory_order_relaxed))
+    if (!claims_[static_cast<std::size_t>(i)].compare_exchange_strong(
+            expected, offered + 1, std::memory_order_acq_rel, std::memory_order_relaxed))
       return;
     const int index = first_ + i;
     try {
@@ -76,7 +75,9 @@ void StepWorkers::work(std::uint32_t batch, int worker) {
     }
     done_.fetch_add(1, std::memory_order_release);
   };
-  auto ownLane = [&](int i) { return lanes_[static_cast<std::size_t>(i)].load(std::memory_order_relaxed) == worker; };
+  auto ownLane = [&](int i) {
+    return lanes_[static_cast<std::size_t>(i)].load(std::memory_order_relaxed) == worker;
+  };
   for (int i = 0; i < count; ++i) {
     if (ownLane(i)) attempt(i);
   }
@@ -101,13 +102,15 @@ void StepWorkers::runBatch(int first, int count, const std::function<void(int, i
   const int threads = this->threads();
   for (int i = 0; i < count; ++i) {
     const int lane = lanes != nullptr ? lanes[i] : first + i;
-    lanes_[static_cast<std::size_t>(i)].store(((lane % threads) + threads) % threads, std::memory_order_relaxed);
+    lanes_[static_cast<std::size_t>(i)].store(((lane % threads) + threads) % threads,
+                                              std::memory_order_relaxed);
   }
   error_ = nullptr;
   done_.store(0, std::memory_order_relaxed);
   const std::uint32_t batch = batchOf(ticket_.load(std::memory_order_relaxed)) + 1;
   for (int i = 0; i < count; ++i)
-    claims_[static_cast<std::size_t>(i)].store(static_cast<std::uint64_t>(batch) * 2, std::memory_order_release);
+    claims_[static_cast<std::size_t>(i)].store(static_cast<std::uint64_t>(batch) * 2,
+                                               std::memory_order_release);
   ticket_.store((static_cast<std::uint64_t>(batch) << 32) | static_cast<std::uint64_t>(count),
                 std::memory_order_release);
   publish(batch);

@@ -20,7 +20,8 @@ TEST(StepWorkers, RunsEveryJobOnceOnAValidThread) {
         if (worker < 0 || worker >= threads) badWorker.fetch_add(1);
       });
       for (int i = 0; i < count; ++i)
-        ASSERT_EQ(runs[static_cast<std::size_t>(i)].load(), 1) << threads << " threads, job " << i << " of " << count;
+        ASSERT_EQ(runs[static_cast<std::size_t>(i)].load(), 1)
+            << threads << " threads, job " << i << " of " << count;
       EXPECT_EQ(badWorker.load(), 0);
     }
   }
