@@ -45,15 +45,47 @@ class DynamicsWorld final : public btMultiBodyDynamicsWorld {
       auto* mb = const_cast<btMultiBody*>(body);
       if (mb->getLinearDamping() == 0 && mb->getAngularDamping() == 0 && mb->getUseGyroTerm() &&
           mb->getBaseCollider() != nullptr && !touchesMovable(mb)) {
-        own_.push_back({mb, mass, mb->getBaseCollider()->getActivationState()});
+        own_.push_back({mb, mass});
       }
     }
-    // Bullet skips the forces and the pass for sleeping bodies; these look asleep for the call.
+    // Bullet's solveExternalForces, except that the robots on our free motion skip its forward
+    // kinematics (link world transforms, which nothing on their path reads; code that needs them runs
+    // it itself) and its articulated-body pass, and that its island callback is not set up (the
+    // islands are solveConstraints's below).
+    isOwn_.assign(static_cast<std::size_t>(m_multiBodies.size()), 0);
     for (const Own& o : own_)
-      o.body->getBaseCollider()->forceActivationState(ISLAND_SLEEPING);
-    btMultiBodyDynamicsWorld::solveExternalForces(info);
-    for (const Own& o : own_)
-      o.body->getBaseCollider()->forceActivationState(o.state);
+      isOwn_[static_cast<std::size_t>(o.body->getUserIndex2())] = 1;
+    for (int i = 0; i < m_multiBodies.size(); ++i) {
+      if (isOwn_[static_cast<std::size_t>(i)] == 0)
+        m_multiBodies[i]->forwardKinematics(m_scratch_world_to_local, m_scratch_local_origin);
+    }
+    clearMultiBodyConstraintForces();
+    m_sortedConstraints.resize(m_constraints.size());
+    for (int i = 0; i < m_constraints.size(); ++i)
+      m_sortedConstraints[i] = m_constraints[i];
+    m_sortedConstraints.quickSort([](const btTypedConstraint* a, const btTypedConstraint* b) {
+      return constraintIsland(a) < constraintIsland(b);
+    });
+    m_sortedMultiBodyConstraints.resize(m_multiBodyConstraints.size());
+    for (int i = 0; i < m_multiBodyConstraints.size(); ++i)
+      m_sortedMultiBodyConstraints[i] = m_multiBodyConstraints[i];
+    m_sortedMultiBodyConstraints.quickSort(
+        [](const btMultiBodyConstraint* a, const btMultiBodyConstraint* b) {
+          return multiBodyConstraintIsland(a) < multiBodyConstraintIsland(b);
+        });
+    m_constraintSolver->prepareSolve(getNumCollisionObjects(), getDispatcher()->getNumManifolds());
+    for (int i = 0; i < m_multiBodies.size(); ++i) {
+      btMultiBody& mb = *m_multiBodies[i];
+      if (isOwn_[static_cast<std::size_t>(i)] != 0 || asleep(mb)) continue;
+      if (mb.isUsingRK4Integration())
+        throw std::logic_error("SimWorld: RK4 integration of multibodies is not supported");
+      m_scratch_r.resize(mb.getNumLinks() + 1);
+      m_scratch_v.resize(mb.getNumLinks() + 1);
+      m_scratch_m.resize(mb.getNumLinks() + 1);
+      mb.computeAccelerationsArticulatedBodyAlgorithmMultiDof(
+          info.m_timeStep, m_scratch_r, m_scratch_v, m_scratch_m, false,
+          getSolverInfo().m_jointFeedbackInWorldSpace, getSolverInfo().m_jointFeedbackInJointFrame);
+    }
     const double dt = info.m_timeStep;
     lanes_.clear();
     for (const Own& o : own_)
@@ -95,8 +127,21 @@ class DynamicsWorld final : public btMultiBodyDynamicsWorld {
               static_cast<int>(island.multiBodyConstraints.size()), info, m_debugDrawer, getDispatcher());
         },
         lanes_.data());
-    // Bullet's own island callback has nothing batched; this is its velocity and feedback pass.
-    solveInternalConstraints(info);
+    // Bullet's solveInternalConstraints without its island callback: the solver's end, the joint
+    // feedback pass where a body asks for it, and each body's pending velocity change applied.
+    m_constraintSolver->allSolved(info, m_debugDrawer);
+    for (int i = 0; i < m_multiBodies.size(); ++i) {
+      btMultiBody& mb = *m_multiBodies[i];
+      if (asleep(mb) || !mb.internalNeedsJointFeedback() || mb.isUsingRK4Integration()) continue;
+      m_scratch_r.resize(mb.getNumLinks() + 1);
+      m_scratch_v.resize(mb.getNumLinks() + 1);
+      m_scratch_m.resize(mb.getNumLinks() + 1);
+      mb.computeAccelerationsArticulatedBodyAlgorithmMultiDof(
+          info.m_timeStep, m_scratch_r, m_scratch_v, m_scratch_m, true,
+          getSolverInfo().m_jointFeedbackInWorldSpace, getSolverInfo().m_jointFeedbackInJointFrame);
+    }
+    for (int i = 0; i < m_multiBodies.size(); ++i)
+      m_multiBodies[i]->processDeltaVeeMultiDof2();
   }
 
   // Bullet's, the multibodies one per job (each touches only its own links and colliders). The rigid
@@ -132,7 +177,6 @@ class DynamicsWorld final : public btMultiBodyDynamicsWorld {
   struct Own {
     btMultiBody* body;
     const MassMatrix* mass;
-    int state;
   };
   struct Island {
     int id = -1;
@@ -183,16 +227,12 @@ class DynamicsWorld final : public btMultiBodyDynamicsWorld {
       return it != islands_.end() && it->id == id ? &*it : nullptr;
     };
     for (int i = 0; i < m_sortedConstraints.size(); ++i) {
-      btTypedConstraint* c = m_sortedConstraints[i];
-      const int a = c->getRigidBodyA().getIslandTag();
-      if (Island* island = islandOf(a >= 0 ? a : c->getRigidBodyB().getIslandTag()))
-        island->constraints.push_back(c);
+      if (Island* island = islandOf(constraintIsland(m_sortedConstraints[i])))
+        island->constraints.push_back(m_sortedConstraints[i]);
     }
     for (int i = 0; i < m_sortedMultiBodyConstraints.size(); ++i) {
-      btMultiBodyConstraint* c = m_sortedMultiBodyConstraints[i];
-      const int a = c->getIslandIdA();
-      if (Island* island = islandOf(a >= 0 ? a : c->getIslandIdB()))
-        island->multiBodyConstraints.push_back(c);
+      if (Island* island = islandOf(multiBodyConstraintIsland(m_sortedMultiBodyConstraints[i])))
+        island->multiBodyConstraints.push_back(m_sortedMultiBodyConstraints[i]);
     }
   }
   // A step's per-robot jobs on the step's threads, once there are two robots to share; with one, the
@@ -204,6 +244,15 @@ class DynamicsWorld final : public btMultiBodyDynamicsWorld {
       for (int i = 0; i < count; ++i)
         job(i, 0);
     }
+  }
+  // Bullet's island of a constraint, as its island callback sorts them.
+  static int constraintIsland(const btTypedConstraint* c) {
+    const int a = c->getRigidBodyA().getIslandTag();
+    return a >= 0 ? a : c->getRigidBodyB().getIslandTag();
+  }
+  static int multiBodyConstraintIsland(const btMultiBodyConstraint* c) {
+    const int a = c->getIslandIdA();
+    return a >= 0 ? a : c->getIslandIdB();
   }
   struct Scratch {
     btAlignedObjectArray<btQuaternion> rotations;
@@ -256,6 +305,7 @@ class DynamicsWorld final : public btMultiBodyDynamicsWorld {
   std::vector<Island> islands_;          // reused from step to step
   std::vector<Scratch> scratch_;         // per thread
   std::vector<int> lanes_;               // the current parallel section's
+  std::vector<char> isOwn_;              // per multibody: on our free motion this step
   std::size_t used_ = 0;
 };
 
