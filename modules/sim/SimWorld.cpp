@@ -79,12 +79,7 @@ class DynamicsWorld final : public btMultiBodyDynamicsWorld {
       if (isOwn_[static_cast<std::size_t>(i)] != 0 || asleep(mb)) continue;
       if (mb.isUsingRK4Integration())
         throw std::logic_error("SimWorld: RK4 integration of multibodies is not supported");
-      m_scratch_r.resize(mb.getNumLinks() + 1);
-      m_scratch_v.resize(mb.getNumLinks() + 1);
-      m_scratch_m.resize(mb.getNumLinks() + 1);
-      mb.computeAccelerationsArticulatedBodyAlgorithmMultiDof(
-          info.m_timeStep, m_scratch_r, m_scratch_v, m_scratch_m, false,
-          getSolverInfo().m_jointFeedbackInWorldSpace, getSolverInfo().m_jointFeedbackInJointFrame);
+      articulatedPass(mb, info.m_timeStep, false);
     }
     const double dt = info.m_timeStep;
     lanes_.clear();
@@ -133,12 +128,7 @@ class DynamicsWorld final : public btMultiBodyDynamicsWorld {
     for (int i = 0; i < m_multiBodies.size(); ++i) {
       btMultiBody& mb = *m_multiBodies[i];
       if (asleep(mb) || !mb.internalNeedsJointFeedback() || mb.isUsingRK4Integration()) continue;
-      m_scratch_r.resize(mb.getNumLinks() + 1);
-      m_scratch_v.resize(mb.getNumLinks() + 1);
-      m_scratch_m.resize(mb.getNumLinks() + 1);
-      mb.computeAccelerationsArticulatedBodyAlgorithmMultiDof(
-          info.m_timeStep, m_scratch_r, m_scratch_v, m_scratch_m, true,
-          getSolverInfo().m_jointFeedbackInWorldSpace, getSolverInfo().m_jointFeedbackInJointFrame);
+      articulatedPass(mb, info.m_timeStep, true);
     }
     for (int i = 0; i < m_multiBodies.size(); ++i)
       m_multiBodies[i]->processDeltaVeeMultiDof2();
@@ -244,6 +234,16 @@ class DynamicsWorld final : public btMultiBodyDynamicsWorld {
       for (int i = 0; i < count; ++i)
         job(i, 0);
     }
+  }
+  // Bullet's articulated-body pass: the free motion (constraintPass false) or, after the solve, the
+  // joint feedback (true).
+  void articulatedPass(btMultiBody& mb, double dt, bool constraintPass) {
+    m_scratch_r.resize(mb.getNumLinks() + 1);
+    m_scratch_v.resize(mb.getNumLinks() + 1);
+    m_scratch_m.resize(mb.getNumLinks() + 1);
+    mb.computeAccelerationsArticulatedBodyAlgorithmMultiDof(
+        dt, m_scratch_r, m_scratch_v, m_scratch_m, constraintPass,
+        getSolverInfo().m_jointFeedbackInWorldSpace, getSolverInfo().m_jointFeedbackInJointFrame);
   }
   // Bullet's island of a constraint, as its island callback sorts them.
   static int constraintIsland(const btTypedConstraint* c) {
