@@ -130,8 +130,29 @@ class DynamicsWorld final : public btMultiBodyDynamicsWorld {
       if (asleep(mb) || !mb.internalNeedsJointFeedback() || mb.isUsingRK4Integration()) continue;
       articulatedPass(mb, info.m_timeStep, true);
     }
-    for (int i = 0; i < m_multiBodies.size(); ++i)
-      m_multiBodies[i]->processDeltaVeeMultiDof2();
+    run(m_multiBodies.size(), [this](int i, int) { m_multiBodies[i]->processDeltaVeeMultiDof2(); });
+  }
+
+  // Bullet's, the multibodies one per job: these passes write every link of a robot, and on the calling
+  // thread they would pull a helper's robots over to its core each step.
+  void applyGravity() override {
+    btDiscreteDynamicsWorld::applyGravity();
+    run(m_multiBodies.size(), [this](int i, int) {
+      btMultiBody& mb = *m_multiBodies[i];
+      if (asleep(mb)) return;
+      mb.addBaseForce(m_gravity * mb.getBaseMass());
+      for (int l = 0; l < mb.getNumLinks(); ++l)
+        mb.addLinkForce(l, m_gravity * mb.getLinkMass(l));
+    });
+  }
+  void clearMultiBodyConstraintForces() override {
+    run(m_multiBodies.size(), [this](int i, int) { m_multiBodies[i]->clearConstraintForces(); });
+  }
+  void clearMultiBodyForces() override {
+    run(m_multiBodies.size(), [this](int i, int) {
+      btMultiBody& mb = *m_multiBodies[i];
+      if (!asleep(mb)) mb.clearForcesAndTorques();
+    });
   }
 
   // Bullet's, the multibodies one per job (each touches only its own links and colliders). The rigid
