@@ -27,18 +27,14 @@ constexpr int kSpins = 20000;
 constexpr std::uint32_t batchOf(std::uint64_t t) {
   return static_cast<std::uint32_t>(t >> 32);
 }
-constexpr int countOf(std::uint64_t t) {
-  return static_cast<int>(t & 0xffffffffU);
-}
 
 }  // namespace
 
-StepWorkers::StepWorkers(int threads)
-    : claims_(std::make_unique<std::atomic<std::uint64_t>[]>(kMaxJobs)),
-      lanes_(std::make_unique<std::atomic<int>[]>(kMaxJobs)) {
+StepWorkers::StepWorkers(int threads) {
   if (threads < 1 || threads > 64) throw std::invalid_argument("StepWorkers: threads must be within 1..64");
-  for (int i = 0; i < kMaxJobs; ++i)
-    claims_[static_cast<std::size_t>(i)].store(1, std::memory_order_relaxed);  // batch 0: none on offer
+  lanes_ = std::make_unique<Lane[]>(static_cast<std::size_t>(threads));
+  for (int w = 0; w < threads; ++w)
+    lanes_[static_cast<std::size_t>(w)].jobs.resize(kMaxJobs);
   for (int w = 1; w < threads; ++w)
     helpers_.emplace_back([this, w] { helperLoop(w); });
 }
@@ -52,37 +48,37 @@ StepWorkers::~StepWorkers() {
     h.join();
 }
 
-void StepWorkers::work(std::uint32_t batch, int worker) {
-  const std::uint64_t t = ticket_.load(std::memory_order_acquire);
-  if (batchOf(t) != batch) return;
-  const int count = countOf(t);
-  const std::uint64_t offered = static_cast<std::uint64_t>(batch) * 2;
-  auto attempt = [&](int i) {
-    std::uint64_t expected = offered;
-    // Acquire on success: the job and what the caller wrote before offering it.
-    if (!claims_[static_cast<std::size_t>(i)].compare_exchange_strong(
-            expected, offered + 1, std::memory_order_acq_rel, std::memory_order_relaxed))
-      return;
-    const int index = first_ + i;
-    try {
-      (*job_)(index, worker);
-    } catch (...) {
-      const std::lock_guard lock(errorMutex_);
-      if (!error_ || index < errorIndex_) {
-        error_ = std::current_exception();
-        errorIndex_ = index;
-      }
+bool StepWorkers::take(int l, std::uint32_t batch, int& job) {
+  Lane& lane = lanes_[static_cast<std::size_t>(l)];
+  std::uint64_t w = lane.word.load(std::memory_order_acquire);
+  for (;;) {
+    if (batchOf(w) != batch || (w & 0xffff) >= ((w >> 16) & 0xffff)) return false;
+    // Acquire on success: the lane's job list and the job, written before the batch was offered.
+    if (lane.word.compare_exchange_weak(w, w + 1, std::memory_order_acq_rel, std::memory_order_acquire)) {
+      job = lane.jobs[static_cast<std::size_t>(w & 0xffff)];
+      return true;
     }
-    done_.fetch_add(1, std::memory_order_release);
-  };
-  auto ownLane = [&](int i) {
-    return lanes_[static_cast<std::size_t>(i)].load(std::memory_order_relaxed) == worker;
-  };
-  for (int i = 0; i < count; ++i) {
-    if (ownLane(i)) attempt(i);
   }
-  for (int i = 0; i < count; ++i) {
-    if (!ownLane(i)) attempt(i);
+}
+
+void StepWorkers::work(std::uint32_t batch, int worker) {
+  const int threads = this->threads();
+  for (int k = 0; k < threads; ++k) {
+    const int l = (worker + k) % threads;
+    int i = 0;
+    while (take(l, batch, i)) {
+      const int index = first_ + i;
+      try {
+        (*job_)(index, worker);
+      } catch (...) {
+        const std::lock_guard lock(errorMutex_);
+        if (!error_ || index < errorIndex_) {
+          error_ = std::current_exception();
+          errorIndex_ = index;
+        }
+      }
+      lanes_[static_cast<std::size_t>(l)].done.fetch_add(1, std::memory_order_release);
+    }
   }
 }
 
@@ -99,25 +95,33 @@ void StepWorkers::runBatch(int first, int count, const std::function<void(int, i
   }
   job_ = &job;
   first_ = first;
+  error_ = nullptr;
   const int threads = this->threads();
+  std::vector<int>& sizes = sizes_;
+  sizes.assign(static_cast<std::size_t>(threads), 0);
   for (int i = 0; i < count; ++i) {
     const int lane = lanes != nullptr ? lanes[i] : first + i;
-    lanes_[static_cast<std::size_t>(i)].store(((lane % threads) + threads) % threads,
-                                              std::memory_order_relaxed);
+    const int l = ((lane % threads) + threads) % threads;
+    lanes_[static_cast<std::size_t>(l)].jobs[static_cast<std::size_t>(sizes[static_cast<std::size_t>(l)]++)] =
+        i;
   }
-  error_ = nullptr;
-  done_.store(0, std::memory_order_relaxed);
   const std::uint32_t batch = batchOf(ticket_.load(std::memory_order_relaxed)) + 1;
-  for (int i = 0; i < count; ++i)
-    claims_[static_cast<std::size_t>(i)].store(static_cast<std::uint64_t>(batch) * 2,
-                                               std::memory_order_release);
-  ticket_.store((static_cast<std::uint64_t>(batch) << 32) | static_cast<std::uint64_t>(count),
-                std::memory_order_release);
+  for (int l = 0; l < threads; ++l) {
+    Lane& lane = lanes_[static_cast<std::size_t>(l)];
+    lane.done.store(0, std::memory_order_relaxed);
+    lane.word.store((static_cast<std::uint64_t>(batch) << 32) |
+                        (static_cast<std::uint64_t>(sizes[static_cast<std::size_t>(l)]) << 16),
+                    std::memory_order_release);
+  }
+  ticket_.store(static_cast<std::uint64_t>(batch) << 32, std::memory_order_release);
   publish(batch);
   work(batch, 0);
   // Acquire: what the helpers wrote in their jobs is visible once each job has counted itself done.
-  while (done_.load(std::memory_order_acquire) != count)
-    relax();
+  for (int l = 0; l < threads; ++l) {
+    const Lane& lane = lanes_[static_cast<std::size_t>(l)];
+    while (lane.done.load(std::memory_order_acquire) != sizes[static_cast<std::size_t>(l)])
+      relax();
+  }
   job_ = nullptr;
   if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
 }

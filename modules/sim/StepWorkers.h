@@ -42,14 +42,16 @@ class StepWorkers {
 
  private:
   void helperLoop(int worker);
-  // Takes and runs jobs of `batch` while there are any.
+  // Takes and runs jobs of `batch` while there are any, its own lane's first.
   void work(std::uint32_t batch, int worker);
+  // Takes the next job of lane l in `batch`; false if there is none.
+  bool take(int l, std::uint32_t batch, int& job);
 
   std::vector<std::thread> helpers_;
   static constexpr int kMaxJobs = 1024;  // per batch; run() splits larger counts
   void runBatch(int first, int count, const std::function<void(int, int)>& job, const int* lanes);
 
-  // The current batch's number (high 32 bits) and job count (low 32 bits).
+  // The current batch's number (high 32 bits).
   std::atomic<std::uint64_t> ticket_{0};
   // The batch number again, which the helpers watch; a helper that has spun long enough sleeps on the
   // condition variable, counted in sleepers_ so that the caller only locks and notifies when someone
@@ -59,14 +61,18 @@ class StepWorkers {
   std::mutex sleepMutex_;
   std::condition_variable sleep_;
   void publish(std::uint32_t batch);
-  // Per job: the batch it was last offered in (times 2), plus one once a thread has taken it, so that
-  // a thread can only ever take a job of the batch it read.
-  std::unique_ptr<std::atomic<std::uint64_t>[]> claims_;
-  int first_ = 0;  // the current batch's first job number
-  // Per job, its lane mod threads(): atomics, because a helper still looking at an older batch may read
-  // them while the caller writes the next (it then takes nothing: its claims fail).
-  std::unique_ptr<std::atomic<int>[]> lanes_;
-  std::atomic<int> done_{0};
+  // Per thread, the jobs of its lanes: the batch number (high 32 bits), how many (16 bits) and the next
+  // to take (low 16 bits) in one word, so that a thread can only take a job of the batch it read, and
+  // how many of them are done. One cache line each: a thread working through its own lane writes only
+  // its own line (a shared counter cost a transfer between the cores per job).
+  struct alignas(64) Lane {
+    std::atomic<std::uint64_t> word{0};
+    std::atomic<int> done{0};
+    std::vector<int> jobs;  // written by the caller before the batch is offered
+  };
+  std::unique_ptr<Lane[]> lanes_;
+  int first_ = 0;           // the current batch's first job number
+  std::vector<int> sizes_;  // the caller's scratch: jobs per lane
   const std::function<void(int, int)>* job_ = nullptr;
   std::atomic<bool> stop_{false};
   std::mutex errorMutex_;
