@@ -36,7 +36,7 @@ class DynamicsWorld final : public btMultiBodyDynamicsWorld {
         workers_(workers) {
     for (int w = 1; w < workers_->threads(); ++w)
       helperSolvers_.push_back(std::make_unique<SimSolver>());
-    du_.resize(static_cast<std::size_t>(workers_->threads()));
+    perThread_.resize(static_cast<std::size_t>(workers_->threads()));
   }
 
   void solveExternalForces(btContactSolverInfo& info) override {
@@ -91,7 +91,7 @@ class DynamicsWorld final : public btMultiBodyDynamicsWorld {
           // Gravity is already among the body's forces (applyGravity, at the start of the step), and Bullet
           // clears them at its end.
           const Own& o = own_[static_cast<std::size_t>(i)];
-          std::vector<double>& du = du_[static_cast<std::size_t>(worker)];
+          std::vector<double>& du = perThread_[static_cast<std::size_t>(worker)].du;
           du.resize(static_cast<std::size_t>(6 + o.body->getNumDofs()));
           o.mass->freeMotion(dt, du.data());
           o.body->applyDeltaVeeMultiDof(du.data(), 1.0);
@@ -282,11 +282,10 @@ class DynamicsWorld final : public btMultiBodyDynamicsWorld {
   // Bullet clears a sleeping body's velocities instead (serially: it is rare and cheap).
   template <class F>
   void forEachAwakeMultiBody(F&& f) {
-    scratch_.resize(static_cast<std::size_t>(workers_->threads()));
     run(m_multiBodies.size(), [this, &f](int i, int worker) {
       btMultiBody& mb = *m_multiBodies[i];
       if (asleep(mb)) return;
-      Scratch& s = scratch_[static_cast<std::size_t>(worker)];
+      Scratch& s = perThread_[static_cast<std::size_t>(worker)].scratch;
       s.rotations.resize(mb.getNumLinks() + 1);
       s.origins.resize(mb.getNumLinks() + 1);
       f(mb, s);
@@ -322,11 +321,15 @@ class DynamicsWorld final : public btMultiBodyDynamicsWorld {
   StepWorkers* workers_;
   std::vector<std::unique_ptr<SimSolver>> helperSolvers_;
   std::vector<Own> own_;
-  std::vector<std::vector<double>> du_;  // per thread
-  std::vector<Island> islands_;          // reused from step to step
-  std::vector<Scratch> scratch_;         // per thread
-  std::vector<int> lanes_;               // the current parallel section's
-  std::vector<char> isOwn_;              // per multibody: on our free motion this step
+  // Each thread's scratch, on cache lines of its own (resizing writes the containers' sizes).
+  struct alignas(64) PerThread {
+    std::vector<double> du;
+    Scratch scratch;
+  };
+  std::vector<PerThread> perThread_;
+  std::vector<Island> islands_;  // reused from step to step
+  std::vector<int> lanes_;       // the current parallel section's
+  std::vector<char> isOwn_;      // per multibody: on our free motion this step
   std::size_t used_ = 0;
 };
 
