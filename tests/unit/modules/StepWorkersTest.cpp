@@ -27,6 +27,23 @@ TEST(StepWorkers, RunsEveryJobOnceOnAValidThread) {
   }
 }
 
+TEST(StepWorkers, JobsOfAnyLaneAllRunOnce) {
+  // All on one lane, negative lanes, lanes far beyond the thread count: the lane only orders the
+  // taking, every job still runs exactly once.
+  StepWorkers workers(2);
+  for (const std::vector<int>& lanes : {std::vector<int>(14, 1), std::vector<int>(14, -3),
+                                        std::vector<int>{0, 5, 9, 2, 2, 2, 7, 1, 100, -1, 4, 3, 8, 6}}) {
+    std::vector<std::atomic<int>> runs(lanes.size());
+    for (int repeat = 0; repeat < 200; ++repeat) {
+      workers.run(
+          static_cast<int>(lanes.size()), [&](int i, int) { runs[static_cast<std::size_t>(i)].fetch_add(1); },
+          lanes.data());
+    }
+    for (auto& r : runs)
+      EXPECT_EQ(r.load(), 200);
+  }
+}
+
 TEST(StepWorkers, ManyBatchesInARowSeeEachOthersWrites) {
   // Each batch reads what the previous one wrote, on whichever thread: a missing barrier shows here as
   // a stale value (and to the thread sanitizer as a race).
