@@ -402,10 +402,12 @@ btScalar SimSolver::solveSingleIteration(int iteration, btCollisionObject** bodi
   double residual = btSequentialImpulseConstraintSolver::solveSingleIteration(
       iteration, bodies, numBodies, manifolds, numManifolds, constraints, numConstraints, info, debugDrawer);
   // Bullet's rows mark their bodies (the fast rows did so once, when indexed).
-  auto touched = [](const btMultiBodySolverConstraint& c, const FastRow& f) {
-    if (f.begin >= 0) return;
+  auto touched = [](const btMultiBodySolverConstraint& c) {
     if (c.m_multiBodyA) c.m_multiBodyA->setPosUpdated(false);
     if (c.m_multiBodyB) c.m_multiBodyB->setPosUpdated(false);
+  };
+  auto touchedUnlessFast = [&touched](const btMultiBodySolverConstraint& c, const FastRow& f) {
+    if (f.begin < 0) touched(c);
   };
   const int nonContact = m_multiBodyNonContactConstraints.size();
   double nonContactResidual = 0.0;
@@ -417,7 +419,7 @@ btScalar SimSolver::solveSingleIteration(int iteration, btCollisionObject** bodi
       FastRow& f = nonContactRows_[static_cast<std::size_t>(r)];
       const double v = resolve(c, f);
       nonContactResidual = std::max(nonContactResidual, v * v);
-      touched(c, f);
+      touchedUnlessFast(c, f);
     }
   }
   residual = std::max(residual, nonContactResidual);
@@ -427,16 +429,21 @@ btScalar SimSolver::solveSingleIteration(int iteration, btCollisionObject** bodi
     FastRow& f = normalRows_[static_cast<std::size_t>(r)];
     const double v = contactIteration ? resolve(c, f) : 0.0;
     residual = std::max(residual, v * v);
-    touched(c, f);
+    touchedUnlessFast(c, f);
   }
   if (!contactIteration) return residual;
   auto limitTo = [](btMultiBodySolverConstraint& f, double impulse) {
     f.m_lowerLimit = -(f.m_friction * impulse);
     f.m_upperLimit = f.m_friction * impulse;
   };
-  auto limitFastTo = [](FastRow& f, double impulse) {
-    f.lower = -(f.friction * impulse);
-    f.upper = f.friction * impulse;
+  // A friction row's limits, on the copy the iterations read.
+  auto limitRowTo = [&limitTo](btMultiBodySolverConstraint& c, FastRow& f, double impulse) {
+    if (f.begin < 0) {
+      limitTo(c, impulse);
+    } else {
+      f.lower = -(f.friction * impulse);
+      f.upper = f.friction * impulse;
+    }
   };
   const bool cone = (info.m_solverMode & SOLVER_USE_2_FRICTION_DIRECTIONS) != 0 &&
                     (info.m_solverMode & SOLVER_DISABLE_IMPLICIT_CONE_FRICTION) == 0;
@@ -448,7 +455,7 @@ btScalar SimSolver::solveSingleIteration(int iteration, btCollisionObject** bodi
         limitTo(f, impulse);
         const double v = resolveSingleConstraintRowGeneric(f);
         residual = std::max(residual, v * v);
-        touched(f, FastRow{});
+        touched(f);
       }
     }
     for (int r = 0; r + 1 < m_multiBodyTorsionalFrictionContactConstraints.size(); r += 2) {
@@ -460,8 +467,8 @@ btScalar SimSolver::solveSingleIteration(int iteration, btCollisionObject** bodi
         limitTo(g, impulse);
         const double v = resolveConeFrictionConstraintRows(f, g);
         residual = std::max(residual, v * v);
-        touched(f, FastRow{});
-        touched(g, FastRow{});
+        touched(f);
+        touched(g);
       }
     }
     for (int r = 0; r + 1 < m_multiBodyFrictionContactConstraints.size(); r += 2) {
@@ -471,18 +478,12 @@ btScalar SimSolver::solveSingleIteration(int iteration, btCollisionObject** bodi
       FastRow& ff = frictionRows_[static_cast<std::size_t>(r)];
       FastRow& fg = frictionRows_[static_cast<std::size_t>(r) + 1];
       const double impulse = normalImpulse(f.m_frictionIndex);
-      if (ff.begin >= 0)
-        limitFastTo(ff, impulse);
-      else
-        limitTo(f, impulse);
-      if (fg.begin >= 0)
-        limitFastTo(fg, impulse);
-      else
-        limitTo(g, impulse);
+      limitRowTo(f, ff, impulse);
+      limitRowTo(g, fg, impulse);
       const double v = resolveCone(f, ff, g, fg);
       residual = std::max(residual, v * v);
-      touched(f, ff);
-      touched(g, fg);
+      touchedUnlessFast(f, ff);
+      touchedUnlessFast(g, fg);
     }
   } else {
     for (int r = 0; r < m_multiBodyFrictionContactConstraints.size(); ++r) {
@@ -490,13 +491,10 @@ btScalar SimSolver::solveSingleIteration(int iteration, btCollisionObject** bodi
       FastRow& ff = frictionRows_[static_cast<std::size_t>(r)];
       const double impulse = normalImpulse(f.m_frictionIndex);
       if (impulse > 0.0) {
-        if (ff.begin >= 0)
-          limitFastTo(ff, impulse);
-        else
-          limitTo(f, impulse);
+        limitRowTo(f, ff, impulse);
         const double v = resolve(f, ff);
         residual = std::max(residual, v * v);
-        touched(f, ff);
+        touchedUnlessFast(f, ff);
       }
     }
   }

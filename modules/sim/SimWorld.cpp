@@ -22,6 +22,7 @@ namespace splkit {
 #endif
 
 namespace {
+
 // Bullet's multibody world, except that a robot with a mass matrix that touches nothing but static
 // bodies this step gets its free motion (gravity, pushes, velocity-product terms) from the matrix and a
 // Newton-Euler pass instead of Bullet's articulated-body pass (the same velocities to rounding, a test

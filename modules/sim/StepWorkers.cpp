@@ -20,8 +20,9 @@ void relax() {
 #endif
 }
 
-// Some hundred microseconds of pause instructions: longer than the serial parts of a step (collision
-// detection, integration), shorter than the time robots' controllers take between body cycles.
+// How long a helper spins before it sleeps, in pause instructions (tens to hundreds of microseconds,
+// by the CPU): meant to outlast the serial parts between a step's parallel sections (collision
+// detection, island building), so that the helper is awake for the next one.
 constexpr int kSpins = 20000;
 
 constexpr std::uint32_t batchOf(std::uint64_t t) {
@@ -41,9 +42,7 @@ StepWorkers::StepWorkers(int threads) {
 
 StepWorkers::~StepWorkers() {
   stop_.store(true, std::memory_order_release);
-  const std::uint32_t batch = batchOf(ticket_.load(std::memory_order_relaxed)) + 1;
-  ticket_.store(static_cast<std::uint64_t>(batch) << 32, std::memory_order_release);
-  publish(batch);
+  publish(++batch_);
   for (auto& h : helpers_)
     h.join();
 }
@@ -97,7 +96,7 @@ void StepWorkers::runBatch(int first, int count, const std::function<void(int, i
   first_ = first;
   error_ = nullptr;
   const int threads = this->threads();
-  std::vector<int>& sizes = sizes_;
+  std::vector<int>& sizes = sizes_;  // per lane
   sizes.assign(static_cast<std::size_t>(threads), 0);
   for (int i = 0; i < count; ++i) {
     const int lane = lanes != nullptr ? lanes[i] : first + i;
@@ -105,7 +104,7 @@ void StepWorkers::runBatch(int first, int count, const std::function<void(int, i
     lanes_[static_cast<std::size_t>(l)].jobs[static_cast<std::size_t>(sizes[static_cast<std::size_t>(l)]++)] =
         i;
   }
-  const std::uint32_t batch = batchOf(ticket_.load(std::memory_order_relaxed)) + 1;
+  const std::uint32_t batch = ++batch_;
   for (int l = 0; l < threads; ++l) {
     Lane& lane = lanes_[static_cast<std::size_t>(l)];
     lane.done.store(0, std::memory_order_relaxed);
@@ -113,7 +112,6 @@ void StepWorkers::runBatch(int first, int count, const std::function<void(int, i
                         (static_cast<std::uint64_t>(sizes[static_cast<std::size_t>(l)]) << 16),
                     std::memory_order_release);
   }
-  ticket_.store(static_cast<std::uint64_t>(batch) << 32, std::memory_order_release);
   publish(batch);
   work(batch, 0);
   // Acquire: what the helpers wrote in their jobs is visible once each job has counted itself done.

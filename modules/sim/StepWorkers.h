@@ -8,9 +8,9 @@
 //
 // Each thread first takes the jobs of its own lanes (lane l on thread l mod threads(); a job's lane is
 // the robot it works on), so that a robot's data stays in one core's cache from one parallel section
-// to the next, then any left over. Between
-// batches the helpers spin for a while (a step's parallel sections follow each other closely) and then
-// sleep on an atomic wait, so an idle world costs no CPU. The caller never waits for a helper to wake
+// to the next, then any left over. Between batches the helpers spin for a while (a step's parallel
+// sections follow each other closely) and then sleep on a condition variable, so an idle world costs
+// no CPU. The caller never waits for a helper to wake
 // up: it takes whatever jobs are left itself, and waits only for jobs already taken.
 
 #include <atomic>
@@ -51,9 +51,8 @@ class StepWorkers {
   static constexpr int kMaxJobs = 1024;  // per batch; run() splits larger counts
   void runBatch(int first, int count, const std::function<void(int, int)>& job, const int* lanes);
 
-  // The current batch's number (high 32 bits).
-  std::atomic<std::uint64_t> ticket_{0};
-  // The batch number again, which the helpers watch; a helper that has spun long enough sleeps on the
+  std::uint32_t batch_ = 0;  // the caller's count of batches; numbers start at 1
+  // The current batch's number, which the helpers watch; a helper that has spun long enough sleeps on the
   // condition variable, counted in sleepers_ so that the caller only locks and notifies when someone
   // sleeps.
   std::atomic<std::uint32_t> wake_{0};
