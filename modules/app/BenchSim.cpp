@@ -8,6 +8,7 @@
 #include "modules/app/SimRun.h"
 #include "modules/sim/SimRobot.h"
 #include "modules/sim/SimWorld.h"
+#include "modules/sim/StepWorkers.h"
 
 namespace splkit {
 
@@ -141,6 +142,35 @@ nlohmann::json benchSim(const BenchOptions& options, const std::filesystem::path
         "fast), interleaved\n",
         out["step_us_stand_14_1_thread"].get<double>(), out["step_us_stand_14_threads"].get<double>(),
         threads, out["physics_threads_speedup_14"].get<double>());
+
+    // The baseline for that figure: what the same workers gain on jobs of pure arithmetic that share
+    // no memory (14 jobs of a dependent multiply-add chain each, in batches as a step has them,
+    // interleaved the same way). The gap between the two is what the physics loses to its data
+    // moving between the cores.
+    StepWorkers serial(1), parallel(threads);
+    struct alignas(64) Slot {
+      double value = 0.0;
+    };
+    std::vector<Slot> slots(14);
+    const auto chain = [&slots](int i, int) {
+      double x = slots[static_cast<std::size_t>(i)].value + i;
+      for (int k = 0; k < 5000; ++k)
+        x = x * 0.999999 + 1e-3;
+      slots[static_cast<std::size_t>(i)].value = x;
+    };
+    double serialWall = 0.0, parallelWall = 0.0;
+    for (int round = 0; round < (options.quick ? 20 : 200); ++round) {
+      for (StepWorkers* w : {&serial, &parallel}) {
+        const auto start = std::chrono::steady_clock::now();
+        for (int batch = 0; batch < 10; ++batch)
+          w->run(14, chain);
+        (w == &serial ? serialWall : parallelWall) +=
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      }
+    }
+    out["arithmetic_threads_speedup"] = serialWall / parallelWall;
+    std::printf("  the same workers on arithmetic jobs that share no memory: %.2fx as fast on %d threads\n",
+                out["arithmetic_threads_speedup"].get<double>(), threads);
   }
 
   // Stiffness 0: the same robot must fall.
