@@ -43,7 +43,7 @@ cross: setup
 FUZZ_SECONDS ?= 30
 fuzz: setup
 	cmake --preset fuzz >/dev/null
-	cmake --build --preset fuzz -j $(JOBS) --target ConfigFuzz MethodCallFuzz
+	cmake --build --preset fuzz -j $(JOBS) --target ConfigFuzz MethodCallFuzz GameControllerFuzz
 	./tests/fuzz/run.sh build/fuzz/bin $(FUZZ_SECONDS)
 
 bench: build

@@ -9,10 +9,11 @@ threads:
     modules: [BodySensors, PoseMotion, BodyActuators]
   - name: planning
     rate_hz: 30
-    modules: [MotionScript]
-# Written by the body's side of the run (the simulator's referee now, the GameController receiver later)
-# and by the simulator's ground truth, for modules that read them.
-external_keys: [gamecontroller.data, sim.truth]
+    modules: [GameController, TruthSelfState, TeamComm, MotionScript]
+# Written by the simulator's side of the run (ground truth), for modules that read it. GameController
+# packets arrive as bytes over the run's network (UDP, or the simulated radio) and the GameController
+# module writes gamecontroller.data.
+external_keys: [sim.truth]
 watchdog:
   watch: [planning]
   missed_cycles: 10        # 1/3 s without a planning cycle: take the safe stance

@@ -228,7 +228,7 @@ void Controller::configure(const ControllerSpec& spec, const ConfigNode& paramet
       position[rt->modules[i].get()] = i;
     for (std::size_t c = 0; c < n; ++c) {
       for (auto* port : rt->modules[c]->ports()) {
-        if (port->isOutput()) continue;
+        if (port->isOutput() || !port->ordersProvider()) continue;
         auto it = providers.find(port->id());
         if (it == providers.end() || it->second.thread != rt->index) continue;
         const std::size_t p = position.at(it->second.module);

@@ -30,6 +30,7 @@
 #include "framework/Config.h"
 #include "framework/JsonConvert.h"
 #include "framework/Memory.h"
+#include "framework/Services.h"
 
 namespace splkit {
 
@@ -47,11 +48,16 @@ class CallError : public std::runtime_error {
 struct ModuleEnvironment {
   Memory* memory = nullptr;
   Broker* broker = nullptr;
-  Body* body = nullptr;            // null when the run has no body
-  const Config* config = nullptr;  // the run's layered configuration (robot, scenario, ...), if any
+  Body* body = nullptr;                // null when the run has no body
+  const Config* config = nullptr;      // the run's layered configuration (robot, scenario, ...), if any
+  const Services* services = nullptr;  // the network and other things the run lends, if any
 };
 
-enum class Need : std::uint8_t { Required, Optional };
+// Required: a provider must exist, and in the same thread it runs first. Optional: no provider is
+// fine. Previous: optional, and it never orders the provider first, so the reader sees the value of the
+// provider's last cycle; this is how two modules of one thread talk both ways without a dependency
+// cycle (TeamComm sends what the allocator queued last cycle, the allocator reads this cycle's inbox).
+enum class Need : std::uint8_t { Required, Optional, Previous };
 
 // Where a module runs, as the broker needs to know it to route calls: set by the controller, which owns
 // it (one per thread) and flips its flags at start and stop.
@@ -72,7 +78,8 @@ class PortBase {
   PortBase& operator=(const PortBase&) = delete;
   const std::string& key() const { return key_; }
   bool isOutput() const { return isOutput_; }
-  bool optional() const { return need_ == Need::Optional; }
+  bool optional() const { return need_ != Need::Required; }
+  bool ordersProvider() const { return need_ != Need::Previous; }
   KeyId id() const { return id_; }
   virtual std::string typeName() const = 0;
   // Registers the key (a type mismatch with another module's port is a MemoryError here).

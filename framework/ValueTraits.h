@@ -23,6 +23,7 @@
 #include <string>
 #include <type_traits>
 #include <utility>
+#include <variant>
 #include <vector>
 
 #include "framework/Hash.h"
@@ -139,6 +140,22 @@ struct ValueTraits<std::pair<A, B>> {
   }
   static nlohmann::json json(const std::pair<A, B>& v) {
     return nlohmann::json::array({valueToJson(v.first), valueToJson(v.second)});
+  }
+};
+
+// One of several kinds (a message): the index, then the value; as JSON, {"kind": index, "value": ...}.
+template <class... Ts>
+struct ValueTraits<std::variant<Ts...>> {
+  static void hash(Hasher& h, const std::variant<Ts...>& v) {
+    h.u64(v.index());
+    std::visit([&h](const auto& x) { hashValue(h, x); }, v);
+  }
+  static nlohmann::json json(const std::variant<Ts...>& v) {
+    return std::visit(
+        [&v](const auto& x) {
+          return nlohmann::json{{"kind", v.index()}, {"value", valueToJson(x)}};
+        },
+        v);
   }
 };
 

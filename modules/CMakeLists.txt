@@ -5,6 +5,7 @@ file(GLOB SPLKIT_MODULE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/body/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/motion/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/behaviour/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/teamcomm/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/sim/*.cpp)
 add_library(splkit_modules STATIC ${SPLKIT_MODULE_SOURCES})
 # Bullet in double precision (Debian ships both builds): the field spans metres, contacts millimetres.

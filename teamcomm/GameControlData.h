@@ -1,8 +1,8 @@
 #pragma once
 
 // The content of a GameController packet (RoboCupGameControlData version 18, FACTS.md 5) as plain
-// data with the protocol's field names. The simulator's referee fills it; the byte codec, the UDP
-// listener and the return packet come with the team communication issue.
+// data with the protocol's field names. The simulator's referee fills it; GameControllerCodec.h turns it
+// into bytes and back.
 
 #include <array>
 #include <cstdint>
@@ -45,6 +45,14 @@ enum class GamePhase : std::uint8_t { Normal = 0, PenaltyShootout = 1, Overtime 
 
 const char* gameStateName(GameState s);
 const char* setPlayName(SetPlay s);
+// Readable names for tools and logs (the names of RoboCupGameControlData.h's constants where it has them;
+// colours in lower case). The byte-valued fields take the raw byte, so a value outside the protocol
+// still gets a name ("?").
+const char* gamePhaseName(GamePhase p);
+const char* penaltyName(Penalty p);
+const char* competitionPhaseName(std::uint8_t competitionPhase);
+const char* competitionTypeName(std::uint8_t competitionType);
+const char* teamColourName(std::uint8_t colour);
 
 inline constexpr std::size_t kMaxPlayers = 20;
 inline constexpr std::uint8_t kNoKickingTeam = 255;

@@ -53,3 +53,33 @@ add_test(NAME cli.sim_camera_refused COMMAND splkit --config ${SPLKIT_ROOT}/conf
 set_tests_properties(cli.sim_camera_refused PROPERTIES WILL_FAIL TRUE ENVIRONMENT "${SPLKIT_TEST_ENV}")
 add_test(NAME cli.bench_sim_quick COMMAND splkit --config ${SPLKIT_ROOT}/config bench sim --quick)
 set_tests_properties(cli.bench_sim_quick PROPERTIES PASS_REGULAR_EXPRESSION "ball_roll_error_pct.*rtf_kinematic_14" ENVIRONMENT "${SPLKIT_TEST_ENV}")
+
+# splkit gc decode: a captured GameController packet as JSON; a malformed one is an error saying what is wrong.
+set(SPLKIT_GC_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
+add_test(NAME cli.gc_decode COMMAND splkit gc decode ${SPLKIT_GC_DATA}/gc_v18_playing.bin)
+set_tests_properties(cli.gc_decode PROPERTIES PASS_REGULAR_EXPRESSION "\"secsRemaining\": 312,")
+add_test(NAME cli.gc_decode_exit_status COMMAND splkit gc decode ${SPLKIT_GC_DATA}/gc_v18_playing.bin)
+add_test(NAME cli.gc_decode_stdin
+  COMMAND sh -c "\"$<TARGET_FILE:splkit>\" gc decode - < \"${SPLKIT_GC_DATA}/gc_v18_playing.bin\"")
+set_tests_properties(cli.gc_decode_stdin PROPERTIES PASS_REGULAR_EXPRESSION "\"stateName\": \"PLAYING\"")
+add_test(NAME cli.gc_decode_short COMMAND splkit gc decode ${SPLKIT_GC_DATA}/gc_short.bin)
+set_tests_properties(cli.gc_decode_short PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli.gc_decode_short_message COMMAND splkit gc decode ${SPLKIT_GC_DATA}/gc_short.bin)
+set_tests_properties(cli.gc_decode_short_message PROPERTIES
+  PASS_REGULAR_EXPRESSION "splkit gc decode .*gc_short.bin: length 117 bytes, expected 118")
+add_test(NAME cli.gc_decode_return COMMAND splkit gc decode --return ${SPLKIT_GC_DATA}/gc_return_v4.bin)
+set_tests_properties(cli.gc_decode_return PROPERTIES PASS_REGULAR_EXPRESSION "\"playerNum\": 3,.*\"ballAge\": 2.5,")
+add_test(NAME cli.gc_decode_missing_file COMMAND splkit gc decode /nonexistent/gc.bin)
+set_tests_properties(cli.gc_decode_missing_file PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli.gc_decode_missing_file_message COMMAND splkit gc decode /nonexistent/gc.bin)
+set_tests_properties(cli.gc_decode_missing_file_message PROPERTIES
+  PASS_REGULAR_EXPRESSION "/nonexistent/gc.bin: cannot open")
+add_test(NAME cli.gc_decode_other_version COMMAND splkit gc decode --version 17 ${SPLKIT_GC_DATA}/gc_v18_playing.bin)
+set_tests_properties(cli.gc_decode_other_version PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli.gc_decode_other_league_message
+  COMMAND splkit gc decode --league hsl ${SPLKIT_GC_DATA}/gc_v18_playing.bin)
+set_tests_properties(cli.gc_decode_other_league_message PROPERTIES
+  PASS_REGULAR_EXPRESSION "league 'hsl' is not supported.*2026 Humanoid Soccer League")
+set_tests_properties(cli.gc_decode cli.gc_decode_exit_status cli.gc_decode_stdin cli.gc_decode_short
+  cli.gc_decode_short_message cli.gc_decode_return cli.gc_decode_missing_file cli.gc_decode_missing_file_message
+  cli.gc_decode_other_version cli.gc_decode_other_league_message PROPERTIES ENVIRONMENT "${SPLKIT_TEST_ENV}")

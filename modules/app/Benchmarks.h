@@ -17,5 +17,7 @@ nlohmann::json benchMemory(const BenchOptions& options);
 nlohmann::json benchController(const BenchOptions& options);
 // The simulated world: ball roll calibration now, robot figures as the bodies land.
 nlohmann::json benchSim(const BenchOptions& options, const std::filesystem::path& configDir);
+// A whole game of team messages (budget, sizes, auction traffic on a lossy radio) and the codec's speed.
+nlohmann::json benchTeamComm(const BenchOptions& options, const std::filesystem::path& configDir);
 
 }  // namespace splkit

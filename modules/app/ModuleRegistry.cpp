@@ -1,8 +1,12 @@
 #include "modules/app/ModuleRegistry.h"
 
+#include "modules/behaviour/AuctionTraffic.h"
 #include "modules/behaviour/MotionScript.h"
 #include "modules/body/BodyModules.h"
 #include "modules/motion/PoseMotion.h"
+#include "modules/sim/TruthSelfState.h"
+#include "modules/teamcomm/GameController.h"
+#include "modules/teamcomm/TeamComm.h"
 
 namespace splkit {
 
@@ -11,6 +15,11 @@ void registerModules(ModuleFactory& factory) {
   factory.add<BodyActuators>("BodyActuators", "Sends motion's command to the body (action thread)");
   factory.add<PoseMotion>("PoseMotion", "Key poses within speed limits; safe stance on watchdog");
   factory.add<MotionScript>("MotionScript", "Scripted pose requests (scenarios and tests)");
+  factory.add<GameController>("GameController",
+                              "GameController packets in (3838), return packets out (3939)");
+  factory.add<TeamComm>("TeamComm", "Budgeted team messages on UDP 10000 + team number");
+  factory.add<AuctionTraffic>("AuctionTraffic", "Scripted auction traffic over TeamComm (benchmarks)");
+  factory.add<TruthSelfState>("TruthSelfState", "Pose and ball from the simulator's truth (teamcomm.self)");
 }
 
 }  // namespace splkit

@@ -161,7 +161,8 @@ Scenario parse(const Config& config, const fs::path& file) {
   const ConfigNode root = config.root();
   if (!root.isMap()) root.fail("a scenario file is a map (name, duration, seed, ...)");
   root.checkKeys({"name", "description", "duration", "seed", "robot_model", "robot", "threads", "fidelity",
-                  "physics_hz", "game", "ball", "sensors", "kinematic", "teams", "events", "modules"});
+                  "physics_hz", "game", "ball", "sensors", "kinematic", "network", "teams", "events",
+                  "modules"});
   Scenario s;
   s.file = file;
   s.config = config;
@@ -208,6 +209,34 @@ Scenario parse(const Config& config, const fs::path& file) {
       if (!(s.kinematic.maxVelocity.array() > 0.0).all()) k["max_velocity"].fail("speeds are > 0");
     }
     if (k.has("get_up_seconds")) s.kinematic.getUpSeconds = k["get_up_seconds"].asInRange<double>(0.0, 60.0);
+  }
+  if (root.has("network")) {
+    const ConfigNode n = root["network"];
+    n.checkKeys(
+        {"loss", "delay", "jitter", "duplicate", "reorder", "reorder_delay", "corrupt", "gamecontroller"});
+    auto link = [](const ConfigNode& node, LinkOptions& l) {
+      auto p = [&](const char* key, double& v) {
+        if (node.has(key)) v = node[key].asInRange<double>(0.0, 1.0);
+      };
+      auto sec = [&](const char* key, double& v) {
+        if (node.has(key)) v = node[key].asInRange<double>(0.0, 60.0);
+      };
+      p("loss", l.loss);
+      p("duplicate", l.duplicate);
+      p("reorder", l.reorder);
+      p("corrupt", l.corrupt);
+      sec("delay", l.delay);
+      sec("jitter", l.jitter);
+      sec("reorder_delay", l.reorderDelay);
+    };
+    link(n, s.network);
+    // The GameController's broadcast travels the same air unless the scenario says otherwise.
+    s.gameControllerLink = s.network;
+    if (n.has("gamecontroller")) {
+      const ConfigNode g = n["gamecontroller"];
+      g.checkKeys({"loss", "delay", "jitter", "duplicate", "reorder", "reorder_delay", "corrupt"});
+      link(g, s.gameControllerLink);
+    }
   }
   if (root.has("teams")) {
     const ConfigNode teams = root["teams"];

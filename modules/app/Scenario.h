@@ -15,6 +15,8 @@
 //   ball: {at: [0, 0], velocity: [0, 0]}
 //   sensors: {joint_rad: 0.0005, gyro_rad_per_s: 0.005, ...}
 //   kinematic: {velocity_noise: 0.05, slip: 0.03}
+//   network: {loss: 0.1, delay: 0.005, jitter: 0.01, duplicate: 0, reorder: 0, reorder_delay: 0.1,
+//             corrupt: 0, gamecontroller: {loss: 0}}   # the simulated radio (per receiver)
 //   teams:
 //     - number: 5
 //       robots: [{player: 1, at: [-4.2, 0, 0], pose: stand}, ...]
@@ -42,6 +44,7 @@
 #include "modules/sim/KinematicRobot.h"
 #include "modules/sim/Referee.h"
 #include "modules/sim/SimBody.h"
+#include "teamcomm/SimNetwork.h"
 
 namespace splkit {
 
@@ -83,6 +86,8 @@ struct Scenario {
   Eigen::Vector2d ballVelocity = Eigen::Vector2d::Zero();
   SensorNoise noise;
   KinematicOptions kinematic;
+  LinkOptions network;  // team messages (and the GameController's, unless gameControllerLink says)
+  LinkOptions gameControllerLink;
   std::vector<ScenarioRobot> robots;
   std::vector<ScenarioEvent> events;  // in time order
   Config config;                      // the whole file, for its modules section

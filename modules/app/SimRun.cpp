@@ -7,13 +7,19 @@
 #include "framework/Broker.h"
 #include "framework/Controller.h"
 #include "framework/Hash.h"
+#include "framework/Services.h"
 #include "modules/app/ModuleRegistry.h"
 #include "modules/app/Scenario.h"
+#include "modules/behaviour/AuctionTraffic.h"
 #include "modules/sim/KinematicRobot.h"
 #include "modules/sim/Referee.h"
 #include "modules/sim/SimBody.h"
 #include "modules/sim/SimRobot.h"
+#include "modules/teamcomm/TeamCommTypes.h"
 #include "motion/MotionRequest.h"
+#include "teamcomm/GameControllerCodec.h"
+#include "teamcomm/SimNetwork.h"
+#include "teamcomm/TeamMessage.h"
 
 namespace splkit {
 
@@ -28,6 +34,10 @@ struct RobotRun {
   std::unique_ptr<SimBody> body;
   Memory memory;
   Broker broker;
+  Config config;  // the run's, with this robot's identity
+  std::uint32_t address = 0;
+  std::unique_ptr<DatagramNetwork> network;
+  Services services;
   std::unique_ptr<Controller> controller;
   Key<GameControlData> gameKey;
   Key<SimTruth> truthKey;
@@ -82,6 +92,28 @@ nlohmann::json runSimulation(const SimOptions& options) {
   std::optional<Referee> referee;
   if (scenario.referee) referee.emplace(field, scenario.rules, scenario.teamNumbers, scenario.kickOffTeam);
 
+  // The radio: one simulated network for everyone, its losses drawn from the run's seed. The
+  // GameController is a host of its own; it broadcasts the referee's packets on 3838 and listens on
+  // both teams' ports (to count their budget) and on 3939 (return packets).
+  SimNetwork network(scenario.network, seed * 0x9E3779B97F4A7C15ULL + 0x7E47);
+  network.setLink(kGameControllerPort, scenario.gameControllerLink);
+  const std::uint32_t gcAddress = (10u << 24) | 1u;
+  auto gcHost = network.host(gcAddress);
+  std::unique_ptr<DatagramSocket> gcOut, gcReturns;
+  std::uint64_t returnsValid = 0, returnsRejected = 0;
+  // Team packets as they are sent (before any loss), per team, for the referee's count.
+  std::array<std::vector<std::size_t>, 2> teamPackets;
+  std::array<std::vector<std::uint32_t>, 2> teamPacketsPerMinute;
+  if (referee) {
+    gcOut = gcHost->open(kGameControllerPort + 1000);  // any port but the robots'
+    gcReturns = gcHost->open(kGameControllerReturnPort);
+    network.setTap([&](const Endpoint&, const Endpoint& to, std::size_t bytes) {
+      for (std::size_t i = 0; i < 2; ++i)
+        if (to.port == kTeamPortBase + scenario.teamNumbers[i]) teamPackets[i].push_back(bytes);
+    });
+  }
+  const GameControllerProtocol protocol;
+
   ModuleFactory factory;
   registerModules(factory);
   std::vector<std::unique_ptr<RobotRun>> robots;
@@ -106,9 +138,19 @@ nlohmann::json runSimulation(const SimOptions& options) {
         std::make_unique<SimBody>(world, *r->embodiment, robotModel.cycleTime, scenario.noise, robotSeed);
     r->gameKey = r->memory.key<GameControlData>(kGameKey);
     r->truthKey = r->memory.key<SimTruth>(kTruthKey);
-    r->controller = std::make_unique<Controller>(r->memory, r->broker, factory,
-                                                 ModuleEnvironment{nullptr, nullptr, r->body.get(), &config});
-    r->controller->configure(threads.root(), config.root()["modules"]);
+    const int teamNumber = scenario.teamNumbers[static_cast<std::size_t>(r->spec.team)];
+    r->config =
+        config.overlay(Config::fromString("identity: {team_number: " + std::to_string(teamNumber) +
+                                              ", player_number: " + std::to_string(r->spec.player) + "}\n",
+                                          "identity of robot " + std::to_string(i + 1)));
+    r->address = (10u << 24) | (static_cast<std::uint32_t>(teamNumber) << 8) |
+                 static_cast<std::uint32_t>(r->spec.player);
+    r->network = network.host(r->address);
+    r->services.provide<DatagramNetwork>(r->network.get());
+    r->controller = std::make_unique<Controller>(
+        r->memory, r->broker, factory,
+        ModuleEnvironment{nullptr, nullptr, r->body.get(), &r->config, &r->services});
+    r->controller->configure(threads.root(), r->config.root()["modules"]);
     r->lastPosition = r->spec.at.head<2>();
     robots.push_back(std::move(r));
   }
@@ -144,6 +186,7 @@ nlohmann::json runSimulation(const SimOptions& options) {
   GameState lastState = GameState::Finished;
   std::uint64_t lastPacket = 0;
   Time lastDelivery = 0;
+  std::uint64_t packetsSent = 0;
   auto deliverGame = [&](Time t) {
     if (!referee) return;
     const GameControlData& gc = referee->data();
@@ -151,15 +194,44 @@ nlohmann::json runSimulation(const SimOptions& options) {
       timeline.push_back({{"time", toSeconds(t)}, {"state", gameStateName(gc.state)}});
       lastState = gc.state;
     }
-    // The GameController broadcasts twice a second; a change goes out at once.
+    // The GameController broadcasts twice a second; a change goes out at once. The packet number
+    // counts the packets sent, so it takes no part in deciding whether the content changed.
+    GameControlData out = gc;
+    out.packetNumber = 0;
     Hasher h;
-    hashValue(h, gc);
+    hashValue(h, out);
     const std::uint64_t packet = h.digest();
     if (t != 0 && packet == lastPacket && t - lastDelivery < fromSeconds(0.5)) return;
     lastPacket = packet;
     lastDelivery = t;
-    for (auto& r : robots)
-      r->memory.insertData(r->gameKey, gc);
+    out.packetNumber = static_cast<std::uint8_t>(packetsSent++);
+    const auto bytes = encodeGameControlData(out);
+    gcOut->send(bytes, Endpoint{network.broadcastAddress(), kGameControllerPort});
+  };
+  // After each exchange: what the GameController heard (team packets count against the budget).
+  auto listenGame = [&](Time t) {
+    if (!referee) return;
+    for (int i = 0; i < 2; ++i) {
+      auto& perMinute = teamPacketsPerMinute[static_cast<std::size_t>(i)];
+      for (const std::size_t bytes : teamPackets[static_cast<std::size_t>(i)]) {
+        const std::uint64_t before = referee->countedMessages(i);
+        if (auto e = referee->teamMessage(t, i, bytes))
+          logEvent(t, {{"event", "referee"}, {"what", e->describe()}});
+        if (referee->countedMessages(i) != before) {
+          const auto minute = static_cast<std::size_t>(toSeconds(t) / 60.0);
+          if (perMinute.size() <= minute) perMinute.resize(minute + 1, 0);
+          ++perMinute[minute];
+        }
+      }
+      teamPackets[static_cast<std::size_t>(i)].clear();
+    }
+    while (auto d = gcReturns->receive()) {
+      if (decodeReturnData(d->bytes, protocol).ok()) {
+        ++returnsValid;
+      } else {
+        ++returnsRejected;
+      }
+    }
   };
   auto measureAll = [&](Time t) {
     for (auto& r : robots) {
@@ -172,6 +244,8 @@ nlohmann::json runSimulation(const SimOptions& options) {
   measureAll(0);
   if (referee) referee->update(0, {});
   deliverGame(0);
+  network.exchange(0);
+  listenGame(0);
   for (auto& r : robots)
     r->controller->stepTo(0);
 
@@ -189,6 +263,7 @@ nlohmann::json runSimulation(const SimOptions& options) {
         case ScenarioEvent::Kind::Silent:
         case ScenarioEvent::Kind::Talk:
           r->silent = e.kind == ScenarioEvent::Kind::Silent;
+          network.setSilent(r->address, r->silent);
           break;
         case ScenarioEvent::Kind::Fall: {
           const Eigen::Matrix3d R = r->embodiment->torsoPose().linear();
@@ -285,6 +360,8 @@ nlohmann::json runSimulation(const SimOptions& options) {
       r->wasFallen = f;
     }
     measureAll(t);
+    network.exchange(t);
+    listenGame(t);
     for (auto& r : robots)
       r->controller->stepTo(t);
 
@@ -341,9 +418,32 @@ nlohmann::json runSimulation(const SimOptions& options) {
       rs["game_packet"] = {
           {"state", gameStateName(gc->state)},
           {"secsRemaining", gc->secsRemaining},
+          {"messageBudget", gc->teams[static_cast<std::size_t>(r.spec.team)].messageBudget},
           {"penalty", static_cast<int>(gc->teams[static_cast<std::size_t>(r.spec.team)]
                                            .players[static_cast<std::size_t>(r.spec.player - 1)]
                                            .penalty)}};
+    }
+    if (r.memory.hasKey("teamcomm.status")) {
+      if (auto st = r.memory.getData<TeamCommStatus>("teamcomm.status")) rs["teamcomm"] = valueToJson(*st);
+    }
+    if (r.memory.hasKey("teamcomm.teammates")) {
+      if (auto mates = r.memory.getData<Teammates>("teamcomm.teammates")) {
+        nlohmann::json heard = nlohmann::json::array();
+        for (const TeammateEntry& m : mates->robots)
+          heard.push_back({{"player", m.player},
+                           {"last_heard", m.lastHeard},
+                           {"packets", m.packets},
+                           {"pose", {m.state.x, m.state.y, m.state.theta}}});
+        rs["teammates"] = heard;
+      }
+    }
+    if (r.memory.hasKey("traffic.status")) {
+      if (auto st = r.memory.getData<AuctionTrafficStatus>("traffic.status"))
+        rs["traffic"] = valueToJson(*st);
+    }
+    if (r.memory.hasKey("gamecontroller.status")) {
+      if (auto st = r.memory.getData<GameControllerStatus>("gamecontroller.status"))
+        rs["gamecontroller"] = valueToJson(*st);
     }
     if (r.memory.hasKey("motion.status")) {
       auto status = r.memory.getData<motion::MotionStatus>("motion.status");
@@ -377,12 +477,31 @@ nlohmann::json runSimulation(const SimOptions& options) {
       {"robots", robotSummaries},
       {"events", events},
   };
+  const SimNetworkStats& ns = network.stats();
+  summary["network"] = {{"sent", ns.sent},
+                        {"delivered", ns.delivered},
+                        {"lost", ns.lost},
+                        {"duplicated", ns.duplicated},
+                        {"reordered", ns.reordered},
+                        {"corrupted", ns.corrupted},
+                        {"overflowed", ns.overflowed},
+                        {"silenced", ns.silenced}};
   if (referee) {
     const GameControlData& gc = referee->data();
     summary["score"] = {gc.teams[0].score, gc.teams[1].score};
     summary["teams"] = {gc.teams[0].teamNumber, gc.teams[1].teamNumber};
     summary["game_state"] = gameStateName(gc.state);
     summary["state_timeline"] = timeline;
+    nlohmann::json teams = nlohmann::json::array();
+    for (int i = 0; i < 2; ++i) {
+      teams.push_back({{"team", gc.teams[static_cast<std::size_t>(i)].teamNumber},
+                       {"packets_counted", referee->countedMessages(i)},
+                       {"message_budget_left", gc.teams[static_cast<std::size_t>(i)].messageBudget},
+                       {"illegal_communication", referee->illegalCommunication(i)},
+                       {"packets_per_minute", teamPacketsPerMinute[static_cast<std::size_t>(i)]}});
+    }
+    summary["teamcomm"] = {
+        {"teams", teams}, {"gc_returns_valid", returnsValid}, {"gc_returns_rejected", returnsRejected}};
   } else {
     summary["score"] = {0, 0};
     summary["state_timeline"] = nlohmann::json::array();

@@ -12,6 +12,7 @@
 #include "framework/Controller.h"
 #include "framework/Logging.h"
 #include "modules/app/Benchmarks.h"
+#include "modules/app/GcTool.h"
 #include "modules/app/Paths.h"
 #include "modules/app/Scenario.h"
 #include "modules/app/SimRun.h"
@@ -121,17 +122,34 @@ int main(int argc, char** argv) {
 
   auto* scenarios = app.add_subcommand("scenarios", "List the built-in scenarios");
 
-  auto* bench = app.add_subcommand("bench", "Run a benchmark (memory, controller, sim)");
+  auto* bench = app.add_subcommand("bench", "Run a benchmark (memory, controller, sim, teamcomm)");
   std::string benchName;
   std::string jsonFile;
   BenchOptions benchOptions;
-  bench->add_option("name", benchName, "memory | controller | sim")
+  bench->add_option("name", benchName, "memory | controller | sim | teamcomm")
       ->required()
-      ->check(CLI::IsMember({"memory", "controller", "sim"}));
+      ->check(CLI::IsMember({"memory", "controller", "sim", "teamcomm"}));
   bench->add_option("--json", jsonFile, "Write the figures as JSON to this file");
   bench->add_option("--seconds", benchOptions.seconds, "Seconds per timed phase (controller)")
       ->check(CLI::Range(0.5, 3600.0));
   bench->add_flag("--quick", benchOptions.quick, "Short run (smoke test)");
+
+  auto* gc = app.add_subcommand("gc", "GameController packets");
+  gc->require_subcommand(1);
+  auto* gcDecode = gc->add_subcommand(
+      "decode", "Decode a GameController packet (118 bytes; a 32-byte return packet with --return) to JSON");
+  std::string gcFile;
+  std::string gcLeague = "spl";
+  int gcVersion = 18;
+  int gcReturnVersion = 4;
+  bool gcReturn = false;
+  gcDecode->add_option("file", gcFile, "Packet file, or - for standard input")->required();
+  gcDecode->add_option("--league", gcLeague, "League whose protocol the packet follows")
+      ->capture_default_str();
+  gcDecode->add_option("--version", gcVersion, "RoboCupGameControlData version")->capture_default_str();
+  gcDecode->add_option("--return-version", gcReturnVersion, "RoboCupGameControlReturnData version")
+      ->capture_default_str();
+  gcDecode->add_flag("--return", gcReturn, "The file is a robot's return packet (RGrt)");
 
   try {
     app.parse(argc, argv);
@@ -167,10 +185,15 @@ int main(int argc, char** argv) {
       }
       return 0;
     }
+    if (*gcDecode) {
+      return runGcDecode(gcFile, gcLeague, gcVersion, std::cout, std::cerr, gcReturn, gcReturnVersion);
+    }
     if (*bench) {
       nlohmann::json result = benchName == "memory"       ? benchMemory(benchOptions)
                               : benchName == "controller" ? benchController(benchOptions)
-                                                          : benchSim(benchOptions, findConfigDir(configDir));
+                              : benchName == "teamcomm"
+                                  ? benchTeamComm(benchOptions, findConfigDir(configDir))
+                                  : benchSim(benchOptions, findConfigDir(configDir));
       result["benchmark"] = benchName;
       if (!jsonFile.empty()) {
         writeJson(jsonFile, result);

@@ -38,6 +38,9 @@ std::string RefereeEvent::describe() const {
       out << "team index " << team << " player " << player << " returns at (" << placement.x() << ", "
           << placement.y() << ")";
       break;
+    case Kind::IllegalCommunication:
+      out << "illegal communication by team index " << team << ": score set to 0";
+      break;
   }
   return out.str();
 }
@@ -181,7 +184,8 @@ void Referee::checkBall(Time now, const RefereeInput& in, std::vector<RefereeEve
     const int attacker = attackSign(0) == side ? 0 : 1;  // the team attacking this goal
     const bool goal = std::abs(b.y()) < field_.goal.innerWidth / 2 && b.z() < field_.goal.height;
     if (goal) {
-      ++data_.teams[static_cast<std::size_t>(attacker)].score;
+      if (!illegal_[static_cast<std::size_t>(attacker)])
+        ++data_.teams[static_cast<std::size_t>(attacker)].score;
       RefereeEvent e{RefereeEvent::Kind::Goal, now};
       e.team = attacker;
       events.push_back(e);
@@ -288,6 +292,28 @@ void Referee::tickPenalties(Time now, double dt, std::vector<RefereeEvent>& even
       events.push_back(e);
     }
   }
+}
+
+std::optional<RefereeEvent> Referee::teamMessage(Time now, int team, std::size_t bytes) {
+  const auto i = static_cast<std::size_t>(team & 1);
+  TeamInfo& t = data_.teams[i];
+  const bool counts = data_.state == GameState::Standby || data_.state == GameState::Ready ||
+                      data_.state == GameState::Set || data_.state == GameState::Playing;
+  bool broke = bytes > 128;
+  if (counts) {
+    ++counted_[i];
+    if (t.messageBudget == 0) {
+      broke = true;
+    } else {
+      --t.messageBudget;
+    }
+  }
+  if (!broke || illegal_[i]) return std::nullopt;
+  illegal_[i] = true;
+  t.score = 0;
+  RefereeEvent e{RefereeEvent::Kind::IllegalCommunication, now};
+  e.team = team & 1;
+  return e;
 }
 
 }  // namespace splkit

@@ -17,8 +17,12 @@
 //   ball to the placement the event names.
 // - Penalties (45 s by default) for leaving the field, lying fallen too long and inactivity, or given by
 //   hand; the event tells the caller to take the robot off, and a later one where to put it back.
+// - Team messages (FACTS.md 4): every packet a team sends in STANDBY, READY, SET or PLAYING takes one
+//   from its messageBudget. A packet over 128 bytes, or one more when the budget is spent, is illegal
+//   communication: the team's score becomes 0 and stays 0, as the rules say.
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -58,7 +62,7 @@ struct RefereeInput {
 };
 
 struct RefereeEvent {
-  enum class Kind { State, Goal, BallOut, SetPlayOver, Penalty, Unpenalised };
+  enum class Kind { State, Goal, BallOut, SetPlayOver, Penalty, Unpenalised, IllegalCommunication };
   Kind kind;
   Time time;
   int team = -1;
@@ -78,6 +82,11 @@ class Referee {
   // Call once per referee cycle with the ground truth; returns what happened since the last call.
   std::vector<RefereeEvent> update(Time now, const RefereeInput& input);
   void penalize(Time now, int team, int player, Penalty penalty);
+  // A team packet the GameController heard (team 0 or 1); returns an IllegalCommunication event the
+  // first time the team breaks the rules.
+  std::optional<RefereeEvent> teamMessage(Time now, int team, std::size_t bytes);
+  bool illegalCommunication(int team) const { return illegal_[static_cast<std::size_t>(team & 1)]; }
+  std::uint64_t countedMessages(int team) const { return counted_[static_cast<std::size_t>(team & 1)]; }
 
   const GameControlData& data() const { return data_; }
   // +1 when teams[team] attacks the goal at +x in the current half.
@@ -108,6 +117,8 @@ class Referee {
   };
   std::array<std::array<RobotTimers, kMaxPlayers>, 2> timers_{};
   bool started_ = false;
+  std::array<bool, 2> illegal_{};
+  std::array<std::uint64_t, 2> counted_{};
 };
 
 }  // namespace splkit

@@ -8,7 +8,7 @@ here=$(cd "$(dirname "$0")" && pwd)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 status=0
-for name in ConfigFuzz:config MethodCallFuzz:method_call; do
+for name in ConfigFuzz:config MethodCallFuzz:method_call GameControllerFuzz:gamecontroller; do
   target=${name%%:*}
   corpus=${name##*:}
   mkdir -p "$work/$corpus"

@@ -106,6 +106,22 @@ class CycleB final : public Module {
   Input<int> in{this, "x"};
   Output<int> out{this, "y"};
 };
+// Replies to what PingB said last cycle; PingB reads this cycle's ping. Previous breaks the cycle.
+class PingA final : public Module {
+ public:
+  PingA() : Module("PingA", "") {}
+  void cycle() override { out.set(in().valueOr(-1) + 1); }
+  Input<int> in{this, "pong", Need::Previous};
+  Output<int> out{this, "ping"};
+};
+class PingB final : public Module {
+ public:
+  PingB() : Module("PingB", "") {}
+  void cycle() override { out.set(in().valueOr(-100) * 10); }
+  Input<int> in{this, "ping"};
+  Output<int> out{this, "pong"};
+};
+
 class Lonely final : public Module {
  public:
   Lonely() : Module("Lonely", "") {}
@@ -183,6 +199,8 @@ ModuleFactory testFactory() {
   f.add<Observer>("Observer", "");
   f.add<CycleA>("CycleA", "");
   f.add<CycleB>("CycleB", "");
+  f.add<PingA>("PingA", "");
+  f.add<PingB>("PingB", "");
   f.add<Lonely>("Lonely", "");
   f.add<SecondCounter>("SecondCounter", "");
   f.add<WrongType>("WrongType", "");
@@ -227,6 +245,22 @@ TEST(Controller, OrdersModulesByTheirDeclaredInputsAndOutputs) {
   Rig rig;
   rig.configure(kTwoThreads);
   EXPECT_EQ(rig.controller.order("action"), (std::vector<std::string>{"Counter", "Doubler"}));
+}
+
+TEST(Controller, APreviousInputBreaksACycleAndSeesTheLastCycleValue) {
+  Rig rig;
+  // Listed in the "wrong" order: PingB must still run after PingA, whose input does not order PingB.
+  rig.configure("threads:\n  - {name: t, period_ms: 10, modules: [PingB, PingA]}\n");
+  EXPECT_EQ(rig.controller.order("t"), (std::vector<std::string>{"PingA", "PingB"}));
+  rig.controller.start();
+  rig.controller.stepTo(0);  // A: -1 + 1 = 0; B: 0
+  EXPECT_EQ(rig.memory.getData<int>("pong").value(), 0);
+  rig.controller.stepTo(fromMilliseconds(10));  // A: 0 + 1 = 1; B: 10
+  EXPECT_EQ(rig.memory.getData<int>("ping").value(), 1);
+  EXPECT_EQ(rig.memory.getData<int>("pong").value(), 10);
+  rig.controller.stepTo(fromMilliseconds(20));  // A: 11; B: 110
+  EXPECT_EQ(rig.memory.getData<int>("pong").value(), 110);
+  rig.controller.stop();
 }
 
 TEST(Controller, ADependencyCycleIsAnErrorNamingModulesAndKeys) {

@@ -190,3 +190,44 @@ TEST(Referee, BadArgumentsAreErrors) {
   EXPECT_THROW(r.penalize(0, 2, 1, Penalty::Manual), std::invalid_argument);
   EXPECT_THROW(r.penalize(0, 0, 21, Penalty::Manual), std::invalid_argument);
 }
+
+TEST(Referee, TeamMessagesCountOnlyInCountedStatesAndOverspendingZeroesTheScore) {
+  Game g;
+  g.runTo(0.5);  // INITIAL: free
+  EXPECT_FALSE(g.referee.teamMessage(g.now, 0, 40).has_value());
+  EXPECT_EQ(g.referee.data().teams[0].messageBudget, 1200);
+  EXPECT_EQ(g.referee.countedMessages(0), 0u);
+  g.runTo(10.0);  // READY counts
+  for (int i = 0; i < 1199; ++i)
+    EXPECT_FALSE(g.referee.teamMessage(g.now, 0, 40).has_value());
+  EXPECT_EQ(g.referee.data().teams[0].messageBudget, 1);
+  EXPECT_EQ(g.referee.data().teams[1].messageBudget, 1200);       // the other team's is its own
+  EXPECT_FALSE(g.referee.teamMessage(g.now, 0, 40).has_value());  // the last one is still allowed
+  EXPECT_EQ(g.referee.data().teams[0].messageBudget, 0);
+  EXPECT_FALSE(g.referee.illegalCommunication(0));
+  const auto e = g.referee.teamMessage(g.now, 0, 40);  // one too many
+  ASSERT_TRUE(e.has_value());
+  EXPECT_EQ(e->kind, RefereeEvent::Kind::IllegalCommunication);
+  EXPECT_EQ(e->team, 0);
+  EXPECT_TRUE(g.referee.illegalCommunication(0));
+  EXPECT_FALSE(g.referee.teamMessage(g.now, 0, 40).has_value());  // reported once
+  EXPECT_EQ(g.referee.countedMessages(0), 1202u);
+  // A goal for that team no longer counts.
+  g.toPlaying();
+  g.input.ball = Eigen::Vector3d(g.referee.attackSign(0) * 4.7, 0.0, 0.05);
+  g.runTo(52.0);
+  ASSERT_NE(g.last(RefereeEvent::Kind::Goal), nullptr);  // the goal happened, it just does not count
+  EXPECT_EQ(g.referee.data().teams[0].score, 0);
+}
+
+TEST(Referee, APacketOverTheSizeLimitIsIllegalEvenInInitial) {
+  Game g;
+  g.runTo(0.5);
+  EXPECT_FALSE(g.referee.teamMessage(g.now, 1, 128).has_value());
+  const auto e = g.referee.teamMessage(g.now, 1, 129);
+  ASSERT_TRUE(e.has_value());
+  EXPECT_EQ(e->team, 1);
+  EXPECT_TRUE(g.referee.illegalCommunication(1));
+  EXPECT_FALSE(g.referee.illegalCommunication(0));
+  EXPECT_EQ(g.referee.data().teams[1].messageBudget, 1200);  // INITIAL: not counted
+}

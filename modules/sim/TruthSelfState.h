@@ -1,0 +1,23 @@
+#pragma once
+
+// What a simulated robot tells its team when perception runs on the truth: its pose and the ball from
+// the simulator's ground truth (confidence 1, the ball always seen), and whether it lies fallen. A
+// world model takes over teamcomm.self when localisation and vision arrive.
+
+#include "framework/Module.h"
+#include "modules/sim/SimBody.h"
+#include "teamcomm/TeamMessage.h"
+
+namespace splkit {
+
+class TruthSelfState final : public Module {
+ public:
+  TruthSelfState();
+  void cycle() override;
+
+ private:
+  Input<SimTruth> truth_{this, "sim.truth"};
+  Output<RobotStateMessage> self_{this, "teamcomm.self"};
+};
+
+}  // namespace splkit

@@ -1,0 +1,141 @@
+#include "teamcomm/TeamChannel.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+namespace splkit {
+
+void TeamChannelOptions::validate() const {
+  if (playerNumber < 1 || playerNumber > 20)
+    throw std::invalid_argument("team channel: player number " + std::to_string(playerNumber) +
+                                " is not 1..20");
+  if (maxPending < 1 || maxPending > 1024)
+    throw std::invalid_argument("team channel: max_pending must be 1..1024");
+  budget.validate();
+}
+
+TeamChannel::TeamChannel(TeamChannelOptions options, DatagramSocket& socket, Endpoint broadcast)
+    : o_(options),
+      socket_(socket),
+      broadcast_(broadcast),
+      receiver_(options.teamNumber, options.playerNumber),
+      governor_(options.budget) {
+  o_.validate();
+}
+
+void TeamChannel::post(const TeamMessage& message, double due, double expires) {
+  if (pending_.size() >= o_.maxPending) {
+    pending_.pop_front();
+    ++stats_.pendingDropped;
+  }
+  pending_.push_back({message, due, expires, order_++});
+}
+
+void TeamChannel::receiveAll(double now) {
+  while (auto d = socket_.receive()) {
+    const std::uint64_t rejectedBefore = receiver_.rejectedTotal();
+    const std::uint64_t ownBefore = receiver_.rejected(TeamPacketError::Own);
+    const std::uint64_t dupBefore = receiver_.rejected(TeamPacketError::Duplicate);
+    const std::uint64_t foreignBefore = receiver_.rejected(TeamPacketError::ForeignTeam);
+    std::optional<TeamPacket> p = receiver_.accept(d->bytes);
+    if (!p) {
+      ++stats_.packetsRejected;
+      // A damaged packet on our port was most likely a teammate's and the GameController counted it;
+      // our own echo, a duplicate of the air and another team's packet were not ours to pay.
+      const bool notOurs = receiver_.rejected(TeamPacketError::Own) != ownBefore ||
+                           receiver_.rejected(TeamPacketError::Duplicate) != dupBefore ||
+                           receiver_.rejected(TeamPacketError::ForeignTeam) != foreignBefore;
+      if (!notOurs && receiver_.rejectedTotal() != rejectedBefore) governor_.heard();
+      continue;
+    }
+    ++stats_.packetsReceived;
+    governor_.heard();
+    TeammateInfo& t = teammates_[p->playerNumber];
+    t.heard = true;
+    t.lastHeard = now;
+    ++t.packets;
+    for (std::size_t i = 0; i < p->count; ++i) {
+      const TeamMessage& m = p->messages[i];
+      ++stats_.messagesReceived[m.index()];
+      if (const auto* s = std::get_if<RobotStateMessage>(&m)) {
+        t.hasState = true;
+        t.state = *s;
+        t.stateTime = now;
+      }
+      inbox_.push_back({p->playerNumber, now, m});
+    }
+  }
+}
+
+bool TeamChannel::sendPacket(double now, const RobotStateMessage& self) {
+  TeamPacket packet;
+  packet.teamNumber = o_.teamNumber;
+  packet.playerNumber = o_.playerNumber;
+  packet.sequence = sequence_;
+  // The state first (teammates always want it), then queued messages by due time and order.
+  packet.add(self);
+  std::vector<std::size_t> order(pending_.size());
+  for (std::size_t i = 0; i < order.size(); ++i)
+    order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return pending_[a].due < pending_[b].due; });
+  std::vector<bool> taken(pending_.size(), false);
+  for (std::size_t i : order) {
+    if (packet.add(pending_[i].message)) taken[i] = true;
+  }
+  std::array<std::uint8_t, kTeamPacketMaxBytes> bytes{};
+  const std::size_t n = encodeTeamPacket(packet, bytes);
+  if (n == 0) {
+    // Only a message with invalid fields gets here: drop the queue rather than retry it forever.
+    ++stats_.sendFailures;
+    lastSendError_ = "a queued message has invalid fields; " + std::to_string(pending_.size()) + " dropped";
+    stats_.pendingDropped += pending_.size();
+    pending_.clear();
+    return false;
+  }
+  if (!socket_.send(std::span<const std::uint8_t>(bytes.data(), n), broadcast_)) {
+    ++stats_.sendFailures;
+    lastSendError_ = socket_.lastError();
+    return false;
+  }
+  ++sequence_;
+  const bool counted = governor_.counting();
+  governor_.sent(now);
+  ++stats_.packetsSent;
+  if (counted) ++stats_.packetsSentCounted;
+  stats_.maxPacketBytes = std::max(stats_.maxPacketBytes, n);
+  for (std::size_t i = 0; i < packet.count; ++i)
+    ++stats_.messagesSent[packet.messages[i].index()];
+  std::deque<Pending> rest;
+  for (std::size_t i = 0; i < pending_.size(); ++i)
+    if (!taken[i]) rest.push_back(std::move(pending_[i]));
+  pending_.swap(rest);
+  return true;
+}
+
+const std::vector<ReceivedMessage>& TeamChannel::cycle(double now, const RobotStateMessage& self,
+                                                       const GameControlData* game, bool newGamePacket) {
+  inbox_.clear();
+  receiveAll(now);
+  int team = -1;
+  if (game) {
+    for (int i = 0; i < 2; ++i)
+      if (game->teams[static_cast<std::size_t>(i)].teamNumber == o_.teamNumber) team = i;
+  }
+  governor_.update(now, team >= 0 ? game : nullptr, team, newGamePacket);
+  const auto expired =
+      std::remove_if(pending_.begin(), pending_.end(), [&](const Pending& p) { return p.expires < now; });
+  stats_.pendingExpired += static_cast<std::uint64_t>(pending_.end() - expired);
+  pending_.erase(expired, pending_.end());
+  const bool urgent =
+      std::any_of(pending_.begin(), pending_.end(), [&](const Pending& p) { return p.due <= now; });
+  if (urgent && governor_.mayAllocation(now)) {
+    sendPacket(now, self);
+  } else if (governor_.mayRoutine(now)) {
+    sendPacket(now, self);
+  }
+  return inbox_;
+}
+
+}  // namespace splkit
