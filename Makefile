@@ -43,13 +43,14 @@ cross: setup
 FUZZ_SECONDS ?= 30
 fuzz: setup
 	cmake --preset fuzz >/dev/null
-	cmake --build --preset fuzz -j $(JOBS) --target ConfigFuzz MethodCallFuzz GameControllerFuzz
+	cmake --build --preset fuzz -j $(JOBS) --target ConfigFuzz MethodCallFuzz GameControllerFuzz TeamMessageFuzz
 	./tests/fuzz/run.sh build/fuzz/bin $(FUZZ_SECONDS)
 
 bench: build
 	./build/bin/splkit bench memory --json build/bench_memory.json
 	./build/bin/splkit bench controller --json build/bench_controller.json
 	./build/bin/splkit bench sim --json build/bench_sim.json
+	./build/bin/splkit bench teamcomm --json build/bench_teamcomm.json
 	./build/$(PRESET)/bin/splkit_microbench --benchmark_min_time=0.2
 
 format:

@@ -1,5 +1,6 @@
 #include "teamcomm/BitStream.h"
 
+#include <array>
 #include <bit>
 #include <cmath>
 
@@ -17,9 +18,15 @@ void BitWriter::write(std::uint32_t value, int bits) {
     failed_ = true;
     return;
   }
-  for (int i = bits - 1; i >= 0; --i) {
-    if ((value >> i) & 1u) buffer_[bits_ / 8] |= static_cast<std::uint8_t>(0x80u >> (bits_ % 8));
-    ++bits_;
+  // A byte's worth at a time: the free bits of the current byte take the value's top bits.
+  int left = bits;
+  while (left > 0) {
+    const int room = 8 - static_cast<int>(bits_ % 8);
+    const int take = left < room ? left : room;
+    const std::uint32_t chunk = (value >> (left - take)) & ((1u << take) - 1u);
+    buffer_[bits_ / 8] = static_cast<std::uint8_t>(buffer_[bits_ / 8] | (chunk << (room - take)));
+    bits_ += static_cast<std::size_t>(take);
+    left -= take;
   }
 }
 
@@ -41,9 +48,16 @@ std::uint32_t BitReader::read(int bits) {
     return 0;
   }
   std::uint32_t v = 0;
-  for (int i = 0; i < bits; ++i) {
-    v = (v << 1) | ((data_[bits_ / 8] >> (7 - bits_ % 8)) & 1u);
-    ++bits_;
+  int left = bits;
+  while (left > 0) {
+    const int room = 8 - static_cast<int>(bits_ % 8);
+    const int take = left < room ? left : room;
+    const std::uint32_t chunk =
+        (static_cast<std::uint32_t>(data_[bits_ / 8]) >> (room - take)) & ((1u << take) - 1u);
+    // take is at most 8, so the shift of a 32-bit value by it is defined even when bits is 32.
+    v = (v << take) | chunk;
+    bits_ += static_cast<std::size_t>(take);
+    left -= take;
   }
   return v;
 }
@@ -114,13 +128,27 @@ float halfToFloat(std::uint16_t h) {
   return std::bit_cast<float>(sign | ((exponent + 112) << 23) | (mantissa << 13));
 }
 
-std::uint16_t crc16(std::span<const std::uint8_t> data) {
-  std::uint16_t crc = 0xFFFF;
-  for (const std::uint8_t byte : data) {
-    crc = static_cast<std::uint16_t>(crc ^ (byte << 8));
+namespace {
+
+// The CRC of every byte value, so that a byte costs one lookup instead of eight shifts.
+constexpr std::array<std::uint16_t, 256> makeCrcTable() {
+  std::array<std::uint16_t, 256> table{};
+  for (unsigned b = 0; b < 256; ++b) {
+    auto crc = static_cast<std::uint16_t>(b << 8);
     for (int i = 0; i < 8; ++i)
       crc = static_cast<std::uint16_t>((crc & 0x8000u) ? (crc << 1) ^ 0x1021u : crc << 1);
+    table[b] = crc;
   }
+  return table;
+}
+constexpr std::array<std::uint16_t, 256> kCrcTable = makeCrcTable();
+
+}  // namespace
+
+std::uint16_t crc16(std::span<const std::uint8_t> data) {
+  std::uint16_t crc = 0xFFFF;
+  for (const std::uint8_t byte : data)
+    crc = static_cast<std::uint16_t>((crc << 8) ^ kCrcTable[((crc >> 8) ^ byte) & 0xFFu]);
   return crc;
 }
 

@@ -19,6 +19,7 @@ void BudgetOptions::validate() const {
   need(creditCap >= 1 && std::isfinite(creditCap), "credit_cap must be >= 1");
   need(routineReserve >= 0 && routineReserve < creditCap, "routine_reserve must be in [0, credit_cap)");
   need(allocationBorrow >= 0 && std::isfinite(allocationBorrow), "allocation_borrow must be >= 0");
+  need(phase >= 0 && phase < 1, "phase must be in [0, 1)");
   need(minRoutineInterval >= 0 && minAllocationInterval >= 0 && uncountedInterval > 0,
        "intervals must be >= 0 (uncounted_interval > 0)");
 }
@@ -32,6 +33,8 @@ BudgetGovernor::BudgetGovernor(BudgetOptions options) : o_(options) {
   o_.validate();
   budgetLeft_ = o_.gameBudget;
   sharing_ = o_.teamSize;
+  credit_ = std::min(o_.creditCap, 1.0 + o_.phase);
+  lastSent_ = (o_.phase - 1.0) * o_.uncountedInterval;
 }
 
 void BudgetGovernor::update(double now, const GameControlData* game, int team, bool newPacket) {
@@ -94,11 +97,12 @@ void BudgetGovernor::sent(double now) {
   budgetLeft_ = std::max(0, budgetLeft_ - 1);
 }
 
-void BudgetGovernor::heard() {
-  if (!counting_) return;
-  ++sinceGame_;
-  ++total_;
-  budgetLeft_ = std::max(0, budgetLeft_ - 1);
+void BudgetGovernor::heard(std::uint64_t packets) {
+  if (!counting_ || packets == 0) return;
+  sinceGame_ += packets;
+  total_ += packets;
+  budgetLeft_ = static_cast<int>(
+      std::max<long long>(0, budgetLeft_ - static_cast<long long>(std::min<std::uint64_t>(packets, 65535))));
 }
 
 }  // namespace splkit

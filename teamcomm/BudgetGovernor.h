@@ -15,7 +15,10 @@
 //
 // The budget left comes from the GameController (TeamInfo.messageBudget, counted by the controller
 // itself) minus the packets this robot sent and heard from teammates since that packet; without a
-// GameController, from the configured game budget minus everything sent and heard. Only STANDBY,
+// GameController, from the configured game budget minus everything sent and heard. "Heard" counts
+// what teammates sent, not only what arrived: the caller passes the gap in a teammate's sequence
+// numbers, so packets lost on the way to this robot are paid too (with 20 % loss and no
+// GameController, counting arrivals alone let a team spend 1422 of 1200). Only STANDBY,
 // READY, SET and PLAYING count; in INITIAL and FINISHED a robot sends at a fixed, uncounted pace.
 
 #include <cstdint>
@@ -37,6 +40,10 @@ struct BudgetOptions {
   double minRoutineInterval = 0.5;        // s; never more than this pace of routine state per robot
   double minAllocationInterval = 0.1;     // s; between any two packets of one robot
   double uncountedInterval = 1.0;         // s; routine pace in INITIAL and FINISHED
+  // 0..1: where in the pace this robot starts (TeamChannel gives each player its share), so that a
+  // team's robots do not all send in the same instant: the start credit is 1 + phase, the first
+  // uncounted packet goes at phase * uncountedInterval.
+  double phase = 0.0;
 
   // Throws std::invalid_argument naming the option that is out of range.
   void validate() const;
@@ -54,9 +61,10 @@ class BudgetGovernor {
 
   bool mayRoutine(double now) const;
   bool mayAllocation(double now) const;
-  // Record our own packet and a teammate's (both count against the team's budget).
+  // Record our own packet and teammates' (both count against the team's budget): `packets` is how
+  // many a teammate sent, as its sequence numbers tell, counting those that did not reach us.
   void sent(double now);
-  void heard();
+  void heard(std::uint64_t packets = 1);
 
   bool counting() const { return counting_; }
   double credit() const { return credit_; }

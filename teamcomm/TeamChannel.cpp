@@ -6,6 +6,18 @@
 
 namespace splkit {
 
+namespace {
+
+// Each player starts at its own point of the pace, unless the caller chose one.
+BudgetOptions phased(const TeamChannelOptions& o) {
+  BudgetOptions b = o.budget;
+  if (b.phase == 0.0 && o.playerNumber >= 1 && b.teamSize >= 1)
+    b.phase = static_cast<double>((o.playerNumber - 1) % b.teamSize) / b.teamSize;
+  return b;
+}
+
+}  // namespace
+
 void TeamChannelOptions::validate() const {
   if (playerNumber < 1 || playerNumber > 20)
     throw std::invalid_argument("team channel: player number " + std::to_string(playerNumber) +
@@ -20,37 +32,51 @@ TeamChannel::TeamChannel(TeamChannelOptions options, DatagramSocket& socket, End
       socket_(socket),
       broadcast_(broadcast),
       receiver_(options.teamNumber, options.playerNumber),
-      governor_(options.budget) {
+      governor_(phased(options)) {
   o_.validate();
 }
 
-void TeamChannel::post(const TeamMessage& message, double due, double expires) {
+bool TeamChannel::post(const TeamMessage& message, double due, double expires) {
+  if (!isValid(message)) {
+    ++stats_.invalidDropped;
+    return false;
+  }
   if (pending_.size() >= o_.maxPending) {
     pending_.pop_front();
     ++stats_.pendingDropped;
   }
   pending_.push_back({message, due, expires, order_++});
+  return true;
+}
+
+std::uint64_t TeamChannel::sentSinceLastHeard(std::uint8_t player, std::uint16_t sequence) {
+  // The GameController counts every packet a teammate sent, including those lost or damaged on the
+  // way to us: the gap in its sequence numbers says how many that was. A damaged packet is paid
+  // this way too, when the sender's next one arrives. A late packet (behind, inside the receiver's
+  // window) was paid in the gap that passed it; one further behind is a sender that restarted, paid
+  // as one. Counting too many is harmless with a GameController, whose budget replaces the count.
+  std::optional<std::uint16_t>& newest = newestSequence_[player];
+  if (!newest) {
+    newest = sequence;
+    return 1;
+  }
+  const auto ahead = static_cast<std::uint16_t>(sequence - *newest);
+  if (ahead >= 0x8000 && static_cast<std::uint16_t>(*newest - sequence) < 64) return 0;
+  newest = sequence;
+  return ahead >= 1 && ahead < 0x8000 ? ahead : 1;
 }
 
 void TeamChannel::receiveAll(double now) {
   while (auto d = socket_.receive()) {
-    const std::uint64_t rejectedBefore = receiver_.rejectedTotal();
-    const std::uint64_t ownBefore = receiver_.rejected(TeamPacketError::Own);
-    const std::uint64_t dupBefore = receiver_.rejected(TeamPacketError::Duplicate);
-    const std::uint64_t foreignBefore = receiver_.rejected(TeamPacketError::ForeignTeam);
     std::optional<TeamPacket> p = receiver_.accept(d->bytes);
     if (!p) {
       ++stats_.packetsRejected;
-      // A damaged packet on our port was most likely a teammate's and the GameController counted it;
-      // our own echo, a duplicate of the air and another team's packet were not ours to pay.
-      const bool notOurs = receiver_.rejected(TeamPacketError::Own) != ownBefore ||
-                           receiver_.rejected(TeamPacketError::Duplicate) != dupBefore ||
-                           receiver_.rejected(TeamPacketError::ForeignTeam) != foreignBefore;
-      if (!notOurs && receiver_.rejectedTotal() != rejectedBefore) governor_.heard();
       continue;
     }
     ++stats_.packetsReceived;
-    governor_.heard();
+    const std::uint64_t sent = sentSinceLastHeard(p->playerNumber, p->sequence);
+    governor_.heard(sent);
+    const bool late = sent == 0;  // overtaken by a newer packet: its messages count, its state is old
     TeammateInfo& t = teammates_[p->playerNumber];
     t.heard = true;
     t.lastHeard = now;
@@ -58,7 +84,7 @@ void TeamChannel::receiveAll(double now) {
     for (std::size_t i = 0; i < p->count; ++i) {
       const TeamMessage& m = p->messages[i];
       ++stats_.messagesReceived[m.index()];
-      if (const auto* s = std::get_if<RobotStateMessage>(&m)) {
+      if (const auto* s = std::get_if<RobotStateMessage>(&m); s && !late) {
         t.hasState = true;
         t.state = *s;
         t.stateTime = now;
@@ -73,8 +99,14 @@ bool TeamChannel::sendPacket(double now, const RobotStateMessage& self) {
   packet.teamNumber = o_.teamNumber;
   packet.playerNumber = o_.playerNumber;
   packet.sequence = sequence_;
-  // The state first (teammates always want it), then queued messages by due time and order.
-  packet.add(self);
+  // The state first (teammates always want it), then queued messages by due time and order. A state
+  // the encoder would refuse (a NaN from a broken estimate) is left out rather than hold back the
+  // allocation messages.
+  if (isValid(self)) {
+    packet.add(self);
+  } else {
+    ++stats_.invalidState;
+  }
   std::vector<std::size_t> order(pending_.size());
   for (std::size_t i = 0; i < order.size(); ++i)
     order[i] = i;
@@ -108,8 +140,17 @@ bool TeamChannel::sendPacket(double now, const RobotStateMessage& self) {
   for (std::size_t i = 0; i < packet.count; ++i)
     ++stats_.messagesSent[packet.messages[i].index()];
   std::deque<Pending> rest;
-  for (std::size_t i = 0; i < pending_.size(); ++i)
-    if (!taken[i]) rest.push_back(std::move(pending_[i]));
+  for (std::size_t i = 0; i < pending_.size(); ++i) {
+    if (!taken[i]) {
+      rest.push_back(std::move(pending_[i]));
+      continue;
+    }
+    const double delay = std::max(0.0, now - pending_[i].due);
+    ++stats_.allocationSent;
+    stats_.allocationDelaySum += delay;
+    stats_.allocationDelayMax = std::max(stats_.allocationDelayMax, delay);
+    if (delay > 1.0) ++stats_.allocationDelayedOver1s;
+  }
   pending_.swap(rest);
   return true;
 }

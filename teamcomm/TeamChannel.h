@@ -46,6 +46,12 @@ struct TeamChannelStats {
   std::uint64_t packetsReceived = 0, packetsRejected = 0;
   std::array<std::uint64_t, std::variant_size_v<TeamMessage>> messagesSent{}, messagesReceived{};
   std::uint64_t pendingDropped = 0, pendingExpired = 0;
+  std::uint64_t invalidDropped = 0;  // allocation messages the encoder would refuse, refused at post()
+  std::uint64_t invalidState = 0;    // packets sent without the robot's state, which was not encodable
+  // From the time a queued message was due to the packet that carried it.
+  std::uint64_t allocationSent = 0;
+  double allocationDelaySum = 0.0, allocationDelayMax = 0.0;
+  std::uint64_t allocationDelayedOver1s = 0;
 };
 
 class TeamChannel {
@@ -54,7 +60,8 @@ class TeamChannel {
 
   // Queues an allocation message: it goes in the next packet, which is sent as soon as the budget
   // allows once `due` has come (due <= now: at once). It is dropped unsent after `expires`.
-  void post(const TeamMessage& message, double due, double expires);
+  // False (counted in invalidDropped) for a message the encoder would refuse.
+  bool post(const TeamMessage& message, double due, double expires);
 
   // One cycle. game: the last valid GameController packet, or nullptr; newGamePacket: it arrived
   // since the last cycle. Returns the messages received in this cycle.
@@ -75,6 +82,7 @@ class TeamChannel {
     std::uint64_t order;
   };
   void receiveAll(double now);
+  std::uint64_t sentSinceLastHeard(std::uint8_t player, std::uint16_t sequence);
   bool sendPacket(double now, const RobotStateMessage& self);
 
   TeamChannelOptions o_;
@@ -87,6 +95,8 @@ class TeamChannel {
   std::uint16_t sequence_ = 0;
   std::vector<ReceivedMessage> inbox_;
   std::array<TeammateInfo, 21> teammates_{};
+  // Each teammate's newest sequence number, to count the packets it sent that we did not hear.
+  std::array<std::optional<std::uint16_t>, 21> newestSequence_{};
   TeamChannelStats stats_;
   std::string lastSendError_;
 };

@@ -149,15 +149,17 @@ struct Encoder {
 struct Validator {
   bool operator()(const RobotStateMessage& m) const {
     const bool task = !m.task.valid() || m.task.origin <= 20;
+    // A ball age of +infinity means "long ago" and encodes as the top code; NaN is nobody's answer.
     return std::isfinite(m.x) && std::isfinite(m.y) && std::isfinite(m.theta) &&
            std::isfinite(m.poseConfidence) &&
-           (!m.ballKnown || (std::isfinite(m.ballX) && std::isfinite(m.ballY))) && m.role <= Role::Other &&
-           task;
+           (!m.ballKnown || (std::isfinite(m.ballX) && std::isfinite(m.ballY) && !std::isnan(m.ballAge))) &&
+           m.role <= Role::Other && task;
   }
   static bool task(const TaskId& t) { return t.origin >= 1 && t.origin <= 20; }
   bool operator()(const TaskAnnouncement& m) const {
     return task(m.task) && m.round < 16 && m.taskType < 64 && m.criteria >= 1 && m.criteria <= kMaxCosts &&
-           (!m.hasTarget || (std::isfinite(m.targetX) && std::isfinite(m.targetY)));
+           (!m.hasTarget || (std::isfinite(m.targetX) && std::isfinite(m.targetY))) &&
+           std::isfinite(m.biddingSeconds);
   }
   bool operator()(const Bid& m) const {
     return task(m.task) && m.round < 16 && m.auctioneer >= 1 && m.auctioneer <= 20 && m.costs.count >= 1 &&
@@ -166,9 +168,11 @@ struct Validator {
   bool operator()(const Award& m) const {
     return task(m.task) && m.round < 16 && m.winner >= 1 && m.winner <= 20;
   }
-  bool operator()(const Acknowledgement& m) const { return task(m.task) && m.round < 16; }
+  bool operator()(const Acknowledgement& m) const {
+    return task(m.task) && m.round < 16 && std::isfinite(m.progress);
+  }
   bool operator()(const Completion& m) const { return task(m.task) && m.round < 16; }
-  bool operator()(const Heartbeat& m) const { return task(m.task); }
+  bool operator()(const Heartbeat& m) const { return task(m.task) && std::isfinite(m.progress); }
 };
 
 struct Sizer {
@@ -341,6 +345,10 @@ const char* messageKindName(const TeamMessage& m) {
 
 bool isAllocationMessage(const TeamMessage& m) {
   return !std::holds_alternative<RobotStateMessage>(m);
+}
+
+bool isValid(const TeamMessage& m) {
+  return std::visit(Validator{}, m);
 }
 
 std::size_t messageBits(const TeamMessage& m) {

@@ -151,6 +151,9 @@ using TeamMessage =
 const char* messageKindName(const TeamMessage& m);
 // Allocation traffic (everything but the routine state) has priority in the budget.
 bool isAllocationMessage(const TeamMessage& m);
+// Whether the encoder takes it: task ids 1..20, rounds 0..15, 1-7 costs, finite positions, progress and
+// times (a ball age may be +infinity: long ago).
+bool isValid(const TeamMessage& m);
 // Encoded size of one message, in bits.
 std::size_t messageBits(const TeamMessage& m);
 

@@ -17,10 +17,10 @@ const std::optional<TeamPacket>& TeamReceiver::last(std::uint8_t player) const {
   return player >= 1 && player <= 20 ? last_[player] : none;
 }
 
-bool TeamReceiver::fresh(Window& w, std::uint16_t sequence) {
+TeamReceiver::Fresh TeamReceiver::fresh(Window& w, std::uint16_t sequence) {
   if (!w.any) {
     w = {true, sequence, 1};
-    return true;
+    return Fresh::Newest;
   }
   // Distance in the 16-bit circle: ahead of the newest is new; up to 63 behind is checked against the
   // window; further behind is a sender that restarted (its sequence began again), which is accepted.
@@ -28,17 +28,17 @@ bool TeamReceiver::fresh(Window& w, std::uint16_t sequence) {
   if (ahead != 0 && ahead < 0x8000) {
     w.seen = ahead >= 64 ? 1 : (w.seen << ahead) | 1;
     w.newest = sequence;
-    return true;
+    return Fresh::Newest;
   }
   const auto behind = static_cast<std::uint16_t>(w.newest - sequence);
   if (behind >= 64) {
     w = {true, sequence, 1};
-    return true;
+    return Fresh::Newest;
   }
   const std::uint64_t bit = 1ull << behind;
-  if (w.seen & bit) return false;
+  if (w.seen & bit) return Fresh::Duplicate;
   w.seen |= bit;
-  return true;
+  return Fresh::Late;
 }
 
 std::optional<TeamPacket> TeamReceiver::accept(std::span<const std::uint8_t> bytes) {
@@ -54,11 +54,12 @@ std::optional<TeamPacket> TeamReceiver::accept(std::span<const std::uint8_t> byt
     return reject(TeamPacketError::ForeignTeam,
                   "team " + std::to_string(p.teamNumber) + " on team " + std::to_string(team_) + "'s port");
   if (p.playerNumber == player_) return reject(TeamPacketError::Own, "our own packet");
-  if (!fresh(windows_[p.playerNumber], p.sequence))
+  const Fresh f = fresh(windows_[p.playerNumber], p.sequence);
+  if (f == Fresh::Duplicate)
     return reject(TeamPacketError::Duplicate,
                   "player " + std::to_string(p.playerNumber) + " sequence " + std::to_string(p.sequence));
   ++accepted_;
-  last_[p.playerNumber] = p;
+  if (f == Fresh::Newest) last_[p.playerNumber] = p;
   return p;
 }
 

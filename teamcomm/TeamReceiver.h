@@ -26,7 +26,8 @@ class TeamReceiver {
   std::uint64_t rejected(TeamPacketError e) const { return rejected_[static_cast<std::size_t>(e)]; }
   std::uint64_t rejectedTotal() const;
   const std::string& lastRejection() const { return lastRejection_; }
-  // A teammate's last valid packet (player 1..20), if any arrived.
+  // A teammate's newest valid packet (player 1..20), if any arrived: a late one (overtaken by a newer
+  // sequence number) is returned by accept() for its messages but does not replace it.
   const std::optional<TeamPacket>& last(std::uint8_t player) const;
 
  private:
@@ -35,7 +36,8 @@ class TeamReceiver {
     std::uint16_t newest = 0;
     std::uint64_t seen = 0;  // bit k: newest - k was accepted
   };
-  bool fresh(Window& w, std::uint16_t sequence);
+  enum class Fresh { Newest, Late, Duplicate };
+  Fresh fresh(Window& w, std::uint16_t sequence);
 
   std::uint8_t team_;
   std::uint8_t player_;

@@ -83,3 +83,5 @@ set_tests_properties(cli.gc_decode_other_league_message PROPERTIES
 set_tests_properties(cli.gc_decode cli.gc_decode_exit_status cli.gc_decode_stdin cli.gc_decode_short
   cli.gc_decode_short_message cli.gc_decode_return cli.gc_decode_missing_file cli.gc_decode_missing_file_message
   cli.gc_decode_other_version cli.gc_decode_other_league_message PROPERTIES ENVIRONMENT "${SPLKIT_TEST_ENV}")
+add_test(NAME cli.bench_teamcomm_quick COMMAND splkit --config ${SPLKIT_ROOT}/config bench teamcomm --quick --json ${CMAKE_CURRENT_BINARY_DIR}/bench_teamcomm.json)
+set_tests_properties(cli.bench_teamcomm_quick PROPERTIES PASS_REGULAR_EXPRESSION "max_message_bytes [0-9]+ .*packets_per_team_per_game [0-9]+" ENVIRONMENT "${SPLKIT_TEST_ENV}")

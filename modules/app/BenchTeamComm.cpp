@@ -62,14 +62,15 @@ nlohmann::json benchTeamComm(const BenchOptions& options, const std::filesystem:
   SimOptions sim;
   sim.configDir = configDir;
   sim.scenario = (configDir / "bench" / "teamcomm_game.yaml").string();
-  if (options.quick) sim.duration = 120.0;
+  if (options.quick) sim.duration = 75.0;  // into PLAYING, where the auctions start
   sim.physicsThreads = defaultPhysicsThreads();
   std::printf("team communication benchmark\n");
-  std::printf("  the game: %s (%s)\n", sim.scenario.c_str(), options.quick ? "first 120 s" : "whole");
+  std::printf("  the game: %s (%s)\n", sim.scenario.c_str(), options.quick ? "first 75 s" : "whole");
   const nlohmann::json summary = runSimulation(sim);
 
   std::uint64_t maxBytes = 0;
-  std::array<std::uint64_t, 2> sent{}, allocation{}, received{}, rejected{}, expired{};
+  std::array<std::uint64_t, 2> sent{}, allocation{}, received{}, rejected{}, expired{}, over1s{};
+  std::array<double, 2> delaySum{}, delayMax{};
   nlohmann::json traffic = nlohmann::json::object();
   for (const auto& r : summary["robots"]) {
     const std::size_t team = r["team"].get<std::size_t>() & 1;
@@ -80,6 +81,9 @@ nlohmann::json benchTeamComm(const BenchOptions& options, const std::filesystem:
     received[team] += tc["packetsReceived"].get<std::uint64_t>();
     rejected[team] += tc["packetsRejected"].get<std::uint64_t>();
     expired[team] += tc["pendingExpired"].get<std::uint64_t>();
+    over1s[team] += tc["allocationDelayedOver1s"].get<std::uint64_t>();
+    delaySum[team] += tc["allocationDelayMean"].get<double>() * tc["allocationMessagesSent"].get<double>();
+    delayMax[team] = std::max(delayMax[team], tc["allocationDelayMax"].get<double>());
     if (r.contains("traffic"))
       for (const auto& [k, v] : r["traffic"].items())
         traffic[k] = traffic.value(k, 0ull) + v.get<std::uint64_t>();
@@ -107,11 +111,15 @@ nlohmann::json benchTeamComm(const BenchOptions& options, const std::filesystem:
   out["traffic"] = traffic;
   out["teams"] = summary["teamcomm"]["teams"];
   for (std::size_t i = 0; i < 2; ++i) {
-    out["per_team"].push_back({{"packets_sent_counted", sent[i]},
-                               {"allocation_messages_sent", allocation[i]},
-                               {"packets_received", received[i]},
-                               {"packets_rejected", rejected[i]},
-                               {"messages_expired_unsent", expired[i]}});
+    out["per_team"].push_back(
+        {{"packets_sent_counted", sent[i]},
+         {"allocation_messages_sent", allocation[i]},
+         {"packets_received", received[i]},
+         {"packets_rejected", rejected[i]},
+         {"messages_expired_unsent", expired[i]},
+         {"allocation_delay_mean_s", allocation[i] ? delaySum[i] / static_cast<double>(allocation[i]) : 0.0},
+         {"allocation_delay_max_s", delayMax[i]},
+         {"allocation_delayed_over_1s", over1s[i]}});
   }
   std::printf("  %.0f s simulated (rtf %.0f), game %s\n", summary["sim_seconds"].get<double>(),
               summary["rtf"].get<double>(), out["game_state_at_end"].get<std::string>().c_str());
@@ -124,6 +132,15 @@ nlohmann::json benchTeamComm(const BenchOptions& options, const std::filesystem:
         static_cast<unsigned long long>(sent[i]), t["message_budget_left"].get<int>(),
         static_cast<unsigned long long>(allocation[i]),
         t["illegal_communication"].get<bool>() ? "yes" : "no");
+  }
+  for (std::size_t i = 0; i < 2; ++i) {
+    const auto& t = out["per_team"][i];
+    std::printf(
+        "  team index %zu: allocation messages waited %.3f s on average for the budget (max %.2f s, %llu "
+        "over "
+        "1 s, %llu expired unsent)\n",
+        i, t["allocation_delay_mean_s"].get<double>(), t["allocation_delay_max_s"].get<double>(),
+        static_cast<unsigned long long>(over1s[i]), static_cast<unsigned long long>(expired[i]));
   }
   std::printf("  auctions: %s\n", traffic.dump().c_str());
   std::printf("  radio: %s\n", summary["network"].dump().c_str());

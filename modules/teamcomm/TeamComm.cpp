@@ -45,8 +45,12 @@ void TeamComm::cycle() {
   const auto outbox = outbox_();
   if (outbox.written() && outbox.sequence() != lastOutboxSequence_) {
     lastOutboxSequence_ = outbox.sequence();
-    for (const OutgoingMessage& m : outbox->messages)
-      channel_->post(m.message, t + m.dueIn, t + m.expiresIn);
+    for (const OutgoingMessage& m : outbox->messages) {
+      if (!channel_->post(m.message, t + m.dueIn, t + m.expiresIn) && channel_->stats().invalidDropped == 1)
+        log().warn(
+            "a queued {} has fields the team message cannot carry; dropped (counted in teamcomm.status)",
+            messageKindName(m.message));
+    }
   }
   RobotStateMessage self;
   if (const RobotStateMessage* s = self_().get()) self = *s;
@@ -79,6 +83,12 @@ void TeamComm::cycle() {
   st.pendingDropped = s.pendingDropped;
   st.pendingExpired = s.pendingExpired;
   st.pending = channel_->pending();
+  st.invalidDropped = s.invalidDropped;
+  st.invalidState = s.invalidState;
+  st.allocationDelayMean =
+      s.allocationSent ? s.allocationDelaySum / static_cast<double>(s.allocationSent) : 0.0;
+  st.allocationDelayMax = s.allocationDelayMax;
+  st.allocationDelayedOver1s = s.allocationDelayedOver1s;
   st.budgetLeft = channel_->governor().budgetLeft();
   st.credit = channel_->governor().credit();
   st.ratePerSecond = channel_->governor().rate();

@@ -81,6 +81,10 @@ struct TeamCommStatus {
   std::uint64_t packetsReceived = 0, packetsRejected = 0;
   std::uint64_t maxPacketBytes = 0;
   std::uint64_t allocationMessagesSent = 0, pendingDropped = 0, pendingExpired = 0, pending = 0;
+  std::uint64_t invalidDropped = 0, invalidState = 0;
+  // From when a queued allocation message was due to the packet that carried it (s).
+  double allocationDelayMean = 0.0, allocationDelayMax = 0.0;
+  std::uint64_t allocationDelayedOver1s = 0;
   int budgetLeft = 0;
   double credit = 0.0, ratePerSecond = 0.0;
   bool counting = false;
@@ -95,6 +99,9 @@ struct TeamCommStatus {
     v("pendingExpired", pendingExpired), v("pending", pending), v("budgetLeft", budgetLeft),
         v("credit", credit);
     v("ratePerSecond", ratePerSecond), v("counting", counting), v("lastRejection", lastRejection);
+    v("invalidDropped", invalidDropped), v("invalidState", invalidState);
+    v("allocationDelayMean", allocationDelayMean), v("allocationDelayMax", allocationDelayMax);
+    v("allocationDelayedOver1s", allocationDelayedOver1s);
   }
 };
 

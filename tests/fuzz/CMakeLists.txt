@@ -6,7 +6,7 @@ foreach(target IN ITEMS ConfigFuzz MethodCallFuzz)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
 # The plain libraries' targets link only their library.
-foreach(target IN ITEMS GameControllerFuzz)
+foreach(target IN ITEMS GameControllerFuzz TeamMessageFuzz)
   add_executable(${target} ${target}.cpp)
   target_link_libraries(${target} PRIVATE splkit_teamcomm)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)

@@ -8,7 +8,7 @@ here=$(cd "$(dirname "$0")" && pwd)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 status=0
-for name in ConfigFuzz:config MethodCallFuzz:method_call GameControllerFuzz:gamecontroller; do
+for name in ConfigFuzz:config MethodCallFuzz:method_call GameControllerFuzz:gamecontroller TeamMessageFuzz:team_message; do
   target=${name%%:*}
   corpus=${name##*:}
   mkdir -p "$work/$corpus"
