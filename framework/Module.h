@@ -54,9 +54,10 @@ struct ModuleEnvironment {
 };
 
 // Required: a provider must exist, and in the same thread it runs first. Optional: no provider is
-// fine. Previous: optional, and it never orders the provider first, so the reader sees the value of the
-// provider's last cycle; this is how two modules of one thread talk both ways without a dependency
-// cycle (TeamComm sends what the allocator queued last cycle, the allocator reads this cycle's inbox).
+// fine. Previous: optional, and it does not order the provider first, so where another input orders
+// the provider after the reader, the reader sees the provider's last cycle; this is how two modules of
+// one thread talk both ways without a dependency cycle (the allocator reads TeamComm's inbox, so it
+// runs after TeamComm, which sends what the allocator queued in the cycle before).
 enum class Need : std::uint8_t { Required, Optional, Previous };
 
 // Where a module runs, as the broker needs to know it to route calls: set by the controller, which owns

@@ -58,7 +58,9 @@ void BudgetGovernor::update(double now, const GameControlData* game, int team, b
     // What is left of this half's clock, the whole second half if this is the first, and the
     // stoppages still to come (spread over a half in proportion to its clock).
     const double clock = std::clamp(static_cast<double>(game->secsRemaining), 0.0, o_.halfSeconds);
-    const bool first = game->firstHalf != 0 && game->gamePhase == GamePhase::Normal;
+    // A timeout happens within a half; overtime and a penalty shoot-out come after both.
+    const bool first = game->firstHalf != 0 &&
+                       (game->gamePhase == GamePhase::Normal || game->gamePhase == GamePhase::Timeout);
     const double halvesLeft = clock / o_.halfSeconds + (first ? 1.0 : 0.0);
     secondsLeft_ = halvesLeft * (o_.halfSeconds + o_.stoppageSecondsPerHalf);
   } else {

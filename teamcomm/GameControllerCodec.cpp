@@ -246,6 +246,8 @@ const char* gcErrorName(GcError e) {
       return "foreign_team";
     case GcError::BadValue:
       return "bad_value";
+    case GcError::Stale:
+      return "stale";
     case GcError::kCount:
       break;
   }
@@ -440,6 +442,18 @@ bool GameControllerReceiver::accept(std::span<const std::uint8_t> bytes) {
       return false;
     }
   }
+  // The GameController numbers its packets (mod 256): the same number again is a duplicate of the
+  // air, one up to 4 behind a late packet (2 s at 2 Hz); either would put old content (an old
+  // messageBudget) over new. Further behind is a restarted controller, accepted.
+  if (lastNumber_) {
+    const auto behind = static_cast<std::uint8_t>(*lastNumber_ - r.data.packetNumber);
+    if (behind <= 4) {
+      reject(GcError::Stale, "packet number " + std::to_string(r.data.packetNumber) + ", last " +
+                                 std::to_string(*lastNumber_));
+      return false;
+    }
+  }
+  lastNumber_ = r.data.packetNumber;
   last_ = std::move(r.data);
   ownTeamIndex_ = index;
   ++accepted_;

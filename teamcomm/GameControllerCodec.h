@@ -43,6 +43,7 @@ enum class GcError : std::uint8_t {
   BadVersion,
   ForeignTeam,
   BadValue,
+  Stale,  // the receiver's: a packet number already seen or just behind it (duplicated, reordered)
   kCount
 };
 
@@ -120,6 +121,7 @@ class GameControllerReceiver {
   std::array<std::uint64_t, static_cast<std::size_t>(GcError::kCount)> rejected_{};
   std::string lastRejection_;
   int ownTeamIndex_ = -1;
+  std::optional<std::uint8_t> lastNumber_;
 };
 
 }  // namespace splkit

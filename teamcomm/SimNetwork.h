@@ -39,9 +39,8 @@ struct LinkOptions {
 
 struct SimNetworkStats {
   std::uint64_t sent = 0, delivered = 0, lost = 0, duplicated = 0, reordered = 0, corrupted = 0;
-  std::uint64_t overflowed = 0;
-  std::uint64_t silenced =
-      0;  // sent by a silent host  // dropped because the receiver's queue was full (it does not read)
+  std::uint64_t overflowed = 0;  // dropped because the receiver's queue was full (it does not read)
+  std::uint64_t silenced = 0;    // sent by a silent host
 };
 
 class SimNetwork {

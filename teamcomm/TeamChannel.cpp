@@ -32,7 +32,8 @@ TeamChannel::TeamChannel(TeamChannelOptions options, DatagramSocket& socket, End
       socket_(socket),
       broadcast_(broadcast),
       receiver_(options.teamNumber, options.playerNumber),
-      governor_(phased(options)) {
+      governor_(phased(options)),
+      sequence_(options.firstSequence) {
   o_.validate();
 }
 
@@ -63,7 +64,8 @@ std::uint64_t TeamChannel::sentSinceLastHeard(std::uint8_t player, std::uint16_t
   const auto ahead = static_cast<std::uint16_t>(sequence - *newest);
   if (ahead >= 0x8000 && static_cast<std::uint16_t>(*newest - sequence) < 64) return 0;
   newest = sequence;
-  return ahead >= 1 && ahead < 0x8000 ? ahead : 1;
+  // A jump of 64 or more is a restart (a new first sequence number), paid as one.
+  return ahead >= 1 && ahead < 64 ? ahead : 1;
 }
 
 void TeamChannel::receiveAll(double now) {
@@ -116,6 +118,7 @@ bool TeamChannel::sendPacket(double now, const RobotStateMessage& self) {
   for (std::size_t i : order) {
     if (packet.add(pending_[i].message)) taken[i] = true;
   }
+  if (packet.count == 0) return false;  // no state to tell and nothing queued: a header is not worth a packet
   std::array<std::uint8_t, kTeamPacketMaxBytes> bytes{};
   const std::size_t n = encodeTeamPacket(packet, bytes);
   if (n == 0) {

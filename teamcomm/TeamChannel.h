@@ -22,7 +22,11 @@ struct TeamChannelOptions {
   std::uint8_t playerNumber = 0;  // 1..20
   BudgetOptions budget;
   std::size_t maxPending = 32;  // queued allocation messages; the oldest goes when full
-  void validate() const;        // throws std::invalid_argument
+  // The first sequence number. Draw it anew at every start (TeamComm: from the clock on the robot,
+  // from the identity in lockstep runs), so that teammates do not take a restarted robot's packets
+  // for duplicates of its old ones.
+  std::uint16_t firstSequence = 0;
+  void validate() const;  // throws std::invalid_argument
 };
 
 struct ReceivedMessage {

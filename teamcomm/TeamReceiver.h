@@ -3,7 +3,9 @@
 // The receiving end of the team channel: decodes, drops what is not for us (another team's number,
 // our own broadcast coming back, a duplicate), counts every rejection by reason, and keeps the last
 // valid packet of each teammate. Duplicates are recognised per sender by a 64-packet window of
-// sequence numbers, so packets that arrive out of order are still accepted once each.
+// sequence numbers, so packets that arrive out of order are still accepted once each; a sender that
+// restarts picks a new first sequence number (TeamChannelOptions::firstSequence), which is accepted
+// unless it happens to land in the 64 behind its old newest one.
 
 #include <array>
 #include <cstdint>

@@ -33,6 +33,6 @@ modules:
       # Slow circles, so the referee sees every robot move.
       - {at: 20, walk: [0.1, 0.0, 0.2]}
   AuctionTraffic:
-    announce_interval: 15
-    ack_interval: 6
-    ack_timeout: 20
+    announce_interval: 30   # a task auction every 30 s per team
+    ack_interval: 10
+    ack_timeout: 30

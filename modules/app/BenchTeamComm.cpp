@@ -55,26 +55,26 @@ double nanosPer(std::size_t n, F&& f) {
          static_cast<double>(n);
 }
 
-}  // namespace
-
-nlohmann::json benchTeamComm(const BenchOptions& options, const std::filesystem::path& configDir) {
+// One whole game: the figures from the robots' and the referee's counters.
+nlohmann::json playGame(const BenchOptions& options, const std::filesystem::path& configDir,
+                        const char* label, const std::string& overrides) {
   nlohmann::json out;
   SimOptions sim;
   sim.configDir = configDir;
   sim.scenario = (configDir / "bench" / "teamcomm_game.yaml").string();
   if (options.quick) sim.duration = 75.0;  // into PLAYING, where the auctions start
   sim.physicsThreads = defaultPhysicsThreads();
-  std::printf("team communication benchmark\n");
-  std::printf("  the game: %s (%s)\n", sim.scenario.c_str(), options.quick ? "first 75 s" : "whole");
+  sim.overrides = overrides;
+  std::printf("  %s: %s (%s)%s%s\n", label, sim.scenario.c_str(), options.quick ? "first 75 s" : "whole game",
+              overrides.empty() ? "" : ", ", overrides.c_str());
   const nlohmann::json summary = runSimulation(sim);
-
   std::uint64_t maxBytes = 0;
   std::array<std::uint64_t, 2> sent{}, allocation{}, received{}, rejected{}, expired{}, over1s{};
   std::array<double, 2> delaySum{}, delayMax{};
   nlohmann::json traffic = nlohmann::json::object();
   for (const auto& r : summary["robots"]) {
-    const std::size_t team = r["team"].get<std::size_t>() & 1;
-    const auto& tc = r["teamcomm"];
+    const std::size_t team = r.at("team").get<std::size_t>() & 1;
+    const auto& tc = r.at("teamcomm");
     maxBytes = std::max(maxBytes, tc["maxPacketBytes"].get<std::uint64_t>());
     sent[team] += tc["packetsSentCounted"].get<std::uint64_t>();
     allocation[team] += tc["allocationMessagesSent"].get<std::uint64_t>();
@@ -121,12 +121,12 @@ nlohmann::json benchTeamComm(const BenchOptions& options, const std::filesystem:
          {"allocation_delay_max_s", delayMax[i]},
          {"allocation_delayed_over_1s", over1s[i]}});
   }
-  std::printf("  %.0f s simulated (rtf %.0f), game %s\n", summary["sim_seconds"].get<double>(),
+  std::printf("    %.0f s simulated (rtf %.0f), game %s\n", summary["sim_seconds"].get<double>(),
               summary["rtf"].get<double>(), out["game_state_at_end"].get<std::string>().c_str());
   for (std::size_t i = 0; i < 2; ++i) {
     const auto& t = summary["teamcomm"]["teams"][i];
     std::printf(
-        "  team %3d: %4llu packets counted by the GameController (robots counted %llu), budget left %d, "
+        "    team %3d: %4llu packets counted by the GameController (robots counted %llu), budget left %d, "
         "%llu allocation messages, illegal communication: %s\n",
         t["team"].get<int>(), static_cast<unsigned long long>(t["packets_counted"].get<std::uint64_t>()),
         static_cast<unsigned long long>(sent[i]), t["message_budget_left"].get<int>(),
@@ -136,15 +136,28 @@ nlohmann::json benchTeamComm(const BenchOptions& options, const std::filesystem:
   for (std::size_t i = 0; i < 2; ++i) {
     const auto& t = out["per_team"][i];
     std::printf(
-        "  team index %zu: allocation messages waited %.3f s on average for the budget (max %.2f s, %llu "
+        "    team index %zu: allocation messages waited %.3f s on average for the budget (max %.2f s, %llu "
         "over "
         "1 s, %llu expired unsent)\n",
         i, t["allocation_delay_mean_s"].get<double>(), t["allocation_delay_max_s"].get<double>(),
         static_cast<unsigned long long>(over1s[i]), static_cast<unsigned long long>(expired[i]));
   }
-  std::printf("  auctions: %s\n", traffic.dump().c_str());
-  std::printf("  radio: %s\n", summary["network"].dump().c_str());
+  std::printf("    auctions: %s\n", traffic.dump().c_str());
+  std::printf("    radio: %s\n", summary["network"].dump().c_str());
+  return out;
+}
 
+}  // namespace
+
+nlohmann::json benchTeamComm(const BenchOptions& options, const std::filesystem::path& configDir) {
+  std::printf("team communication benchmark\n");
+  // The game as configured (an auction every 30 s per team, acknowledgements every 10 s: about half
+  // of what the budget carries), then the same game with three times the auctions and acknowledgements
+  // every 4 s, more than the budget can carry, to show what the governor gives up.
+  nlohmann::json out = playGame(options, configDir, "the game", "");
+  out["overload"] =
+      playGame(options, configDir, "overloaded",
+               "modules: {AuctionTraffic: {announce_interval: 10, ack_interval: 4, ack_timeout: 15}}");
   // The codec: encode and decode the typical packet; a CRC-16 over the same bytes is the baseline
   // (every packet must be checksummed at least once anyway).
   const TeamPacket packet = typicalPacket();
@@ -177,8 +190,13 @@ nlohmann::json benchTeamComm(const BenchOptions& options, const std::filesystem:
       "  codec, a %zu-byte packet of 4 messages: encode %.0f ns, decode %.0f ns; CRC-16 of it %.0f ns "
       "(encode %.1fx, decode %.1fx)\n",
       n, encodeNs, decodeNs, crcNs, encodeNs / crcNs, decodeNs / crcNs);
-  std::printf("  max_message_bytes %llu (target <= 128), packets_per_team_per_game %llu (target <= 1200)\n",
-              static_cast<unsigned long long>(maxBytes), static_cast<unsigned long long>(perTeam));
+  std::printf(
+      "  max_message_bytes %llu (target <= 128), packets_per_team_per_game %llu (target <= 1200); "
+      "overloaded: %llu, %llu\n",
+      out["max_message_bytes"].get<unsigned long long>(),
+      out["packets_per_team_per_game"].get<unsigned long long>(),
+      out["overload"]["max_message_bytes"].get<unsigned long long>(),
+      out["overload"]["packets_per_team_per_game"].get<unsigned long long>());
   return out;
 }
 

@@ -66,8 +66,8 @@ void parseGame(const ConfigNode& g, Scenario& s) {
   if (g.has("team_numbers")) {
     const auto t = numbers<2>(g["team_numbers"], "[team number, team number]");
     for (int i = 0; i < 2; ++i) {
-      if (t[i] < 1 || t[i] > 255 || t[i] != static_cast<int>(t[i]))
-        g["team_numbers"].fail("team numbers are whole numbers 1..255");
+      if (t[i] < 1 || t[i] > 254 || t[i] != static_cast<int>(t[i]))
+        g["team_numbers"].fail("team numbers are whole numbers 1..254 (255 means no team)");
       s.teamNumbers[static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(t[i]);
     }
     if (s.teamNumbers[0] == s.teamNumbers[1]) g["team_numbers"].fail("the two teams need different numbers");
@@ -230,8 +230,11 @@ Scenario parse(const Config& config, const fs::path& file) {
       sec("reorder_delay", l.reorderDelay);
     };
     link(n, s.network);
-    // The GameController's broadcast travels the same air unless the scenario says otherwise.
+    // The GameController's broadcast travels the same air unless the scenario says otherwise, but is
+    // not corrupted by default: it carries no checksum of its own, and on a real link UDP's checksum
+    // and the radio's drop damaged frames (team packets keep the corruption to test their CRC).
     s.gameControllerLink = s.network;
+    s.gameControllerLink.corrupt = 0.0;
     if (n.has("gamecontroller")) {
       const ConfigNode g = n["gamecontroller"];
       g.checkKeys({"loss", "delay", "jitter", "duplicate", "reorder", "reorder_delay", "corrupt"});

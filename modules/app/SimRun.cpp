@@ -78,7 +78,8 @@ nlohmann::json runSimulation(const SimOptions& options) {
   const Config config =
       Config::loadFile((options.configDir / "modules.yaml").string())
           .overlay(Config::loadFile((options.configDir / "robots" / (scenario.robot + ".yaml")).string()))
-          .overlay(scenario.config);
+          .overlay(scenario.config)
+          .overlay(options.overrides.empty() ? Config() : Config::fromString(options.overrides, "overrides"));
   const RobotDescription robotModel = RobotDescription::fromConfig(config.root()["robot"]);
   const FieldDescription field = FieldDescription::fromConfig(
       Config::loadFile((options.configDir / "fields" / "spl2025.yaml").string()).root()["field"]);
@@ -139,10 +140,13 @@ nlohmann::json runSimulation(const SimOptions& options) {
     r->gameKey = r->memory.key<GameControlData>(kGameKey);
     r->truthKey = r->memory.key<SimTruth>(kTruthKey);
     const int teamNumber = scenario.teamNumbers[static_cast<std::size_t>(r->spec.team)];
-    r->config =
-        config.overlay(Config::fromString("identity: {team_number: " + std::to_string(teamNumber) +
-                                              ", player_number: " + std::to_string(r->spec.player) + "}\n",
-                                          "identity of robot " + std::to_string(i + 1)));
+    // The first sequence number a robot would draw from its clock, drawn from the seed instead.
+    const std::uint64_t firstSequence = (robotSeed * 0x9E3779B97F4A7C15ULL) >> 48;
+    r->config = config.overlay(Config::fromString(
+        "identity: {team_number: " + std::to_string(teamNumber) +
+            ", player_number: " + std::to_string(r->spec.player) +
+            "}\nmodules: {TeamComm: {first_sequence: " + std::to_string(firstSequence) + "}}\n",
+        "identity of robot " + std::to_string(i + 1)));
     r->address = (10u << 24) | (static_cast<std::uint32_t>(teamNumber) << 8) |
                  static_cast<std::uint32_t>(r->spec.player);
     r->network = network.host(r->address);
@@ -197,15 +201,25 @@ nlohmann::json runSimulation(const SimOptions& options) {
     // The GameController broadcasts twice a second; a change goes out at once. The packet number
     // counts the packets sent, so it takes no part in deciding whether the content changed.
     GameControlData out = gc;
+    // What changes by itself between the 2 Hz packets (clocks, the budget the teams spend) does not
+    // make the GameController send at once; a state, set play, score or penalty does.
     out.packetNumber = 0;
+    out.secsRemaining = 0;
+    out.secondaryTime = 0;
+    for (TeamInfo& team : out.teams) {
+      team.messageBudget = 0;
+      for (RobotInfo& p : team.players)
+        p.secsTillUnpenalised = 0;
+    }
     Hasher h;
     hashValue(h, out);
     const std::uint64_t packet = h.digest();
     if (t != 0 && packet == lastPacket && t - lastDelivery < fromSeconds(0.5)) return;
     lastPacket = packet;
     lastDelivery = t;
-    out.packetNumber = static_cast<std::uint8_t>(packetsSent++);
-    const auto bytes = encodeGameControlData(out);
+    GameControlData sent = gc;
+    sent.packetNumber = static_cast<std::uint8_t>(packetsSent++);
+    const auto bytes = encodeGameControlData(sent);
     gcOut->send(bytes, Endpoint{network.broadcastAddress(), kGameControllerPort});
   };
   // After each exchange: what the GameController heard (team packets count against the budget).
@@ -308,6 +322,11 @@ nlohmann::json runSimulation(const SimOptions& options) {
                                  std::to_string(i + 1) + " or the ball is no longer finite)");
     }
 
+    // What the radio carried since the last cycle, and the team packets sent in it, which the referee
+    // counts under the state they were sent in (before it looks at the field again).
+    network.exchange(t);
+    listenGame(t);
+
     // The referee sees the truth and acts on it.
     if (referee) {
       RefereeInput in;
@@ -360,8 +379,6 @@ nlohmann::json runSimulation(const SimOptions& options) {
       r->wasFallen = f;
     }
     measureAll(t);
-    network.exchange(t);
-    listenGame(t);
     for (auto& r : robots)
       r->controller->stepTo(t);
 

@@ -20,6 +20,9 @@ struct SimOptions {
   bool parallel = true;                 // lockstep threads on their own OS threads (same results either way)
   int physicsThreads = 1;               // SimWorldOptions::threads (same results for any number)
   bool realtime = false;  // pace the lockstep run on the wall clock (for watching; results do not change)
+  // YAML laid over the run's configuration after the scenario (e.g. "modules: {X: {y: 1}}"), for
+  // benchmarks that run one scenario with other parameters.
+  std::string overrides;
   // Called about every simulated second with (simulated seconds, total seconds).
   std::function<void(double, double)> progress;
 };

@@ -17,8 +17,8 @@ void AuctionTraffic::init() {
                    identity_.playerNumber);
 }
 
-void AuctionTraffic::post(const TeamMessage& m, double expiresIn) {
-  pending_.messages.push_back({m, 0.0, expiresIn});
+void AuctionTraffic::post(const TeamMessage& m, double expiresIn, double dueIn) {
+  pending_.messages.push_back({m, dueIn, expiresIn});
 }
 
 CostVector AuctionTraffic::costsFor(const TaskAnnouncement& a) {
@@ -137,7 +137,7 @@ void AuctionTraffic::cycle() {
       Completion c;
       c.task = h->task;
       c.round = h->round;
-      post(c, 3.0);
+      post(c, 5.0, 1.0);
       ++counts_.completions;
       if (h->task.origin == identity_.playerNumber) auctions_.erase(h->task.serial);
       h = held_.erase(h);
@@ -150,14 +150,14 @@ void AuctionTraffic::cycle() {
         k.task = h->task;
         k.round = h->round;
         k.progress = progress;
-        post(k, ackInterval_());
+        post(k, ackInterval_(), ackInterval_() / 2);
         ++counts_.acks;
       }
       Heartbeat b;
       b.task = h->task;
       b.progress = progress;
       b.remainingCost = static_cast<float>((1.0 - progress) * h->duration);
-      post(b, ackInterval_());
+      post(b, ackInterval_(), ackInterval_() / 2);
     }
     ++h;
   }

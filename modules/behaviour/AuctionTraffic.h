@@ -49,7 +49,9 @@ class AuctionTraffic final : public Module {
     std::uint8_t round = 0;
     double started = 0.0, duration = 0.0, lastAck = -1e9;
   };
-  void post(const TeamMessage& m, double expiresIn);
+  // dueIn 0: at once (announcements, bids, awards); later: it rides along with any packet sent before
+  // then and goes by itself only when due (acknowledgements, heartbeats, completions).
+  void post(const TeamMessage& m, double expiresIn, double dueIn = 0.0);
   CostVector costsFor(const TaskAnnouncement& a);
 
   Input<TeamInbox> inbox_{this, "teamcomm.inbox", Need::Optional};

@@ -62,7 +62,8 @@ void GameController::cycle() {
     GameControlReturnData r;
     r.playerNum = identity_.playerNumber;
     r.teamNum = identity_.teamNumber;
-    if (const RobotStateMessage* s = self_().get()) {
+    // Only what the return packet can carry honestly: a state with a non-finite pose is left out.
+    if (const RobotStateMessage* s = self_().get(); s && isValid(*s)) {
       r.fallen = s->fallen;
       r.pose = {static_cast<float>(s->x * 1000.0), static_cast<float>(s->y * 1000.0),
                 static_cast<float>(s->theta)};
@@ -72,7 +73,7 @@ void GameController::cycle() {
         const double c = std::cos(s->theta), sn = std::sin(s->theta);
         r.ball = {static_cast<float>((c * dx + sn * dy) * 1000.0),
                   static_cast<float>((-sn * dx + c * dy) * 1000.0)};
-        r.ballAge = static_cast<float>(s->ballAge);
+        r.ballAge = std::isfinite(s->ballAge) ? static_cast<float>(s->ballAge) : -1.0f;
       }
     }
     const auto bytes = encodeReturnData(r, protocol_);

@@ -1,5 +1,7 @@
 #include "modules/teamcomm/TeamComm.h"
 
+#include <chrono>
+
 #include "framework/Logging.h"
 
 namespace splkit {
@@ -22,6 +24,10 @@ void TeamComm::init() {
   o.teamNumber = identity_.teamNumber;
   o.playerNumber = identity_.playerNumber;
   o.maxPending = static_cast<std::size_t>(maxPending_());
+  // A new number at every start, so teammates do not drop a restarted robot's packets as duplicates.
+  o.firstSequence = static_cast<std::uint16_t>(
+      firstSequence_() >= 0 ? firstSequence_()
+                            : std::chrono::steady_clock::now().time_since_epoch().count() & 0xFFFF);
   o.budget.gameBudget = gameBudget_();
   o.budget.floor = floor_();
   o.budget.stoppageSecondsPerHalf = stoppage_();

@@ -53,6 +53,14 @@ class TeamComm final : public Module {
   Parameter<double> uncounted_{
       this, "uncounted_interval", 1.0, "Routine pace in INITIAL and FINISHED (s)", 0.05, 60.0};
   Parameter<int> maxPending_{this, "max_pending", 32, "Queued allocation messages kept", 1, 1024};
+  Parameter<int> firstSequence_{
+      this,
+      "first_sequence",
+      -1,
+      "First packet sequence number; -1: drawn from the clock at start (lockstep runs "
+      "set one per robot)",
+      -1,
+      65535};
 
   RobotIdentity identity_;
   std::unique_ptr<DatagramSocket> socket_;

@@ -767,3 +767,23 @@ TEST(GameControllerReturnData, EverySingleBitFlipIsDecodedFaithfullyOrRejected) 
     }
   }
 }
+
+TEST(GameControllerReceiver, ADuplicatedOrLatePacketDoesNotOverwriteTheNewerOne) {
+  GameControllerReceiver rx(12, kSpl);
+  Bytes p42 = playingPacket();  // packet number 42
+  ASSERT_TRUE(rx.accept(p42.span()));
+  Bytes p43 = playingPacket();
+  p43.u8(5, 43);
+  p43.u16(kTeam1 + 8, 900);  // teams[1].messageBudget: the newer, lower budget
+  ASSERT_TRUE(rx.accept(p43.span()));
+  EXPECT_FALSE(rx.accept(p43.span())) << "the same packet again (a duplicate of the air)";
+  EXPECT_FALSE(rx.accept(p42.span())) << "an older packet arriving late";
+  EXPECT_EQ(rx.rejected(GcError::Stale), 2u);
+  EXPECT_EQ(rx.last()->packetNumber, 43);
+  EXPECT_EQ(rx.last()->teams[1].messageBudget, 900);
+  EXPECT_NE(rx.lastRejection().find("stale"), std::string::npos);
+  // The number wraps at 256; a controller that restarts at 0 is accepted.
+  Bytes restarted = playingPacket();
+  restarted.u8(5, 0);
+  EXPECT_TRUE(rx.accept(restarted.span()));
+}

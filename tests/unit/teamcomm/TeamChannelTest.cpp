@@ -756,4 +756,43 @@ TEST(TeamChannel, AWholeGameOnALossyLinkStaysWithinTheBudgetTheControllerCounts)
 }
 
 }  // namespace
+
+TEST(TeamChannel, ARestartedTeammateIsHeardAtOnceAndItsNewSequenceCostsOnePacket) {
+  TeamChannelOptions first;
+  first.playerNumber = 1;
+  first.firstSequence = 100;
+  Pair p(first);
+  double t = 0.0;
+  for (; t < 30.0; t += kCycle)
+    p.step(t);
+  const std::uint64_t heardBefore = p.c2->teammates()[1].packets;
+  ASSERT_GT(heardBefore, 0u);
+  const int budgetBefore = p.c2->governor().budgetLeft();
+  // Robot 1 reboots: a new channel on the same socket, with a new first sequence number.
+  TeamChannelOptions again = first;
+  again.teamNumber = kTeam;
+  again.firstSequence = 5000;  // ahead of the old numbers: it must not count as 4900 lost packets
+  p.c1 = std::make_unique<TeamChannel>(again, *p.s1, Endpoint{p.net.broadcastAddress(), kTeamPort});
+  const std::uint64_t sentBefore = p.c1->stats().packetsSent;
+  for (; t < 60.0; t += kCycle)
+    p.step(t);
+  const std::uint64_t sentAfter = p.c1->stats().packetsSent - sentBefore;
+  ASSERT_GT(sentAfter, 0u);
+  EXPECT_EQ(p.c2->teammates()[1].packets - heardBefore, sentAfter) << "every packet after the restart heard";
+  EXPECT_EQ(p.c2->receiver().rejected(TeamPacketError::Duplicate), 0u);
+  // The jump of the sequence number is paid as one packet.
+  const int spent = budgetBefore - p.c2->governor().budgetLeft();
+  EXPECT_LE(spent, static_cast<int>(sentAfter + p.c2->stats().packetsSentCounted + 2));
+}
+
+TEST(TeamChannel, WithNothingToSayNoPacketGoesOut) {
+  Pair p;
+  RobotStateMessage broken;
+  broken.theta = std::nan("");
+  for (double t = 0.0; t < 20.0; t += kCycle)
+    p.c1->cycle(t, broken, nullptr, false);
+  EXPECT_EQ(p.c1->stats().packetsSent, 0u);
+  EXPECT_EQ(p.c1->governor().budgetLeft(), 1200);
+}
+
 }  // namespace splkit
