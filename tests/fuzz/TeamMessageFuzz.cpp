@@ -48,7 +48,9 @@ void checkReceiver(splkit::TeamReceiver& rx, std::uint8_t team, std::uint8_t sel
   if (p) {
     check(decoded.ok() && samePacket(*p, decoded.packet));
     check(p->teamNumber == team && p->playerNumber != self);
-    check(rx.last(player).has_value() && samePacket(*rx.last(player), *p));
+    // The newest packet replaces what was kept; a late one (behind the newest) leaves it.
+    check(rx.last(player).has_value());
+    check(samePacket(*rx.last(player), *p) || (had && samePacket(*rx.last(player), before)));
   } else {
     check(!rx.lastRejection().empty());
     if (!decoded.ok()) check(rx.rejected(decoded.error) > 0);
