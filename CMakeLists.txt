@@ -36,6 +36,7 @@ set(SPLKIT_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
 add_subdirectory(framework)
 add_subdirectory(motion)
 add_subdirectory(teamcomm)
+add_subdirectory(behaviour)
 add_subdirectory(modules)
 
 if(SPLKIT_BUILD_FUZZ)

@@ -11,13 +11,15 @@ add_library(splkit_modules STATIC ${SPLKIT_MODULE_SOURCES})
 # Bullet in double precision (Debian ships both builds): the field spans metres, contacts millimetres.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
-target_link_libraries(splkit_modules PUBLIC splkit_framework splkit_motion splkit_teamcomm PkgConfig::BULLET)
+target_link_libraries(splkit_modules PUBLIC splkit_framework splkit_motion splkit_teamcomm splkit_behaviour PkgConfig::BULLET)
 
 find_package(benchmark REQUIRED)
 file(GLOB SPLKIT_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
 list(REMOVE_ITEM SPLKIT_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/app/main.cpp)
 add_library(splkit_app STATIC ${SPLKIT_APP_SOURCES})
-target_link_libraries(splkit_app PUBLIC splkit_modules CLI11::CLI11 benchmark::benchmark)
+# OpenCV draws the scenario plots (app/Plot); its imported targets bring their include folders.
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+target_link_libraries(splkit_app PUBLIC splkit_modules CLI11::CLI11 benchmark::benchmark ${OpenCV_LIBS})
 
 add_executable(splkit app/main.cpp)
 target_compile_definitions(splkit PRIVATE SPLKIT_VERSION="${PROJECT_VERSION}")

@@ -140,6 +140,7 @@ struct Encoder {
   }
   void operator()(const Heartbeat& m) {
     writeTask(w, m.task);
+    w.write(m.round, kRoundBits);
     writeUnit(w, m.progress, kProgressBits);
     writeHalf(w, m.remainingCost);
   }
@@ -172,7 +173,9 @@ struct Validator {
     return task(m.task) && m.round < 16 && std::isfinite(m.progress);
   }
   bool operator()(const Completion& m) const { return task(m.task) && m.round < 16; }
-  bool operator()(const Heartbeat& m) const { return task(m.task) && std::isfinite(m.progress); }
+  bool operator()(const Heartbeat& m) const {
+    return task(m.task) && m.round < 16 && std::isfinite(m.progress);
+  }
 };
 
 struct Sizer {
@@ -189,7 +192,7 @@ struct Sizer {
   std::size_t operator()(const Award&) const { return kTaskBits + kRoundBits + kPlayerBits; }
   std::size_t operator()(const Acknowledgement&) const { return kTaskBits + kRoundBits + kProgressBits; }
   std::size_t operator()(const Completion&) const { return kTaskBits + kRoundBits + 1; }
-  std::size_t operator()(const Heartbeat&) const { return kTaskBits + kProgressBits + 16; }
+  std::size_t operator()(const Heartbeat&) const { return kTaskBits + kRoundBits + kProgressBits + 16; }
 };
 
 std::size_t bytesFor(std::size_t messageBitsTotal) {
@@ -288,6 +291,7 @@ bool readMessage(BitReader& r, std::uint32_t kind, TeamMessage& out, std::string
     case 6: {
       Heartbeat m;
       m.task = readTask(r);
+      m.round = static_cast<std::uint8_t>(r.read(kRoundBits));
       m.progress = readUnit(r, kProgressBits);
       m.remainingCost = readHalf(r);
       out = m;
@@ -334,7 +338,8 @@ bool CostVector::operator==(const CostVector& o) const {
 }
 
 bool Heartbeat::operator==(const Heartbeat& o) const {
-  return task == o.task && progress == o.progress && sameFloat(remainingCost, o.remainingCost);
+  return task == o.task && round == o.round && progress == o.progress &&
+         sameFloat(remainingCost, o.remainingCost);
 }
 
 const char* messageKindName(const TeamMessage& m) {

@@ -23,7 +23,7 @@
 namespace splkit {
 
 inline constexpr std::size_t kTeamPacketMaxBytes = 128;
-inline constexpr std::uint8_t kTeamMessageVersion = 1;
+inline constexpr std::uint8_t kTeamMessageVersion = 2;  // 2: heartbeats carry the round
 inline constexpr std::size_t kMaxMessagesPerPacket = 15;
 inline constexpr std::size_t kMaxCosts = 7;
 inline constexpr std::uint16_t kTeamPortBase = 10000;
@@ -137,12 +137,13 @@ struct Completion {
 // "I am doing task j" (SPEC.md 7.4): what the behaviour layer's inter_com counts.
 struct Heartbeat {
   TaskId task;
+  std::uint8_t round = 0;   // the round the holder won (a take-over is a later round)
   double progress = 0;      // 0..1
   float remainingCost = 0;  // the holder's own estimate (half float); NaN if unknown
   bool operator==(const Heartbeat& o) const;
   template <class V>
   void visit(V&& v) const {
-    v("task", task), v("progress", progress), v("remainingCost", remainingCost);
+    v("task", task), v("round", round), v("progress", progress), v("remainingCost", remainingCost);
   }
 };
 

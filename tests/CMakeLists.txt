@@ -85,3 +85,25 @@ set_tests_properties(cli.gc_decode cli.gc_decode_exit_status cli.gc_decode_stdin
   cli.gc_decode_other_version cli.gc_decode_other_league_message PROPERTIES ENVIRONMENT "${SPLKIT_TEST_ENV}")
 add_test(NAME cli.bench_teamcomm_quick COMMAND splkit --config ${SPLKIT_ROOT}/config bench teamcomm --quick --json ${CMAKE_CURRENT_BINARY_DIR}/bench_teamcomm.json)
 set_tests_properties(cli.bench_teamcomm_quick PROPERTIES PASS_REGULAR_EXPRESSION "max_message_bytes [0-9]+ .*packets_per_team_per_game [0-9]+" ENVIRONMENT "${SPLKIT_TEST_ENV}")
+
+# splkit ahp: SPEC.md 7.1's worked example picks robot C; an inconsistent task nature is refused.
+add_test(NAME cli.ahp_worked_example COMMAND splkit ahp ${SPLKIT_ROOT}/config/ahp/worked_example.yaml
+  --json ${CMAKE_CURRENT_BINARY_DIR}/ahp_worked_example.json)
+set_tests_properties(cli.ahp_worked_example PROPERTIES
+  PASS_REGULAR_EXPRESSION "criteria weights: time 0.7482, energy 0.1804, distance 0.0714.*winner: C \\(fitness 0.599")
+add_test(NAME cli.ahp_energy_first COMMAND splkit ahp ${SPLKIT_ROOT}/config/ahp/energy_first.yaml)
+set_tests_properties(cli.ahp_energy_first PROPERTIES PASS_REGULAR_EXPRESSION "winner: B ")
+# A cycle (time over energy over distance over time), written at configure time so no broken example
+# sits in config/.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/ahp_inconsistent.yaml
+  "criteria: [time, energy, distance]\n"
+  "criteria_matrix: [[1, 5, 1/5], [1/5, 1, 5], [5, 1/5, 1]]\n"
+  "options: [A, B]\n"
+  "costs: {A: [1, 2, 3], B: [2, 1, 3]}\n")
+add_test(NAME cli.ahp_inconsistent COMMAND splkit ahp ${CMAKE_CURRENT_BINARY_DIR}/ahp_inconsistent.yaml)
+set_tests_properties(cli.ahp_inconsistent PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli.ahp_inconsistent_message COMMAND splkit ahp ${CMAKE_CURRENT_BINARY_DIR}/ahp_inconsistent.yaml)
+set_tests_properties(cli.ahp_inconsistent_message PROPERTIES
+  PASS_REGULAR_EXPRESSION "ahp_inconsistent.yaml:[0-9]+:[0-9]+: .*criteria matrix is inconsistent: CR = [0-9.]+ > 0.1")
+set_tests_properties(cli.ahp_worked_example cli.ahp_energy_first cli.ahp_inconsistent cli.ahp_inconsistent_message
+  PROPERTIES ENVIRONMENT "${SPLKIT_TEST_ENV}")

@@ -42,7 +42,7 @@ TeamPacket typicalPacket() {
   b.costs.value = {12.5f, std::nanf(""), 3.2f};
   p.add(b);
   p.add(Acknowledgement{{2, 17}, 0, 0.4});
-  p.add(Heartbeat{{2, 17}, 0.4, 20.0f});
+  p.add(Heartbeat{{2, 17}, 1, 0.4, 20.0f});
   return p;
 }
 

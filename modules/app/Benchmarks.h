@@ -20,4 +20,7 @@ nlohmann::json benchSim(const BenchOptions& options, const std::filesystem::path
 // A whole game of team messages (budget, sizes, auction traffic on a lossy radio) and the codec's speed.
 nlohmann::json benchTeamComm(const BenchOptions& options, const std::filesystem::path& configDir);
 
+// The task allocators (hybrid, greedy, Hungarian, ALLIANCE, CBBA, ablations) on the same instances.
+nlohmann::json benchAllocation(const BenchOptions& options);
+
 }  // namespace splkit

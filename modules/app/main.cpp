@@ -11,6 +11,7 @@
 #include "framework/Config.h"
 #include "framework/Controller.h"
 #include "framework/Logging.h"
+#include "modules/app/AhpTool.h"
 #include "modules/app/Benchmarks.h"
 #include "modules/app/GcTool.h"
 #include "modules/app/Paths.h"
@@ -122,13 +123,14 @@ int main(int argc, char** argv) {
 
   auto* scenarios = app.add_subcommand("scenarios", "List the built-in scenarios");
 
-  auto* bench = app.add_subcommand("bench", "Run a benchmark (memory, controller, sim, teamcomm)");
+  auto* bench =
+      app.add_subcommand("bench", "Run a benchmark (memory, controller, sim, teamcomm, allocation)");
   std::string benchName;
   std::string jsonFile;
   BenchOptions benchOptions;
-  bench->add_option("name", benchName, "memory | controller | sim | teamcomm")
+  bench->add_option("name", benchName, "memory | controller | sim | teamcomm | allocation")
       ->required()
-      ->check(CLI::IsMember({"memory", "controller", "sim", "teamcomm"}));
+      ->check(CLI::IsMember({"memory", "controller", "sim", "teamcomm", "allocation"}));
   bench->add_option("--json", jsonFile, "Write the figures as JSON to this file");
   bench->add_option("--seconds", benchOptions.seconds, "Seconds per timed phase (controller)")
       ->check(CLI::Range(0.5, 3600.0));
@@ -150,6 +152,13 @@ int main(int argc, char** argv) {
   gcDecode->add_option("--return-version", gcReturnVersion, "RoboCupGameControlReturnData version")
       ->capture_default_str();
   gcDecode->add_flag("--return", gcReturn, "The file is a robot's return packet (RGrt)");
+
+  auto* ahpTool = app.add_subcommand(
+      "ahp", "Work through one AHP decision (task nature, costs, winner) from a YAML file");
+  std::string ahpFile;
+  std::string ahpJson;
+  ahpTool->add_option("file", ahpFile, "YAML file: the task nature and the options' costs")->required();
+  ahpTool->add_option("--json", ahpJson, "Write the weights, CRs, fitness and winner as JSON to this file");
 
   try {
     app.parse(argc, argv);
@@ -185,6 +194,7 @@ int main(int argc, char** argv) {
       }
       return 0;
     }
+    if (*ahpTool) return runAhp(ahpFile, ahpJson, std::cout, std::cerr);
     if (*gcDecode) {
       return runGcDecode(gcFile, gcLeague, gcVersion, std::cout, std::cerr, gcReturn, gcReturnVersion);
     }
@@ -193,7 +203,8 @@ int main(int argc, char** argv) {
                               : benchName == "controller" ? benchController(benchOptions)
                               : benchName == "teamcomm"
                                   ? benchTeamComm(benchOptions, findConfigDir(configDir))
-                                  : benchSim(benchOptions, findConfigDir(configDir));
+                              : benchName == "allocation" ? benchAllocation(benchOptions)
+                                                          : benchSim(benchOptions, findConfigDir(configDir));
       result["benchmark"] = benchName;
       if (!jsonFile.empty()) {
         writeJson(jsonFile, result);

@@ -82,7 +82,7 @@ class RawPacket {
     return *this;
   }
   RawPacket& header(std::uint32_t team, std::uint32_t player, std::uint32_t sequence, std::uint32_t count,
-                    std::uint32_t magic = 0x5B1, std::uint32_t version = 1) {
+                    std::uint32_t magic = 0x5B1, std::uint32_t version = kTeamMessageVersion) {
     return bits(magic, 12).bits(version, 4).bits(team, 8).bits(player, 5).bits(sequence, 16).bits(count, 4);
   }
   RawPacket& task(std::uint32_t origin, std::uint32_t serial) { return bits(origin, 5).bits(serial, 8); }
@@ -646,11 +646,11 @@ TEST(TeamMessage, EncoderRefusesInvalidFields) {
 TEST(TeamMessage, HeaderBitsAreWhereTheLayoutCommentSays) {
   // team 0xA5, player 19 (10011), sequence 0xBEEF, one completion {origin 1, serial 2}, round 3.
   const std::vector<std::uint8_t> bytes = encode(packetOf({Completion{{1, 2}, 3, true}}, 0xA5, 19, 0xBEEF));
-  // magic 0101 1011 0001 | version 0001 | team 1010 0101 | player 10011 | sequence 1011 1110 1110 1111 |
+  // magic 0101 1011 0001 | version 0010 | team 1010 0101 | player 10011 | sequence 1011 1110 1110 1111 |
   // count 0001 | kind 101 | origin 00001 | serial 0000 0010 | round 0011 | success 1 | pad 00 | crc
-  // 0101 1011  0001 0001  1010 0101  1001 1101  1111 0111  0111 1000  1101 0000  1000 0001  0001 1100
+  // 0101 1011  0001 0010  1010 0101  1001 1101  1111 0111  0111 1000  1101 0000  1000 0001  0001 1100
   ASSERT_EQ(bytes.size(), 11u);
-  const std::vector<std::uint8_t> expected{0x5B, 0x11, 0xA5, 0x9D, 0xF7, 0x78, 0xD0, 0x81, 0x1C};
+  const std::vector<std::uint8_t> expected{0x5B, 0x12, 0xA5, 0x9D, 0xF7, 0x78, 0xD0, 0x81, 0x1C};
   EXPECT_EQ(std::vector<std::uint8_t>(bytes.begin(), bytes.begin() + 9), expected);
   const std::uint16_t crc = crc16(std::span<const std::uint8_t>(bytes.data(), 9));
   EXPECT_EQ(bytes[9], crc >> 8) << "the CRC is big-endian, over everything before it";
@@ -659,7 +659,7 @@ TEST(TeamMessage, HeaderBitsAreWhereTheLayoutCommentSays) {
   // And the decoder reads the same positions.
   BitReader r(bytes);
   EXPECT_EQ(r.read(12), 0x5B1u);
-  EXPECT_EQ(r.read(4), 1u);
+  EXPECT_EQ(r.read(4), 2u);
   EXPECT_EQ(r.read(8), 0xA5u);
   EXPECT_EQ(r.read(5), 19u);
   EXPECT_EQ(r.read(16), 0xBEEFu);
@@ -696,10 +696,13 @@ TEST(TeamMessage, DecoderRejectsBadMagicAndVersionEvenWithAValidChecksum) {
   EXPECT_EQ(r.error, TeamPacketError::BadMagic);
   EXPECT_NE(r.detail.find("0x5C1"), std::string::npos) << r.detail;
   b = valid;
-  b[1] = 0x12;  // version 2
+  b[1] = 0x13;  // version 3
   r = decodeTeamPacket(recrc(b));
   EXPECT_EQ(r.error, TeamPacketError::BadVersion);
-  EXPECT_NE(r.detail.find('2'), std::string::npos) << r.detail;
+  EXPECT_NE(r.detail.find('3'), std::string::npos) << r.detail;
+  b = valid;
+  b[1] = 0x11;  // version 1: heartbeats without a round
+  EXPECT_EQ(decodeTeamPacket(recrc(b)).error, TeamPacketError::BadVersion);
   b = valid;
   b[1] = 0x10;  // version 0
   EXPECT_EQ(decodeTeamPacket(recrc(b)).error, TeamPacketError::BadVersion);

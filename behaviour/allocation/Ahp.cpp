@@ -1,0 +1,320 @@
+#include "behaviour/allocation/Ahp.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <set>
+
+namespace splkit::ahp {
+
+namespace {
+
+// A zero cost is legitimate (a robot already at the goal) but has no ratio; it is compared as this.
+constexpr double kCostFloor = 1e-9;
+// What a bidder without a cost loses by against one with a cost: the strongest judgement of the scale.
+constexpr double kMissingIntensity = 9.0;
+constexpr double kPowerTolerance = 1e-12;
+constexpr int kPowerIterations = 1000;
+constexpr double kBoundaryTolerance = 1e-9;
+
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.6g", v);
+  return buf;
+}
+
+// 1-based, as people count rows and columns of a matrix on paper.
+std::string entry(Eigen::Index i, Eigen::Index j) {
+  return "a(" + std::to_string(i + 1) + "," + std::to_string(j + 1) + ")";
+}
+
+// Rounded for reading, unless the rounding would make a rejected CR look like it equals the limit.
+std::string crText(double cr, double limit) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.3f", cr);
+  if (std::strtod(buf, nullptr) <= limit) std::snprintf(buf, sizeof(buf), "%.6g", cr);
+  return buf;
+}
+
+// colsum and tmp are scratch so evaluate() can reuse them across criteria. `a` must already have passed
+// checkPairwise or be reciprocal by construction.
+void computePriorities(const Eigen::Ref<const Eigen::MatrixXd>& a, WeightMethod method, Priorities& p,
+                       Eigen::VectorXd& colsum, Eigen::VectorXd& tmp) {
+  const Eigen::Index m = a.rows();
+  p.method = method;
+  p.iterations = 0;
+  colsum.resize(m);
+  tmp.resize(m);
+  p.weights.resize(m);
+  colsum.noalias() = a.colwise().sum().transpose();
+  if (method == WeightMethod::ColumnMean) {
+    // w = A * (1 / colsum) / m is the row average of the column-normalised matrix without forming it.
+    tmp = colsum.cwiseInverse();
+    p.weights.noalias() = a * tmp;
+    p.weights /= static_cast<double>(m);
+  } else {
+    // A positive matrix has a strictly dominant real eigenvalue (Perron), so power iteration converges
+    // from any positive start; the uniform start makes a perfectly consistent matrix converge at once.
+    p.weights.setConstant(1.0 / static_cast<double>(m));
+    for (int it = 1; it <= kPowerIterations; ++it) {
+      tmp.noalias() = a * p.weights;
+      tmp /= tmp.sum();
+      // Both vectors sum to 1, so the L1 difference is already the relative change.
+      const double change = (tmp - p.weights).cwiseAbs().sum();
+      p.weights.swap(tmp);
+      p.iterations = it;
+      if (change <= kPowerTolerance) break;
+    }
+  }
+  p.lambdaMax = colsum.dot(p.weights);
+  p.ci = 0;
+  if (m > 1) {
+    // The estimate is >= m in exact arithmetic (each pair of off-diagonal terms contributes x + 1/x >= 2),
+    // so anything below is rounding of a consistent matrix and would print as a confusing -0.
+    p.ci = std::max(0.0, (p.lambdaMax - static_cast<double>(m)) / static_cast<double>(m - 1));
+  }
+  const double ri = randomIndex(static_cast<std::size_t>(m));
+  p.cr = ri > 0 ? p.ci / ri : 0.0;
+}
+
+void checkCosts(const Eigen::Ref<const Eigen::MatrixXd>& costs) {
+  for (Eigen::Index j = 0; j < costs.cols(); ++j) {
+    for (Eigen::Index i = 0; i < costs.rows(); ++i) {
+      const double c = costs(i, j);
+      if (std::isnan(c)) continue;
+      if (std::isinf(c) || c < 0) {
+        throw AhpError("cost of bidder " + std::to_string(i) + ", criterion " + std::to_string(j) +
+                           " (0-based) is " + num(c) +
+                           ": costs must be finite and >= 0 (NaN marks a missing cost)",
+                       i, j);
+      }
+    }
+  }
+}
+
+void fillOptionMatrix(const Eigen::Ref<const Eigen::VectorXd>& costs, RatioMode mode, Eigen::MatrixXd& b) {
+  const Eigen::Index n = costs.size();
+  b.resize(n, n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    b(i, i) = 1.0;
+    for (Eigen::Index h = i + 1; h < n; ++h) {
+      const bool missingI = std::isnan(costs(i));
+      const bool missingH = std::isnan(costs(h));
+      if (missingI && missingH) {
+        b(i, h) = b(h, i) = 1.0;
+        continue;
+      }
+      if (missingI || missingH) {
+        b(i, h) = missingI ? 1.0 / kMissingIntensity : kMissingIntensity;
+        b(h, i) = missingI ? kMissingIntensity : 1.0 / kMissingIntensity;
+        continue;
+      }
+      const double ci = std::max(costs(i), kCostFloor);
+      const double ch = std::max(costs(h), kCostFloor);
+      if (mode == RatioMode::Exact) {
+        b(i, h) = ch / ci;
+        b(h, i) = ci / ch;
+      } else if (ci == ch) {
+        b(i, h) = b(h, i) = 1.0;
+      } else {
+        // The cheaper option carries the intensity; setting both from it keeps them exact reciprocals.
+        // (lookupIntensity inlined: this loop is the auction's hot path, n^2 per criterion.)
+        const double r = std::max(ci, ch) / std::min(ci, ch);
+        constexpr double t = 1.0 + kBoundaryTolerance;
+        const double k = r <= t ? 1.0 : r <= 3.0 * t ? 3.0 : r <= 5.0 * t ? 5.0 : r <= 7.0 * t ? 7.0 : 9.0;
+        b(i, h) = ci < ch ? k : 1.0 / k;
+        b(h, i) = ci < ch ? 1.0 / k : k;
+      }
+    }
+  }
+}
+
+int argmax(const Eigen::VectorXd& v) {
+  int best = -1;
+  for (Eigen::Index i = 0; i < v.size(); ++i) {
+    if (best < 0 || v(i) > v(best)) best = static_cast<int>(i);
+  }
+  return best;
+}
+
+}  // namespace
+
+const char* name(WeightMethod m) {
+  return m == WeightMethod::ColumnMean ? "column-mean" : "eigenvector";
+}
+const char* name(RatioMode m) {
+  return m == RatioMode::Lookup ? "lookup" : "exact";
+}
+
+std::optional<WeightMethod> parseWeightMethod(std::string_view s) {
+  if (s == "column-mean") return WeightMethod::ColumnMean;
+  if (s == "eigenvector") return WeightMethod::Eigenvector;
+  return std::nullopt;
+}
+
+std::optional<RatioMode> parseRatioMode(std::string_view s) {
+  if (s == "lookup") return RatioMode::Lookup;
+  if (s == "exact") return RatioMode::Exact;
+  return std::nullopt;
+}
+
+double randomIndex(std::size_t m) {
+  // Saaty's values for 3..11, then the published extensions for 12..15 (including their dip at 12).
+  static constexpr double kRi[] = {0,    0,    0,    0.58, 0.90, 1.12, 1.24, 1.32,
+                                   1.41, 1.45, 1.49, 1.51, 1.48, 1.56, 1.57, 1.59};
+  constexpr std::size_t kCount = sizeof(kRi) / sizeof(kRi[0]);
+  return m < kCount ? kRi[m] : kRi[kCount - 1];
+}
+
+void checkPairwise(const Eigen::MatrixXd& a, std::string_view what, double tolerance) {
+  const std::string w(what);
+  if (a.size() == 0) throw AhpError(w + ": the matrix is empty");
+  if (a.rows() != a.cols()) {
+    throw AhpError(w + ": the matrix is not square (" + std::to_string(a.rows()) + " x " +
+                   std::to_string(a.cols()) + ")");
+  }
+  const Eigen::Index m = a.rows();
+  for (Eigen::Index i = 0; i < m; ++i) {
+    for (Eigen::Index j = 0; j < m; ++j) {
+      const double v = a(i, j);
+      if (!std::isfinite(v)) throw AhpError(w + ": " + entry(i, j) + " = " + num(v) + " is not finite", i, j);
+      if (v <= 0) throw AhpError(w + ": " + entry(i, j) + " = " + num(v) + " is not positive", i, j);
+    }
+  }
+  for (Eigen::Index i = 0; i < m; ++i) {
+    if (std::abs(a(i, i) - 1.0) > tolerance) {
+      throw AhpError(w + ": " + entry(i, i) + " = " + num(a(i, i)) + ", expected 1 on the diagonal", i, i);
+    }
+  }
+  for (Eigen::Index i = 0; i < m; ++i) {
+    for (Eigen::Index j = i + 1; j < m; ++j) {
+      // |a_ji - 1/a_ij| relative to 1/a_ij, written without the division.
+      if (std::abs(a(i, j) * a(j, i) - 1.0) > tolerance) {
+        throw AhpError(w + ": " + entry(i, j) + " = " + num(a(i, j)) + " but " + entry(j, i) + " = " +
+                           num(a(j, i)) + ", expected " + num(1.0 / a(i, j)) + " (reciprocal)",
+                       j, i);
+      }
+    }
+  }
+}
+
+Priorities priorities(const Eigen::MatrixXd& a, WeightMethod method, std::string_view what) {
+  checkPairwise(a, what);
+  Priorities p;
+  Eigen::VectorXd colsum, tmp;
+  computePriorities(a, method, p, colsum, tmp);
+  return p;
+}
+
+double lookupIntensity(double ratio) {
+  if (!(ratio >= 1.0 - kBoundaryTolerance)) {
+    throw AhpError("cost ratio " + num(ratio) + " is below 1 (expected max / min)");
+  }
+  for (const double bound : {1.0, 3.0, 5.0, 7.0}) {
+    if (ratio <= bound * (1.0 + kBoundaryTolerance)) return bound;
+  }
+  return 9.0;
+}
+
+Eigen::MatrixXd optionMatrix(const Eigen::Ref<const Eigen::VectorXd>& costs, RatioMode mode) {
+  checkCosts(costs);
+  Eigen::MatrixXd b;
+  fillOptionMatrix(costs, mode, b);
+  return b;
+}
+
+Nature makeNature(std::string_view task, std::vector<std::string> names, const Eigen::MatrixXd& matrix,
+                  const Settings& settings) {
+  const std::string what =
+      task.empty() ? std::string("criteria matrix") : "task '" + std::string(task) + "': criteria matrix";
+  if (!(settings.maxCr >= 0)) throw AhpError(what + ": the CR limit " + num(settings.maxCr) + " is not >= 0");
+  Nature nature;
+  nature.priorities = priorities(matrix, settings.weights, what);
+  const auto m = static_cast<std::size_t>(matrix.rows());
+  if (names.empty()) {
+    for (std::size_t i = 0; i < m; ++i)
+      names.push_back("c" + std::to_string(i + 1));
+  } else if (names.size() != m) {
+    throw AhpError(what + ": " + std::to_string(names.size()) + " criterion names for a " +
+                   std::to_string(m) + " x " + std::to_string(m) + " matrix");
+  }
+  std::set<std::string_view> seen;
+  for (const auto& n : names) {
+    if (n.empty()) throw AhpError(what + ": a criterion name is empty");
+    if (!seen.insert(n).second) throw AhpError(what + ": criterion '" + n + "' appears twice");
+  }
+  if (nature.priorities.cr > settings.maxCr) {
+    throw AhpError(what + " is inconsistent: CR = " + crText(nature.priorities.cr, settings.maxCr) + " > " +
+                   num(settings.maxCr));
+  }
+  nature.criteria = std::move(names);
+  nature.matrix = matrix;
+  return nature;
+}
+
+Evaluation evaluate(const Eigen::VectorXd& criteriaWeights, const Eigen::MatrixXd& costs,
+                    const Settings& settings) {
+  const Eigen::Index m = criteriaWeights.size();
+  if (m == 0) throw AhpError("evaluate: no criteria weights");
+  // A default-constructed (0 x 0) cost matrix is an auction without bidders, not a size mismatch.
+  const bool noBidders = costs.rows() == 0 && costs.cols() == 0;
+  if (costs.cols() != m && !noBidders) {
+    throw AhpError("evaluate: costs have " + std::to_string(costs.cols()) +
+                   " criteria (columns) but there are " + std::to_string(m) + " criteria weights");
+  }
+  if (!criteriaWeights.allFinite()) throw AhpError("evaluate: the criteria weights are not finite");
+  checkCosts(costs);
+
+  const Eigen::Index n = costs.rows();
+  Evaluation e;
+  e.options.resize(static_cast<std::size_t>(m));
+  e.missing.assign(static_cast<std::size_t>(m), 0);
+  e.scores.resize(n, m);
+  Eigen::MatrixXd b(n, n);
+  Eigen::VectorXd colsum(n), tmp(n);
+  for (Eigen::Index j = 0; j < m; ++j) {
+    Priorities& p = e.options[static_cast<std::size_t>(j)];
+    if (n == 0) {
+      p.method = settings.weights;
+      continue;
+    }
+    e.missing[static_cast<std::size_t>(j)] = static_cast<std::size_t>(costs.col(j).array().isNaN().count());
+    fillOptionMatrix(costs.col(j), settings.ratios, b);
+    computePriorities(b, settings.weights, p, colsum, tmp);
+    e.scores.col(j) = p.weights;
+  }
+  e.fitness.resize(n);
+  e.fitness.noalias() = e.scores * criteriaWeights;
+  e.winner = argmax(e.fitness);
+  return e;
+}
+
+Evaluation evaluateMatrices(const Eigen::VectorXd& criteriaWeights,
+                            const std::vector<Eigen::MatrixXd>& options, WeightMethod method) {
+  const auto m = static_cast<std::size_t>(criteriaWeights.size());
+  if (m == 0) throw AhpError("evaluate: no criteria weights");
+  if (options.size() != m) {
+    throw AhpError("evaluate: " + std::to_string(options.size()) + " option matrices but there are " +
+                   std::to_string(m) + " criteria weights");
+  }
+  if (!criteriaWeights.allFinite()) throw AhpError("evaluate: the criteria weights are not finite");
+  const Eigen::Index n = options[0].rows();
+  Evaluation e;
+  e.missing.assign(m, 0);
+  e.scores.resize(n, static_cast<Eigen::Index>(m));
+  for (std::size_t j = 0; j < m; ++j) {
+    const std::string what = "option matrix of criterion " + std::to_string(j + 1);
+    e.options.push_back(priorities(options[j], method, what));
+    if (options[j].rows() != n) {
+      throw AhpError(what + ": " + std::to_string(options[j].rows()) + " options, criterion 1 has " +
+                     std::to_string(n));
+    }
+    e.scores.col(static_cast<Eigen::Index>(j)) = e.options.back().weights;
+  }
+  e.fitness.noalias() = e.scores * criteriaWeights;
+  e.winner = argmax(e.fitness);
+  return e;
+}
+
+}  // namespace splkit::ahp
