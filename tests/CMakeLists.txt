@@ -107,3 +107,10 @@ set_tests_properties(cli.ahp_inconsistent_message PROPERTIES
   PASS_REGULAR_EXPRESSION "ahp_inconsistent.yaml:[0-9]+:[0-9]+: .*criteria matrix is inconsistent: CR = [0-9.]+ > 0.1")
 set_tests_properties(cli.ahp_worked_example cli.ahp_energy_first cli.ahp_inconsistent cli.ahp_inconsistent_message
   PROPERTIES ENVIRONMENT "${SPLKIT_TEST_ENV}")
+
+# The task allocator: bench allocation's quick run prints the comparison table; a reach-the-goal run
+# writes its plots beside the summary.
+add_test(NAME cli.bench_allocation_quick COMMAND splkit bench allocation --quick --json ${CMAKE_CURRENT_BINARY_DIR}/bench_allocation.json)
+set_tests_properties(cli.bench_allocation_quick PROPERTIES PASS_REGULAR_EXPRESSION "hybrid .*cbba .*hybrid_exact" ENVIRONMENT "${SPLKIT_TEST_ENV}")
+add_test(NAME cli.sim_reach_goal_pictures COMMAND sh -c "\"$<TARGET_FILE:splkit>\" --config \"${SPLKIT_ROOT}/config\" sim --scenario reach_goal --quiet --out \"${CMAKE_CURRENT_BINARY_DIR}/reach-goal\" && test -s \"${CMAKE_CURRENT_BINARY_DIR}/reach-goal/allocation_progress.png\"")
+set_tests_properties(cli.sim_reach_goal_pictures PROPERTIES ENVIRONMENT "${SPLKIT_TEST_ENV}")

@@ -1,10 +1,13 @@
 #include "behaviour/allocation/Ahp.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <set>
+#include <utility>
 
 namespace splkit::ahp {
 
@@ -17,6 +20,10 @@ constexpr double kMissingIntensity = 9.0;
 constexpr double kPowerTolerance = 1e-12;
 constexpr int kPowerIterations = 1000;
 constexpr double kBoundaryTolerance = 1e-9;
+// From this many bidders on, evaluate() takes column-mean priorities from the sorted costs rather than
+// from the option matrix; below, the matrix is as fast or faster (measured on 3 criteria).
+constexpr Eigen::Index kLookupFromCostsMinBidders = 12;
+constexpr Eigen::Index kExactFromCostsMinBidders = 8;
 
 std::string num(double v) {
   char buf[32];
@@ -35,6 +42,20 @@ std::string crText(double cr, double limit) {
   std::snprintf(buf, sizeof(buf), "%.3f", cr);
   if (std::strtod(buf, nullptr) <= limit) std::snprintf(buf, sizeof(buf), "%.6g", cr);
   return buf;
+}
+
+// lambdaMax, CI and CR from the column sums of the matrix whose priorities p.weights holds.
+void setConsistency(Priorities& p, const Eigen::VectorXd& colsum) {
+  const Eigen::Index m = colsum.size();
+  p.lambdaMax = colsum.dot(p.weights);
+  p.ci = 0;
+  if (m > 1) {
+    // The estimate is >= m in exact arithmetic (each pair of off-diagonal terms contributes x + 1/x >= 2),
+    // so anything below is rounding of a consistent matrix and would print as a confusing -0.
+    p.ci = std::max(0.0, (p.lambdaMax - static_cast<double>(m)) / static_cast<double>(m - 1));
+  }
+  const double ri = randomIndex(static_cast<std::size_t>(m));
+  p.cr = ri > 0 ? p.ci / ri : 0.0;
 }
 
 // colsum and tmp are scratch so evaluate() can reuse them across criteria. `a` must already have passed
@@ -67,15 +88,7 @@ void computePriorities(const Eigen::Ref<const Eigen::MatrixXd>& a, WeightMethod 
       if (change <= kPowerTolerance) break;
     }
   }
-  p.lambdaMax = colsum.dot(p.weights);
-  p.ci = 0;
-  if (m > 1) {
-    // The estimate is >= m in exact arithmetic (each pair of off-diagonal terms contributes x + 1/x >= 2),
-    // so anything below is rounding of a consistent matrix and would print as a confusing -0.
-    p.ci = std::max(0.0, (p.lambdaMax - static_cast<double>(m)) / static_cast<double>(m - 1));
-  }
-  const double ri = randomIndex(static_cast<std::size_t>(m));
-  p.cr = ri > 0 ? p.ci / ri : 0.0;
+  setConsistency(p, colsum);
 }
 
 void checkCosts(const Eigen::Ref<const Eigen::MatrixXd>& costs) {
@@ -127,6 +140,212 @@ void fillOptionMatrix(const Eigen::Ref<const Eigen::VectorXd>& costs, RatioMode 
         b(h, i) = ci < ch ? 1.0 / k : k;
       }
     }
+  }
+}
+
+// fl(num / den) <= bound, the comparison fillOptionMatrix makes, for num, den > 0 and bound >= 1. The
+// sweeps below make it about 16 times per bidder and each loop exit is a mispredicted branch waiting on
+// it, so a multiplication decides whenever the ratio is clearly on one side: with |rounding| <= 2^-53 per
+// operation, num < fl(fl(bound den) (1 - 2^-48)) implies num / den < bound, and num above the (1 + 2^-48)
+// product implies num / den > bound + ulp(bound) / 2, which rounds above the bound. Only ratios within
+// about 2^-48 of a bound pay for the division, and they get exactly its answer. An infinite product (den
+// near the largest double) is safe: then num / den < bound, and num < inf says so.
+inline bool ratioWithin(double num, double den, double bound) {
+  constexpr double kMargin = 0x1p-48;
+  const double product = bound * den;
+  if (num < product * (1 - kMargin)) return true;
+  if (num > product * (1 + kMargin)) return false;
+  return num / den <= bound;
+}
+
+// Scratch for the column-mean priorities taken straight from the costs, reused across the criteria of
+// one evaluate().
+struct CostScratch {
+  std::vector<std::pair<double, Eigen::Index>> order;  // floored cost and bidder of each bidder with a cost
+  std::vector<double> sorted;                          // order's costs alone, for the division sweeps
+  // One entry per run of equal costs: where the run starts, its column sum, and the edges of the nine
+  // sorted ranges that share one table entry against it (see columnMeanLookup).
+  struct Run {
+    Eigen::Index lo = 0;
+    double colsum = 0;
+    std::array<Eigen::Index, 10> edge{};
+  };
+  std::vector<Run> runs;
+  // Prefix sums of 1 / colsum in sorted order, compensated (hi + lo): a bidder's weight is a difference
+  // of two of them, and plain prefix sums would lose there what they had rounded away on the way.
+  std::vector<double> prefixHi, prefixLo;
+  Eigen::VectorXd colsum;
+};
+
+// Column mean of the lookup-mode option matrix in O(n log n). b_ih depends only on which table cell
+// c_h / c_i falls in, so with the costs sorted every column sum is a weighted count of a few contiguous
+// ranges, and every weight sum_h b_ih / colsum_h is a weighted sum of the same ranges of 1 / colsum. The
+// cells are decided by the very comparisons fillOptionMatrix makes (fl(max / min) against 3 (1 + tol)
+// and so on), never by an algebraically equal rewrite, so a ratio on a boundary lands in the same cell.
+void columnMeanLookup(const Eigen::Ref<const Eigen::VectorXd>& costs, Priorities& p, CostScratch& s) {
+  const Eigen::Index n = costs.size();
+  s.order.clear();
+  for (Eigen::Index i = 0; i < n; ++i) {
+    if (!std::isnan(costs(i))) s.order.emplace_back(std::max(costs(i), kCostFloor), i);
+  }
+  std::sort(s.order.begin(), s.order.end());
+  const auto present = static_cast<Eigen::Index>(s.order.size());
+  const Eigen::Index missing = n - present;
+  // The infinite sentinel stops every sweep below at the end without a bounds check.
+  s.sorted.resize(s.order.size() + 1);
+  for (std::size_t k = 0; k < s.order.size(); ++k)
+    s.sorted[k] = s.order[k].first;
+  s.sorted.back() = std::numeric_limits<double>::infinity();
+  const double* v = s.sorted.data();
+
+  constexpr double t = 1.0 + kBoundaryTolerance;
+  // Upper ends of the cells 1, 3, 5, 7, as fillOptionMatrix writes them.
+  constexpr std::array<double, 4> kUpper = {t, 3.0 * t, 5.0 * t, 7.0 * t};
+  // Entry b_ih for i in each of the nine ranges of a run h, cheapest range first (i cheaper than h carries
+  // the intensity), and the entry b_hi the run gives each range back.
+  constexpr std::array<double, 9> kFor = {1.0 / 9, 1.0 / 7, 1.0 / 5, 1.0 / 3, 1, 3, 5, 7, 9};
+  const double missingColsum =
+      kMissingIntensity * static_cast<double>(present) + static_cast<double>(missing);
+
+  // Both families of edges only move right as the run's cost grows (a division is monotone in each
+  // operand), so one sweep finds them all: O(n) divisions after the sort.
+  // cheaper[j]: first index below the run whose ratio is within kUpper[j] (the run's own cost, ratio 1,
+  // stops it); dearer[j]: first index above the run whose ratio exceeds kUpper[j] (the sentinel stops it).
+  std::array<Eigen::Index, 4> cheaper{}, dearer{};
+  s.runs.clear();
+  for (Eigen::Index lo = 0, hi = 0; lo < present; lo = hi) {
+    const double y = v[lo];
+    hi = lo + 1;
+    while (v[hi] == y)
+      ++hi;
+    for (std::size_t j = 0; j < 4; ++j) {
+      while (!ratioWithin(y, v[cheaper[j]], kUpper[j]))
+        ++cheaper[j];
+      dearer[j] = std::max(dearer[j], hi);
+      while (ratioWithin(v[dearer[j]], y, kUpper[j]))
+        ++dearer[j];
+    }
+    CostScratch::Run& run = s.runs.emplace_back();
+    run.lo = lo;
+    run.edge = {0,         cheaper[3], cheaper[2], cheaper[1], cheaper[0],
+                dearer[0], dearer[1],  dearer[2],  dearer[3],  present};
+    // Entries against the cheaper ones are whole numbers, so their part of the sum is exact.
+    const Eigen::Index whole = 9 * cheaper[3] + 7 * (cheaper[2] - cheaper[3]) +
+                               5 * (cheaper[1] - cheaper[2]) + 3 * (cheaper[0] - cheaper[1]) +
+                               (dearer[0] - cheaper[0]);
+    run.colsum =
+        static_cast<double>(whole) + ((static_cast<double>(dearer[1] - dearer[0]) * (1.0 / 3) +
+                                       static_cast<double>(dearer[2] - dearer[1]) * (1.0 / 5)) +
+                                      (static_cast<double>(dearer[3] - dearer[2]) * (1.0 / 7) +
+                                       static_cast<double>(present - dearer[3] + missing) * (1.0 / 9)));
+  }
+
+  s.prefixHi.resize(s.order.size() + 1);
+  s.prefixLo.resize(s.order.size() + 1);
+  s.prefixHi[0] = s.prefixLo[0] = 0;
+  for (std::size_t g = 0; g < s.runs.size(); ++g) {
+    const double inv = 1.0 / s.runs[g].colsum;
+    const auto end = static_cast<std::size_t>(g + 1 < s.runs.size() ? s.runs[g + 1].lo : present);
+    for (auto k = static_cast<std::size_t>(s.runs[g].lo); k < end; ++k) {
+      // Knuth's two-sum: the rounding error of this addition, exactly.
+      const double sum = s.prefixHi[k] + inv;
+      const double back = sum - s.prefixHi[k];
+      const double err = (s.prefixHi[k] - (sum - back)) + (inv - back);
+      s.prefixHi[k + 1] = sum;
+      s.prefixLo[k + 1] = s.prefixLo[k] + err;
+    }
+  }
+  const auto rangeSum = [&](Eigen::Index a, Eigen::Index b) {
+    const auto ua = static_cast<std::size_t>(a), ub = static_cast<std::size_t>(b);
+    return (s.prefixHi[ub] - s.prefixHi[ua]) + (s.prefixLo[ub] - s.prefixLo[ua]);
+  };
+
+  const double nd = static_cast<double>(n);
+  const double invMissing = missing > 0 ? 1.0 / missingColsum : 0.0;
+  const double againstMissing = kMissingIntensity * static_cast<double>(missing) * invMissing;
+  p.method = WeightMethod::ColumnMean;
+  p.iterations = 0;
+  p.weights.resize(n);
+  s.colsum.resize(n);
+  for (std::size_t g = 0; g < s.runs.size(); ++g) {
+    const CostScratch::Run& run = s.runs[g];
+    // Two chains of additions rather than one long one; an empty range adds an exact 0.
+    double even = againstMissing, odd = 0;
+    for (std::size_t r = 0; r < 9; r += 2)
+      even += rangeSum(run.edge[r], run.edge[r + 1]) * kFor[r];
+    for (std::size_t r = 1; r < 9; r += 2)
+      odd += rangeSum(run.edge[r], run.edge[r + 1]) * kFor[r];
+    const double w = (even + odd) / nd;
+    const auto end = static_cast<std::size_t>(g + 1 < s.runs.size() ? s.runs[g + 1].lo : present);
+    for (auto k = static_cast<std::size_t>(run.lo); k < end; ++k) {
+      p.weights(s.order[k].second) = w;
+      s.colsum(s.order[k].second) = run.colsum;
+    }
+  }
+  if (missing > 0) {
+    const double w =
+        (rangeSum(0, present) / kMissingIntensity + static_cast<double>(missing) * invMissing) / nd;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      if (std::isnan(costs(i))) {
+        p.weights(i) = w;
+        s.colsum(i) = missingColsum;
+      }
+    }
+  }
+  setConsistency(p, s.colsum);
+}
+
+// Column mean of the exact-ratio option matrix in O(n): b_ih = c_h / c_i makes column h's sum
+// c_h * sum_i 1 / c_i (plus the missing bidders' 1/9 each), and row i's weight (1 / c_i) times one sum
+// shared by all rows.
+void columnMeanExact(const Eigen::Ref<const Eigen::VectorXd>& costs, Priorities& p, CostScratch& s) {
+  const Eigen::Index n = costs.size();
+  double inverseCosts = 0;
+  Eigen::Index present = 0;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    if (std::isnan(costs(i))) continue;
+    inverseCosts += 1.0 / std::max(costs(i), kCostFloor);
+    ++present;
+  }
+  const Eigen::Index missing = n - present;
+  const double missingColsum =
+      kMissingIntensity * static_cast<double>(present) + static_cast<double>(missing);
+  const double fromMissing = static_cast<double>(missing) / kMissingIntensity;
+  s.colsum.resize(n);
+  double costOverColsum = 0, inverseColsum = 0;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    if (std::isnan(costs(i))) {
+      s.colsum(i) = missingColsum;
+      continue;
+    }
+    const double c = std::max(costs(i), kCostFloor);
+    s.colsum(i) = c * inverseCosts + fromMissing;
+    const double inv = 1.0 / s.colsum(i);
+    costOverColsum += c * inv;
+    inverseColsum += inv;
+  }
+  const double nd = static_cast<double>(n);
+  const double invMissing = missing > 0 ? 1.0 / missingColsum : 0.0;
+  const double againstMissing = kMissingIntensity * static_cast<double>(missing) * invMissing;
+  const double missingWeight =
+      (inverseColsum / kMissingIntensity + static_cast<double>(missing) * invMissing) / nd;
+  p.method = WeightMethod::ColumnMean;
+  p.iterations = 0;
+  p.weights.resize(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    p.weights(i) = std::isnan(costs(i))
+                       ? missingWeight
+                       : (costOverColsum / std::max(costs(i), kCostFloor) + againstMissing) / nd;
+  }
+  setConsistency(p, s.colsum);
+}
+
+void columnMeanInto(const Eigen::Ref<const Eigen::VectorXd>& costs, RatioMode mode, Priorities& p,
+                    CostScratch& s) {
+  if (mode == RatioMode::Lookup) {
+    columnMeanLookup(costs, p, s);
+  } else {
+    columnMeanExact(costs, p, s);
   }
 }
 
@@ -224,6 +443,15 @@ Eigen::MatrixXd optionMatrix(const Eigen::Ref<const Eigen::VectorXd>& costs, Rat
   return b;
 }
 
+Priorities columnMeanFromCosts(const Eigen::Ref<const Eigen::VectorXd>& costs, RatioMode mode) {
+  checkCosts(costs);
+  Priorities p;
+  if (costs.size() == 0) return p;
+  CostScratch scratch;
+  columnMeanInto(costs, mode, p, scratch);
+  return p;
+}
+
 Nature makeNature(std::string_view task, std::vector<std::string> names, const Eigen::MatrixXd& matrix,
                   const Settings& settings) {
   const std::string what =
@@ -271,8 +499,12 @@ Evaluation evaluate(const Eigen::VectorXd& criteriaWeights, const Eigen::MatrixX
   e.options.resize(static_cast<std::size_t>(m));
   e.missing.assign(static_cast<std::size_t>(m), 0);
   e.scores.resize(n, m);
-  Eigen::MatrixXd b(n, n);
+  const bool fromCosts =
+      settings.weights == WeightMethod::ColumnMean &&
+      n >= (settings.ratios == RatioMode::Lookup ? kLookupFromCostsMinBidders : kExactFromCostsMinBidders);
+  Eigen::MatrixXd b;
   Eigen::VectorXd colsum(n), tmp(n);
+  CostScratch scratch;
   for (Eigen::Index j = 0; j < m; ++j) {
     Priorities& p = e.options[static_cast<std::size_t>(j)];
     if (n == 0) {
@@ -280,8 +512,12 @@ Evaluation evaluate(const Eigen::VectorXd& criteriaWeights, const Eigen::MatrixX
       continue;
     }
     e.missing[static_cast<std::size_t>(j)] = static_cast<std::size_t>(costs.col(j).array().isNaN().count());
-    fillOptionMatrix(costs.col(j), settings.ratios, b);
-    computePriorities(b, settings.weights, p, colsum, tmp);
+    if (fromCosts) {
+      columnMeanInto(costs.col(j), settings.ratios, p, scratch);
+    } else {
+      fillOptionMatrix(costs.col(j), settings.ratios, b);
+      computePriorities(b, settings.weights, p, colsum, tmp);
+    }
     e.scores.col(j) = p.weights;
   }
   e.fitness.resize(n);

@@ -80,6 +80,12 @@ double lookupIntensity(double ratio);
 // against others through a floor of 1e-9 so ratios stay finite.
 Eigen::MatrixXd optionMatrix(const Eigen::Ref<const Eigen::VectorXd>& costs, RatioMode mode);
 
+// The column-mean priorities of optionMatrix(costs, mode), with its lambdaMax, CI and CR, computed from
+// the sorted costs without forming the matrix: O(n log n) in lookup mode, O(n) with exact ratios, and equal
+// to priorities(optionMatrix(costs, mode), ColumnMean) up to rounding (about 1e-15 relative). evaluate()
+// uses it for column means of many bidders. Costs as for optionMatrix; empty costs give empty weights.
+Priorities columnMeanFromCosts(const Eigen::Ref<const Eigen::VectorXd>& costs, RatioMode mode);
+
 struct Settings {
   WeightMethod weights = WeightMethod::ColumnMean;
   RatioMode ratios = RatioMode::Lookup;

@@ -370,6 +370,14 @@ void HybridAllocator::hear(double now, const SelfState& self, const Heard& h, st
   }
   if (const auto* w = std::get_if<Award>(&h.message)) {
     Known& k = known(w->task);
+    if (k.done && !k.completionEchoed) {
+      // Someone takes over a task this robot knows is done: it missed every completion.
+      k.completionEchoed = true;
+      Completion c;
+      c.task = w->task;
+      c.round = static_cast<std::uint8_t>(k.round & 15);
+      send(out, c, params_.ackPeriod);
+    }
     if (k.done || w->round < k.round) return;
     if (w->round == k.round && k.holder != 0 && k.holder != w->winner && !k.auctionOpen) {
       // Two awards of one round (two robots took over at once): the lower player number keeps it.
@@ -426,6 +434,14 @@ void HybridAllocator::hear(double now, const SelfState& self, const Heard& h, st
   }
   if (task == nullptr) return;
   Known& k = known(*task);
+  if (k.done && !k.completionEchoed) {
+    // A teammate still works on a task this robot knows is done (it missed every completion): say so.
+    k.completionEchoed = true;
+    Completion c;
+    c.task = *task;
+    c.round = static_cast<std::uint8_t>(k.round & 15);
+    send(out, c, params_.ackPeriod);
+  }
   if (k.done || round < k.round) return;
   const bool missedAward = k.auctionOpen && round == k.round && now - k.openSince > params_.biddingSeconds;
   if (round > k.round || k.holder == 0 || missedAward) {
@@ -683,8 +699,10 @@ void HybridAllocator::executeActive(double now, const SelfState& self, std::vect
     Completion c;
     c.task = e.task;
     c.round = static_cast<std::uint8_t>(e.round & 15);
-    for (int i = 0; i < std::max(1, params_.completionRepeats); ++i)
-      send(out, c, 1.0 + i * params_.ackPeriod);
+    send(out, c, params_.ackPeriod);
+    // The repeats go in later packets (one packet lost must not hide the completion).
+    for (int i = 1; i < params_.completionRepeats; ++i)
+      completions_.push_back({now + i * params_.ackPeriod, c});
     log(now, AllocationEventKind::Completion, e.task, e.round, self_);
     Known& k = known(e.task);
     k.done = true;
@@ -766,6 +784,14 @@ void HybridAllocator::executeActive(double now, const SelfState& self, std::vect
 
 void HybridAllocator::step(double now, const SelfState& self, std::span<const Heard> inbox,
                            std::vector<Outgoing>& out) {
+  for (auto it = completions_.begin(); it != completions_.end();) {
+    if (it->first <= now) {
+      send(out, it->second, params_.ackPeriod);
+      it = completions_.erase(it);
+    } else {
+      ++it;
+    }
+  }
   for (const Heard& h : inbox) {
     if (h.from < lastFrom_.size()) lastFrom_[h.from] = now;
     hear(now, self, h, out);

@@ -181,6 +181,7 @@ class HybridAllocator {
     bool auctionOpen = false;
     double openSince = 0;
     bool active = false;  // the holder reports it as its active task (heartbeats)
+    bool completionEchoed = false;
     bool done = false;
   };
 
@@ -213,6 +214,7 @@ class HybridAllocator {
   std::vector<PlanEntry> plan_;
   std::vector<AllocationEvent> events_;
   std::vector<Decision> decisions_;
+  std::vector<std::pair<double, Completion>> completions_;  // repeats still to send, and when
   std::vector<TaskId> gaveUp_;  // tasks this robot gave up: it does not bid for them again
   std::vector<double> lastFrom_ = std::vector<double>(256, -1e9);  // last message from each player
   double lastAck_ = -1e9;

@@ -1,5 +1,7 @@
 #include "modules/app/AhpTool.h"
 
+#include "modules/behaviour/AhpConfig.h"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -32,40 +34,6 @@ struct AhpFile {
   ahp::Settings settings;
 };
 
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && s.front() == ' ')
-    s.remove_prefix(1);
-  while (!s.empty() && s.back() == ' ')
-    s.remove_suffix(1);
-  return s;
-}
-
-std::optional<double> parseDouble(std::string_view s) {
-  s = trim(s);
-  double v = 0;
-  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || end != s.data() + s.size() || s.empty()) return std::nullopt;
-  return v;
-}
-
-// People write judgements as fractions ("1/9"); YAML reads those as plain strings, so they are parsed
-// here rather than through ConfigNode::as<double>().
-double judgement(const ConfigNode& node) {
-  if (!node.isScalar()) node.failExpected("a number or a fraction such as 1/9");
-  const std::string& text = node.scalar();
-  const auto slash = text.find('/');
-  std::optional<double> v;
-  if (slash == std::string::npos) {
-    v = parseDouble(text);
-  } else {
-    const auto num = parseDouble(std::string_view(text).substr(0, slash));
-    const auto den = parseDouble(std::string_view(text).substr(slash + 1));
-    if (num && den && *den != 0) v = *num / *den;
-  }
-  if (!v || !std::isfinite(*v)) node.fail("expected a number or a fraction such as 1/9, got '" + text + "'");
-  return *v;
-}
-
 std::vector<std::string> names(const ConfigNode& node, const char* what) {
   if (!node.isSequence() || node.size() == 0) node.failExpected(std::string("a non-empty list of ") + what);
   std::vector<std::string> result;
@@ -77,35 +45,6 @@ std::vector<std::string> names(const ConfigNode& node, const char* what) {
     result.push_back(std::move(n));
   }
   return result;
-}
-
-// An n x n matrix of judgements, checked with ahp::checkPairwise so a bad entry is reported where it
-// was written. `label` names the matrix in messages.
-Eigen::MatrixXd pairwise(const ConfigNode& node, std::size_t n, const std::string& label) {
-  const std::string shape = std::to_string(n) + " x " + std::to_string(n);
-  if (!node.isSequence()) node.failExpected("a " + shape + " matrix (a list of rows)");
-  if (node.size() != n) {
-    node.fail("expected " + std::to_string(n) + " rows (" + shape + "), got " + std::to_string(node.size()));
-  }
-  Eigen::MatrixXd a(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
-  for (std::size_t i = 0; i < n; ++i) {
-    const ConfigNode row = node[i];
-    if (!row.isSequence()) row.failExpected("a row of " + std::to_string(n) + " numbers");
-    if (row.size() != n) {
-      row.fail("expected a row of " + std::to_string(n) + " numbers, got " + std::to_string(row.size()));
-    }
-    for (std::size_t j = 0; j < n; ++j) {
-      a(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = judgement(row[j]);
-    }
-  }
-  try {
-    ahp::checkPairwise(a, label);
-  } catch (const ahp::AhpError& e) {
-    if (e.row() < 0) throw ConfigError(node.location(), e.what());
-    throw ConfigError(node[static_cast<std::size_t>(e.row())][static_cast<std::size_t>(e.col())].location(),
-                      e.what());
-  }
-  return a;
 }
 
 Eigen::MatrixXd readCosts(const ConfigNode& node, const AhpFile& f) {
@@ -164,7 +103,8 @@ AhpFile load(const std::string& file) {
   if (root.has("max_cr")) f.settings.maxCr = root["max_cr"].asInRange(0.0, 1e6);
 
   f.criteriaNode = root["criteria_matrix"];
-  f.criteriaMatrix = pairwise(f.criteriaNode, f.criteria.size(), "task '" + f.task + "': criteria matrix");
+  f.criteriaMatrix =
+      readPairwiseMatrix(f.criteriaNode, f.criteria.size(), "task '" + f.task + "': criteria matrix");
 
   const bool hasCosts = root.has("costs");
   const bool hasMatrices = root.has("option_matrices");
@@ -183,7 +123,7 @@ AhpFile load(const std::string& file) {
     node.checkKeys(f.criteria);
     for (const auto& c : f.criteria) {
       if (!node.has(c)) node.fail("no option matrix for criterion '" + c + "'");
-      f.optionMatrices.push_back(pairwise(node[c], f.options.size(), "option matrix '" + c + "'"));
+      f.optionMatrices.push_back(readPairwiseMatrix(node[c], f.options.size(), "option matrix '" + c + "'"));
     }
   }
   return f;

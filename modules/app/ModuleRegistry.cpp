@@ -2,6 +2,7 @@
 
 #include "modules/behaviour/AuctionTraffic.h"
 #include "modules/behaviour/MotionScript.h"
+#include "modules/behaviour/TeamAllocator.h"
 #include "modules/body/BodyModules.h"
 #include "modules/motion/PoseMotion.h"
 #include "modules/sim/TruthSelfState.h"
@@ -19,6 +20,8 @@ void registerModules(ModuleFactory& factory) {
                               "GameController packets in (3838), return packets out (3939)");
   factory.add<TeamComm>("TeamComm", "Budgeted team messages on UDP 10000 + team number");
   factory.add<AuctionTraffic>("AuctionTraffic", "Scripted auction traffic over TeamComm (benchmarks)");
+  factory.add<TeamAllocator>("TeamAllocator",
+                             "Hybrid task allocation (AHP auctions, behaviour layer) over TeamComm");
   factory.add<TruthSelfState>("TruthSelfState", "Pose and ball from the simulator's truth (teamcomm.self)");
 }
 

@@ -60,7 +60,8 @@ Penalty parsePenalty(const ConfigNode& n) {
 
 void parseGame(const ConfigNode& g, Scenario& s) {
   g.checkKeys({"state", "kick_off", "team_numbers", "referee", "initial_seconds", "standby_seconds",
-               "ready_seconds", "set_seconds", "half_seconds", "penalty_seconds", "second_half"});
+               "ready_seconds", "set_seconds", "half_seconds", "penalty_seconds", "second_half",
+               "inactive_seconds", "fallen_seconds"});
   s.referee = g.get<bool>("referee", true);
   if (g.has("kick_off")) s.kickOffTeam = g["kick_off"].asInRange<int>(0, 1);
   if (g.has("team_numbers")) {
@@ -82,6 +83,8 @@ void parseGame(const ConfigNode& g, Scenario& s) {
   seconds("set_seconds", r.setSeconds);
   seconds("half_seconds", r.halfSeconds);
   seconds("penalty_seconds", r.penaltySeconds);
+  seconds("inactive_seconds", r.inactiveLimitSeconds);
+  seconds("fallen_seconds", r.fallenLimitSeconds);
   r.secondHalf = g.get<bool>("second_half", r.secondHalf);
   if (g.has("state")) {
     // Starting later in the timeline: the states before it take no time.

@@ -11,7 +11,8 @@
 //   physics_hz: 500
 //   robot_model: nao_v6            # config/robots/nao_v6.yaml
 //   threads: threads.yaml          # relative to the configuration folder
-//   game: {state: initial, kick_off: 0, half_seconds: 600, referee: true}
+//   game: {state: initial, kick_off: 0, half_seconds: 600, referee: true,
+//          inactive_seconds: 20, fallen_seconds: 15}   # the referee's "inactive player" limits
 //   ball: {at: [0, 0], velocity: [0, 0]}
 //   sensors: {joint_rad: 0.0005, gyro_rad_per_s: 0.005, ...}
 //   kinematic: {velocity_noise: 0.05, slip: 0.03}

@@ -8,6 +8,7 @@
 #include "framework/Controller.h"
 #include "framework/Hash.h"
 #include "framework/Services.h"
+#include "modules/app/AllocationReport.h"
 #include "modules/app/ModuleRegistry.h"
 #include "modules/app/Scenario.h"
 #include "modules/behaviour/AuctionTraffic.h"
@@ -263,6 +264,8 @@ nlohmann::json runSimulation(const SimOptions& options) {
   for (auto& r : robots)
     r->controller->stepTo(0);
 
+  AllocationReport allocation;
+  Time nextAllocationSample = 0;
   for (Time t = cycle; t <= end; t += cycle) {
     // Scripted events due by now.
     while (nextEvent < scenario.events.size() && fromSeconds(scenario.events[nextEvent].at) <= t) {
@@ -381,6 +384,16 @@ nlohmann::json runSimulation(const SimOptions& options) {
     measureAll(t);
     for (auto& r : robots)
       r->controller->stepTo(t);
+    if (t >= nextAllocationSample) {
+      // The allocator's state, four times a second, for the scenario's plots.
+      nextAllocationSample += kNanosPerSecond / 4;
+      for (std::size_t i = 0; i < robots.size(); ++i) {
+        RobotRun& r = *robots[i];
+        if (!r.memory.hasKey("behaviour.allocation")) continue;
+        if (auto st = r.memory.getData<AllocationStatus>("behaviour.allocation"))
+          allocation.sample(toSeconds(t), static_cast<int>(i), *st);
+      }
+    }
 
     if (options.realtime) {
       std::this_thread::sleep_until(wallStart + std::chrono::nanoseconds(t));
@@ -522,6 +535,15 @@ nlohmann::json runSimulation(const SimOptions& options) {
   } else {
     summary["score"] = {0, 0};
     summary["state_timeline"] = nlohmann::json::array();
+  }
+  if (!allocation.empty()) {
+    summary["allocation"] = allocation.summary();
+    if (!options.pictures.empty()) {
+      std::error_code ec;
+      std::filesystem::create_directories(options.pictures, ec);
+      if (ec) throw std::runtime_error(options.pictures.string() + ": cannot create folder: " + ec.message());
+      summary["pictures"] = allocation.writePictures(options.pictures);
+    }
   }
   return summary;
 }

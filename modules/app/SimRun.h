@@ -23,6 +23,8 @@ struct SimOptions {
   // YAML laid over the run's configuration after the scenario (e.g. "modules: {X: {y: 1}}"), for
   // benchmarks that run one scenario with other parameters.
   std::string overrides;
+  // Where the scenario's pictures go (the allocation plots); empty: none are drawn.
+  std::filesystem::path pictures;
   // Called about every simulated second with (simulated seconds, total seconds).
   std::function<void(double, double)> progress;
 };

@@ -46,6 +46,7 @@ int runSim(const std::string& configDir, const std::string& scenario, std::optio
   options.fidelity = std::move(fidelity);
   options.parallel = !sequential;
   options.realtime = realtime;
+  options.pictures = outDir;
   const bool tty = isatty(fileno(stderr)) != 0;
   if (!quiet) {
     options.progress = [tty](double t, double total) {

@@ -31,6 +31,7 @@ void TeamComm::init() {
   o.budget.gameBudget = gameBudget_();
   o.budget.floor = floor_();
   o.budget.stoppageSecondsPerHalf = stoppage_();
+  o.budget.halfSeconds = halfSeconds_();
   o.budget.creditCap = creditCap_();
   o.budget.routineReserve = routineReserve_();
   o.budget.allocationBorrow = borrow_();

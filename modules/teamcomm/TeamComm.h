@@ -38,6 +38,8 @@ class TeamComm final : public Module {
   Parameter<int> gameBudget_{this, "game_budget", 1200, "Packets per team per game without a GameController",
                              0,    65535};
   Parameter<int> floor_{this, "floor", 14, "Packets of the team's budget never spent (margin)", 0, 1000};
+  // The GameController says how much of this half is left, not how long a half is.
+  Parameter<double> halfSeconds_{this, "half_seconds", 600.0, "Length of a half (s)", 1.0, 7200.0};
   Parameter<double> stoppage_{this,  "stoppage_seconds",
                               120.0, "Counted seconds outside PLAYING expected per half (READY, SET)",
                               0.0,   3600.0};
