@@ -51,6 +51,7 @@ bench: build
 	./build/bin/splkit bench controller --json build/bench_controller.json
 	./build/bin/splkit bench sim --json build/bench_sim.json
 	./build/bin/splkit bench teamcomm --json build/bench_teamcomm.json
+	./build/bin/splkit bench allocation --json build/bench_allocation.json
 	./build/$(PRESET)/bin/splkit_microbench --benchmark_min_time=0.2
 
 format:

@@ -21,9 +21,11 @@ constexpr double kPowerTolerance = 1e-12;
 constexpr int kPowerIterations = 1000;
 constexpr double kBoundaryTolerance = 1e-9;
 // From this many bidders on, evaluate() takes column-mean priorities from the sorted costs rather than
-// from the option matrix; below, the matrix is as fast or faster (measured on 3 criteria).
-constexpr Eigen::Index kLookupFromCostsMinBidders = 12;
-constexpr Eigen::Index kExactFromCostsMinBidders = 8;
+// from the option matrix. Measured with 3 criteria: in lookup mode the two break even at about 26 bidders
+// (the sort and nine range sums per bidder against n / 2 table look-ups); the exact closed form is faster
+// from 2 on, and a single bidder keeps the matrix path's weight of exactly 1.
+constexpr Eigen::Index kLookupFromCostsMinBidders = 28;
+constexpr Eigen::Index kExactFromCostsMinBidders = 2;
 
 std::string num(double v) {
   char buf[32];
@@ -143,132 +145,126 @@ void fillOptionMatrix(const Eigen::Ref<const Eigen::VectorXd>& costs, RatioMode 
   }
 }
 
-// fl(num / den) <= bound, the comparison fillOptionMatrix makes, for num, den > 0 and bound >= 1. The
-// sweeps below make it about 16 times per bidder and each loop exit is a mispredicted branch waiting on
-// it, so a multiplication decides whenever the ratio is clearly on one side: with |rounding| <= 2^-53 per
-// operation, num < fl(fl(bound den) (1 - 2^-48)) implies num / den < bound, and num above the (1 + 2^-48)
-// product implies num / den > bound + ulp(bound) / 2, which rounds above the bound. Only ratios within
-// about 2^-48 of a bound pay for the division, and they get exactly its answer. An infinite product (den
-// near the largest double) is safe: then num / den < bound, and num < inf says so.
-inline bool ratioWithin(double num, double den, double bound) {
-  constexpr double kMargin = 0x1p-48;
-  const double product = bound * den;
-  if (num < product * (1 - kMargin)) return true;
-  if (num > product * (1 + kMargin)) return false;
-  return num / den <= bound;
-}
-
 // Scratch for the column-mean priorities taken straight from the costs, reused across the criteria of
 // one evaluate().
 struct CostScratch {
-  std::vector<std::pair<double, Eigen::Index>> order;  // floored cost and bidder of each bidder with a cost
-  std::vector<double> sorted;                          // order's costs alone, for the division sweeps
-  // One entry per run of equal costs: where the run starts, its column sum, and the edges of the nine
-  // sorted ranges that share one table entry against it (see columnMeanLookup).
+  // Floored cost and bidder of each bidder with a cost, sorted by cost, then an infinite sentinel.
+  std::vector<std::pair<double, Eigen::Index>> order;
+  // One entry per run of equal costs [lo, hi) in that order: the run's column sum and the edges of the
+  // nine ranges of the order that share one table entry against it, cheapest first.
   struct Run {
-    Eigen::Index lo = 0;
+    Eigen::Index lo = 0, hi = 0;
     double colsum = 0;
     std::array<Eigen::Index, 10> edge{};
   };
   std::vector<Run> runs;
-  // Prefix sums of 1 / colsum in sorted order, compensated (hi + lo): a bidder's weight is a difference
+  // counts[k][j]: how many bidders' cheaper[j] edge (see columnMeanLookup) is at most k.
+  std::vector<std::array<Eigen::Index, 4>> counts;
+  // Prefix sums of 1 / colsum in sorted order, compensated (hi, lo): a bidder's weight is a difference
   // of two of them, and plain prefix sums would lose there what they had rounded away on the way.
-  std::vector<double> prefixHi, prefixLo;
+  std::vector<std::array<double, 2>> prefix;
   Eigen::VectorXd colsum;
 };
 
 // Column mean of the lookup-mode option matrix in O(n log n). b_ih depends only on which table cell
-// c_h / c_i falls in, so with the costs sorted every column sum is a weighted count of a few contiguous
-// ranges, and every weight sum_h b_ih / colsum_h is a weighted sum of the same ranges of 1 / colsum. The
-// cells are decided by the very comparisons fillOptionMatrix makes (fl(max / min) against 3 (1 + tol)
-// and so on), never by an algebraically equal rewrite, so a ratio on a boundary lands in the same cell.
+// c_h / c_i falls in, so with the costs sorted every column sum is a weighted count of nine contiguous
+// ranges, and every weight sum_h b_ih / colsum_h is a weighted sum of 1 / colsum over the same ranges.
+// The cells are decided by the very comparisons fillOptionMatrix makes (fl(max / min) against
+// 3 (1 + tol) and so on), never by an algebraically equal rewrite, so a ratio on a boundary lands in the
+// same cell.
 void columnMeanLookup(const Eigen::Ref<const Eigen::VectorXd>& costs, Priorities& p, CostScratch& s) {
   const Eigen::Index n = costs.size();
   s.order.clear();
+  s.order.reserve(static_cast<std::size_t>(n) + 1);
   for (Eigen::Index i = 0; i < n; ++i) {
     if (!std::isnan(costs(i))) s.order.emplace_back(std::max(costs(i), kCostFloor), i);
   }
   std::sort(s.order.begin(), s.order.end());
   const auto present = static_cast<Eigen::Index>(s.order.size());
   const Eigen::Index missing = n - present;
-  // The infinite sentinel stops every sweep below at the end without a bounds check.
-  s.sorted.resize(s.order.size() + 1);
-  for (std::size_t k = 0; k < s.order.size(); ++k)
-    s.sorted[k] = s.order[k].first;
-  s.sorted.back() = std::numeric_limits<double>::infinity();
-  const double* v = s.sorted.data();
+  // Ends the run below without a bounds check.
+  s.order.emplace_back(std::numeric_limits<double>::infinity(), -1);
+  const auto cost = [&](Eigen::Index k) { return s.order[static_cast<std::size_t>(k)].first; };
 
   constexpr double t = 1.0 + kBoundaryTolerance;
   // Upper ends of the cells 1, 3, 5, 7, as fillOptionMatrix writes them.
   constexpr std::array<double, 4> kUpper = {t, 3.0 * t, 5.0 * t, 7.0 * t};
-  // Entry b_ih for i in each of the nine ranges of a run h, cheapest range first (i cheaper than h carries
-  // the intensity), and the entry b_hi the run gives each range back.
-  constexpr std::array<double, 9> kFor = {1.0 / 9, 1.0 / 7, 1.0 / 5, 1.0 / 3, 1, 3, 5, 7, 9};
-  const double missingColsum =
-      kMissingIntensity * static_cast<double>(present) + static_cast<double>(missing);
 
-  // Both families of edges only move right as the run's cost grows (a division is monotone in each
-  // operand), so one sweep finds them all: O(n) divisions after the sort.
-  // cheaper[j]: first index below the run whose ratio is within kUpper[j] (the run's own cost, ratio 1,
-  // stops it); dearer[j]: first index above the run whose ratio exceeds kUpper[j] (the sentinel stops it).
-  std::array<Eigen::Index, 4> cheaper{}, dearer{};
+  // cheaper[j]: the first index whose ratio to the run's cost is within kUpper[j], by the same division
+  // and comparison as fillOptionMatrix's. It only moves right as the run's cost grows (a correctly rounded
+  // division is monotone in each operand), so one sweep finds it for every run, and the run's own cost
+  // (ratio 1) stops it.
+  std::array<Eigen::Index, 4> cheaper{};
   s.runs.clear();
   for (Eigen::Index lo = 0, hi = 0; lo < present; lo = hi) {
-    const double y = v[lo];
+    const double y = cost(lo);
     hi = lo + 1;
-    while (v[hi] == y)
+    while (cost(hi) == y)
       ++hi;
-    for (std::size_t j = 0; j < 4; ++j) {
-      while (!ratioWithin(y, v[cheaper[j]], kUpper[j]))
-        ++cheaper[j];
-      dearer[j] = std::max(dearer[j], hi);
-      while (ratioWithin(v[dearer[j]], y, kUpper[j]))
-        ++dearer[j];
-    }
     CostScratch::Run& run = s.runs.emplace_back();
     run.lo = lo;
-    run.edge = {0,         cheaper[3], cheaper[2], cheaper[1], cheaper[0],
-                dearer[0], dearer[1],  dearer[2],  dearer[3],  present};
-    // Entries against the cheaper ones are whole numbers, so their part of the sum is exact.
-    const Eigen::Index whole = 9 * cheaper[3] + 7 * (cheaper[2] - cheaper[3]) +
-                               5 * (cheaper[1] - cheaper[2]) + 3 * (cheaper[0] - cheaper[1]) +
-                               (dearer[0] - cheaper[0]);
-    run.colsum =
-        static_cast<double>(whole) + ((static_cast<double>(dearer[1] - dearer[0]) * (1.0 / 3) +
-                                       static_cast<double>(dearer[2] - dearer[1]) * (1.0 / 5)) +
-                                      (static_cast<double>(dearer[3] - dearer[2]) * (1.0 / 7) +
-                                       static_cast<double>(present - dearer[3] + missing) * (1.0 / 9)));
+    run.hi = hi;
+    for (std::size_t j = 0; j < 4; ++j) {
+      while (!(y / cost(cheaper[j]) <= kUpper[j]))
+        ++cheaper[j];
+      run.edge[4 - j] = cheaper[j];
+    }
   }
-
-  s.prefixHi.resize(s.order.size() + 1);
-  s.prefixLo.resize(s.order.size() + 1);
-  s.prefixHi[0] = s.prefixLo[0] = 0;
-  for (std::size_t g = 0; g < s.runs.size(); ++g) {
-    const double inv = 1.0 / s.runs[g].colsum;
-    const auto end = static_cast<std::size_t>(g + 1 < s.runs.size() ? s.runs[g + 1].lo : present);
-    for (auto k = static_cast<std::size_t>(s.runs[g].lo); k < end; ++k) {
+  // The edges on the dearer side come from the same comparisons seen from the other end: x above the run
+  // y is within kUpper[j] of it exactly when cheaper[j] of x's run is at most y's index. So the first
+  // index beyond the cell is the number of bidders whose cheaper[j] is at most that index: a counting
+  // pass, no further divisions.
+  s.counts.assign(static_cast<std::size_t>(present) + 1, {});
+  for (const CostScratch::Run& run : s.runs) {
+    for (std::size_t j = 0; j < 4; ++j)
+      s.counts[static_cast<std::size_t>(run.edge[4 - j])][j] += run.hi - run.lo;
+  }
+  for (std::size_t k = 1; k < s.counts.size(); ++k) {
+    for (std::size_t j = 0; j < 4; ++j)
+      s.counts[k][j] += s.counts[k - 1][j];
+  }
+  s.prefix.resize(static_cast<std::size_t>(present) + 1);
+  s.prefix[0] = {0, 0};
+  for (CostScratch::Run& run : s.runs) {
+    const std::array<Eigen::Index, 4>& within = s.counts[static_cast<std::size_t>(run.lo)];
+    run.edge[0] = 0;
+    for (std::size_t j = 0; j < 4; ++j)
+      run.edge[5 + j] = within[j];
+    run.edge[9] = present;
+    const auto count = [&](std::size_t r) { return run.edge[r + 1] - run.edge[r]; };
+    // b_ih for i in each range: the cheaper ones carry the intensity, so their part is a whole number.
+    const Eigen::Index whole = 9 * count(0) + 7 * count(1) + 5 * count(2) + 3 * count(3) + count(4);
+    run.colsum =
+        static_cast<double>(whole) +
+        ((static_cast<double>(count(5)) * (1.0 / 3) + static_cast<double>(count(6)) * (1.0 / 5)) +
+         (static_cast<double>(count(7)) * (1.0 / 7) + static_cast<double>(count(8) + missing) * (1.0 / 9)));
+    const double inv = 1.0 / run.colsum;
+    for (auto k = static_cast<std::size_t>(run.lo); k < static_cast<std::size_t>(run.hi); ++k) {
       // Knuth's two-sum: the rounding error of this addition, exactly.
-      const double sum = s.prefixHi[k] + inv;
-      const double back = sum - s.prefixHi[k];
-      const double err = (s.prefixHi[k] - (sum - back)) + (inv - back);
-      s.prefixHi[k + 1] = sum;
-      s.prefixLo[k + 1] = s.prefixLo[k] + err;
+      const double sum = s.prefix[k][0] + inv;
+      const double back = sum - s.prefix[k][0];
+      const double err = (s.prefix[k][0] - (sum - back)) + (inv - back);
+      s.prefix[k + 1] = {sum, s.prefix[k][1] + err};
     }
   }
   const auto rangeSum = [&](Eigen::Index a, Eigen::Index b) {
-    const auto ua = static_cast<std::size_t>(a), ub = static_cast<std::size_t>(b);
-    return (s.prefixHi[ub] - s.prefixHi[ua]) + (s.prefixLo[ub] - s.prefixLo[ua]);
+    const std::array<double, 2>& pa = s.prefix[static_cast<std::size_t>(a)];
+    const std::array<double, 2>& pb = s.prefix[static_cast<std::size_t>(b)];
+    return (pb[0] - pa[0]) + (pb[1] - pa[1]);
   };
 
+  // b_hi the run gives each range back.
+  constexpr std::array<double, 9> kFor = {1.0 / 9, 1.0 / 7, 1.0 / 5, 1.0 / 3, 1, 3, 5, 7, 9};
   const double nd = static_cast<double>(n);
+  const double missingColsum =
+      kMissingIntensity * static_cast<double>(present) + static_cast<double>(missing);
   const double invMissing = missing > 0 ? 1.0 / missingColsum : 0.0;
   const double againstMissing = kMissingIntensity * static_cast<double>(missing) * invMissing;
   p.method = WeightMethod::ColumnMean;
   p.iterations = 0;
   p.weights.resize(n);
   s.colsum.resize(n);
-  for (std::size_t g = 0; g < s.runs.size(); ++g) {
-    const CostScratch::Run& run = s.runs[g];
+  for (const CostScratch::Run& run : s.runs) {
     // Two chains of additions rather than one long one; an empty range adds an exact 0.
     double even = againstMissing, odd = 0;
     for (std::size_t r = 0; r < 9; r += 2)
@@ -276,8 +272,7 @@ void columnMeanLookup(const Eigen::Ref<const Eigen::VectorXd>& costs, Priorities
     for (std::size_t r = 1; r < 9; r += 2)
       odd += rangeSum(run.edge[r], run.edge[r + 1]) * kFor[r];
     const double w = (even + odd) / nd;
-    const auto end = static_cast<std::size_t>(g + 1 < s.runs.size() ? s.runs[g + 1].lo : present);
-    for (auto k = static_cast<std::size_t>(run.lo); k < end; ++k) {
+    for (auto k = static_cast<std::size_t>(run.lo); k < static_cast<std::size_t>(run.hi); ++k) {
       p.weights(s.order[k].second) = w;
       s.colsum(s.order[k].second) = run.colsum;
     }
@@ -355,6 +350,27 @@ int argmax(const Eigen::VectorXd& v) {
     if (best < 0 || v(i) > v(best)) best = static_cast<int>(i);
   }
   return best;
+}
+
+// evaluate() for column means of many bidders, arguments already checked.
+Evaluation evaluateFromCosts(const Eigen::VectorXd& criteriaWeights, const Eigen::MatrixXd& costs,
+                             RatioMode mode) {
+  const Eigen::Index n = costs.rows(), m = costs.cols();
+  Evaluation e;
+  e.options.resize(static_cast<std::size_t>(m));
+  e.missing.assign(static_cast<std::size_t>(m), 0);
+  e.scores.resize(n, m);
+  CostScratch scratch;
+  for (Eigen::Index j = 0; j < m; ++j) {
+    Priorities& p = e.options[static_cast<std::size_t>(j)];
+    e.missing[static_cast<std::size_t>(j)] = static_cast<std::size_t>(costs.col(j).array().isNaN().count());
+    columnMeanInto(costs.col(j), mode, p, scratch);
+    e.scores.col(j) = p.weights;
+  }
+  e.fitness.resize(n);
+  e.fitness.noalias() = e.scores * criteriaWeights;
+  e.winner = argmax(e.fitness);
+  return e;
 }
 
 }  // namespace
@@ -495,16 +511,16 @@ Evaluation evaluate(const Eigen::VectorXd& criteriaWeights, const Eigen::MatrixX
   checkCosts(costs);
 
   const Eigen::Index n = costs.rows();
+  if (settings.weights == WeightMethod::ColumnMean &&
+      n >= (settings.ratios == RatioMode::Lookup ? kLookupFromCostsMinBidders : kExactFromCostsMinBidders)) {
+    return evaluateFromCosts(criteriaWeights, costs, settings.ratios);
+  }
   Evaluation e;
   e.options.resize(static_cast<std::size_t>(m));
   e.missing.assign(static_cast<std::size_t>(m), 0);
   e.scores.resize(n, m);
-  const bool fromCosts =
-      settings.weights == WeightMethod::ColumnMean &&
-      n >= (settings.ratios == RatioMode::Lookup ? kLookupFromCostsMinBidders : kExactFromCostsMinBidders);
-  Eigen::MatrixXd b;
+  Eigen::MatrixXd b(n, n);
   Eigen::VectorXd colsum(n), tmp(n);
-  CostScratch scratch;
   for (Eigen::Index j = 0; j < m; ++j) {
     Priorities& p = e.options[static_cast<std::size_t>(j)];
     if (n == 0) {
@@ -512,12 +528,8 @@ Evaluation evaluate(const Eigen::VectorXd& criteriaWeights, const Eigen::MatrixX
       continue;
     }
     e.missing[static_cast<std::size_t>(j)] = static_cast<std::size_t>(costs.col(j).array().isNaN().count());
-    if (fromCosts) {
-      columnMeanInto(costs.col(j), settings.ratios, p, scratch);
-    } else {
-      fillOptionMatrix(costs.col(j), settings.ratios, b);
-      computePriorities(b, settings.weights, p, colsum, tmp);
-    }
+    fillOptionMatrix(costs.col(j), settings.ratios, b);
+    computePriorities(b, settings.weights, p, colsum, tmp);
     e.scores.col(j) = p.weights;
   }
   e.fitness.resize(n);

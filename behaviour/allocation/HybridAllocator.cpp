@@ -603,6 +603,17 @@ void HybridAllocator::closeAuction(double now, const SelfState& self, Auction& a
   }
 }
 
+// How long a holder may stay silent before it counts as failed: gamma, or as many heartbeat periods as
+// make that many losses in a row less likely than 1 in 1000 at the loss this robot has seen from it.
+double HybridAllocator::silenceAllowed(int player) const {
+  const double loss = player >= 0 && static_cast<std::size_t>(player) < lossEstimate_.size()
+                          ? lossEstimate_[static_cast<std::size_t>(player)]
+                          : 0.0;
+  if (loss < 0.01) return params_.gamma;
+  const double inARow = std::ceil(std::log(1e-3) / std::log(std::min(loss, 0.9)));
+  return std::max(params_.gamma, (inARow + 1.0) * params_.ackPeriod);
+}
+
 void HybridAllocator::monitor(double now, const SelfState& self, std::vector<Outgoing>& out) {
   for (Auction& a : auctions_) {
     if (a.done || a.open || a.winner == 0 || a.winner == self_) continue;
@@ -614,7 +625,8 @@ void HybridAllocator::monitor(double now, const SelfState& self, std::vector<Out
       send(out, m, params_.ackTimeout);
       a.awardRepeated = true;
     }
-    if (now - a.lastAck > params_.ackTimeout && a.round < 15) {
+    if (now - a.lastAck > std::max(params_.ackTimeout, silenceAllowed(a.winner) + params_.ackPeriod) &&
+        a.round < 15) {
       log(now, AllocationEventKind::Failure, a.task, a.round, a.winner, "no acknowledgement");
       if (Known* k = findKnown(a.task)) k->failed.push_back(a.winner);
       ++a.round;
@@ -628,8 +640,8 @@ void HybridAllocator::monitor(double now, const SelfState& self, std::vector<Out
     if (std::find(gaveUp_.begin(), gaveUp_.end(), k.task) != gaveUp_.end()) continue;
     if (k.auctionOpen && now - k.openSince < params_.biddingSeconds + params_.gamma) continue;
     // Cheap test first: nothing can be due before gamma of silence or stallSeconds without progress.
-    if (now - k.lastHeard <= params_.gamma && !(k.active && now - k.progressAt > params_.stallSeconds) &&
-        !k.auctionOpen)
+    if (now - k.lastHeard <= std::max(params_.gamma, silenceAllowed(k.holder)) &&
+        !(k.active && now - k.progressAt > params_.stallSeconds) && !k.auctionOpen)
       continue;
     if (k.rankingStale) {
       Known tmp;
@@ -654,7 +666,8 @@ void HybridAllocator::monitor(double now, const SelfState& self, std::vector<Out
       ++pos;
     }
     if (!ranked) pos = k.ranking.size();
-    const double wait = params_.gamma * static_cast<double>(pos + 1);
+    const double allowed = silenceAllowed(k.holder);
+    const double wait = allowed + params_.gamma * static_cast<double>(pos);
     const bool silent = now - k.lastHeard > wait;
     const bool stalled =
         k.active && now - k.progressAt > params_.stallSeconds + params_.gamma * static_cast<double>(pos);
@@ -794,6 +807,14 @@ void HybridAllocator::step(double now, const SelfState& self, std::span<const He
   }
   for (const Heard& h : inbox) {
     if (h.from < lastFrom_.size()) lastFrom_[h.from] = now;
+    if (std::holds_alternative<Heartbeat>(h.message) && h.from < lastHeartbeat_.size()) {
+      const double gap = now - lastHeartbeat_[h.from];
+      if (gap > 0.5 * params_.ackPeriod && gap < 20.0 * params_.ackPeriod) {
+        const double missed = std::max(0.0, std::round(gap / params_.ackPeriod) - 1.0);
+        lossEstimate_[h.from] = 0.9 * lossEstimate_[h.from] + 0.1 * (missed / (missed + 1.0));
+      }
+      lastHeartbeat_[h.from] = now;
+    }
     hear(now, self, h, out);
   }
   for (Auction& a : auctions_) {

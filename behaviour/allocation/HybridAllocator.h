@@ -217,6 +217,12 @@ class HybridAllocator {
   std::vector<std::pair<double, Completion>> completions_;  // repeats still to send, and when
   std::vector<TaskId> gaveUp_;  // tasks this robot gave up: it does not bid for them again
   std::vector<double> lastFrom_ = std::vector<double>(256, -1e9);  // last message from each player
+  // Per player: when its last heartbeat came, and the share of its heartbeats that do not arrive (a
+  // moving estimate from the gaps). Silence is judged against it: on a radio that loses 30 % of the
+  // packets, four missing heartbeats in a row happen every few minutes and are no failure.
+  std::vector<double> lastHeartbeat_ = std::vector<double>(256, -1e9);
+  std::vector<double> lossEstimate_ = std::vector<double>(256, 0.0);
+  double silenceAllowed(int player) const;
   double lastAck_ = -1e9;
   std::size_t sent_ = 0;
   // Subsumption of the active task (one task: index 0, configured whenever a task becomes active), and

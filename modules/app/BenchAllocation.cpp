@@ -162,7 +162,12 @@ struct StaticResult {
 };
 
 // Static assignment: robots stay put; the allocation is what the robots' plans say after `seconds`.
-StaticResult runStatic(const Allocator& a, const Instance& inst, std::uint64_t seed, double seconds) {
+StaticResult runStatic(const Allocator& a, const Instance& given, std::uint64_t seed, double seconds) {
+  // Nobody completes anything in the static problem: a robot that starts on a task would otherwise finish
+  // it at once and take a second one, which the one-task-per-robot optimum cannot match.
+  Instance inst = given;
+  for (Task& t : inst.tasks)
+    t.radius = 0.0;
   WorldConfig wc;
   wc.move = false;
   wc.duration = seconds;

@@ -170,6 +170,49 @@ TEST(AhpFastPath, DegenerateCostVectors) {
   }
 }
 
+TEST(AhpFastPath, CostsNearTheLargestDouble) {
+  // 1 / cost is subnormal in the exact closed form, and 7 (1 + tol) * cost would overflow if the lookup
+  // sweep ever compared by multiplying; ratios stay small, so the matrix path is well defined.
+  std::mt19937_64 rng(3);
+  for (const Eigen::Index n : {2, 7, 30, 90}) {
+    Eigen::VectorXd c(n);
+    for (Eigen::Index i = 0; i < n; ++i)
+      c(i) = std::numeric_limits<double>::max() / std::uniform_real_distribution<double>(1, 200)(rng);
+    c(0) = std::numeric_limits<double>::max();
+    c(n - 1) = std::numeric_limits<double>::max() / 3;
+    expectSame(c, "huge costs");
+  }
+}
+
+TEST(AhpFastPath, WeightsAreAsAccurateAsTheMatrixAllows) {
+  // Lookup weights are differences of prefix sums; without compensation they drift to ~1e-14 at this
+  // size, while the matrix path stays near 1e-15. Judged against the option matrix's column mean in
+  // extended precision, where the platform has one.
+  if constexpr (std::numeric_limits<long double>::digits <= std::numeric_limits<double>::digits) {
+    GTEST_SKIP() << "long double is no wider than double here";
+  } else {
+    std::mt19937_64 rng(11);
+    const Eigen::Index n = 500;
+    Eigen::VectorXd c(n);
+    for (Eigen::Index i = 0; i < n; ++i)
+      c(i) = std::pow(10.0, std::uniform_real_distribution<double>(-2, 2)(rng));
+    const Eigen::MatrixXd b = optionMatrix(c, RatioMode::Lookup);
+    std::vector<long double> colsum(static_cast<std::size_t>(n), 0);
+    for (Eigen::Index h = 0; h < n; ++h) {
+      for (Eigen::Index i = 0; i < n; ++i)
+        colsum[static_cast<std::size_t>(h)] += b(i, h);
+    }
+    const Priorities fast = columnMeanFromCosts(c, RatioMode::Lookup);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      long double w = 0;
+      for (Eigen::Index h = 0; h < n; ++h)
+        w += b(i, h) / colsum[static_cast<std::size_t>(h)];
+      w /= static_cast<long double>(n);
+      EXPECT_LE(std::abs(static_cast<long double>(fast.weights(i)) - w) / w, 2e-15L) << "bidder " << i;
+    }
+  }
+}
+
 TEST(AhpFastPath, EqualCostsGetBitIdenticalWeights) {
   // A tie on every criterion must stay a tie in the fitness, so the winner rule (lowest index) holds.
   Eigen::VectorXd c(80);
