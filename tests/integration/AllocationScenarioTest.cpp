@@ -70,6 +70,19 @@ TEST(AllocationScenario, WinnerStuckButTalkingIsReplacedForMakingNoProgress) {
   EXPECT_EQ(done[0]["robot"], 2);
 }
 
+TEST(AllocationScenario, WinnerStopsAltogetherAndTheSecondBestCompletesTheTask) {
+  const auto s = runSimulation(options("reach_goal_stop"));
+  const auto failures = eventsOf(s, "failure");
+  ASSERT_FALSE(failures.empty());
+  EXPECT_EQ(failures[0]["robot"], 3);
+  EXPECT_EQ(failures[0]["detail"], "holder silent");
+  const auto done = eventsOf(s, "completion");
+  ASSERT_FALSE(done.empty());
+  EXPECT_EQ(done[0]["robot"], 2);
+  // Robot 3 stood where it stopped (its watchdog took the safe pose), far from the goal.
+  EXPECT_LT(s["robots"][2]["final_pose"][0].get<double>(), 2.5);
+}
+
 TEST(AllocationScenario, AnotherTaskNaturePicksAnotherRobot) {
   const auto s = runSimulation(options("reach_goal_energy"));
   ASSERT_GE(s["allocation"]["decisions"].size(), 1u);
