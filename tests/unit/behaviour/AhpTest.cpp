@@ -5,7 +5,6 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <limits>
-#include <regex>
 #include <string>
 #include <vector>
 
@@ -149,9 +148,16 @@ TEST(Ahp, InconsistentNatureIsRejectedWithItsCr) {
   ASSERT_GT(cr, 0.1);
   const std::string message = errorOf([&] { makeNature("reach", {}, cyclic, Settings{}); });
   EXPECT_NE(message.find("task 'reach': criteria matrix is inconsistent"), std::string::npos) << message;
-  std::smatch m;
-  ASSERT_TRUE(std::regex_search(message, m, std::regex("CR = ([0-9.]+) > 0\\.1$"))) << message;
-  EXPECT_NEAR(std::stod(m[1].str()), cr, 5e-4);
+  // "... CR = <value> > 0.1" at the end (no <regex>: GCC 12 warns inside it under ASan).
+  const std::string tail = " > 0.1";
+  ASSERT_GE(message.size(), tail.size());
+  EXPECT_EQ(message.substr(message.size() - tail.size()), tail) << message;
+  const auto at = message.rfind("CR = ");
+  ASSERT_NE(at, std::string::npos) << message;
+  const std::string value = message.substr(at + 5, message.size() - tail.size() - at - 5);
+  EXPECT_FALSE(value.empty());
+  EXPECT_EQ(value.find_first_not_of("0123456789."), std::string::npos) << value;
+  EXPECT_NEAR(std::stod(value), cr, 5e-4);
 
   // The limit is the caller's: a looser one accepts the same matrix, a stricter one rejects SPEC's.
   Settings loose;
