@@ -34,7 +34,8 @@ asan: setup
 tsan: setup
 	cmake --preset tsan >/dev/null
 	cmake --build --preset tsan -j $(JOBS)
-	TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 ctest --test-dir build/tsan $(CTEST_FLAGS)
+	TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=$(CURDIR)/tests/tsan.supp \
+	  ctest --test-dir build/tsan $(CTEST_FLAGS)
 
 cross: setup
 	cmake --preset nao-v6 >/dev/null
