@@ -60,6 +60,7 @@ HybridParams hybridParams(const std::string& variant) {
   if (variant == "weighted_sum") p.useAhp = false;
   if (variant == "no_behaviour") p.useBehaviourLayer = false;
   if (variant == "exact") p.ahp.ratios = ahp::RatioMode::Exact;
+  if (variant == "no_joint") p.jointAward = false;
   return p;
 }
 
@@ -127,6 +128,7 @@ std::vector<Allocator> allocators(const std::vector<int>* incapable) {
   list.push_back(hybrid("hybrid_no_behaviour", "no_behaviour", incapable));
   list.push_back(hybrid("hybrid_no_capability", "no_capability", incapable));
   list.push_back(hybrid("hybrid_exact", "exact", incapable));
+  list.push_back(hybrid("hybrid_no_joint_award", "no_joint", incapable));
   return list;
 }
 

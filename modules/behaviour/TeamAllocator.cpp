@@ -125,8 +125,6 @@ void TeamAllocator::init() {
   p.behaviour.alpha = alpha_();
   p.behaviour.beta = beta_();
   p.queuedReauctionDelay = 2.0 * bidding_();
-  // Natures with other criteria weights still need re-computing in exact mode: the weights came from
-  // the criteria matrix, which does not depend on it.
   allocator_ = std::make_unique<alloc::HybridAllocator>(identity_.playerNumber, p, kinds_);
   for (const auto& [player, spec] : robots_) {
     if (player == identity_.playerNumber) body_ = spec;
