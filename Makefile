@@ -22,20 +22,20 @@ run: build
 test: build
 	ctest --test-dir build/$(PRESET) $(CTEST_FLAGS)
 
-# Sanitizer builds running every test, the NAO V6 build, and fuzz smoke runs.
+# Sanitizer builds running every test (but the long benchmark smoke runs), the NAO V6 build, and fuzz smoke runs.
 check: asan tsan cross fuzz
 
 asan: setup
 	cmake --preset asan >/dev/null
 	cmake --build --preset asan -j $(JOBS)
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-	  ctest --test-dir build/asan $(CTEST_FLAGS)
+	  ctest --test-dir build/asan $(CTEST_FLAGS) -LE long
 
 tsan: setup
 	cmake --preset tsan >/dev/null
 	cmake --build --preset tsan -j $(JOBS)
 	TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=$(CURDIR)/tests/tsan.supp \
-	  ctest --test-dir build/tsan $(CTEST_FLAGS)
+	  ctest --test-dir build/tsan $(CTEST_FLAGS) -LE long
 
 cross: setup
 	cmake --preset nao-v6 >/dev/null
@@ -53,6 +53,7 @@ bench: build
 	./build/bin/splkit bench sim --json build/bench_sim.json
 	./build/bin/splkit bench teamcomm --json build/bench_teamcomm.json
 	./build/bin/splkit bench allocation --json build/bench_allocation.json
+	./build/bin/splkit bench walk --json build/bench_walk.json
 	./build/$(PRESET)/bin/splkit_microbench --benchmark_min_time=0.2
 
 format:

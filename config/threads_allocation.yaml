@@ -5,7 +5,7 @@ threads:
     period_ms: 12
     realtime: true
     priority: 50
-    modules: [BodySensors, PoseMotion, BodyActuators]
+    modules: [BodySensors, MotionEngine, BodyActuators]
   - name: planning
     rate_hz: 30
     modules: [GameController, TruthSelfState, TeamComm, TeamAllocator]

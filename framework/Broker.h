@@ -59,7 +59,7 @@ class Broker {
   std::thread worker_;  // started on the first post
 };
 
-// A handle to one module's methods, NAOqi style: Proxy motion(broker, "PoseMotion");
+// A handle to one module's methods, NAOqi style: Proxy motion(broker, "MotionEngine");
 // motion.call<void>("play", "stand", 1.5); auto f = motion.post("play", "sit", 2.0);
 class Proxy {
  public:

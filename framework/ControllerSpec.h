@@ -7,7 +7,7 @@
 //     - name: action
 //       period_ms: 12           # or rate_hz: 83.3, or trigger: <event> (optionally with a period for the
 //       watchdog) realtime: true          # ask for SCHED_FIFO in real-time runs (logged fallback where not
-//       permitted) priority: 50 modules: [BodySensors, PoseMotion, BodyActuators]
+//       permitted) priority: 50 modules: [BodySensors, MotionEngine, BodyActuators]
 //   watchdog: {watch: [planning], missed_cycles: 10, report_to: action}
 //   external_keys: [tool.request]
 

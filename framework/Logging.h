@@ -1,7 +1,7 @@
 #pragma once
 
 // Logging through spdlog. Every line names the controller thread and module it came from (taken from the
-// ExecutionContext), e.g. "12:00:01.250 warn [action/PoseMotion] ...". The level comes from the
+// ExecutionContext), e.g. "12:00:01.250 warn [action/MotionEngine] ...". The level comes from the
 // SPLKIT_LOG_LEVEL environment variable (trace, debug, info, warn, error, off; default info); the tests
 // run with it set to warn, so they stay quiet unless something is wrong.
 

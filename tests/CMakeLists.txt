@@ -112,5 +112,9 @@ set_tests_properties(cli.ahp_worked_example cli.ahp_energy_first cli.ahp_inconsi
 # writes its plots beside the summary.
 add_test(NAME cli.bench_allocation_quick COMMAND splkit bench allocation --quick --json ${CMAKE_CURRENT_BINARY_DIR}/bench_allocation.json)
 set_tests_properties(cli.bench_allocation_quick PROPERTIES PASS_REGULAR_EXPRESSION "hybrid .*cbba .*hybrid_exact" ENVIRONMENT "${SPLKIT_TEST_ENV}")
+add_test(NAME cli.bench_walk_quick COMMAND splkit --config ${SPLKIT_ROOT}/config bench walk --quick --json ${CMAKE_CURRENT_BINARY_DIR}/bench_walk.json)
+set_tests_properties(cli.bench_walk_quick PROPERTIES
+  PASS_REGULAR_EXPRESSION "ik_roundtrip_max_error_m .*walk_cycle_us .*max_forward_mps .*max_sideways_mps .*max_turn_dps .*falls_per_10min .*odometry_drift_pct .*get up from the back"
+  ENVIRONMENT "${SPLKIT_TEST_ENV}" LABELS long)
 add_test(NAME cli.sim_reach_goal_pictures COMMAND sh -c "\"$<TARGET_FILE:splkit>\" --config \"${SPLKIT_ROOT}/config\" sim --scenario reach_goal --quiet --out \"${CMAKE_CURRENT_BINARY_DIR}/reach-goal\" && test -s \"${CMAKE_CURRENT_BINARY_DIR}/reach-goal/allocation_progress.png\"")
 set_tests_properties(cli.sim_reach_goal_pictures PROPERTIES ENVIRONMENT "${SPLKIT_TEST_ENV}")

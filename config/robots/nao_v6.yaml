@@ -64,6 +64,25 @@ robot:
       RShoulderRoll: -0.3
       RElbowYaw: 1.2
       RElbowRoll: 0.5
+    # Sitting on the ground, knees up, arms forward over them: the pose a robot is set down in by hand.
+    # The hips bend only 88 degrees, so the torso leans back and the model tips onto its back from it
+    # unless something holds it.
+    sit:
+      HeadPitch: 0.2
+      LShoulderPitch: 0.9
+      LShoulderRoll: 0.15
+      LElbowYaw: -0.6
+      LElbowRoll: -0.9
+      LHipPitch: -1.5
+      LKneePitch: 1.1
+      LAnklePitch: 0.4
+      RShoulderPitch: 0.9
+      RShoulderRoll: -0.15
+      RElbowYaw: 0.6
+      RElbowRoll: 0.9
+      RHipPitch: -1.5
+      RKneePitch: 1.1
+      RAnklePitch: 0.4
     # Deep crouch, centre of mass low over the feet: the safe stance.
     crouch:
       LShoulderPitch: 1.0
@@ -78,6 +97,57 @@ robot:
       RShoulderPitch: 1.0
       RShoulderRoll: -0.2
       RElbowRoll: 0.4
+  # Key frame motions (motion::KeyframeMotion): each frame moves the joints it names to their angles in at
+  # least `duration` seconds (stretched where a joint would exceed its speed) at `stiffness`; joints a frame
+  # leaves out hold; `pose` starts a frame from a key pose; `symmetric: true` mirrors every left joint to
+  # its right twin (rolls and yaws change sign) unless the frame names the twin itself; `{motion: NAME}`
+  # splices in an earlier motion's frames. The first frame starts from the measured angles.
+  motions:
+    # Protective falls, taken when a fall is detected: forward (and sideways) the arms reach forward to
+    # meet the ground first and the head is tilted back; backward the chin goes to the chest and the
+    # knees bend. Stiffness drops once the pose is reached so the arms give at impact.
+    fall_front:
+      - {duration: 0.05, stiffness: 0.6, symmetric: true, joints: {HeadYaw: 0.0, HeadPitch: -0.67, LShoulderPitch: -0.1, LShoulderRoll: 0.25, LElbowYaw: -1.0, LElbowRoll: -0.35, LWristYaw: 0.0, LHipPitch: -0.6, LKneePitch: 1.2, LAnklePitch: -0.5}}
+      - {duration: 1.0, stiffness: 0.2, joints: {}}
+    fall_back:
+      - {duration: 0.05, stiffness: 0.6, symmetric: true, joints: {HeadYaw: 0.0, HeadPitch: 0.5, LShoulderPitch: 0.8, LShoulderRoll: 0.3, LElbowYaw: -1.0, LElbowRoll: -0.4, LWristYaw: 0.0, LHipPitch: -1.2, LKneePitch: 2.1, LAnklePitch: -0.8}}
+      - {duration: 1.0, stiffness: 0.2, joints: {}}
+    # From the belly (about 20 s): arms out and forearms forward, the hips lift the chest so the upper
+    # arms come under the shoulders (propped on the forearms), the knees come under the hips, the arms
+    # straighten (hands and knees), the toes tuck and the knees lift (a pike with the heels down), the
+    # legs swing forward spread wide with the hip yaw-pitch joint so the feet come under the hips (hands
+    # and feet, back flat), the legs close while the hands still carry part of the weight, the weight
+    # moves back onto the feet, the torso rises on straight legs, and the knees bend into the stand. The
+    # arms are too weak (1.3 N m at the shoulder) to lift the body; every phase loads them along their
+    # length and leaves the lifting to the hips and legs.
+    getup_front:
+      - {duration: 0.5, symmetric: true, joints: {HeadPitch: -0.6, LShoulderPitch: 1.57, LShoulderRoll: 1.3, LElbowYaw: -1.57, LElbowRoll: -0.05, LHipPitch: 0, LKneePitch: 0, LAnklePitch: 0}}
+      - {duration: 0.5, symmetric: true, joints: {LShoulderPitch: 0.3}}
+      - {duration: 0.5, symmetric: true, joints: {LElbowRoll: -1.5}}
+      - {duration: 0.8, symmetric: true, joints: {LHipPitch: 0.48}}
+      - {duration: 1.0, symmetric: true, joints: {LShoulderRoll: 0.1}}
+      - {duration: 1.0, symmetric: true, joints: {LHipPitch: -1.53, LKneePitch: 1.6, LAnklePitch: 0.9}}
+      - {duration: 1.0, symmetric: true, joints: {LElbowRoll: -0.05, LShoulderPitch: -0.2}}
+      - {duration: 0.8, symmetric: true, joints: {LAnklePitch: -1.18}}
+      - {duration: 1.0, symmetric: true, joints: {LKneePitch: 0.3}}
+      - {duration: 1.0, symmetric: true, joints: {LKneePitch: 0.0, LAnklePitch: -0.7}}
+      - {duration: 2.5, symmetric: true, joints: {LHipYawPitch: -0.57, LHipRoll: -0.375, LHipPitch: -1.529, LKneePitch: -0.09, LAnklePitch: 0.741, LAnkleRoll: -0.142, LShoulderPitch: -1.2}}
+      - {duration: 1.0, symmetric: true, joints: {}}
+      - {duration: 1.5, symmetric: true, joints: {LAnklePitch: 0.2, LShoulderPitch: 0.0}}
+      - {duration: 2.0, symmetric: true, joints: {LHipYawPitch: 0.0, LHipRoll: 0.0, LAnkleRoll: 0.0, LAnklePitch: 0.1}}
+      - {duration: 1.0, symmetric: true, joints: {LAnklePitch: 0.4, LShoulderPitch: -0.4}}
+      - {duration: 2.0, symmetric: true, pose: stand, joints: {LHipPitch: -0.1, LKneePitch: 0.2, LAnklePitch: -0.1}}
+      - {duration: 1.0, symmetric: true, joints: {}}
+      - {duration: 1.0, pose: stand}
+    # From the back: a twisting roll onto the belly (tuned in the simulator with CMA-ES from several
+    # starting poses and headings), the limbs laid out flat, then the get-up from the front.
+    getup_back:
+      - {duration: 0.44, joints: {HeadPitch: -0.096, HeadYaw: -2.085, LShoulderPitch: -1.458, LShoulderRoll: 0.869, LElbowYaw: 0.894, LElbowRoll: -0.688, RShoulderPitch: -1.371, RShoulderRoll: -1.052, RElbowYaw: -1.651, RElbowRoll: 0.679, LHipYawPitch: -0.391, LHipRoll: 0.385, LHipPitch: -0.367, LKneePitch: 0.111, LAnklePitch: -1.188, LAnkleRoll: -0.267, RHipRoll: -0.694, RHipPitch: -0.246, RKneePitch: 0.316, RAnklePitch: -1.188, RAnkleRoll: 0.072}}
+      - {duration: 1.24, joints: {HeadPitch: 0.456, HeadYaw: -1.831, LShoulderPitch: -1.351, LShoulderRoll: 0.232, LElbowYaw: -1.740, LElbowRoll: -1.053, RShoulderPitch: -1.347, RShoulderRoll: -0.967, RElbowYaw: -0.206, RElbowRoll: 0.579, LHipYawPitch: 0.107, LHipRoll: 0.144, LHipPitch: 0.323, LKneePitch: 0.722, LAnklePitch: 0.864, LAnkleRoll: -0.214, RHipRoll: -0.789, RHipPitch: -0.919, RKneePitch: 1.518, RAnklePitch: 0.922, RAnkleRoll: -0.747}}
+      - {duration: 0.81, joints: {HeadPitch: -0.511, HeadYaw: -2.085, LShoulderPitch: -2.085, LShoulderRoll: 0.190, LElbowYaw: -0.242, LElbowRoll: -1.214, RShoulderPitch: 1.438, RShoulderRoll: 0.069, RElbowYaw: -0.575, RElbowRoll: 0.364, LHipYawPitch: 0.740, LHipRoll: -0.184, LHipPitch: -0.731, LKneePitch: 0.177, LAnklePitch: 0.755, LAnkleRoll: 0.402, RHipRoll: 0.080, RHipPitch: 0.478, RKneePitch: 0.589, RAnklePitch: -0.405, RAnkleRoll: -0.765}}
+      - {duration: 1.5, stiffness: 0.3, joints: {}}
+      - {duration: 0.6, symmetric: true, joints: {HeadYaw: 0.0, HeadPitch: -0.3, LShoulderRoll: 1.3, LElbowYaw: -1.57, LElbowRoll: -0.05, LHipYawPitch: 0.0, LHipRoll: 0.0, LHipPitch: 0.0, LKneePitch: 0.0, LAnklePitch: 0.0, LAnkleRoll: 0.0}}
+      - {motion: getup_front}
   # The body as a tree of links, each moved by the joint it is named after (FACTS.md 1: offsets from
   # Aldebaran's H25 docs, masses and centres of mass from qiBullet's nao.urdf). Every link frame is
   # parallel to the torso's at zero joint angles; `origin` is the joint's position in the parent link's

@@ -23,4 +23,8 @@ nlohmann::json benchTeamComm(const BenchOptions& options, const std::filesystem:
 // The task allocators (hybrid, greedy, Hungarian, ALLIANCE, CBBA, ablations) on the same instances.
 nlohmann::json benchAllocation(const BenchOptions& options);
 
+// Kinematics and the walk in full dynamics: IK round trips, the highest speeds walked without a fall,
+// falls in ten minutes of random requests, odometry drift, get-ups, compute per cycle.
+nlohmann::json benchWalk(const BenchOptions& options, const std::filesystem::path& configDir);
+
 }  // namespace splkit

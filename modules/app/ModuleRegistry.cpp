@@ -4,7 +4,7 @@
 #include "modules/behaviour/MotionScript.h"
 #include "modules/behaviour/TeamAllocator.h"
 #include "modules/body/BodyModules.h"
-#include "modules/motion/PoseMotion.h"
+#include "modules/motion/MotionEngine.h"
 #include "modules/sim/TruthSelfState.h"
 #include "modules/teamcomm/GameController.h"
 #include "modules/teamcomm/TeamComm.h"
@@ -14,7 +14,8 @@ namespace splkit {
 void registerModules(ModuleFactory& factory) {
   factory.add<BodySensors>("BodySensors", "Publishes the body's sensor frame (action thread)");
   factory.add<BodyActuators>("BodyActuators", "Sends motion's command to the body (action thread)");
-  factory.add<PoseMotion>("PoseMotion", "Key poses within speed limits; safe stance on watchdog");
+  factory.add<MotionEngine>("MotionEngine",
+                            "Key poses, the walk, fall protection and get-ups; safe stance on watchdog");
   factory.add<MotionScript>("MotionScript", "Scripted pose requests (scenarios and tests)");
   factory.add<GameController>("GameController",
                               "GameController packets in (3838), return packets out (3939)");

@@ -260,7 +260,7 @@ Scenario parse(const Config& config, const fs::path& file) {
       if (!robots.isSequence() || robots.elements().size() > 7)
         robots.fail("expected a list of at most 7 robots (an SPL team)");
       for (const auto& r : robots.elements()) {
-        r.checkKeys({"player", "at", "pose"});
+        r.checkKeys({"player", "at", "pose", "lying"});
         ScenarioRobot robot;
         robot.team = t;
         robot.player = r.required<int>("player");
@@ -278,6 +278,16 @@ Scenario parse(const Config& config, const fs::path& file) {
             r["at"].fail("closer than 0.3 m to robot " + std::to_string(k + 1) + " of the list");
         }
         robot.pose = r.get<std::string>("pose", robot.pose);
+        if (r.has("lying")) {
+          const auto lying = r["lying"].as<std::string>();
+          if (lying == "front") {
+            robot.lying = SimLying::Front;
+          } else if (lying == "back") {
+            robot.lying = SimLying::Back;
+          } else {
+            r["lying"].fail("expected front or back, got '" + lying + "'");
+          }
+        }
         s.robots.push_back(robot);
       }
       ++t;

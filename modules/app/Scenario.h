@@ -20,7 +20,8 @@
 //             corrupt: 0, gamecontroller: {loss: 0}}   # the simulated radio (per receiver)
 //   teams:
 //     - number: 5
-//       robots: [{player: 1, at: [-4.2, 0, 0], pose: stand}, ...]
+//       robots: [{player: 1, at: [-4.2, 0, 0], pose: stand}, ...]   # lying: front | back starts it on the
+//                                    # ground (belly or back down, as if fallen from standing at `at`)
 //     - number: 12
 //       robots: [...]
 //   events:                        # robot: 1-based position in the list above (team 0's first)
@@ -54,6 +55,7 @@ struct ScenarioRobot {
   int player = 1;
   Eigen::Vector3d at = Eigen::Vector3d(-1.0, 0.0, 0.0);  // x, y, yaw
   std::string pose = "stand";
+  SimLying lying = SimLying::None;  // dynamic fidelity only; the kinematic stand-in starts standing
 };
 
 struct ScenarioEvent {

@@ -48,6 +48,14 @@ struct RobotRun {
   int falls = 0;
   Eigen::Vector2d lastPosition = Eigen::Vector2d::Zero();
   Time lastMoved = 0;
+  // The walk's odometry against the ground truth: where the robot stood when its odometry began, and the
+  // path it has walked since (sampled once a second, so the sway of the torso does not count as walking).
+  bool odometryStarted = false;
+  Eigen::Vector3d odometryStart = Eigen::Vector3d::Zero();
+  Eigen::Vector2d pathLast = Eigen::Vector2d::Zero();
+  double pathLength = 0.0;
+  double turned = 0.0;  // rad, unwrapped heading change since the odometry began
+  double lastHeading = 0.0;
 };
 
 const char* kGameKey = "gamecontroller.data";
@@ -123,7 +131,8 @@ nlohmann::json runSimulation(const SimOptions& options) {
   for (std::size_t i = 0; i < scenario.robots.size(); ++i) {
     auto r = std::make_unique<RobotRun>();
     r->spec = scenario.robots[i];
-    const SimRobotPlacement placement{r->spec.at.head<2>(), r->spec.at.z(), r->spec.pose};
+    SimRobotPlacement placement{r->spec.at.head<2>(), r->spec.at.z(), r->spec.pose};
+    placement.lying = r->spec.lying;
     // Each robot draws from its own stream, so adding a robot does not change the others' noise.
     const std::uint64_t robotSeed = seed * 1000003ULL + i;
     if (fidelity == "dynamic") {
@@ -266,6 +275,7 @@ nlohmann::json runSimulation(const SimOptions& options) {
 
   AllocationReport allocation;
   Time nextAllocationSample = 0;
+  Time nextPathSample = 0;
   for (Time t = cycle; t <= end; t += cycle) {
     // Scripted events due by now.
     while (nextEvent < scenario.events.size() && fromSeconds(scenario.events[nextEvent].at) <= t) {
@@ -395,6 +405,24 @@ nlohmann::json runSimulation(const SimOptions& options) {
       }
     }
 
+    if (t >= nextPathSample) {
+      nextPathSample += kNanosPerSecond;
+      for (auto& rp : robots) {
+        RobotRun& r = *rp;
+        if (!r.memory.hasKey("motion.odometry")) continue;
+        const Eigen::Vector3d ground = r.body->truth().groundPose;
+        if (!r.odometryStarted) {
+          if (!r.memory.getData<motion::Odometry>("motion.odometry")) continue;
+          r.odometryStarted = true;
+          r.odometryStart = ground;
+        } else {
+          r.pathLength += (ground.head<2>() - r.pathLast).norm();
+          r.turned += std::remainder(ground.z() - r.lastHeading, 2.0 * M_PI);
+        }
+        r.lastHeading = ground.z();
+        r.pathLast = ground.head<2>();
+      }
+    }
     if (options.realtime) {
       std::this_thread::sleep_until(wallStart + std::chrono::nanoseconds(t));
     }
@@ -452,6 +480,26 @@ nlohmann::json runSimulation(const SimOptions& options) {
           {"penalty", static_cast<int>(gc->teams[static_cast<std::size_t>(r.spec.team)]
                                            .players[static_cast<std::size_t>(r.spec.player - 1)]
                                            .penalty)}};
+    }
+    if (r.odometryStarted) {
+      if (auto odo = r.memory.getData<motion::Odometry>("motion.odometry")) {
+        // The ground truth's motion since the odometry began, in the frame the robot stood in then.
+        const Eigen::Vector3d last = truth.groundPose;
+        const Eigen::Vector2d moved =
+            Eigen::Rotation2Dd(-r.odometryStart.z()) * (last.head<2>() - r.odometryStart.head<2>());
+        const double turned = std::remainder(last.z() - r.odometryStart.z(), 2.0 * M_PI);
+        const double error = (moved - odo->pose.head<2>().cast<double>()).norm();
+        rs["odometry"] = {{"pose", {odo->pose.x(), odo->pose.y(), odo->pose.z()}},
+                          {"steps", odo->steps},
+                          {"truth", {moved.x(), moved.y(), turned}},
+                          {"path_length", r.pathLength + (last.head<2>() - r.pathLast).norm()},
+                          {"turned", r.turned + std::remainder(last.z() - r.lastHeading, 2.0 * M_PI)},
+                          {"position_error", error},
+                          {"heading_error", std::abs(std::remainder(turned - odo->pose.z(), 2.0 * M_PI))}};
+      }
+    }
+    if (r.memory.hasKey("motion.status")) {
+      if (auto st = r.memory.getData<motion::MotionStatus>("motion.status")) rs["motion"] = valueToJson(*st);
     }
     if (r.memory.hasKey("teamcomm.status")) {
       if (auto st = r.memory.getData<TeamCommStatus>("teamcomm.status")) rs["teamcomm"] = valueToJson(*st);

@@ -125,13 +125,13 @@ int main(int argc, char** argv) {
   auto* scenarios = app.add_subcommand("scenarios", "List the built-in scenarios");
 
   auto* bench =
-      app.add_subcommand("bench", "Run a benchmark (memory, controller, sim, teamcomm, allocation)");
+      app.add_subcommand("bench", "Run a benchmark (memory, controller, sim, teamcomm, allocation, walk)");
   std::string benchName;
   std::string jsonFile;
   BenchOptions benchOptions;
-  bench->add_option("name", benchName, "memory | controller | sim | teamcomm | allocation")
+  bench->add_option("name", benchName, "memory | controller | sim | teamcomm | allocation | walk")
       ->required()
-      ->check(CLI::IsMember({"memory", "controller", "sim", "teamcomm", "allocation"}));
+      ->check(CLI::IsMember({"memory", "controller", "sim", "teamcomm", "allocation", "walk"}));
   bench->add_option("--json", jsonFile, "Write the figures as JSON to this file");
   bench->add_option("--seconds", benchOptions.seconds, "Seconds per timed phase (controller)")
       ->check(CLI::Range(0.5, 3600.0));
@@ -205,6 +205,7 @@ int main(int argc, char** argv) {
                               : benchName == "teamcomm"
                                   ? benchTeamComm(benchOptions, findConfigDir(configDir))
                               : benchName == "allocation" ? benchAllocation(benchOptions)
+                              : benchName == "walk"       ? benchWalk(benchOptions, findConfigDir(configDir))
                                                           : benchSim(benchOptions, findConfigDir(configDir));
       result["benchmark"] = benchName;
       if (!jsonFile.empty()) {

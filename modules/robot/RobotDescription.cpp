@@ -6,6 +6,12 @@
 
 namespace splkit {
 
+// Key frames index joints by motion's LoLA constants, the description by framework's enum.
+static_assert(motion::joint::Count == kJointCount);
+static_assert(motion::joint::LHipYawPitch == static_cast<int>(Joint::LHipYawPitch));
+static_assert(motion::joint::RShoulderPitch == static_cast<int>(Joint::RShoulderPitch));
+static_assert(motion::joint::RHand == static_cast<int>(Joint::RHand));
+
 namespace {
 
 Eigen::Vector3d vec3(const ConfigNode& n) {
@@ -42,6 +48,84 @@ ShapeDescription parseShape(const ConfigNode& n) {
   }
   if (n.has("at")) s.at = vec3(n["at"]);
   return s;
+}
+
+// The right-side twin of a left joint (none for LHipYawPitch, whose twin LoLA does not name), and whether
+// its angle changes sign: rolls and yaws mirror, pitches and hands do not.
+std::optional<Joint> mirrored(Joint j, bool& negate) {
+  const std::string name = jointName(j);
+  if (name.empty() || name[0] != 'L') return std::nullopt;
+  negate = name.find("Roll") != std::string::npos || name.find("Yaw") != std::string::npos;
+  return jointFromName("R" + name.substr(1));
+}
+
+// `{joint: value, ...}` into `out`, each value in [lo, hi] of that joint (or [0, 1] for stiffness); with
+// `symmetric` every left joint also sets its right twin unless the map names the twin itself.
+void parseJointMap(const ConfigNode& map, const RobotDescription& d, bool symmetric, bool stiffness,
+                   std::array<std::optional<float>, kJointCount>& out) {
+  if (!map.isMap())
+    map.fail("expected a map of joint names to " + std::string(stiffness ? "stiffness" : "angles"));
+  std::array<bool, kJointCount> explicitly{};
+  for (const auto& jn : map.keys()) {
+    const auto id = jointFromName(jn);
+    if (!id) map[jn].fail("unknown joint '" + jn + "' (joints follow LoLA's names, e.g. LHipPitch)");
+    const JointDescription& lim = d.joints[static_cast<std::size_t>(*id)];
+    out[static_cast<std::size_t>(*id)] =
+        stiffness ? map[jn].asInRange<float>(0.0f, 1.0f) : map[jn].asInRange<float>(lim.lower, lim.upper);
+    explicitly[static_cast<std::size_t>(*id)] = true;
+  }
+  if (!symmetric) return;
+  for (const auto& jn : map.keys()) {
+    bool negate = false;
+    const auto twin = mirrored(*jointFromName(jn), negate);
+    if (!twin || explicitly[static_cast<std::size_t>(*twin)]) continue;
+    const float v = *out[static_cast<std::size_t>(*jointFromName(jn))];
+    const float m = stiffness || !negate ? v : -v;
+    const JointDescription& lim = d.joints[static_cast<std::size_t>(*twin)];
+    if (!stiffness && (m < lim.lower || m > lim.upper))
+      map[jn].fail("mirrored to " + std::string(jointName(*twin)) + " it is out of that joint's range");
+    out[static_cast<std::size_t>(*twin)] = m;
+  }
+}
+
+void parseMotions(const ConfigNode& motions, RobotDescription& d) {
+  if (!motions.isMap()) motions.fail("'motions' maps motion names to lists of key frames");
+  for (const auto& name : motions.keys()) {
+    const ConfigNode frames = motions[name];
+    if (!frames.isSequence() || frames.size() == 0)
+      frames.fail("a motion is a non-empty list of key frames {duration, stiffness, pose, joints, ...}");
+    motion::KeyframeSequence seq;
+    seq.name = name;
+    for (const auto& f : frames.elements()) {
+      if (f.has("motion")) {
+        // Another motion's frames spliced in (a get-up that ends like another one), written alone.
+        f.checkKeys({"motion"});
+        const auto other = f["motion"].as<std::string>();
+        const auto it = d.motions.find(other);
+        if (it == d.motions.end())
+          f["motion"].fail("motion '" + other + "' must be described before '" + name + "'");
+        seq.frames.insert(seq.frames.end(), it->second.frames.begin(), it->second.frames.end());
+        continue;
+      }
+      f.checkKeys({"duration", "stiffness", "pose", "joints", "joint_stiffness", "symmetric"});
+      motion::Keyframe k;
+      if (!f.has("duration")) f.fail("missing required key 'duration' (seconds)");
+      k.duration = f["duration"].asInRange<double>(0.0, 60.0);
+      k.stiffness = f.has("stiffness") ? f["stiffness"].asInRange<float>(0.0f, 1.0f) : 1.0f;
+      const bool symmetric = f.get<bool>("symmetric", false);
+      if (f.has("pose")) {
+        const auto poseName = f["pose"].as<std::string>();
+        const auto it = d.poses.find(poseName);
+        if (it == d.poses.end()) f["pose"].fail("unknown pose '" + poseName + "'");
+        for (std::size_t j = 0; j < kJointCount; ++j)
+          k.target[j] = it->second[j];
+      }
+      if (f.has("joints")) parseJointMap(f["joints"], d, symmetric, false, k.target);
+      if (f.has("joint_stiffness")) parseJointMap(f["joint_stiffness"], d, symmetric, true, k.jointStiffness);
+      seq.frames.push_back(k);
+    }
+    d.motions[name] = std::move(seq);
+  }
 }
 
 }  // namespace
@@ -85,7 +169,7 @@ static void parseLinks(const ConfigNode& links, RobotDescription& d) {
 
 RobotDescription RobotDescription::fromConfig(const ConfigNode& robot) {
   if (!robot.isDefined()) throw ConfigError(robot.location(), "missing 'robot' section");
-  robot.checkKeys({"name", "cycle_ms", "joints", "poses", "links"});
+  robot.checkKeys({"name", "cycle_ms", "joints", "poses", "motions", "links"});
   RobotDescription d;
   d.name = robot.required<std::string>("name");
   if (robot.has("cycle_ms"))
@@ -125,6 +209,7 @@ RobotDescription RobotDescription::fromConfig(const ConfigNode& robot) {
       d.poses[poseName] = angles;
     }
   }
+  if (robot.has("motions")) parseMotions(robot["motions"], d);
   if (robot.has("links")) parseLinks(robot["links"], d);
   return d;
 }
@@ -179,6 +264,25 @@ const JointArray<float>& RobotDescription::pose(const std::string& poseName) con
     throw std::out_of_range("robot '" + name + "' has no pose '" + poseName + "' (poses: " + known + ")");
   }
   return it->second;
+}
+
+const motion::KeyframeSequence& RobotDescription::motion(const std::string& motionName) const {
+  auto it = motions.find(motionName);
+  if (it == motions.end()) {
+    std::string known;
+    for (const auto& [n, m] : motions)
+      known += (known.empty() ? "" : ", ") + n;
+    throw std::out_of_range("robot '" + name + "' has no motion '" + motionName + "' (motions: " + known +
+                            ")");
+  }
+  return it->second;
+}
+
+motion::KeyframeAngles RobotDescription::maxSpeeds() const {
+  motion::KeyframeAngles speed{};
+  for (std::size_t j = 0; j < kJointCount; ++j)
+    speed[j] = joints[j].maxSpeed;
+  return speed;
 }
 
 float RobotDescription::clamp(Joint j, float angle) const {

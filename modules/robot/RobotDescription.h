@@ -1,8 +1,8 @@
 #pragma once
 
-// The robot model as data (config/robots/*.yaml): joints with limits, speeds and torques, and named key
-// poses. Loaded once; bodies and motion modules take what they need from it. Later issues add masses,
-// inertias and link offsets here, so another body can be described without code changes.
+// The robot model as data (config/robots/*.yaml): joints with limits, speeds and torques, named key
+// poses, key frame motions and the link tree. Loaded once; bodies and motion modules take what they need
+// from it, so another body can be described without code changes.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -13,6 +13,7 @@
 
 #include "framework/Body.h"
 #include "framework/Config.h"
+#include "motion/special/KeyframeMotion.h"
 
 namespace splkit {
 
@@ -49,6 +50,8 @@ struct RobotDescription {
   Time cycleTime = fromMilliseconds(12);
   JointArray<JointDescription> joints{};
   std::map<std::string, JointArray<float>> poses;
+  // Key frame sequences (`motions`: get-ups, protective fall poses), played by motion::KeyframeMotion.
+  std::map<std::string, motion::KeyframeSequence> motions;
   std::vector<LinkDescription> links;  // torso first, parents before children; empty if not described
 
   double totalMass() const;
@@ -57,6 +60,9 @@ struct RobotDescription {
   // Reads the `robot` section; every joint of the body interface must be described. Errors carry file:line.
   static RobotDescription fromConfig(const ConfigNode& robot);
   const JointArray<float>& pose(const std::string& name) const;  // std::out_of_range with the known names
+  const motion::KeyframeSequence& motion(const std::string& name) const;  // likewise
+  // Every joint's no-load speed (rad/s), as KeyframeMotion takes them.
+  motion::KeyframeAngles maxSpeeds() const;
   float clamp(Joint j, float angle) const;
   // Every link's frame in the torso frame at joint angles q (geared links copy their source's angle).
   std::vector<Eigen::Isometry3d> linkPoses(const JointArray<float>& q) const;

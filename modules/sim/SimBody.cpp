@@ -77,6 +77,15 @@ void SimBody::measure(Time t) {
       dt > 0.0 ? Eigen::Vector3d((velocity - lastVelocity_) / dt) : Eigen::Vector3d::Zero();
   lastVelocity_ = velocity;
   lastTime_ = t;
+  // The mean angular velocity over the cycle, from the rotation it made (the IMU's filter integrates over
+  // its sampling interval; an instant's rate, taken once per 12 ms, aliases the jolts of foot impacts and
+  // integrates to a heading the robot never had).
+  Eigen::Vector3d gyro = Rt * robot_.torsoAngularVelocity();
+  if (dt > 0.0) {
+    const Eigen::AngleAxisd turn(lastRotation_.transpose() * torso.linear());
+    gyro = turn.axis() * (turn.angle() / dt);
+  }
+  lastRotation_ = torso.linear();
   const ContactSense contact = robot_.contacts();
 
   std::lock_guard lock(mutex_);
@@ -88,7 +97,6 @@ void SimBody::measure(Time t) {
     f.stiffness[j] = command_.stiffness[j];
     f.temperature[j] = 30.0f;
   }
-  const Eigen::Vector3d gyro = Rt * robot_.torsoAngularVelocity();
   const Eigen::Vector3d specificForce = Rt * (acceleration + Eigen::Vector3d(0, 0, world_.gravity()));
   for (int i = 0; i < 3; ++i) {
     f.gyroscope[i] = static_cast<float>(gyro[i] + gyroBias_[i] + random_.normal(0.0, noise_.gyroRadPerS));

@@ -5,9 +5,9 @@
 // with seeded noise and biases, and the actuator frame passed on to the robot.
 //
 // - Joints: measured angles with Gaussian encoder noise; stiffness as commanded.
-// - IMU: the gyro is the torso's angular velocity in the torso frame plus bias and noise; the
-//   accelerometer is the specific force (acceleration minus gravity, so +9.81 on z when upright at
-//   rest) over the last body cycle, plus bias and noise; the torso angle (roll, pitch) is the truth plus
+// - IMU: the gyro is the torso's mean angular velocity over the last body cycle in the torso frame, and
+//   the accelerometer the specific force (acceleration minus gravity, so +9.81 on z when upright at
+//   rest) over it, both plus bias and noise; the torso angle (roll, pitch) is the truth plus
 //   noise, the way the NAO's own filter reports it when it is not drifting.
 // - FSRs from contact forces (kg), foot bumpers from foot contacts, sonars as ray casts from the chest,
 //   the chest button and head touch pressed by scripted events.
@@ -96,6 +96,7 @@ class SimBody final : public Body {
   Eigen::Vector3f walk_ = Eigen::Vector3f::Zero();
   bool walkPending_ = false;
   Eigen::Vector3d lastVelocity_ = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d lastRotation_ = Eigen::Matrix3d::Identity();
   Time lastTime_ = -1;
   std::array<Time, kTouchCount> pressedUntil_{};
   std::uint64_t sequence_ = 0;

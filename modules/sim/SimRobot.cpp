@@ -50,6 +50,25 @@ btVector3 inertiaOf(const LinkDescription& l, const btCollisionShape* shape) {
   return inertia;
 }
 
+// The lowest point of a collider in the world: the support point of each convex child downwards (a
+// bounding box would overestimate tilted capsules and boxes, and the robot would drop into place).
+double lowestPoint(const btCollisionShape* shape, const btTransform& world) {
+  if (const auto* compound = dynamic_cast<const btCompoundShape*>(shape)) {
+    double lowest = 1e9;
+    for (int i = 0; i < compound->getNumChildShapes(); ++i)
+      lowest =
+          std::min(lowest, lowestPoint(compound->getChildShape(i), world * compound->getChildTransform(i)));
+    return lowest;
+  }
+  if (const auto* convex = dynamic_cast<const btConvexShape*>(shape)) {
+    const btVector3 down = world.getBasis().transpose() * btVector3(0, 0, -1);
+    return (world * convex->localGetSupportingVertex(down)).z();
+  }
+  btVector3 lo, hi;
+  shape->getAabb(world, lo, hi);
+  return lo.z();
+}
+
 }  // namespace
 
 struct SimRobot::Parts {
@@ -67,22 +86,30 @@ struct SimRobot::Parts {
   std::size_t preStep = 0;
 };
 
-void SimRobot::placeOnGround(const Eigen::Vector2d& position, double yaw) {
-  // Upright at (x, y, yaw) in its current joint angles, lowered until the lowest point is half a
-  // millimetre above z = 0 (so the first contact is gentle), at rest.
+void SimRobot::placeOnGround(const Eigen::Vector2d& position, double yaw, SimLying lying) {
+  // Upright (or lying: pitched a quarter turn forward or back) at (x, y, yaw) in its current joint angles,
+  // lowered until the lowest point is half a millimetre above z = 0 (so the first contact is gentle), at
+  // rest.
   btMultiBody& mb = *parts_->body;
   btTransform base;
   base.setIdentity();
-  base.setRotation(btQuaternion(btVector3(0, 0, 1), yaw));
+  const double pitch = lying == SimLying::Front ? M_PI / 2 : lying == SimLying::Back ? -M_PI / 2 : 0.0;
+  base.setRotation(btQuaternion(btVector3(0, 0, 1), yaw) * btQuaternion(btVector3(0, 1, 0), pitch));
   base.setOrigin(btVector3(position.x(), position.y(), 1.0));
   mb.setBaseWorldTransform(base);
   mb.forwardKinematics(parts_->scratchQ, parts_->scratchM);
   mb.updateCollisionObjectWorldTransforms(parts_->scratchQ, parts_->scratchM);
   double lowest = 1e9;
   for (const auto& c : parts_->colliders) {
-    btVector3 lo, hi;
-    c->getCollisionShape()->getAabb(c->getWorldTransform(), lo, hi);
-    lowest = std::min(lowest, static_cast<double>(lo.z()));
+    if (lying != SimLying::None) {
+      lowest = std::min(lowest, lowestPoint(c->getCollisionShape(), c->getWorldTransform()));
+    } else {
+      // Upright the lowest colliders are the feet's axis-aligned boxes, for which the bounding box is
+      // exact (and keeps standing starts as they always were).
+      btVector3 lo, hi;
+      c->getCollisionShape()->getAabb(c->getWorldTransform(), lo, hi);
+      lowest = std::min(lowest, static_cast<double>(lo.z()));
+    }
   }
   base.setOrigin(base.getOrigin() - btVector3(0, 0, lowest - 0.0005));
   mb.setBaseWorldTransform(base);
@@ -165,7 +192,7 @@ SimRobot::SimRobot(SimWorld& world, const RobotDescription& robot, const SimRobo
     P.colliders.push_back(std::move(collider));
     P.shapes.push_back(std::move(compounds[static_cast<std::size_t>(i)]));
   }
-  placeOnGround(placement.position, placement.yaw);
+  placeOnGround(placement.position, placement.yaw, placement.lying);
 
   w.addMultiBody(&mb);
   for (auto& c : P.colliders)

@@ -20,6 +20,10 @@ class btMultiBody;
 
 namespace splkit {
 
+// How a robot starts: standing, or lying on the ground the way it would after falling from standing at
+// (position, yaw): on its front (belly down, the head toward yaw) or on its back (the head away from yaw).
+enum class SimLying { None, Front, Back };
+
 struct SimRobotPlacement {
   Eigen::Vector2d position = Eigen::Vector2d::Zero();  // field frame
   double yaw = 0.0;
@@ -32,6 +36,8 @@ struct SimRobotPlacement {
   // articulated-body pass per row (the slower reference the tests and `splkit bench sim` compare
   // against).
   bool bulletRowResponse = false;
+  // Lying: the torso horizontal, lowered (in the pose) until its lowest point just touches the ground.
+  SimLying lying = SimLying::None;
 };
 
 class SimRobot final : public SimEmbodiment {
@@ -75,7 +81,7 @@ class SimRobot final : public SimEmbodiment {
   JointArray<float> virtualJoints_{};  // joints without a link
   Eigen::Vector3d pendingImpulse_ = Eigen::Vector3d::Zero();
 
-  void placeOnGround(const Eigen::Vector2d& position, double yaw);
+  void placeOnGround(const Eigen::Vector2d& position, double yaw, SimLying lying = SimLying::None);
 };
 
 }  // namespace splkit

@@ -169,7 +169,7 @@ TEST(SimRun, BadParameterInScenarioNamesFileLineAndKey) {
                               "name: badparam\n"
                               "duration: 1\n"
                               "modules:\n"
-                              "  PoseMotion:\n"
+                              "  MotionEngine:\n"
                               "    stiffness: 3.5\n");
   try {
     runSimulation(options(file.string()));

@@ -6,7 +6,7 @@ threads:
     period_ms: 12          # the NAO V6 body cycle (LoLA)
     realtime: true         # SCHED_FIFO in real-time runs where permitted
     priority: 50
-    modules: [BodySensors, PoseMotion, BodyActuators]
+    modules: [BodySensors, MotionEngine, BodyActuators]
   - name: planning
     rate_hz: 30
     modules: [MotionScript]
