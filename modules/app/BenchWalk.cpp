@@ -31,7 +31,6 @@ struct WalkRun {
   std::string mode;
   std::string fallState;
   bool fallenAtEnd = false;
-  double wallSeconds = 0.0;
 };
 
 // A scenario with one dynamic NAO and scripted motion requests, written where runSimulation can read it.
@@ -56,10 +55,8 @@ WalkRun run(const std::filesystem::path& configDir, const std::filesystem::path&
   sim.scenario = scenario.string();
   sim.physicsThreads = 1;
   sim.parallel = false;
-  const auto wallStart = std::chrono::steady_clock::now();
   const nlohmann::json summary = runSimulation(sim);
   WalkRun r;
-  r.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
   const auto& robot = summary.at("robots").at(0);
   r.falls = robot.at("falls").get<int>();
   r.fallenAtEnd = robot.at("fallen_at_end").get<bool>();

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "framework/Logging.h"
+#include "modules/motion/SensorInputs.h"
 #include "modules/robot/KinematicModel.h"
 
 namespace splkit {
@@ -23,12 +24,6 @@ motion::JointAngles toAngles(const JointArray<float>& a) {
   for (std::size_t i = 0; i < a.size(); ++i)
     q[i] = a[i];
   return q;
-}
-float footLoad(const std::array<float, kFsrPerFoot>& f) {
-  float sum = 0.0f;
-  for (float v : f)
-    sum += std::isfinite(v) ? v : 0.0f;
-  return sum;
 }
 bool isLegJoint(std::size_t j) {
   return j >= static_cast<std::size_t>(Joint::LHipYawPitch) &&
@@ -135,14 +130,7 @@ void MotionEngine::writeOdometry(const motion::Pose2D& enginePose) {
 }
 
 void MotionEngine::fallCycle(const SensorFrame& sensed, const JointArray<float>& from, double t) {
-  motion::FallInput in;
-  in.time = t;
-  in.torsoAngle = sensed.torsoAngle.cast<double>();
-  in.gyro = sensed.gyroscope.cast<double>();
-  in.accelerometer = sensed.accelerometer.cast<double>();
-  in.leftFootLoad = footLoad(sensed.fsrLeft);
-  in.rightFootLoad = footLoad(sensed.fsrRight);
-  const motion::FallStatus& fall = fall_.update(in);
+  const motion::FallStatus& fall = fall_.update(fallInput(sensed, t));
   if (!fallProtection_()) return;
 
   const bool busy = mode_ == Mode::Fall || mode_ == Mode::Lying || mode_ == Mode::GetUp;
@@ -180,9 +168,7 @@ void MotionEngine::fallCycle(const SensorFrame& sensed, const JointArray<float>&
       lyingSince_ = t;
     } else {
       mode_ = Mode::Pose;
-      pose_ = "stand";  // the get-up ends in the stand pose
-      move_.plan(toVector(from), toVector(robot_.pose("stand")), 0.3, maxSpeed_);
-      moveStart_ = now();
+      play("stand", 0.3, from);  // the get-up ends in the stand pose
     }
   }
 }

@@ -55,10 +55,8 @@ GetUpTrialResult runGetUpTrial(const FieldDescription& field, const RobotDescrip
     step();
 
   motion::KeyframeMotion motion;
-  const JointArray<float> measured = nao.jointPositions();
-  motion::KeyframeAngles current{};
-  std::copy(measured.begin(), measured.end(), current.begin());
-  motion.start(robot.motion(options.front ? "getup_front" : "getup_back"), current, robot.maxSpeeds(), t);
+  motion.start(robot.motion(options.front ? "getup_front" : "getup_back"), nao.jointPositions(),
+               robot.maxSpeeds(), t);
   GetUpTrialResult result;
   result.getUpTime = motion.duration();
   result.minHeightWhileHolding = 1e9;
@@ -68,8 +66,8 @@ GetUpTrialResult runGetUpTrial(const FieldDescription& field, const RobotDescrip
     // The command for the coming cycle, as a motion thread sends it ahead of the step.
     const motion::JointCommand c = motion.at(t + cycle);
     ActuatorFrame a;
-    std::copy(c.position.begin(), c.position.end(), a.position.begin());
-    std::copy(c.stiffness.begin(), c.stiffness.end(), a.stiffness.begin());
+    a.position = c.position;
+    a.stiffness = c.stiffness;
     nao.command(a);
     step();
     if (motion.done(t)) {

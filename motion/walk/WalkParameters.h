@@ -15,7 +15,7 @@ struct WalkParameters {
   double minStepFraction = 0.75;
   double maxStepFraction = 1.3;
   double stepHeight = 0.015;    // m, swing foot lift
-  double torsoHeight = 0.0;     // m, torso origin above the ground; 0: taken from the stand pose
+  double torsoHeight = 0.0;     // m, torso origin above the ankles; 0: taken from the stand pose
   double footSeparation = 0.1;  // m, nominal distance between the ankles (the hips are 0.1 m apart)
   double minFootSeparation = 0.095;
   double comOffsetX = 0.0;  // m, where the centre of mass rides ahead of the walk frame

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "modules/app/Scenario.h"
+#include "modules/motion/SensorInputs.h"
 #include "modules/sim/MotionTrials.h"
 #include "modules/sim/SimBody.h"
 #include "modules/sim/SimRobot.h"
@@ -44,17 +45,14 @@ struct Driver {
       step();
   }
   void play(const std::string& name) {
-    const JointArray<float> q = nao.jointPositions();
-    motion::KeyframeAngles current{};
-    std::copy(q.begin(), q.end(), current.begin());
-    motion.start(robot.motion(name), current, robot.maxSpeeds(), t);
+    motion.start(robot.motion(name), nao.jointPositions(), robot.maxSpeeds(), t);
   }
   // One cycle of the playing sequence (its last frame once it is done).
   void cycle() {
     const motion::JointCommand c = motion.at(t + kCycle);
     ActuatorFrame a;
-    std::copy(c.position.begin(), c.position.end(), a.position.begin());
-    std::copy(c.stiffness.begin(), c.stiffness.end(), a.stiffness.begin());
+    a.position = c.position;
+    a.stiffness = c.stiffness;
     nao.command(a);
     step();
   }
@@ -195,8 +193,8 @@ PushResult pushAndWatch(double heading, double pushDirection, double impulse, bo
   for (int i = 0; i < 300; ++i) {
     if (playing) {
       const motion::JointCommand c = d.motion.at(d.t + kCycle);
-      std::copy(c.position.begin(), c.position.end(), command.position.begin());
-      std::copy(c.stiffness.begin(), c.stiffness.end(), command.stiffness.begin());
+      command.position = c.position;
+      command.stiffness = c.stiffness;
     }
     body.actuate(command);
     body.apply();
@@ -206,15 +204,7 @@ PushResult pushAndWatch(double heading, double pushDirection, double impulse, bo
     d.step();
     body.measure(fromSeconds(d.t));
     const SensorFrame s = body.sensors();
-    motion::FallInput in;
-    in.time = d.t;
-    in.torsoAngle = s.torsoAngle.cast<double>();
-    in.gyro = s.gyroscope.cast<double>();
-    in.accelerometer = s.accelerometer.cast<double>();
-    for (std::size_t k = 0; k < kFsrPerFoot; ++k) {
-      in.leftFootLoad += s.fsrLeft[k];
-      in.rightFootLoad += s.fsrRight[k];
-    }
+    const motion::FallInput in = fallInput(s, d.t);
     const motion::FallStatus& status = detector.update(in);
     if (r.detectedAt < 0.0 && status.state == motion::FallState::Falling) {
       r.atDetection = status;
@@ -294,8 +284,8 @@ TEST(FallDetection, AFallenRobotIsSeenLyingGetsUpAndIsSeenUprightAgain) {
     for (int i = 0; i < 3500 && upSince < 0.0; ++i) {
       if (playing) {
         const motion::JointCommand c = d.motion.at(d.t + kCycle);
-        std::copy(c.position.begin(), c.position.end(), command.position.begin());
-        std::copy(c.stiffness.begin(), c.stiffness.end(), command.stiffness.begin());
+        command.position = c.position;
+        command.stiffness = c.stiffness;
       }
       body.actuate(command);
       body.apply();
@@ -303,15 +293,7 @@ TEST(FallDetection, AFallenRobotIsSeenLyingGetsUpAndIsSeenUprightAgain) {
       d.step();
       body.measure(fromSeconds(d.t));
       const SensorFrame s = body.sensors();
-      motion::FallInput in;
-      in.time = d.t;
-      in.torsoAngle = s.torsoAngle.cast<double>();
-      in.gyro = s.gyroscope.cast<double>();
-      in.accelerometer = s.accelerometer.cast<double>();
-      for (std::size_t k = 0; k < kFsrPerFoot; ++k) {
-        in.leftFootLoad += s.fsrLeft[k];
-        in.rightFootLoad += s.fsrRight[k];
-      }
+      const motion::FallInput in = fallInput(s, d.t);
       const motion::FallStatus st = detector.update(in);
       if (st.state == motion::FallState::Falling && !playing) {
         d.play(st.direction == motion::FallDirection::Back ? "fall_back" : "fall_front");
