@@ -35,6 +35,7 @@ set(SPLKIT_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_subdirectory(framework)
 add_subdirectory(motion)
+add_subdirectory(perception)
 add_subdirectory(teamcomm)
 add_subdirectory(behaviour)
 add_subdirectory(modules)

@@ -54,6 +54,7 @@ bench: build
 	./build/bin/splkit bench teamcomm --json build/bench_teamcomm.json
 	./build/bin/splkit bench allocation --json build/bench_allocation.json
 	./build/bin/splkit bench walk --json build/bench_walk.json
+	./build/bin/splkit bench vision --json build/bench_vision.json
 	./build/$(PRESET)/bin/splkit_microbench --benchmark_min_time=0.2
 
 format:

@@ -23,3 +23,22 @@ modules:
     min_allocation_interval: 0.1
     uncounted_interval: 1.0
     max_pending: 32
+  VisionModule:
+    top_size: [640, 480]     # the frames expected; others are logged as bad and skipped
+    bottom_size: [320, 240]
+    tilt_sigma: 0.01         # rad, camera tilt uncertainty in the percepts' covariances
+    pixel_sigma: 1.5
+    detect_lines: true       # lines, intersections, centre circle, penalty marks, goal posts
+    detect_robots: true
+    track_ball: true
+    ball_max_distance: 8.0
+    standing_height: 0.32    # m, torso height while no joint angles are known
+  TruthPerception:
+    top_size: [640, 480]     # the images the percepts' pixels refer to
+    bottom_size: [320, 240]
+    max_distance: 6.0        # m from the camera
+    sigma: 0.01              # m, position noise (each axis) at the robot ...
+    sigma_per_metre: 0.02    # ... plus this per metre of distance
+    dropout: 0.0             # probability that a percept is missing
+    min_line_length: 0.2     # m of a line in view to report it
+    seed: 1                  # the simulator sets one per robot from the run's seed

@@ -1,6 +1,8 @@
 # Which modules run in which thread, and how each thread is paced. The order inside a thread follows from
 # the modules' declared inputs and outputs; the list order only breaks ties.
-# Perception joins when the vision issue brings camera frames (it will be triggered by them).
+# Perception runs at the cameras' 30 Hz. Its module is the camera pipeline (VisionModule); a simulated run
+# in truth perception (the simulator's default) puts TruthPerception in its place, which writes the same
+# keys from the ground truth, so the rest of the program is the same in both modes.
 threads:
   - name: action
     period_ms: 12          # the NAO V6 body cycle (LoLA)
@@ -10,10 +12,13 @@ threads:
   - name: planning
     rate_hz: 30
     modules: [GameController, TruthSelfState, TeamComm, MotionScript]
+  - name: perception
+    rate_hz: 30
+    modules: [VisionModule]
 # Written by the simulator's side of the run (ground truth), for modules that read it. GameController
 # packets arrive as bytes over the run's network (UDP, or the simulated radio) and the GameController
 # module writes gamecontroller.data.
-external_keys: [sim.truth]
+external_keys: [sim.truth, sim.robots]
 watchdog:
   watch: [planning]
   missed_cycles: 10        # 1/3 s without a planning cycle: take the safe stance

@@ -4,6 +4,7 @@ file(GLOB SPLKIT_MODULE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/robot/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/body/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/motion/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/perception/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/behaviour/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/teamcomm/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/sim/*.cpp)
@@ -11,7 +12,7 @@ add_library(splkit_modules STATIC ${SPLKIT_MODULE_SOURCES})
 # Bullet in double precision (Debian ships both builds): the field spans metres, contacts millimetres.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
-target_link_libraries(splkit_modules PUBLIC splkit_framework splkit_motion splkit_teamcomm splkit_behaviour PkgConfig::BULLET)
+target_link_libraries(splkit_modules PUBLIC splkit_framework splkit_motion splkit_perception splkit_teamcomm splkit_behaviour PkgConfig::BULLET)
 
 find_package(benchmark REQUIRED)
 file(GLOB SPLKIT_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)

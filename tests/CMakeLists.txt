@@ -49,8 +49,10 @@ add_test(NAME cli.sim_realtime COMMAND splkit --config ${SPLKIT_ROOT}/config sim
 set_tests_properties(cli.sim_realtime PROPERTIES PASS_REGULAR_EXPRESSION "0.5 s simulated" ENVIRONMENT "${SPLKIT_TEST_ENV}")
 add_test(NAME cli.sim_bad_fidelity COMMAND splkit --config ${SPLKIT_ROOT}/config sim --fidelity fast)
 set_tests_properties(cli.sim_bad_fidelity PROPERTIES WILL_FAIL TRUE ENVIRONMENT "${SPLKIT_TEST_ENV}")
-add_test(NAME cli.sim_camera_refused COMMAND splkit --config ${SPLKIT_ROOT}/config sim --perception camera)
-set_tests_properties(cli.sim_camera_refused PROPERTIES WILL_FAIL TRUE ENVIRONMENT "${SPLKIT_TEST_ENV}")
+add_test(NAME cli.sim_camera COMMAND splkit --config ${SPLKIT_ROOT}/config sim --scenario vision --perception camera --duration 1 --quiet)
+set_tests_properties(cli.sim_camera PROPERTIES PASS_REGULAR_EXPRESSION "1.0 s simulated" ENVIRONMENT "${SPLKIT_TEST_ENV}")
+add_test(NAME cli.sim_bad_perception COMMAND splkit --config ${SPLKIT_ROOT}/config sim --perception eyes)
+set_tests_properties(cli.sim_bad_perception PROPERTIES WILL_FAIL TRUE ENVIRONMENT "${SPLKIT_TEST_ENV}")
 add_test(NAME cli.bench_sim_quick COMMAND splkit --config ${SPLKIT_ROOT}/config bench sim --quick)
 set_tests_properties(cli.bench_sim_quick PROPERTIES PASS_REGULAR_EXPRESSION "ball_roll_error_pct.*rtf_kinematic_14" ENVIRONMENT "${SPLKIT_TEST_ENV}")
 
@@ -118,3 +120,48 @@ set_tests_properties(cli.bench_walk_quick PROPERTIES
   ENVIRONMENT "${SPLKIT_TEST_ENV}" LABELS long)
 add_test(NAME cli.sim_reach_goal_pictures COMMAND sh -c "\"$<TARGET_FILE:splkit>\" --config \"${SPLKIT_ROOT}/config\" sim --scenario reach_goal --quiet --out \"${CMAKE_CURRENT_BINARY_DIR}/reach-goal\" && test -s \"${CMAKE_CURRENT_BINARY_DIR}/reach-goal/allocation_progress.png\"")
 set_tests_properties(cli.sim_reach_goal_pictures PROPERTIES ENVIRONMENT "${SPLKIT_TEST_ENV}")
+
+# Vision: `splkit render` draws a frame of a known scene, `splkit vision` finds the ball in it (1.5 m ahead,
+# 0.2 m left of the robot at -2,0) from the PNG and from raw YUYV; bad images and poses are errors that
+# say what is wrong.
+set(SPLKIT_VISION_DIR ${CMAKE_CURRENT_BINARY_DIR}/vision)
+file(MAKE_DIRECTORY ${SPLKIT_VISION_DIR})
+add_test(NAME cli.render_frame COMMAND splkit --config ${SPLKIT_ROOT}/config render ${SPLKIT_VISION_DIR}/frame.png --robot -2,0,0 --ball -0.5,0.2 --other 0.5,-0.6,3.1,red)
+add_test(NAME cli.render_frame_yuyv COMMAND splkit --config ${SPLKIT_ROOT}/config render ${SPLKIT_VISION_DIR}/frame.yuv --robot -2,0,0 --ball -0.5,0.2)
+set_tests_properties(cli.render_frame cli.render_frame_yuyv PROPERTIES FIXTURES_SETUP vision_frames PASS_REGULAR_EXPRESSION "wrote ")
+add_test(NAME cli.vision_png COMMAND splkit vision ${SPLKIT_VISION_DIR}/frame.png --json ${SPLKIT_VISION_DIR}/frame.json --annotate ${SPLKIT_VISION_DIR}/frame_annotated.png)
+add_test(NAME cli.vision_yuyv COMMAND splkit vision ${SPLKIT_VISION_DIR}/frame.yuv --size 640x480)
+set_tests_properties(cli.vision_png cli.vision_yuyv PROPERTIES FIXTURES_REQUIRED vision_frames
+  PASS_REGULAR_EXPRESSION ": 1 balls, .*ball at .*: 1\\.[45][0-9]* m ahead, 0\\.[12][0-9]* m left")
+add_test(NAME cli.vision_writes_files COMMAND sh -c "\"$<TARGET_FILE:splkit>\" vision \"${SPLKIT_VISION_DIR}/frame.png\" --json \"${SPLKIT_VISION_DIR}/w.json\" --annotate \"${SPLKIT_VISION_DIR}/w.png\" && grep -q radius_px \"${SPLKIT_VISION_DIR}/w.json\" && test -s \"${SPLKIT_VISION_DIR}/w.png\"")
+set_tests_properties(cli.vision_writes_files PROPERTIES FIXTURES_REQUIRED vision_frames)
+add_test(NAME cli.vision_yuyv_wrong_size COMMAND splkit vision ${SPLKIT_VISION_DIR}/frame.yuv --size 320x240)
+set_tests_properties(cli.vision_yuyv_wrong_size PROPERTIES FIXTURES_REQUIRED vision_frames
+  PASS_REGULAR_EXPRESSION "614400 bytes, but YUYV at 320x240 needs 153600")
+add_test(NAME cli.vision_grey COMMAND splkit vision ${SPLKIT_GC_DATA}/grey_640x480.png)
+set_tests_properties(cli.vision_grey PROPERTIES PASS_REGULAR_EXPRESSION "grey_640x480.png: a one-channel")
+add_test(NAME cli.vision_odd_size COMMAND splkit vision ${SPLKIT_GC_DATA}/odd_641x481.png)
+set_tests_properties(cli.vision_odd_size PROPERTIES PASS_REGULAR_EXPRESSION "width 641 is odd")
+add_test(NAME cli.vision_not_4_3 COMMAND splkit vision ${SPLKIT_GC_DATA}/wide_640x360.png)
+set_tests_properties(cli.vision_not_4_3 PROPERTIES PASS_REGULAR_EXPRESSION "640x360 is not 4:3")
+add_test(NAME cli.vision_not_an_image COMMAND splkit vision ${SPLKIT_GC_DATA}/not_an_image.png)
+set_tests_properties(cli.vision_not_an_image PROPERTIES PASS_REGULAR_EXPRESSION "not_an_image.png: not an image")
+add_test(NAME cli.vision_missing COMMAND splkit vision /nonexistent/frame.png)
+set_tests_properties(cli.vision_missing PROPERTIES PASS_REGULAR_EXPRESSION "/nonexistent/frame.png: no such file")
+add_test(NAME cli.vision_bad_pose COMMAND splkit vision ${SPLKIT_VISION_DIR}/frame.png --head-pitch 1.2)
+set_tests_properties(cli.vision_bad_pose PROPERTIES FIXTURES_REQUIRED vision_frames
+  PASS_REGULAR_EXPRESSION "--head-pitch 1.2[0-9]*: outside the NAO's range")
+add_test(NAME cli.vision_bad_height COMMAND splkit vision ${SPLKIT_VISION_DIR}/frame.png --torso-height 3)
+set_tests_properties(cli.vision_bad_height PROPERTIES FIXTURES_REQUIRED vision_frames PASS_REGULAR_EXPRESSION "--torso-height 3")
+set_tests_properties(cli.render_frame cli.render_frame_yuyv cli.vision_png cli.vision_yuyv cli.vision_writes_files
+  cli.vision_yuyv_wrong_size cli.vision_grey cli.vision_odd_size cli.vision_not_4_3 cli.vision_not_an_image
+  cli.vision_missing cli.vision_bad_pose cli.vision_bad_height PROPERTIES ENVIRONMENT "${SPLKIT_TEST_ENV}")
+# The error cases exit non-zero as well.
+foreach(t grey_640x480 odd_641x481 wide_640x360 not_an_image)
+  add_test(NAME cli.vision_fails_${t} COMMAND splkit vision ${SPLKIT_GC_DATA}/${t}.png)
+  set_tests_properties(cli.vision_fails_${t} PROPERTIES WILL_FAIL TRUE ENVIRONMENT "${SPLKIT_TEST_ENV}")
+endforeach()
+add_test(NAME cli.bench_vision_quick COMMAND splkit --config ${SPLKIT_ROOT}/config bench vision --quick --json ${CMAKE_CURRENT_BINARY_DIR}/bench_vision.json)
+set_tests_properties(cli.bench_vision_quick PROPERTIES
+  PASS_REGULAR_EXPRESSION "nominal .*noisiest .*darkest .*320x240: render"
+  ENVIRONMENT "${SPLKIT_TEST_ENV}" LABELS long)

@@ -5,12 +5,15 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 namespace splkit {
 
 struct BenchOptions {
-  double seconds = 10.0;  // per measured phase, where a phase is timed on the wall clock
-  bool quick = false;     // fewer iterations (smoke runs)
+  double seconds = 10.0;              // per measured phase, where a phase is timed on the wall clock
+  bool quick = false;                 // fewer iterations (smoke runs)
+  std::vector<std::string> settings;  // vision: only these imaging settings (empty: all)
 };
 
 nlohmann::json benchMemory(const BenchOptions& options);
@@ -26,5 +29,10 @@ nlohmann::json benchAllocation(const BenchOptions& options);
 // Kinematics and the walk in full dynamics: IK round trips, the highest speeds walked without a fall,
 // falls in ten minutes of random requests, odometry drift, get-ups, compute per cycle.
 nlohmann::json benchWalk(const BenchOptions& options, const std::filesystem::path& configDir);
+
+// Rendered frames with ground truth through the vision pipeline: ball recall, errors and false
+// positives, lines, intersections, goal posts, robots, under noise and lighting sweeps; render and vision
+// time per frame on one core.
+nlohmann::json benchVision(const BenchOptions& options, const std::filesystem::path& configDir);
 
 }  // namespace splkit

@@ -5,6 +5,8 @@
 #include "modules/behaviour/TeamAllocator.h"
 #include "modules/body/BodyModules.h"
 #include "modules/motion/MotionEngine.h"
+#include "modules/perception/TruthPerception.h"
+#include "modules/perception/VisionModule.h"
 #include "modules/sim/TruthSelfState.h"
 #include "modules/teamcomm/GameController.h"
 #include "modules/teamcomm/TeamComm.h"
@@ -23,6 +25,9 @@ void registerModules(ModuleFactory& factory) {
   factory.add<AuctionTraffic>("AuctionTraffic", "Scripted auction traffic over TeamComm (benchmarks)");
   factory.add<TeamAllocator>("TeamAllocator",
                              "Hybrid task allocation (AHP auctions, behaviour layer) over TeamComm");
+  factory.add<VisionModule>("VisionModule", "Camera frames to percepts (vision.top, vision.bottom)");
+  factory.add<TruthPerception>("TruthPerception",
+                               "Camera percepts from the simulator's truth, with noise and dropout");
   factory.add<TruthSelfState>("TruthSelfState", "Pose and ball from the simulator's truth (teamcomm.self)");
 }
 

@@ -58,6 +58,37 @@ Penalty parsePenalty(const ConfigNode& n) {
   return byName(n, names, "penalty");
 }
 
+vision::JerseyColour parseJersey(const ConfigNode& n) {
+  using J = vision::JerseyColour;
+  static const std::map<std::string, J> names = {
+      {"blue", J::Blue},   {"red", J::Red},     {"yellow", J::Yellow}, {"black", J::Black},
+      {"white", J::White}, {"green", J::Green}, {"orange", J::Orange}, {"purple", J::Purple},
+      {"brown", J::Brown}, {"gray", J::Gray}};
+  return byName(n, names, "jersey colour");
+}
+
+void parseCameras(const ConfigNode& c, SimCameraSettings& cameras) {
+  c.checkKeys({"top", "bottom", "exposure", "colour_temperature", "noise", "blur"});
+  for (std::size_t i = 0; i < 2; ++i) {
+    const char* key = i == 0 ? "top" : "bottom";
+    if (!c.has(key)) continue;
+    if (!c[key].isSequence() || c[key].elements().size() != 2) c[key].fail("expected [width, height]");
+    const int w = c[key].elements()[0].asInRange<int>(1, 4096),
+              h = c[key].elements()[1].asInRange<int>(1, 4096);
+    // The NAO's camera modes (4:3, so the lens's field of view maps onto the image unchanged).
+    const bool known =
+        (w == 160 && h == 120) || (w == 320 && h == 240) || (w == 640 && h == 480) || (w == 1280 && h == 960);
+    if (!known) c[key].fail("a camera image is 160x120, 320x240, 640x480 or 1280x960");
+    cameras.width[i] = w;
+    cameras.height[i] = h;
+  }
+  if (c.has("exposure")) cameras.imaging.exposure = c["exposure"].asInRange<double>(0.05, 10.0);
+  if (c.has("colour_temperature"))
+    cameras.imaging.colourTemperature = c["colour_temperature"].asInRange<double>(1500.0, 15000.0);
+  if (c.has("noise")) cameras.imaging.noiseSigma = c["noise"].asInRange<double>(0.0, 100.0);
+  if (c.has("blur")) cameras.imaging.blur = c["blur"].asInRange<double>(0.0, 1.0);
+}
+
 void parseGame(const ConfigNode& g, Scenario& s) {
   g.checkKeys({"state", "kick_off", "team_numbers", "referee", "initial_seconds", "standby_seconds",
                "ready_seconds", "set_seconds", "half_seconds", "penalty_seconds", "second_half",
@@ -165,7 +196,7 @@ Scenario parse(const Config& config, const fs::path& file) {
   if (!root.isMap()) root.fail("a scenario file is a map (name, duration, seed, ...)");
   root.checkKeys({"name", "description", "duration", "seed", "robot_model", "robot", "threads", "fidelity",
                   "physics_hz", "game", "ball", "sensors", "kinematic", "network", "teams", "events",
-                  "modules"});
+                  "modules", "cameras"});
   Scenario s;
   s.file = file;
   s.config = config;
@@ -244,13 +275,15 @@ Scenario parse(const Config& config, const fs::path& file) {
       link(g, s.gameControllerLink);
     }
   }
+  if (root.has("cameras")) parseCameras(root["cameras"], s.cameras);
   if (root.has("teams")) {
     const ConfigNode teams = root["teams"];
     if (!teams.isSequence() || teams.elements().empty() || teams.elements().size() > 2)
       teams.fail("expected a list of one or two teams, each {number, robots}");
     int t = 0;
     for (const auto& team : teams.elements()) {
-      team.checkKeys({"number", "robots"});
+      team.checkKeys({"number", "robots", "jersey"});
+      if (team.has("jersey")) s.jerseys[static_cast<std::size_t>(t)] = parseJersey(team["jersey"]);
       if (team.has("number")) {
         s.teamNumbers[static_cast<std::size_t>(t)] =
             static_cast<std::uint8_t>(team["number"].asInRange<int>(1, 255));

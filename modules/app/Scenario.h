@@ -32,6 +32,9 @@
 //     - {at: 10, robot: 1, touch: chest, seconds: 0.5}   # chest | head_front | head_middle | head_rear
 //     - {at: 12, robot: 1, penalize: pushing}     # any penalty of FACTS.md 5, by the referee
 //     - {at: 15, ball: [x, y, vx, vy]}
+//   cameras: {top: [640, 480], bottom: [320, 240],   # 160x120, 320x240, 640x480 or 1280x960
+//             exposure: 1.0, colour_temperature: 5000, noise: 2.0, blur: 0.0}   # camera perception only
+//   (a team may add jersey: blue | red | yellow | black | white | green | orange | purple | brown | gray)
 //   modules: {MotionScript: {steps: [...]}}     # module parameters, the same for every robot
 
 #include <Eigen/Core>
@@ -91,6 +94,8 @@ struct Scenario {
   KinematicOptions kinematic;
   LinkOptions network;  // team messages (and the GameController's, unless gameControllerLink says)
   LinkOptions gameControllerLink;
+  SimCameraSettings cameras;  // image sizes and imaging effects when perception runs on cameras
+  std::array<vision::JerseyColour, 2> jerseys{vision::JerseyColour::Blue, vision::JerseyColour::Red};
   std::vector<ScenarioRobot> robots;
   std::vector<ScenarioEvent> events;  // in time order
   Config config;                      // the whole file, for its modules section

@@ -1,6 +1,7 @@
 #include "modules/app/SimRun.h"
 
 #include <chrono>
+#include <deque>
 #include <memory>
 #include <thread>
 
@@ -12,9 +13,12 @@
 #include "modules/app/ModuleRegistry.h"
 #include "modules/app/Scenario.h"
 #include "modules/behaviour/AuctionTraffic.h"
+#include "modules/perception/PerceptionKeys.h"
+#include "modules/perception/TruthPercepts.h"
 #include "modules/sim/KinematicRobot.h"
 #include "modules/sim/Referee.h"
 #include "modules/sim/SimBody.h"
+#include "modules/sim/SimCameras.h"
 #include "modules/sim/SimRobot.h"
 #include "modules/teamcomm/TeamCommTypes.h"
 #include "motion/MotionRequest.h"
@@ -42,6 +46,13 @@ struct RobotRun {
   std::unique_ptr<Controller> controller;
   Key<GameControlData> gameKey;
   Key<SimTruth> truthKey;
+  std::optional<Key<SimRobotsTruth>> robotsKey;  // when a module reads the other robots' truth
+  // Vision against the truth: the recent truths (percepts carry their capture time), and per camera the
+  // last percepts counted, the frames with a ball, and the summed error of the best ball.
+  std::deque<SimTruth> recentTruth;
+  std::array<std::uint64_t, 2> perceptsSeen{}, lastPerceptSequence{}, ballFrames{};
+  std::array<double, 2> ballError{};
+  std::optional<Key<vision::CameraPercepts>> perceptKeys[2];
   bool silent = false;
   bool penalized = false;
   bool wasFallen = false;
@@ -60,7 +71,38 @@ struct RobotRun {
 
 const char* kGameKey = "gamecontroller.data";
 const char* kTruthKey = "sim.truth";
+const char* kRobotsKey = "sim.robots";
+const char* kVisionModule = "VisionModule";
+const char* kTruthModule = "TruthPerception";
 
+// The perception mode picks the module of the perception thread: the threads file names one of the two,
+// and the run puts the mode's in its place. Returns the thread that holds it (it paces the cameras).
+std::optional<ThreadSpec> selectPerception(ControllerSpec& spec, const std::string& mode) {
+  const std::string want = mode == "camera" ? kVisionModule : kTruthModule;
+  std::optional<ThreadSpec> holder;
+  for (ThreadSpec& t : spec.threads) {
+    for (std::string& m : t.modules) {
+      if (m == kVisionModule || m == kTruthModule) {
+        m = want;
+        holder = t;
+      }
+    }
+  }
+  return holder;
+}
+
+// The run's summary of what vision saw, per camera.
+nlohmann::json visionSummary(const RobotRun& r) {
+  nlohmann::json v;
+  for (std::size_t c = 0; c < 2; ++c) {
+    nlohmann::json cam = {{"frames_rendered", r.body->framesCaptured(static_cast<CameraId>(c))},
+                          {"percepts", r.perceptsSeen[c]},
+                          {"ball_frames", r.ballFrames[c]}};
+    if (r.ballFrames[c] > 0) cam["ball_error_mean_m"] = r.ballError[c] / static_cast<double>(r.ballFrames[c]);
+    v[c == 0 ? "top" : "bottom"] = cam;
+  }
+  return v;
+}
 void hashDouble(Hasher& h, double v) {
   h.bytes(&v, sizeof v);
 }
@@ -82,17 +124,33 @@ nlohmann::json runSimulation(const SimOptions& options) {
   const std::string fidelity = options.fidelity.value_or(scenario.fidelity);
   if (fidelity != "dynamic" && fidelity != "kinematic")
     throw std::invalid_argument("fidelity is dynamic or kinematic, not '" + fidelity + "'");
+  const std::string perception = options.perception.empty() ? "truth" : options.perception;
+  if (perception != "truth" && perception != "camera")
+    throw std::invalid_argument("perception is camera or truth, not '" + perception + "'");
 
-  // Layers: module defaults, then the robot, then the scenario.
+  // Layers: the field (for modules that know the markings), module defaults, then the robot, then the
+  // scenario.
+  const Config fieldConfig = Config::loadFile((options.configDir / "fields" / "spl2025.yaml").string());
   const Config config =
-      Config::loadFile((options.configDir / "modules.yaml").string())
+      fieldConfig.overlay(Config::loadFile((options.configDir / "modules.yaml").string()))
           .overlay(Config::loadFile((options.configDir / "robots" / (scenario.robot + ".yaml")).string()))
           .overlay(scenario.config)
           .overlay(options.overrides.empty() ? Config() : Config::fromString(options.overrides, "overrides"));
   const RobotDescription robotModel = RobotDescription::fromConfig(config.root()["robot"]);
-  const FieldDescription field = FieldDescription::fromConfig(
-      Config::loadFile((options.configDir / "fields" / "spl2025.yaml").string()).root()["field"]);
+  const FieldDescription field = FieldDescription::fromConfig(fieldConfig.root()["field"]);
   const Config threads = Config::loadFile((options.configDir / scenario.threads).string());
+  ControllerSpec threadSpec = parseControllerSpec(threads.root());
+  const std::optional<ThreadSpec> perceptionThread = selectPerception(threadSpec, perception);
+  if (perception == "camera" && !perceptionThread)
+    throw std::invalid_argument("camera perception needs a thread with " + std::string(kVisionModule) +
+                                " in " + (options.configDir / scenario.threads).string());
+  const SimCameraSettings& cameraSettings = scenario.cameras;
+  // The modules expect the images the scenario's cameras take.
+  auto sizeText = [&](std::size_t c) {
+    return "[" + std::to_string(cameraSettings.width[c]) + ", " + std::to_string(cameraSettings.height[c]) +
+           "]";
+  };
+  const std::string cameraSizes = "top_size: " + sizeText(0) + ", bottom_size: " + sizeText(1);
 
   SimWorldOptions worldOptions;
   worldOptions.stepHz = scenario.physicsHz;
@@ -152,11 +210,13 @@ nlohmann::json runSimulation(const SimOptions& options) {
     const int teamNumber = scenario.teamNumbers[static_cast<std::size_t>(r->spec.team)];
     // The first sequence number a robot would draw from its clock, drawn from the seed instead.
     const std::uint64_t firstSequence = (robotSeed * 0x9E3779B97F4A7C15ULL) >> 48;
-    r->config = config.overlay(Config::fromString(
-        "identity: {team_number: " + std::to_string(teamNumber) +
-            ", player_number: " + std::to_string(r->spec.player) +
-            "}\nmodules: {TeamComm: {first_sequence: " + std::to_string(firstSequence) + "}}\n",
-        "identity of robot " + std::to_string(i + 1)));
+    r->config = config.overlay(
+        Config::fromString("identity: {team_number: " + std::to_string(teamNumber) +
+                               ", player_number: " + std::to_string(r->spec.player) +
+                               "}\nmodules: {TeamComm: {first_sequence: " + std::to_string(firstSequence) +
+                               "}, VisionModule: {" + cameraSizes + "}, TruthPerception: {" + cameraSizes +
+                               ", seed: " + std::to_string(robotSeed) + "}}\n",
+                           "identity of robot " + std::to_string(i + 1)));
     r->address = (10u << 24) | (static_cast<std::uint32_t>(teamNumber) << 8) |
                  static_cast<std::uint32_t>(r->spec.player);
     r->network = network.host(r->address);
@@ -164,7 +224,12 @@ nlohmann::json runSimulation(const SimOptions& options) {
     r->controller = std::make_unique<Controller>(
         r->memory, r->broker, factory,
         ModuleEnvironment{nullptr, nullptr, r->body.get(), &r->config, &r->services});
-    r->controller->configure(threads.root(), r->config.root()["modules"]);
+    r->controller->configure(threadSpec, r->config.root()["modules"]);
+    if (r->memory.hasKey(kRobotsKey)) r->robotsKey = r->memory.existingKey<SimRobotsTruth>(kRobotsKey);
+    for (std::size_t c = 0; c < 2; ++c) {
+      const char* key = c == 0 ? kVisionTopKey : kVisionBottomKey;
+      if (r->memory.hasKey(key)) r->perceptKeys[c] = r->memory.existingKey<vision::CameraPercepts>(key);
+    }
     r->lastPosition = r->spec.at.head<2>();
     robots.push_back(std::move(r));
   }
@@ -257,10 +322,58 @@ nlohmann::json runSimulation(const SimOptions& options) {
       }
     }
   };
+  std::optional<SimCameras> cameras;
+  std::vector<SimCameraRobot> cameraRobots;
+  if (perception == "camera") {
+    cameras.emplace(field, cameraSettings, *perceptionThread, seed,
+                    options.parallel ? defaultPhysicsThreads() : 1);
+    for (auto& r : robots)
+      cameraRobots.push_back({r->body.get(), scenario.jerseys[static_cast<std::size_t>(r->spec.team)]});
+  }
   auto measureAll = [&](Time t) {
     for (auto& r : robots) {
       r->body->measure(t);
-      r->memory.insertData(r->truthKey, r->body->truth());
+      SimTruth truth = r->body->truth();
+      r->recentTruth.push_back(truth);
+      if (r->recentTruth.size() > 8) r->recentTruth.pop_front();
+      r->memory.insertData(r->truthKey, std::move(truth));
+    }
+    for (std::size_t i = 0; i < robots.size(); ++i) {
+      RobotRun& r = *robots[i];
+      if (!r.robotsKey) continue;
+      SimRobotsTruth others;
+      for (std::size_t j = 0; j < robots.size(); ++j) {
+        if (j == i) continue;
+        const RobotRun& o = *robots[j];
+        others.robots.push_back({o.embodiment->torsoPose().matrix(), o.spec.team, o.spec.player,
+                                 scenario.jerseys[static_cast<std::size_t>(o.spec.team)],
+                                 o.embodiment->fallen()});
+      }
+      r.memory.insertData(*r.robotsKey, std::move(others));
+    }
+  };
+  // What perception reported since the last look, against the truth at the percepts' capture time.
+  auto scoreVision = [&]() {
+    for (auto& rp : robots) {
+      RobotRun& r = *rp;
+      for (std::size_t c = 0; c < 2; ++c) {
+        if (!r.perceptKeys[c]) continue;
+        const auto sample = r.memory.getData(*r.perceptKeys[c]);
+        if (!sample || sample->sequence == r.lastPerceptSequence[c]) continue;
+        r.lastPerceptSequence[c] = sample->sequence;
+        ++r.perceptsSeen[c];
+        if (sample->balls.empty()) continue;
+        const SimTruth* truth = &r.recentTruth.back();
+        for (const SimTruth& old : r.recentTruth)
+          if (old.time == sample->time) truth = &old;
+        Eigen::Isometry3d torso = Eigen::Isometry3d::Identity();
+        torso.translation() = truth->torso;
+        torso.linear() =
+            Eigen::AngleAxisd(truth->groundPose.z(), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+        const Eigen::Vector3d ball = robotToField(torso).inverse() * truth->ball;
+        ++r.ballFrames[c];
+        r.ballError[c] += (sample->balls.front().position - ball.head<2>()).norm();
+      }
     }
   };
 
@@ -270,8 +383,10 @@ nlohmann::json runSimulation(const SimOptions& options) {
   deliverGame(0);
   network.exchange(0);
   listenGame(0);
+  if (cameras) cameras->update(0, cycle, cameraRobots, world.ball());
   for (auto& r : robots)
     r->controller->stepTo(0);
+  scoreVision();
 
   AllocationReport allocation;
   Time nextAllocationSample = 0;
@@ -394,6 +509,9 @@ nlohmann::json runSimulation(const SimOptions& options) {
     measureAll(t);
     for (auto& r : robots)
       r->controller->stepTo(t);
+    scoreVision();
+    // Frames for the perception ticks before the next body instant (no controller thread runs now).
+    if (cameras) cameras->update(t, cycle, cameraRobots, world.ball());
     if (t >= nextAllocationSample) {
       // The allocator's state, four times a second, for the scenario's plots.
       nextAllocationSample += kNanosPerSecond / 4;
@@ -471,6 +589,7 @@ nlohmann::json runSimulation(const SimOptions& options) {
                          {"silent_at_end", r.silent},
                          {"final_pose", {truth.groundPose.x(), truth.groundPose.y(), truth.groundPose.z()}},
                          {"threads", threadStats}};
+    if (r.perceptKeys[0] || r.perceptKeys[1]) rs["vision"] = visionSummary(r);
     // What reached the robot's memory from the referee (its last GameController packet).
     if (auto gc = r.memory.getData(r.gameKey)) {
       rs["game_packet"] = {
@@ -538,6 +657,7 @@ nlohmann::json runSimulation(const SimOptions& options) {
       {"scenario_file", scenario.file.string()},
       {"seed", seed},
       {"fidelity", fidelity},
+      {"perception", perception},
       {"physics_hz", scenario.physicsHz},
       {"physics_threads", options.physicsThreads},
       {"sim_seconds", simSeconds},

@@ -17,9 +17,12 @@ struct SimOptions {
   std::optional<double> duration;
   std::optional<std::uint64_t> seed;
   std::optional<std::string> fidelity;  // overrides the scenario's
-  bool parallel = true;                 // lockstep threads on their own OS threads (same results either way)
-  int physicsThreads = 1;               // SimWorldOptions::threads (same results for any number)
-  bool realtime = false;  // pace the lockstep run on the wall clock (for watching; results do not change)
+  // "truth": percepts from the ground truth (TruthPerception), no camera rendered; "camera": every
+  // robot's cameras rendered at the perception thread's rate and processed by VisionModule.
+  std::string perception = "truth";
+  bool parallel = true;    // lockstep threads on their own OS threads (same results either way)
+  int physicsThreads = 1;  // SimWorldOptions::threads (same results for any number)
+  bool realtime = false;   // pace the lockstep run on the wall clock (for watching; results do not change)
   // YAML laid over the run's configuration after the scenario (e.g. "modules: {X: {y: 1}}"), for
   // benchmarks that run one scenario with other parameters.
   std::string overrides;

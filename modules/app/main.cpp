@@ -17,6 +17,7 @@
 #include "modules/app/Paths.h"
 #include "modules/app/Scenario.h"
 #include "modules/app/SimRun.h"
+#include "modules/app/VisionTool.h"
 
 #ifndef SPLKIT_VERSION
 #define SPLKIT_VERSION "0.0.0"
@@ -36,8 +37,9 @@ void writeJson(const std::string& file, const nlohmann::json& j) {
 
 int runSim(const std::string& configDir, const std::string& scenario, std::optional<double> duration,
            std::optional<std::uint64_t> seed, std::optional<std::string> fidelity, const std::string& outDir,
-           bool sequential, bool realtime, bool quiet, int physicsThreads) {
+           bool sequential, bool realtime, bool quiet, int physicsThreads, const std::string& perception) {
   SimOptions options;
+  options.perception = perception;
   options.physicsThreads = physicsThreads;
   options.configDir = findConfigDir(configDir);
   options.scenario = scenario;
@@ -111,7 +113,8 @@ int main(int argc, char** argv) {
   sim->add_option("--out", outDir, "Folder for summary.json");
   sim->add_option("--fidelity", fidelity, "dynamic|kinematic (default: the scenario's)")
       ->check(CLI::IsMember({"dynamic", "kinematic"}));
-  sim->add_option("--perception", perception, "camera|truth (camera images come with the vision issue)")
+  sim->add_option("--perception", perception,
+                  "camera (render the cameras, run vision) | truth (percepts from the ground truth)")
       ->check(CLI::IsMember({"camera", "truth"}));
   sim->add_flag("--realtime", realtime,
                 "Pace the lockstep run on the wall clock (to watch it; the results do not change)");
@@ -124,18 +127,70 @@ int main(int argc, char** argv) {
 
   auto* scenarios = app.add_subcommand("scenarios", "List the built-in scenarios");
 
-  auto* bench =
-      app.add_subcommand("bench", "Run a benchmark (memory, controller, sim, teamcomm, allocation, walk)");
+  auto* bench = app.add_subcommand(
+      "bench", "Run a benchmark (memory, controller, sim, teamcomm, allocation, walk, vision)");
   std::string benchName;
   std::string jsonFile;
   BenchOptions benchOptions;
-  bench->add_option("name", benchName, "memory | controller | sim | teamcomm | allocation | walk")
+  bench->add_option("name", benchName, "memory | controller | sim | teamcomm | allocation | walk | vision")
       ->required()
-      ->check(CLI::IsMember({"memory", "controller", "sim", "teamcomm", "allocation", "walk"}));
+      ->check(CLI::IsMember({"memory", "controller", "sim", "teamcomm", "allocation", "walk", "vision"}));
   bench->add_option("--json", jsonFile, "Write the figures as JSON to this file");
   bench->add_option("--seconds", benchOptions.seconds, "Seconds per timed phase (controller)")
       ->check(CLI::Range(0.5, 3600.0));
   bench->add_flag("--quick", benchOptions.quick, "Short run (smoke test)");
+  bench
+      ->add_option("--settings", benchOptions.settings,
+                   "vision: only these imaging settings (nominal, noisiest, darkest, bright, warm_3000K, "
+                   "cool_8000K, blurred)")
+      ->delimiter(',');
+
+  auto* visionTool = app.add_subcommand(
+      "vision",
+      "Run the vision pipeline on one image (PNG/JPG, or raw YUYV with --size) and write its percepts");
+  VisionToolOptions visionOptions;
+  visionTool->add_option("image", visionOptions.image, "Image file")->required();
+  visionTool->add_option("--camera", visionOptions.camera, "top|bottom")->capture_default_str();
+  visionTool->add_option("--json", visionOptions.json, "Write the percepts as JSON to this file");
+  visionTool->add_option("--annotate", visionOptions.annotate,
+                         "Write the image with the percepts drawn (PNG)");
+  visionTool->add_option("--size", visionOptions.size, "WxH of a raw YUYV image (e.g. 640x480)");
+  visionTool->add_option("--head-yaw", visionOptions.headYaw, "rad")->capture_default_str();
+  visionTool->add_option("--head-pitch", visionOptions.headPitch, "rad, positive looks down")
+      ->capture_default_str();
+  visionTool->add_option("--torso-height", visionOptions.torsoHeight, "m above the ground")
+      ->capture_default_str();
+  visionTool->add_option("--torso-roll", visionOptions.torsoRoll, "rad")->capture_default_str();
+  visionTool->add_option("--torso-pitch", visionOptions.torsoPitch, "rad")->capture_default_str();
+  visionTool
+      ->add_option("--fov", visionOptions.fov,
+                   "Horizontal,vertical field of view in degrees (default 60.9,47.6)")
+      ->delimiter(',')
+      ->expected(2);
+
+  auto* renderTool = app.add_subcommand(
+      "render", "Render one simulated camera image of a scene (PNG/JPG, or raw YUYV with a .yuv name)");
+  RenderToolOptions renderOptions;
+  renderTool->add_option("out", renderOptions.out, "Output file")->required();
+  renderTool->add_option("--camera", renderOptions.camera, "top|bottom")->capture_default_str();
+  renderTool->add_option("--size", renderOptions.size, "WxH")->capture_default_str();
+  renderTool->add_option("--robot", renderOptions.robot, "x,y,heading of the robot whose camera it is")
+      ->delimiter(',')
+      ->expected(3);
+  renderTool->add_option("--ball", renderOptions.ball, "x,y of the ball on the field")
+      ->delimiter(',')
+      ->expected(2);
+  bool noBall = false;
+  renderTool->add_flag("--no-ball", noBall, "No ball in the scene");
+  renderTool->add_option("--other", renderOptions.others,
+                         "Another robot: x,y,heading,jersey colour (repeatable)");
+  renderTool->add_option("--head-yaw", renderOptions.headYaw, "rad")->capture_default_str();
+  renderTool->add_option("--head-pitch", renderOptions.headPitch, "rad")->capture_default_str();
+  renderTool->add_option("--exposure", renderOptions.exposure, "Gain on the light")->capture_default_str();
+  renderTool->add_option("--colour-temperature", renderOptions.colourTemperature, "K")->capture_default_str();
+  renderTool->add_option("--noise", renderOptions.noise, "Sensor noise sigma on Y")->capture_default_str();
+  renderTool->add_option("--blur", renderOptions.blur, "0..1")->capture_default_str();
+  renderTool->add_option("--seed", renderOptions.seed, "Noise seed")->capture_default_str();
 
   auto* gc = app.add_subcommand("gc", "GameController packets");
   gc->require_subcommand(1);
@@ -177,13 +232,8 @@ int main(int argc, char** argv) {
 
   try {
     if (*sim) {
-      if (perception == "camera") {
-        std::cerr << "splkit sim: --perception camera needs rendered camera images, which arrive with the "
-                     "vision issue; use --perception truth\n";
-        return 2;
-      }
       return runSim(configDir, scenario, duration, seed, fidelity, outDir, sequential, realtime, quiet,
-                    physicsThreads);
+                    physicsThreads, perception);
     }
     if (*scenarios) {
       for (const auto& s : listScenarios(findConfigDir(configDir))) {
@@ -196,6 +246,11 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*ahpTool) return runAhp(ahpFile, ahpJson, std::cout, std::cerr);
+    if (*visionTool) return runVision(visionOptions, std::cout, std::cerr);
+    if (*renderTool) {
+      if (noBall) renderOptions.ball.clear();
+      return runRender(renderOptions, findConfigDir(configDir).string(), std::cout, std::cerr);
+    }
     if (*gcDecode) {
       return runGcDecode(gcFile, gcLeague, gcVersion, std::cout, std::cerr, gcReturn, gcReturnVersion);
     }
@@ -206,7 +261,8 @@ int main(int argc, char** argv) {
                                   ? benchTeamComm(benchOptions, findConfigDir(configDir))
                               : benchName == "allocation" ? benchAllocation(benchOptions)
                               : benchName == "walk"       ? benchWalk(benchOptions, findConfigDir(configDir))
-                                                          : benchSim(benchOptions, findConfigDir(configDir));
+                              : benchName == "vision" ? benchVision(benchOptions, findConfigDir(configDir))
+                                                      : benchSim(benchOptions, findConfigDir(configDir));
       result["benchmark"] = benchName;
       if (!jsonFile.empty()) {
         writeJson(jsonFile, result);

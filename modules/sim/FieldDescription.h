@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "framework/Config.h"
+#include "perception/vision/Percepts.h"
 
 namespace splkit {
 
@@ -30,6 +31,15 @@ struct FieldLine {
   Eigen::Vector2d to = Eigen::Vector2d::Zero();
 };
 
+// Where two field lines meet (or the centre circle crosses the halfway line), as vision classifies it.
+struct FieldIntersection {
+  Eigen::Vector2d point = Eigen::Vector2d::Zero();
+  vision::IntersectionType type = vision::IntersectionType::L;
+  // Field-frame direction (rad): the L's bisector or the T's stem, pointing away from the corner along
+  // the lines; for an X the direction of one of its lines.
+  double direction = 0;
+};
+
 struct FieldDescription {
   std::string name;
   double length = 9.0;
@@ -49,6 +59,13 @@ struct FieldDescription {
   // lines, halfway line, goal and penalty areas, the penalty marks and centre mark as short crosses'
   // bars, all by the centre of the painted line; and the centre circle.
   std::vector<FieldLine> lines() const;
+  // Every L, T and X of the markings: the lines' meeting points (the marks' short bars excluded) and the
+  // two points where the centre circle crosses the halfway line.
+  std::vector<FieldIntersection> intersections() const;
+  std::vector<Eigen::Vector2d> penaltyMarks() const;
+  // Post centres on the ground (the same places as SimWorld's colliders): field-side faces on the goal
+  // line's inner edge, inner faces innerWidth apart. Order: -x goal right and left, +x goal.
+  std::vector<Eigen::Vector2d> goalPosts() const;
   Eigen::Vector2d centreCircleCentre() const { return Eigen::Vector2d::Zero(); }
   double centreCircleRadius() const { return (centreCircleDiameter - lineWidth) / 2; }
   double carpetLength() const { return length + 2 * border; }

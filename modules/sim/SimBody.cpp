@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "perception/vision/CameraMounts.h"
+
 namespace splkit {
 
 namespace {
@@ -134,6 +136,54 @@ void SimBody::measure(Time t) {
 Eigen::Isometry3d SimBody::cameraToTorso(CameraId id) const {
   const Eigen::Isometry3d head = robot_.torsoPose().inverse() * robot_.linkPose("HeadPitch");
   return head * mountPose(cameras_[static_cast<std::size_t>(id)]);
+}
+
+Eigen::Isometry3d SimBody::cameraToField(CameraId id) const {
+  return robot_.linkPose("HeadPitch") * mountPose(cameras_[static_cast<std::size_t>(id)]);
+}
+
+std::optional<CameraFrame> SimBody::camera(CameraId id) {
+  std::lock_guard lock(frameMutex_);
+  return frames_[static_cast<std::size_t>(id)];
+}
+
+std::uint64_t SimBody::framesCaptured(CameraId id) const {
+  std::lock_guard lock(frameMutex_);
+  return framesCaptured_[static_cast<std::size_t>(id)];
+}
+
+SimBody::CameraPoses SimBody::cameraPoses() const {
+  CameraPoses p;
+  for (std::size_t c = 0; c < 2; ++c) {
+    p.toField[c] = cameraToField(static_cast<CameraId>(c));
+    p.toTorso[c] = cameraToTorso(static_cast<CameraId>(c));
+  }
+  return p;
+}
+
+void SimBody::capture(const CameraRenderer& renderer, const RenderScene& scene,
+                      const SimCameraSettings& settings, const CameraPoses& poses, std::uint64_t seed,
+                      Time t) {
+  for (std::size_t c = 0; c < 2; ++c) {
+    const auto id = static_cast<CameraId>(c);
+    const vision::CameraIntrinsics k = vision::cameraIntrinsics(settings.width[c], settings.height[c]);
+    const vision::CameraModel model(k, poses.toField[c]);
+    ImagingSettings imaging = settings.imaging;
+    // The two cameras' sensors are independent: their noise must not repeat each other's.
+    imaging.seed = seed * 2 + c;
+    auto pixels = std::make_shared<std::vector<std::uint8_t>>();
+    renderer.render(scene, model, imaging, *pixels);
+    CameraFrame f;
+    f.camera = id;
+    f.time = t;
+    f.width = k.width;
+    f.height = k.height;
+    f.cameraToTorso = poses.toTorso[c];
+    f.pixels = std::move(pixels);
+    std::lock_guard lock(frameMutex_);
+    f.sequence = ++framesCaptured_[c];
+    frames_[c] = std::move(f);
+  }
 }
 
 SimTruth SimBody::truth() const {

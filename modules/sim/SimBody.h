@@ -14,11 +14,15 @@
 // - Temperatures, currents and the battery are constants: there is no thermal or electrical model.
 // - Camera poses: the top and bottom camera (FACTS.md 1) on the HeadPitch link, in the torso and field
 //   frames, with the ground truth.
+// - Camera frames: rendered on request of the simulation loop (SimCameras decides when), from the
+//   head pose of that instant; camera() hands out the newest frame of each camera. A run in truth
+//   perception renders none, and camera() then says there is no frame.
 
 #include <mutex>
 
 #include "framework/Body.h"
 #include "framework/Random.h"
+#include "modules/sim/CameraRenderer.h"
 #include "modules/sim/SimEmbodiment.h"
 #include "modules/sim/SimWorld.h"
 
@@ -59,6 +63,39 @@ struct SimTruth {
   }
 };
 
+// The other robots on the field as the simulator knows them, for modules that perceive from the truth
+// (each robot's memory gets everyone but itself as the external key sim.robots).
+struct SimRobotTruth {
+  Eigen::Matrix4d torsoToField = Eigen::Matrix4d::Identity();
+  int team = 0;  // 0 or 1, the scenario's order
+  int player = 1;
+  vision::JerseyColour jersey = vision::JerseyColour::Blue;
+  bool fallen = false;
+
+  template <class V>
+  void visit(V&& v) const {
+    v("torsoToField", torsoToField), v("team", team), v("player", player), v("jersey", jersey);
+    v("fallen", fallen);
+  }
+};
+
+struct SimRobotsTruth {
+  std::vector<SimRobotTruth> robots;
+
+  template <class V>
+  void visit(V&& v) const {
+    v("robots", robots);
+  }
+};
+
+// How a body renders its cameras: image sizes (top, bottom) and the imaging effects. The seed in
+// `imaging` is replaced per frame by the caller's.
+struct SimCameraSettings {
+  std::array<int, 2> width{640, 320};
+  std::array<int, 2> height{480, 240};
+  ImagingSettings imaging;
+};
+
 class SimBody final : public Body {
  public:
   SimBody(SimWorld& world, SimEmbodiment& robot, Time cycleTime, const SensorNoise& noise,
@@ -79,6 +116,21 @@ class SimBody final : public Body {
 
   SimTruth truth() const;
   Eigen::Isometry3d cameraToTorso(CameraId id) const;
+  Eigen::Isometry3d cameraToField(CameraId id) const;
+
+  std::optional<CameraFrame> camera(CameraId id) override;
+  // Both cameras' poses now (top, bottom): read from the world, so taken before rendering starts.
+  struct CameraPoses {
+    std::array<Eigen::Isometry3d, 2> toField, toTorso;
+  };
+  CameraPoses cameraPoses() const;
+  // Renders both cameras from `poses` as frames taken at time t (the simulation loop, while no
+  // controller thread runs; several bodies may render at once, as this touches only the body's frames).
+  // `scene` holds the field, the ball and the other robots; `seed` fixes this frame's sensor noise (the
+  // caller mixes run, robot and frame number into it).
+  void capture(const CameraRenderer& renderer, const RenderScene& scene, const SimCameraSettings& settings,
+               const CameraPoses& poses, std::uint64_t seed, Time t);
+  std::uint64_t framesCaptured(CameraId id) const;
   SimEmbodiment& robot() { return robot_; }
 
  private:
@@ -100,6 +152,9 @@ class SimBody final : public Body {
   Time lastTime_ = -1;
   std::array<Time, kTouchCount> pressedUntil_{};
   std::uint64_t sequence_ = 0;
+  mutable std::mutex frameMutex_;
+  std::array<std::optional<CameraFrame>, 2> frames_;
+  std::array<std::uint64_t, 2> framesCaptured_{};
 };
 
 }  // namespace splkit

@@ -1,0 +1,100 @@
+#include "modules/perception/VisionModule.h"
+
+#include <stdexcept>
+
+#include "framework/Logging.h"
+#include "modules/robot/KinematicModel.h"
+#include "modules/robot/RobotDescription.h"
+#include "modules/sim/FieldDescription.h"
+#include "perception/vision/CameraMounts.h"
+
+namespace splkit {
+
+namespace {
+const char* cameraName(CameraId id) {
+  return id == CameraId::Top ? "top" : "bottom";
+}
+}  // namespace
+
+VisionModule::VisionModule()
+    : Module("VisionModule",
+             "Camera frames to percepts (vision.top, vision.bottom) with the vision pipeline") {}
+
+void VisionModule::init() {
+  std::optional<motion::BodyModel> model;
+  const Config* config = environment().config;
+  vision::VisionParameters p;
+  if (config != nullptr && config->root().has("robot")) {
+    const RobotDescription robot = RobotDescription::fromConfig(config->root()["robot"]);
+    if (!robot.links.empty()) model = kinematicModel(robot);
+  }
+  if (config != nullptr && config->root().has("field")) {
+    // The markings' sizes from the field the run plays on, rather than the defaults.
+    const FieldDescription field = FieldDescription::fromConfig(config->root()["field"]);
+    p.features.lineWidth = field.lineWidth;
+    p.features.centreCircleRadius = field.centreCircleRadius();
+    p.features.penaltyMarkSize = field.penaltyMarkSize;
+    p.features.goalPostDiameter = field.goal.postDiameter;
+    p.features.goalHeight = field.goal.height;
+    p.ball.radius = field.ball.radius;
+  }
+  torso_.emplace(std::move(model), standingHeight_());
+  p.features.tiltSigma = p.ball.tiltSigma = p.robots.tiltSigma = tiltSigma_();
+  p.features.pixelSigma = p.ball.pixelSigma = pixelSigma_();
+  p.ball.maxDistance = ballMaxDistance_();
+  p.detectLines = detectLines_();
+  p.detectRobots = detectRobots_();
+  p.trackBall = trackBall_();
+  for (const auto& size : {topSize_(), bottomSize_()})
+    if (size[0] <= 0 || size[1] <= 0 || size[0] % 2 != 0)
+      throw std::invalid_argument("VisionModule: image size " + std::to_string(size[0]) + "x" +
+                                  std::to_string(size[1]) + " is not a YUYV size (positive, even width)");
+  for (auto& pipeline : pipelines_)
+    pipeline.emplace(p);
+}
+
+void VisionModule::cycle() {
+  Body* body = environment().body;
+  if (body == nullptr) return;  // a run without a body has no cameras
+  const SensorFrame* sensors = sensors_().get();
+  for (CameraId id : {CameraId::Top, CameraId::Bottom}) {
+    const std::optional<CameraFrame> frame = body->camera(id);
+    const auto c = static_cast<std::size_t>(id);
+    if (!frame || frame->sequence == lastSequence_[c]) continue;
+    lastSequence_[c] = frame->sequence;
+    process(id, *frame, sensors);
+  }
+}
+
+void VisionModule::process(CameraId id, const CameraFrame& frame, const SensorFrame* sensors) {
+  const auto c = static_cast<std::size_t>(id);
+  const std::array<int, 2> expected = id == CameraId::Top ? topSize_() : bottomSize_();
+  auto bad = [&](const std::string& why) {
+    if (bad_[c]++ % 100 == 0)
+      log().error("VisionModule: {} camera frame {} ({} bad so far): {}", cameraName(id), frame.sequence,
+                  bad_[c], why);
+  };
+  if (frame.format != PixelFormat::YUYV) return bad("not YUYV");
+  if (frame.width != expected[0] || frame.height != expected[1])
+    return bad("size " + std::to_string(frame.width) + "x" + std::to_string(frame.height) + ", expected " +
+               std::to_string(expected[0]) + "x" + std::to_string(expected[1]));
+  if (!frame.pixels || frame.pixels->empty()) return bad("no pixels");
+  try {
+    const vision::YuyvView image = vision::YuyvView::of(*frame.pixels, frame.width, frame.height);
+    const vision::CameraModel camera(vision::cameraIntrinsics(frame.width, frame.height),
+                                     torso_->torsoToRobot(sensors) * frame.cameraToTorso);
+    vision::CameraPercepts percepts = pipelines_[c]->process(image, camera);
+    percepts.camera = static_cast<std::uint8_t>(c);
+    percepts.time = frame.time;
+    percepts.sequence = frame.sequence;
+    percepts.width = frame.width;
+    percepts.height = frame.height;
+    ++processed_[c];
+    (id == CameraId::Top ? top_ : bottom_).set(std::move(percepts));
+  } catch (const std::invalid_argument& e) {
+    // ImageError and impossible camera poses: this frame is lost, the next one may be fine.
+    bad(e.what());
+  }
+}
+
+}  // namespace splkit

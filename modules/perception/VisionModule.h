@@ -1,0 +1,58 @@
+#pragma once
+
+// Vision in the perception thread: the newest frame of each camera from the body, each processed once
+// by its own VisionPipeline (the colour estimate and the ball track carry over between a camera's
+// frames), the percepts written to vision.top and vision.bottom. The camera's pose in the robot frame
+// comes from the frame's camera-to-torso pose (the body's head kinematics at capture) and the torso's
+// height and attitude (TorsoPose: leg kinematics of the measured joints, IMU torso angle). A bad frame
+// (empty, wrong size) is logged with its camera and sequence number and skipped; the cycle goes on.
+
+#include <array>
+#include <optional>
+
+#include "framework/Body.h"
+#include "framework/Module.h"
+#include "modules/perception/PerceptionKeys.h"
+#include "modules/perception/TorsoPose.h"
+#include "perception/vision/VisionPipeline.h"
+
+namespace splkit {
+
+class VisionModule final : public Module {
+ public:
+  VisionModule();
+  void init() override;
+  void cycle() override;
+
+  std::uint64_t framesProcessed(CameraId id) const { return processed_[static_cast<std::size_t>(id)]; }
+
+ private:
+  void process(CameraId id, const CameraFrame& frame, const SensorFrame* sensors);
+
+  Input<SensorFrame> sensors_{this, "body.sensors", Need::Optional};
+  Output<vision::CameraPercepts> top_{this, kVisionTopKey};
+  Output<vision::CameraPercepts> bottom_{this, kVisionBottomKey};
+
+  Parameter<std::array<int, 2>> topSize_{
+      this, "top_size", {640, 480}, "expected top camera image [width, height]"};
+  Parameter<std::array<int, 2>> bottomSize_{
+      this, "bottom_size", {320, 240}, "expected bottom camera image [width, height]"};
+  Parameter<double> tiltSigma_{this, "tilt_sigma", 0.01, "rad; camera tilt uncertainty for covariances",
+                               0.0,  0.5};
+  Parameter<double> pixelSigma_{this, "pixel_sigma", 1.5, "px; pixel noise for covariances", 0.0, 50.0};
+  Parameter<bool> detectLines_{this, "detect_lines", true, "lines, intersections, circle, marks and posts"};
+  Parameter<bool> detectRobots_{this, "detect_robots", true, "robots"};
+  Parameter<bool> trackBall_{this, "track_ball", true, "track the ball between full detections"};
+  Parameter<double> ballMaxDistance_{
+      this, "ball_max_distance", 8.0, "m; farther ball candidates are ignored", 0.5, 50.0};
+  Parameter<double> standingHeight_{
+      this, "standing_height", 0.32, "m; torso height used while no joint angles are known", 0.1, 1.0};
+
+  std::optional<TorsoPose> torso_;
+  std::array<std::optional<vision::VisionPipeline>, 2> pipelines_;
+  std::array<std::uint64_t, 2> lastSequence_{};
+  std::array<std::uint64_t, 2> processed_{};
+  std::array<std::uint64_t, 2> bad_{};
+};
+
+}  // namespace splkit

@@ -1,0 +1,64 @@
+#pragma once
+
+// The ball (SPEC 2): candidates from colour (white and black blobs on green, below the field boundary)
+// checked by shape (a circle fitted to the candidate's edge, its radius against the radius a ball on the
+// ground would have there). Between full detections the ball is tracked by comparing the histogram of
+// the image patch around its last position; a full detection runs at regular intervals to bound drift.
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "perception/vision/CameraModel.h"
+#include "perception/vision/FieldColour.h"
+#include "perception/vision/Percepts.h"
+#include "perception/vision/Yuyv.h"
+
+namespace splkit::vision {
+
+struct BallParameters {
+  double radius = 0.05;
+  double maxDistance = 8.0;    // m; candidates farther away are not considered
+  double minConfidence = 0.5;  // percepts below it are dropped
+  int redetectInterval = 5;    // frames between full detections while tracking
+  double minSimilarity = 0.6;  // histogram correlation a tracked patch must keep
+  double pixelSigma = 1.5;     // for covariances
+  double tiltSigma = 0.01;
+};
+
+// A stand-in for the field boundary when none is given (an empty FieldBoundaryPercept): the top of the
+// green below the horizon in `columns` columns, bridged by its convex hull so that robots and balls in
+// front of the carpet's edge do not dent it. Used by the ball and robot detectors.
+FieldBoundaryPercept greenTopBoundary(const YuyvView& image, const CameraModel& camera,
+                                      const FieldColour& colour, int columns = 32);
+
+class BallDetector {
+ public:
+  explicit BallDetector(const BallParameters& params = {});
+  // Full detection: every ball found, best first.
+  std::vector<BallPercept> detect(const YuyvView& image, const CameraModel& camera, const FieldColour& colour,
+                                  const FieldBoundaryPercept& boundary) const;
+  const BallParameters& parameters() const { return params_; }
+
+ private:
+  BallParameters params_;
+};
+
+// One tracker per camera: keeps the last ball's patch histogram between frames.
+class BallTracker {
+ public:
+  explicit BallTracker(const BallParameters& params = {});
+  // Runs the detector when due (every redetectInterval frames, or when there is no track), otherwise
+  // searches near the last ball by histogram comparison; returns the balls of this frame, best first.
+  std::vector<BallPercept> update(const YuyvView& image, const CameraModel& camera, const FieldColour& colour,
+                                  const FieldBoundaryPercept& boundary, const BallDetector& detector);
+  void reset();
+  bool tracking() const;
+
+ private:
+  struct State;
+  BallParameters params_;
+  std::shared_ptr<State> state_;
+};
+
+}  // namespace splkit::vision

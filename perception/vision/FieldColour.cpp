@@ -1,0 +1,213 @@
+#include "perception/vision/FieldColour.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace splkit::vision {
+
+namespace {
+
+constexpr int kBinShift = 2;  // 4 chroma levels per histogram bin
+constexpr int kBins = 256 >> kBinShift;
+
+struct Sample {
+  std::uint8_t y, u, v;
+};
+
+int percentile(const std::array<int, 256>& hist, int total, double q) {
+  const int target = static_cast<int>(q * total);
+  int sum = 0;
+  for (int i = 0; i < 256; ++i) {
+    sum += hist[i];
+    if (sum > target) return i;
+  }
+  return 255;
+}
+
+// White and black follow the field's brightness: lines are well brighter than the carpet, the ball's
+// print well darker, whatever the exposure. The white margin scales with the field's Y (the exposure
+// scales both), so that in a dark image the shaded side of a post still passes.
+void deriveWhiteBlack(FieldColour& c, const FieldColourParameters& p) {
+  const int margin = std::clamp(static_cast<int>(std::lround(p.whiteFraction * c.yMean)),
+                                std::min(p.minWhiteMargin, p.whiteMargin), p.whiteMargin);
+  c.whiteY = std::clamp(c.yMean + margin, 1, 250);
+  c.whiteMaxChroma = p.whiteMaxChroma;
+  c.blackY = std::max(c.yMean - p.blackMargin, c.yMean / 2);
+  // Green must not overlap white (a field's Y spread is narrow; a wide one would swallow the lines).
+  c.yMax = std::min(c.yMax, c.whiteY - 1);
+  c.yMin = std::min(c.yMin, c.yMax);
+}
+
+int median(std::vector<int>& values) {
+  const auto mid = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
+  std::nth_element(values.begin(), mid, values.end());
+  return *mid;
+}
+
+}  // namespace
+
+FieldColour estimateFieldColour(const YuyvView& image, const CameraModel& camera,
+                                const FieldColourParameters& params, const FieldColour* previous) {
+  if (image.empty()) throw ImageError("field colour: empty image");
+  checkYuyvSize(image.width, image.height, "field colour");
+  if (params.sampleStep < 1) {
+    throw std::invalid_argument("field colour: sampleStep must be >= 1, is " +
+                                std::to_string(params.sampleStep));
+  }
+  if (params.minChromaRadius < 1 || params.maxChromaRadius < params.minChromaRadius) {
+    throw std::invalid_argument("field colour: need 1 <= minChromaRadius <= maxChromaRadius");
+  }
+  FieldColour result;
+  const int step = params.sampleStep;
+  // Start a couple of steps below the horizon: the hall beyond the carpet lies just above it.
+  const double h0 = camera.horizonV(0.0), h1 = camera.horizonV(image.width);
+  std::vector<Sample> samples;
+  samples.reserve(static_cast<std::size_t>(image.width / step + 1) * (image.height / step + 1));
+  std::array<int, kBins * kBins> hist{};
+  for (int u = step / 2 & ~1; u < image.width; u += step) {
+    const double hu = h0 + (h1 - h0) * u / image.width;
+    int vStart = 0;
+    if (std::isnan(hu) || hu >= image.height) continue;
+    if (hu > 0) vStart = static_cast<int>(hu) + 2 * step;
+    for (int v = vStart + step / 2; v < image.height; v += step) {
+      const std::uint8_t* px = image.row(v) + 2 * (u & ~1);
+      const Sample s{px[0], px[1], px[3]};
+      samples.push_back(s);
+      ++hist[(s.u >> kBinShift) * kBins + (s.v >> kBinShift)];
+    }
+  }
+  if (samples.size() < 16) return result;
+
+  // The field-like peak: far enough from grey that a grey or dark picture does not pass as a field, and
+  // green to yellow-green: U below neutral, V not above neutral by more than U is below it (an orange
+  // or red floor is not a field). V is not required below neutral: under warm light the camera sees
+  // the carpet yellower. The histogram is box-smoothed so that noise does not split the peak.
+  const int neutral = 128 >> kBinShift;
+  const auto fieldLike = [&](double du, double dv) {  // du = 128 - U, dv = 128 - V
+    return du > 0 && -dv < du && std::abs(du) + std::abs(dv) >= params.minGreenChroma;
+  };
+  int best = 0, bestU = -1, bestV = -1;
+  for (int bu = 1; bu < neutral; ++bu) {
+    for (int bv = 1; bv < kBins - 1; ++bv) {
+      const int du = 128 - (bu << kBinShift) - 2, dv = 128 - (bv << kBinShift) - 2;
+      if (!fieldLike(du, dv)) continue;
+      int s = 0;
+      for (int a = -1; a <= 1; ++a)
+        for (int b = -1; b <= 1; ++b)
+          s += hist[(bu + a) * kBins + bv + b];
+      if (s > best) best = s, bestU = bu, bestV = bv;
+    }
+  }
+  if (bestU < 0 || best < params.minPeakFraction * samples.size()) return result;
+
+  // Refine the peak by the mean of the samples near it, then the radius from their spread.
+  double su = 0, sv = 0;
+  int n = 0;
+  const int lo = (bestU - 1) << kBinShift, hiU = (bestU + 2) << kBinShift;
+  const int loV = (bestV - 1) << kBinShift, hiV = (bestV + 2) << kBinShift;
+  for (const Sample& s : samples) {
+    if (s.u >= lo && s.u < hiU && s.v >= loV && s.v < hiV) su += s.u, sv += s.v, ++n;
+  }
+  double pu = su / n, pv = sv / n;
+  const double maxR2 = static_cast<double>(params.maxChromaRadius) * params.maxChromaRadius;
+  double sumD2 = 0;
+  int m = 0;
+  su = sv = 0;
+  for (const Sample& s : samples) {
+    const double du = s.u - pu, dv = s.v - pv, d2 = du * du + dv * dv;
+    if (d2 <= maxR2 * 0.25) su += s.u, sv += s.v, sumD2 += d2, ++m;
+  }
+  if (m > 0) pu = su / m, pv = sv / m;
+  // Checked again on the refined peak: the smoothed histogram lets a grey peak leak into a green bin.
+  if (!fieldLike(128 - pu, 128 - pv)) return result;
+  // A 2-D Gaussian holds 99 % of its mass within about 2.15 times its RMS distance; a little extra
+  // covers the chroma quantisation.
+  const double rms = m > 0 ? std::sqrt(sumD2 / m) : 0.0;
+  // In a dark image the green's chroma shrinks towards grey: the radius must stay well clear of neutral,
+  // or a grey floor beside the carpet passes as field.
+  const double neutralDistance = std::hypot(128.0 - pu, 128.0 - pv);
+  const int radius = std::clamp(
+      std::min(static_cast<int>(std::lround(2.5 * rms + 2.0)), static_cast<int>(0.5 * neutralDistance)),
+      params.minChromaRadius, params.maxChromaRadius);
+
+  // Y of the green samples: a robust range by percentiles, widened for the field's shading.
+  std::array<int, 256> yHist{};
+  int greens = 0;
+  long ySum = 0;
+  for (const Sample& s : samples) {
+    const double du = s.u - pu, dv = s.v - pv;
+    if (du * du + dv * dv <= radius * radius) ++yHist[s.y], ++greens;
+  }
+  if (greens < params.minPeakFraction * samples.size()) return result;
+  const int yLo = percentile(yHist, greens, 0.01), yMed = percentile(yHist, greens, 0.5),
+            yHi = percentile(yHist, greens, 0.97);
+  // The mean over the central part only, so that lines inside the chroma radius do not lift it.
+  int cnt = 0;
+  for (int y = yLo; y <= yHi; ++y)
+    ySum += static_cast<long>(y) * yHist[y], cnt += yHist[y];
+  result.valid = true;
+  result.uPeak = static_cast<int>(std::lround(pu));
+  result.vPeak = static_cast<int>(std::lround(pv));
+  result.chromaRadius = radius;
+  result.yMean = cnt > 0 ? static_cast<int>(ySum / cnt) : yMed;
+  const int spread = std::max(yHi - yLo, 8);
+  result.yMin = std::max(0, yLo - spread / 2 - params.yMargin);
+  result.yMax = std::min(255, yHi + spread / 4 + params.yMargin);
+
+  // The white point, gray-world over the brightest samples that are clearly not carpet: brighter than
+  // the green and outside its chroma, with a chroma no further from neutral than a colour cast moves
+  // white. The brighter half of them decides, so that shaded white and pale colours weigh less.
+  {
+    std::vector<int> ys, us, vs;
+    const int yFloor = yHi + params.yMargin + 4;
+    for (const Sample& s : samples) {
+      const double du = s.u - pu, dv = s.v - pv;
+      if (s.y <= yFloor || du * du + dv * dv <= radius * radius) continue;
+      if (std::abs(s.u - 128) + std::abs(s.v - 128) > params.maxWhiteCast) continue;
+      ys.push_back(s.y);
+    }
+    if (static_cast<int>(ys.size()) >= params.minWhiteSamples) {
+      std::vector<int> sortedY = ys;
+      const int yCut = median(sortedY);
+      for (const Sample& s : samples) {
+        const double du = s.u - pu, dv = s.v - pv;
+        if (s.y < yCut || s.y <= yFloor || du * du + dv * dv <= radius * radius) continue;
+        if (std::abs(s.u - 128) + std::abs(s.v - 128) > params.maxWhiteCast) continue;
+        us.push_back(s.u), vs.push_back(s.v);
+      }
+      std::vector<int> top;
+      for (int y : ys)
+        if (y >= yCut) top.push_back(y);
+      result.uWhite = median(us);
+      result.vWhite = median(vs);
+      result.yWhite = median(top);
+    } else if (previous && previous->valid && previous->yWhite > 0) {
+      result.uWhite = previous->uWhite, result.vWhite = previous->vWhite, result.yWhite = previous->yWhite;
+    }
+  }
+
+  if (previous && previous->valid) {
+    const double a = std::clamp(params.smoothing, 0.0, 1.0);
+    const auto mix = [a](int now, int before) {
+      return static_cast<int>(std::lround(a * now + (1.0 - a) * before));
+    };
+    result.uPeak = mix(result.uPeak, previous->uPeak);
+    result.vPeak = mix(result.vPeak, previous->vPeak);
+    result.chromaRadius = mix(result.chromaRadius, previous->chromaRadius);
+    result.yMean = mix(result.yMean, previous->yMean);
+    result.yMin = mix(result.yMin, previous->yMin);
+    result.yMax = mix(result.yMax, previous->yMax);
+    if (previous->yWhite > 0 && result.yWhite > 0) {
+      result.uWhite = mix(result.uWhite, previous->uWhite);
+      result.vWhite = mix(result.vWhite, previous->vWhite);
+      result.yWhite = mix(result.yWhite, previous->yWhite);
+    }
+  }
+  deriveWhiteBlack(result, params);
+  return result;
+}
+
+}  // namespace splkit::vision

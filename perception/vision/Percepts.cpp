@@ -1,0 +1,60 @@
+#include "perception/vision/Percepts.h"
+
+namespace splkit::vision {
+
+const char* intersectionTypeName(IntersectionType t) {
+  switch (t) {
+    case IntersectionType::L:
+      return "L";
+    case IntersectionType::T:
+      return "T";
+    case IntersectionType::X:
+      return "X";
+  }
+  return "?";
+}
+
+const char* jerseyColourName(JerseyColour c) {
+  switch (c) {
+    case JerseyColour::Unknown:
+      return "unknown";
+    case JerseyColour::Blue:
+      return "blue";
+    case JerseyColour::Red:
+      return "red";
+    case JerseyColour::Yellow:
+      return "yellow";
+    case JerseyColour::Black:
+      return "black";
+    case JerseyColour::White:
+      return "white";
+    case JerseyColour::Green:
+      return "green";
+    case JerseyColour::Orange:
+      return "orange";
+    case JerseyColour::Purple:
+      return "purple";
+    case JerseyColour::Brown:
+      return "brown";
+    case JerseyColour::Gray:
+      return "gray";
+  }
+  return "?";
+}
+
+double FieldBoundaryPercept::vAt(double u) const {
+  if (points.empty()) return 0.0;
+  if (u <= points.front().x()) return points.front().y();
+  if (u >= points.back().x()) return points.back().y();
+  for (std::size_t i = 1; i < points.size(); ++i) {
+    if (u <= points[i].x()) {
+      const Eigen::Vector2d& a = points[i - 1];
+      const Eigen::Vector2d& b = points[i];
+      const double span = b.x() - a.x();
+      return span <= 0 ? b.y() : a.y() + (b.y() - a.y()) * (u - a.x()) / span;
+    }
+  }
+  return points.back().y();
+}
+
+}  // namespace splkit::vision

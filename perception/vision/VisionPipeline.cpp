@@ -1,0 +1,46 @@
+#include "perception/vision/VisionPipeline.h"
+
+#include <string>
+
+namespace splkit::vision {
+
+VisionPipeline::VisionPipeline(const VisionParameters& params)
+    : params_(params),
+      features_(params.features),
+      ballDetector_(params.ball),
+      ballTracker_(params.ball),
+      robotDetector_(params.robots) {}
+
+void VisionPipeline::reset() {
+  colour_.reset();
+  ballTracker_.reset();
+}
+
+CameraPercepts VisionPipeline::process(const YuyvView& image, const CameraModel& camera, VisionDebug* debug) {
+  if (image.empty()) throw ImageError("vision: empty image");
+  checkYuyvSize(image.width, image.height, "vision");
+  const CameraIntrinsics& k = camera.intrinsics();
+  if (k.width != image.width || k.height != image.height) {
+    throw ImageError("vision: image is " + std::to_string(image.width) + "x" + std::to_string(image.height) +
+                     " but the camera model is for " + std::to_string(k.width) + "x" +
+                     std::to_string(k.height));
+  }
+  CameraPercepts out;
+  out.width = image.width;
+  out.height = image.height;
+  const FieldColour colour =
+      estimateFieldColour(image, camera, params_.colour, colour_ ? &*colour_ : nullptr);
+  colour_ = colour;
+  if (debug) debug->colour = colour;
+  if (!colour.valid) return out;  // no field in sight: nothing on it can be found
+  out.fieldBoundary = features_.detectBoundary(image, camera, colour);
+  if (params_.detectLines) {
+    features_.detect(image, camera, colour, out.fieldBoundary, out, debug ? &debug->birdsEye : nullptr);
+  }
+  if (params_.detectRobots) out.robots = robotDetector_.detect(image, camera, colour, out.fieldBoundary);
+  out.balls = params_.trackBall ? ballTracker_.update(image, camera, colour, out.fieldBoundary, ballDetector_)
+                                : ballDetector_.detect(image, camera, colour, out.fieldBoundary);
+  return out;
+}
+
+}  // namespace splkit::vision
