@@ -13,6 +13,9 @@ add_library(splkit_modules STATIC ${SPLKIT_MODULE_SOURCES})
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 target_link_libraries(splkit_modules PUBLIC splkit_framework splkit_motion splkit_perception splkit_teamcomm splkit_behaviour PkgConfig::BULLET)
+# The renderer's span loops compute both sides of a choice and select one; without this GCC keeps them
+# as branches (a comparison could raise a floating-point flag nobody reads) and does not vectorise them.
+set_source_files_properties(sim/CameraRenderer.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
 
 find_package(benchmark REQUIRED)
 file(GLOB SPLKIT_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)

@@ -34,10 +34,10 @@ inline std::uint16_t halfOf(Texel t, int u) {
   return static_cast<std::uint16_t>(t >> (16 * (u & 1)));
 }
 
-// floor() for the hall's coordinates without a libm call on baseline x86-64 (clamped: far-off hits of
-// grazing rays stay convertible).
-inline int floorInt(float x) {
-  x = std::min(std::max(x, -1e6f), 1e6f);
+// floor() for the hall's coordinates without a libm call on baseline x86-64, clamped so that far-off
+// hits of grazing rays, infinities and NaN (from branches computed but not taken) stay convertible.
+inline int floorClamped(float x) {
+  x = x > -1e6f ? (x < 1e6f ? x : 1e6f) : -1e6f;
   const int i = static_cast<int>(x);
   return i - (static_cast<float>(i) > x);
 }
@@ -53,14 +53,6 @@ inline std::uint64_t splitmix(std::uint64_t x) {
 inline double hash01(std::uint64_t a, std::uint64_t b, std::uint64_t c = 0) {
   return static_cast<double>(splitmix(a * 0x1F1F1F1Full ^ splitmix(b * 0x2545F491ull ^ splitmix(c))) >> 11) *
          (1.0 / 9007199254740992.0);
-}
-
-// Shading of an object's surface: mostly the hall's diffuse light from everywhere above (so that faces
-// turned towards any camera keep their colour), a main light from almost overhead, and a little less
-// light underneath.
-inline double shade(const Eigen::Vector3d& normal) {
-  static const Eigen::Vector3d light = Eigen::Vector3d(0.1, 0.1, 1.0).normalized();
-  return 0.74 + 0.26 * std::max(0.0, normal.dot(light)) + 0.08 * normal.z();
 }
 
 enum class Kind : std::uint8_t { Sphere, Box, Cylinder, Net };
@@ -138,6 +130,55 @@ RayBasis rayBasis(const vision::CameraModel& camera) {
   return rb;
 }
 
+// The ground along one image row: texel coordinates of level 0 are (n0 + u g00, n1 + u g10) / w with
+// w = w0 + u g20, exact per pixel (the homography's numerators and denominator are linear along a row).
+struct GroundRow {
+  float n0, n1, w0, g00, g10, g20;
+};
+
+// Mip level of a pixel from its footprint in level-0 texels^2 (det / w^3); -1: strongly magnified (near
+// the camera, over 4 pixels a texel), drawn bilinear so that line edges and the grain show no texel steps.
+constexpr std::array<float, 5> kLevelAreas = {0.06f, 2.25f, 9.0f, 36.0f, 144.0f};
+inline int levelOfArea(float area) {
+  int L = -1;
+  for (float a : kLevelAreas)
+    L += area >= a;
+  return L;
+}
+
+// The columns u of a row whose ground point lies in the rectangle [x0, x1) x [y0, y1) of texel
+// coordinates: an interval, since each edge of the rectangle is a half-line in u where w > 0. Columns
+// within a pixel of its ends are neither surely in nor surely out, and go through the exact per-pixel
+// path.
+// The hall's colours by code: 64 floor tiles, then the fixed colours, then the wall panels.
+enum HallCode : int { kSeam = 64, kLamp, kCeiling, kSkirting, kBeam, kWall, kPanels };
+
+struct Columns {
+  double lo = -std::numeric_limits<double>::infinity(), hi = std::numeric_limits<double>::infinity();
+  bool empty = false;
+  bool surelyIn(int u) const { return !empty && u >= lo + 1 && u <= hi - 1; }
+  bool surelyOut(int u) const { return empty || u <= lo - 1 || u >= hi + 1; }
+};
+
+Columns columnsInside(const GroundRow& g, double x0, double x1, double y0, double y1) {
+  Columns c;
+  auto need = [&](double a, double b) {  // a + b u >= 0
+    if (std::abs(b) < 1e-12) {
+      c.empty |= a < 0;
+    } else if (b > 0) {
+      c.lo = std::max(c.lo, -a / b);
+    } else {
+      c.hi = std::min(c.hi, -a / b);
+    }
+  };
+  need(g.n0 - x0 * g.w0, g.g00 - x0 * g.g20);
+  need(x1 * g.w0 - g.n0, x1 * g.g20 - g.g00);
+  need(g.n1 - y0 * g.w0, g.g10 - y0 * g.g20);
+  need(y1 * g.w0 - g.n1, y1 * g.g20 - g.g10);
+  c.empty |= !(c.lo < c.hi);
+  return c;
+}
+
 }  // namespace
 
 struct CameraRenderer::Impl {
@@ -157,12 +198,14 @@ struct CameraRenderer::Impl {
     std::uint8_t at(int ix, int iy) const { return texels[index(ix, iy)]; }
   };
   std::array<Level, levels> mips;
+  // Level 0 again, each entry the 2x2 texels from it rightwards and down ([x, y] | [x+1, y] << 8 |
+  // [x, y+1] << 16 | [x+1, y+1] << 24), in its tiles: a bilinear lookup is one read.
+  std::vector<std::uint32_t> quads;
   std::array<Texel, 256> carpetPalette{};
   double halfCarpetLength = 0, halfCarpetWidth = 0;
 
   // The hall: floor beyond the carpet, four walls, a ceiling.
   float hallX = 0, hallY = 0, hallHeight = 4.0f;
-  std::vector<Texel> wallPanels;  // by wall and panel index
   std::vector<float> wallPanelTops;
   static constexpr int panelsPerWall = 40;
   static constexpr float panelWidth = 0.9f;
@@ -179,11 +222,27 @@ struct CameraRenderer::Impl {
   void buildGoals();
   void buildNoise();
 
-  Texel background(const Eigen::Vector3f& o, const Eigen::Vector3f& d) const;
-  Texel hallFloor(float x, float y) const;
-  // Fixed colours of the hall, packed once.
-  Texel seamColour = 0, lampColour = 0, ceilingColour = 0, skirtingColour = 0, beamColour = 0, wallColour = 0;
-  std::array<Texel, 64> floorTiles{};
+  // Per-row scratch of backgroundSpan, by pixel pair.
+  struct HallScratch {
+    explicit HallScratch(int width)
+        : at(static_cast<std::size_t>(width) / 2 + 2),
+          heights(at.size()),
+          codes(at.size()),
+          sampled(at.size()),
+          pending(at.size()) {}
+    std::vector<float> at, heights;
+    std::vector<std::int32_t> codes, sampled, pending;
+  };
+  void hallCodes(const Eigen::Vector3f& o, const Eigen::Vector3f& rowStart, const Eigen::Vector3f& ra,
+                 const float* at, int n, std::int32_t* codes, float* heights) const;
+  void backgroundSpan(const Eigen::Vector3f& o, const Eigen::Vector3f& rowStart, const Eigen::Vector3f& ra,
+                      int ua, int ub, std::uint16_t* row, HallScratch& scratch) const;
+  void hallFloorSpan(const GroundRow& g, int u0, int u1, std::uint16_t* row, std::int32_t* codes) const;
+  void nearestSpan(int L, const GroundRow& g, int u0, int u1, std::uint16_t* row, std::int32_t* idx) const;
+  void bilinearSpan(const GroundRow& g, int u0, int u1, std::uint16_t* row, std::int32_t* idx) const;
+  void carpetSpan(const GroundRow& g, float det, int ca, int cb, std::uint16_t* row,
+                  std::int32_t* scratch) const;
+  std::vector<Texel> hallColours;  // by HallCode
 };
 
 CameraRenderer::Impl::Impl(const FieldDescription& f) : field(f) {
@@ -298,6 +357,16 @@ void CameraRenderer::Impl::buildTexture() {
     Y.swap(Y2);
     w = w2, h = h2;
   }
+  const Level& m0 = mips[0];
+  quads.assign(m0.texels.size(), 0);
+  const int paddedW = m0.tilesX * 8, paddedH = static_cast<int>(m0.texels.size() / 64) / m0.tilesX * 8;
+  for (int iy = 0; iy < paddedH; ++iy)
+    for (int ix = 0; ix < paddedW; ++ix) {
+      const int x1 = std::min(ix + 1, paddedW - 1), y1 = std::min(iy + 1, paddedH - 1);
+      quads[m0.index(ix, iy)] =
+          static_cast<std::uint32_t>(m0.at(ix, iy)) | static_cast<std::uint32_t>(m0.at(x1, iy)) << 8 |
+          static_cast<std::uint32_t>(m0.at(ix, y1)) << 16 | static_cast<std::uint32_t>(m0.at(x1, y1)) << 24;
+    }
 }
 
 void CameraRenderer::Impl::buildHall() {
@@ -309,21 +378,21 @@ void CameraRenderer::Impl::buildHall() {
                                 {140, 100, 60},  {118, 118, 124}, {175, 192, 212}, {205, 185, 95},
                                 {18, 18, 20},    {200, 192, 172}, {90, 110, 80},   {225, 225, 225}};
   constexpr int paletteSize = sizeof(palette) / sizeof(palette[0]);
-  seamColour = packRgb(80, 72, 64);
-  lampColour = packRgb(252, 250, 240);
-  ceilingColour = packRgb(196, 196, 190);
-  skirtingColour = packRgb(50, 50, 52);
-  beamColour = packRgb(150, 150, 148);
-  wallColour = packRgb(198, 188, 166);
-  for (int i = 0; i < static_cast<int>(floorTiles.size()); ++i) {
+  hallColours.assign(kPanels + 4 * panelsPerWall, 0);
+  hallColours[kSeam] = packRgb(80, 72, 64);
+  hallColours[kLamp] = packRgb(252, 250, 240);
+  hallColours[kCeiling] = packRgb(196, 196, 190);
+  hallColours[kSkirting] = packRgb(50, 50, 52);
+  hallColours[kBeam] = packRgb(150, 150, 148);
+  hallColours[kWall] = packRgb(198, 188, 166);
+  for (int i = 0; i < 64; ++i) {
     const int o = static_cast<int>(hash01(i, 9, 9) * 14.0);
-    floorTiles[i] = packRgb(120 + o, 106 + o, 90 + o);
+    hallColours[i] = packRgb(120 + o, 106 + o, 90 + o);
   }
-  wallPanels.resize(4 * panelsPerWall);
-  wallPanelTops.resize(wallPanels.size());
-  for (int i = 0; i < static_cast<int>(wallPanels.size()); ++i) {
+  wallPanelTops.resize(4 * panelsPerWall);
+  for (int i = 0; i < 4 * panelsPerWall; ++i) {
     const Rgb& c = palette[static_cast<int>(hash01(i, 7, 7) * paletteSize) % paletteSize];
-    wallPanels[i] = packRgb(c.r, c.g, c.b);
+    hallColours[kPanels + i] = packRgb(c.r, c.g, c.b);
     wallPanelTops[i] = static_cast<float>(0.6 + 1.8 * hash01(i, 8, 8));
   }
 }
@@ -386,46 +455,193 @@ void CameraRenderer::Impl::buildNoise() {
   }
 }
 
-Texel CameraRenderer::Impl::hallFloor(float x, float y) const {
-  // Grey-brown hall floor in 1 m tiles of slightly different shades, with darker seams.
-  const int ix = floorInt(x), iy = floorInt(y);
-  if (x - static_cast<float>(ix) < 0.02f || y - static_cast<float>(iy) < 0.02f) return seamColour;
-  const unsigned tile = static_cast<unsigned>(ix * 7 + iy * 13 + 4096);
-  return floorTiles[tile & 63];
+// The hall's floor in 1 m tiles of slightly different shades, with darker seams: the colour code at
+// (x, y), branch-free so that span loops vectorise.
+inline int hallFloorCode(float x, float y) {
+  const int ix = floorClamped(x), iy = floorClamped(y);
+  const bool seam = (x - static_cast<float>(ix) < 0.02f) | (y - static_cast<float>(iy) < 0.02f);
+  return seam ? kSeam : (ix * 7 + iy * 13 + 4096) & 63;
 }
 
-Texel CameraRenderer::Impl::background(const Eigen::Vector3f& o, const Eigen::Vector3f& d) const {
-  constexpr float inf = std::numeric_limits<float>::infinity();
-  const float tx = d.x() > 1e-9f ? (hallX - o.x()) / d.x() : d.x() < -1e-9f ? (-hallX - o.x()) / d.x() : inf;
-  const float ty = d.y() > 1e-9f ? (hallY - o.y()) / d.y() : d.y() < -1e-9f ? (-hallY - o.y()) / d.y() : inf;
-  const float tz = d.z() > 1e-9f ? (hallHeight - o.z()) / d.z() : d.z() < -1e-9f ? -o.z() / d.z() : inf;
-  if (tz <= tx && tz <= ty) {
-    const float x = o.x() + tz * d.x(), y = o.y() + tz * d.y();
-    if (d.z() < 0) return hallFloor(x, y);
-    // Ceiling: rows of lamps on a light grey ceiling.
-    const float fx = x * 0.4f - static_cast<float>(floorInt(x * 0.4f)),
-                fy = y * 0.5f - static_cast<float>(floorInt(y * 0.5f));
-    return (fx < 0.3f && fy < 0.5f) ? lampColour : ceilingColour;
+void CameraRenderer::Impl::hallFloorSpan(const GroundRow& g, int u0, int u1, std::uint16_t* row,
+                                         std::int32_t* __restrict codes) const {
+  const int n = u1 - u0;
+  const float s = static_cast<float>(texelSize), ox = static_cast<float>(-halfCarpetLength),
+              oy = static_cast<float>(-halfCarpetWidth);
+  for (int i = 0; i < n; ++i) {
+    const float fu = static_cast<float>(u0 + i);
+    const float inv = 1.0f / (g.w0 + fu * g.g20);
+    codes[i] = hallFloorCode((g.n0 + fu * g.g00) * inv * s + ox, (g.n1 + fu * g.g10) * inv * s + oy);
   }
-  int wall;
-  float s, z;
-  if (tx <= ty) {
-    wall = d.x() > 0 ? 0 : 1;
-    s = o.y() + tx * d.y(), z = o.z() + tx * d.z();
-  } else {
-    wall = d.y() > 0 ? 2 : 3;
-    s = o.x() + ty * d.x(), z = o.z() + ty * d.z();
+  for (int i = 0; i < n; ++i)
+    row[u0 + i] = halfOf(hallColours[static_cast<std::size_t>(codes[i])], u0 + i);
+}
+
+void CameraRenderer::Impl::hallCodes(const Eigen::Vector3f& o, const Eigen::Vector3f& rowStart,
+                                     const Eigen::Vector3f& ra, const float* __restrict at, int n,
+                                     std::int32_t* __restrict codes, float* __restrict heights) const {
+  constexpr float inf = std::numeric_limits<float>::infinity(), eps = 1e-9f;
+  const float ox = o.x(), oy = o.y(), oz = o.z();
+  const float hx = hallX, hy = hallY, hz = hallHeight, perPanel = 1.0f / panelWidth;
+  // Every branch is computed and one selected (so the compiler vectorises the loop); values of the
+  // branches not taken may be infinite, hence the clamped conversions.
+  for (int i = 0; i < n; ++i) {
+    const float fu = at[i];
+    const float dx = rowStart.x() + fu * ra.x(), dy = rowStart.y() + fu * ra.y(),
+                dz = rowStart.z() + fu * ra.z();
+    const float tx = std::abs(dx) > eps ? ((dx > 0 ? hx : -hx) - ox) / (std::abs(dx) > eps ? dx : 1.0f) : inf;
+    const float ty = std::abs(dy) > eps ? ((dy > 0 ? hy : -hy) - oy) / (std::abs(dy) > eps ? dy : 1.0f) : inf;
+    const float tz =
+        std::abs(dz) > eps ? ((dz > 0 ? hz : 0.0f) - oz) / (std::abs(dz) > eps ? dz : 1.0f) : inf;
+    // Floor or ceiling (rows of lamps on a light grey ceiling).
+    const float x = ox + tz * dx, y = oy + tz * dy;
+    const float fx = x * 0.4f - static_cast<float>(floorClamped(x * 0.4f)),
+                fy = y * 0.5f - static_cast<float>(floorClamped(y * 0.5f));
+    const int flat = dz < 0 ? hallFloorCode(x, y) : ((fx < 0.3f) & (fy < 0.5f)) ? kLamp : kCeiling;
+    // A wall: skirting, panels of clutter standing on the floor, the wall above them, beams under the roof.
+    const bool alongX = tx <= ty;
+    const float t = alongX ? tx : ty;
+    const int wall = alongX ? (dx > 0 ? 0 : 1) : (dy > 0 ? 2 : 3);
+    const float along = alongX ? oy + t * dy : ox + t * dx, z = oz + t * dz;
+    const float sp = along * perPanel;
+    const int ip = floorClamped(sp);
+    const int panel = std::min(std::max(ip + panelsPerWall / 2, 0), panelsPerWall - 1);
+    const int pending = 256 + wall * panelsPerWall + panel + (sp - static_cast<float>(ip) > 0.04f ? 512 : 0) +
+                        (z > 3.2f ? 1024 : 0);
+    const int onWall = z < 0.12f ? kSkirting : pending;
+    codes[i] = ((tz <= tx) & (tz <= ty)) ? flat : onWall;
+    heights[i] = z;
   }
-  if (z < 0.12f) return skirtingColour;
-  const float sp = s * (1.0f / panelWidth);
-  const int ip = floorInt(sp);
-  const float fp = static_cast<float>(ip);
-  const int panel = std::clamp(ip + panelsPerWall / 2, 0, panelsPerWall - 1);
-  const int i = wall * panelsPerWall + panel;
-  const float inPanel = sp - fp;
-  if (z < wallPanelTops[i] && inPanel > 0.04f) return wallPanels[i];
-  if (z > 3.2f) return beamColour;  // under the roof
-  return wallColour;
+  // Panels reach heights of their own.
+  for (int i = 0; i < n; ++i) {
+    const int c = codes[i];
+    if (c < 256) continue;
+    const int panel = c & 255;
+    codes[i] = (c & 512) && heights[i] < wallPanelTops[static_cast<std::size_t>(panel)] ? kPanels + panel
+               : (c & 1024)                                                             ? kBeam
+                                                                                        : kWall;
+  }
+}
+
+void CameraRenderer::Impl::backgroundSpan(const Eigen::Vector3f& o, const Eigen::Vector3f& rowStart,
+                                          const Eigen::Vector3f& ra, int ua, int ub, std::uint16_t* row,
+                                          HallScratch& s) const {
+  if (ua >= ub) return;
+  // One colour per pixel pair, from the ray through the pair's centre: the hall is large and plain, so
+  // every other pair is looked at, and a pair between two of the same colour takes that colour.
+  const int p0 = ua & ~1, n = (ub - p0 + 1) / 2;
+  auto centre = [p0](int i) { return static_cast<float>(p0 + 2 * i) + 0.5f; };
+  int m = 0;
+  for (int i = 0; i < n; i += 2)
+    s.at[m++] = centre(i);
+  if ((n - 1) % 2 != 0) s.at[m++] = centre(n - 1);
+  hallCodes(o, rowStart, ra, s.at.data(), m, s.sampled.data(), s.heights.data());
+  for (int i = 0, j = 0; i < n; i += 2, ++j)
+    s.codes[static_cast<std::size_t>(i)] = s.sampled[static_cast<std::size_t>(j)];
+  if ((n - 1) % 2 != 0) s.codes[static_cast<std::size_t>(n - 1)] = s.sampled[static_cast<std::size_t>(m - 1)];
+  int k = 0;
+  for (int i = 1; i < n; i += 2) {
+    if (i + 1 < n && s.codes[static_cast<std::size_t>(i - 1)] == s.codes[static_cast<std::size_t>(i + 1)]) {
+      s.codes[static_cast<std::size_t>(i)] = s.codes[static_cast<std::size_t>(i - 1)];
+    } else if (i + 1 < n) {
+      s.pending[static_cast<std::size_t>(k)] = i;
+      s.at[static_cast<std::size_t>(k++)] = centre(i);
+    }
+  }
+  hallCodes(o, rowStart, ra, s.at.data(), k, s.sampled.data(), s.heights.data());
+  for (int j = 0; j < k; ++j)
+    s.codes[static_cast<std::size_t>(s.pending[static_cast<std::size_t>(j)])] =
+        s.sampled[static_cast<std::size_t>(j)];
+  for (int i = 0; i < n; ++i) {
+    const Texel colour = hallColours[static_cast<std::size_t>(s.codes[static_cast<std::size_t>(i)])];
+    const int u = p0 + 2 * i;
+    if (u >= ua) row[u] = static_cast<std::uint16_t>(colour);
+    if (u + 1 < ub) row[u + 1] = static_cast<std::uint16_t>(colour >> 16);
+  }
+}
+
+// Carpet pixels [u0, u1) of a row at mip level L >= 0, nearest texel. The coordinates of the whole span
+// come first, in a loop the compiler vectorises (the division included); the texel reads follow. The
+// caller has made sure the span lies on the carpet; the clamps only keep rounding at its edges inside.
+void CameraRenderer::Impl::nearestSpan(int L, const GroundRow& g, int u0, int u1, std::uint16_t* row,
+                                       std::int32_t* __restrict idx) const {
+  const auto& m = mips[static_cast<std::size_t>(L)];
+  const int maxX = mips[0].width - 1, maxY = mips[0].height - 1, tilesX = m.tilesX;
+  const int n = u1 - u0;
+  for (int i = 0; i < n; ++i) {
+    const float fu = static_cast<float>(u0 + i);
+    const float inv = 1.0f / (g.w0 + fu * g.g20);
+    const int ix = std::min(std::max(static_cast<int>((g.n0 + fu * g.g00) * inv), 0), maxX) >> L;
+    const int iy = std::min(std::max(static_cast<int>((g.n1 + fu * g.g10) * inv), 0), maxY) >> L;
+    idx[i] = (((iy >> 3) * tilesX + (ix >> 3)) << 6) + ((iy & 7) << 3) + (ix & 7);
+  }
+  const std::uint8_t* tex = m.texels.data();
+  for (int i = 0; i < n; ++i)
+    row[u0 + i] = halfOf(carpetPalette[tex[idx[i]]], u0 + i);
+}
+
+// Carpet pixels [u0, u1) of a row seen close up: bilinear between the four nearest level-0 texels, in
+// passes as above (coordinates and weights vectorised, then the reads). `idx` holds 3 (u1 - u0) entries.
+void CameraRenderer::Impl::bilinearSpan(const GroundRow& g, int u0, int u1, std::uint16_t* row,
+                                        std::int32_t* __restrict idx) const {
+  const auto& m = mips[0];
+  const int lastX = m.width - 2, lastY = m.height - 2, tilesX = m.tilesX;
+  const int n = u1 - u0;
+  std::int32_t* __restrict wxy = idx + n;  // wx | wy << 16, then the blended Y
+  for (int i = 0; i < n; ++i) {
+    const float fu = static_cast<float>(u0 + i);
+    const float inv = 1.0f / (g.w0 + fu * g.g20);
+    const float sx = std::max((g.n0 + fu * g.g00) * inv - 0.5f, 0.0f);
+    const float sy = std::max((g.n1 + fu * g.g10) * inv - 0.5f, 0.0f);
+    const int ix = std::min(static_cast<int>(sx), lastX), iy = std::min(static_cast<int>(sy), lastY);
+    const int wx = std::min(static_cast<int>((sx - static_cast<float>(ix)) * 256.0f), 256);
+    const int wy = std::min(static_cast<int>((sy - static_cast<float>(iy)) * 256.0f), 256);
+    idx[i] = (((iy >> 3) * tilesX + (ix >> 3)) << 6) + ((iy & 7) << 3) + (ix & 7);
+    wxy[i] = wx | wy << 16;
+  }
+  // The reads alone, then the blend (vectorised again), then the colours.
+  const std::uint32_t* q = quads.data();
+  std::uint32_t* __restrict t = reinterpret_cast<std::uint32_t*>(idx + 2 * n);
+  for (int i = 0; i < n; ++i)
+    t[i] = q[idx[i]];
+  for (int i = 0; i < n; ++i) {
+    const int wx = wxy[i] & 0xffff, wy = wxy[i] >> 16;
+    const int top = static_cast<int>(t[i] & 255) * (256 - wx) + static_cast<int>((t[i] >> 8) & 255) * wx;
+    const int bottom = static_cast<int>((t[i] >> 16) & 255) * (256 - wx) + static_cast<int>(t[i] >> 24) * wx;
+    wxy[i] = (top * (256 - wy) + bottom * wy + 32768) >> 16;
+  }
+  for (int i = 0; i < n; ++i)
+    row[u0 + i] = halfOf(carpetPalette[static_cast<std::size_t>(wxy[i])], u0 + i);
+}
+
+// Carpet pixels [ca, cb) of a row by runs of one mip level: the footprint det / w^3 is monotonic along
+// the row, so each level's threshold is crossed at most once, where w reaches cbrt(det / area).
+void CameraRenderer::Impl::carpetSpan(const GroundRow& g, float det, int ca, int cb, std::uint16_t* row,
+                                      std::int32_t* scratch) const {
+  if (ca >= cb) return;
+  // Unused entries stay at cb, so the whole array sorts (and no loop bound depends on n).
+  std::array<int, kLevelAreas.size() + 2> cuts;
+  cuts.fill(cb);
+  std::size_t n = 0;
+  cuts[n++] = ca;
+  if (std::abs(g.g20) > 1e-12f) {
+    for (float a : kLevelAreas) {
+      const double u = (std::cbrt(static_cast<double>(det) / a) - g.w0) / g.g20;
+      if (u > ca && u < cb) cuts[n++] = static_cast<int>(std::ceil(u));
+    }
+  }
+  std::sort(cuts.begin(), cuts.end());
+  for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
+    const int u0 = cuts[i], u1 = cuts[i + 1];
+    if (u0 >= u1) continue;
+    const float w = g.w0 + static_cast<float>((u0 + u1) / 2) * g.g20;
+    const int L = levelOfArea(det / (w * w * w));
+    if (L < 0) {
+      bilinearSpan(g, u0, u1, row, scratch);
+    } else {
+      nearestSpan(L, g, u0, u1, row, scratch);
+    }
+  }
 }
 
 CameraRenderer::CameraRenderer(const FieldDescription& field) : impl_(std::make_shared<const Impl>(field)) {}
@@ -504,109 +720,136 @@ struct ScreenBox {
   int u0 = 0, u1 = 0, v0 = 0, v1 = 0;
 };
 
-void drawPrimitive(const Primitive& p, const ScreenBox& box, const vision::CameraModel& camera,
-                   const RayBasis& rb, Target& t) {
-  const int u0 = box.u0, u1 = box.u1, v0 = box.v0, v1 = box.v1;
-  const Eigen::Vector3d o = p.rotation.transpose() * (rb.origin - p.centre);
-  const Eigen::Vector3d a = p.rotation.transpose() * rb.a, b = p.rotation.transpose() * rb.b,
-                        c = p.rotation.transpose() * rb.c;
-  const double fx = camera.intrinsics().fx;
-  const double r = p.half.x();
-  for (int v = v0; v < v1; ++v) {
-    const Eigen::Vector3d rowStart = c + v * b;
-    for (int u = u0; u < u1; ++u) {
-      const Eigen::Vector3d d = rowStart + u * a;
-      double tHit = -1;
-      Eigen::Vector3d normal;  // local frame
-      switch (p.kind) {
-        case Kind::Sphere: {
-          const double A = d.squaredNorm(), B = o.dot(d), C = o.squaredNorm() - r * r;
-          const double disc = B * B - A * C;
-          if (disc < 0) continue;
-          tHit = (-B - std::sqrt(disc)) / A;
-          normal = (o + tHit * d) / r;
-          break;
-        }
-        case Kind::Box: {
-          double tn = -1e30, tf = 1e30;
-          int axis = -1;
-          for (int i = 0; i < 3; ++i) {
-            if (std::abs(d[i]) < 1e-12) {
-              if (std::abs(o[i]) > p.half[i]) tf = -1;
-              continue;
-            }
-            double t1 = (-p.half[i] - o[i]) / d[i], t2 = (p.half[i] - o[i]) / d[i];
-            if (t1 > t2) std::swap(t1, t2);
-            if (t1 > tn) tn = t1, axis = i;
-            tf = std::min(tf, t2);
-          }
-          if (tn > tf || axis < 0) continue;
-          tHit = tn;
-          normal = Eigen::Vector3d::Zero();
-          normal[axis] = d[axis] > 0 ? -1 : 1;
-          break;
-        }
-        case Kind::Cylinder: {
-          const double A = d.x() * d.x() + d.y() * d.y(), B = o.x() * d.x() + o.y() * d.y(),
-                       C = o.x() * o.x() + o.y() * o.y() - r * r;
-          const double disc = B * B - A * C;
-          if (A > 1e-18 && disc >= 0) {
-            const double ts = (-B - std::sqrt(disc)) / A;
-            const double z = o.z() + ts * d.z();
-            if (std::abs(z) <= p.half.z()) {
-              tHit = ts;
-              normal = Eigen::Vector3d(o.x() + ts * d.x(), o.y() + ts * d.y(), 0) / r;
-              break;
-            }
-          }
-          // Caps: the one facing the camera.
-          if (std::abs(d.z()) > 1e-12 && std::abs(o.z()) > p.half.z()) {
-            const double zc = o.z() > 0 ? p.half.z() : -p.half.z();
-            const double tc = (zc - o.z()) / d.z();
-            const Eigen::Vector3d q = o + tc * d;
-            if (q.x() * q.x() + q.y() * q.y() <= r * r) {
-              tHit = tc;
-              normal = Eigen::Vector3d(0, 0, o.z() > 0 ? 1 : -1);
-            }
-          }
-          break;
-        }
-        case Kind::Net: {
-          if (std::abs(d.z()) < 1e-12) continue;
-          const double tn = -o.z() / d.z();
-          const Eigen::Vector3d q = o + tn * d;
-          if (std::abs(q.x()) > p.half.x() || std::abs(q.y()) > p.half.y()) continue;
-          // Strands of a 6 cm mesh, at least about a pixel thick so that far nets do not vanish.
-          constexpr double cell = 0.06;
-          const double strand = std::max(0.006, 0.8 * tn / fx);
-          const double mx = (q.x() + p.half.x()) / cell, my = (q.y() + p.half.y()) / cell;
-          // mx, my >= 0 inside the rectangle: truncation is floor.
-          const double ex = (mx - static_cast<int>(mx)) * cell, ey = (my - static_cast<int>(my)) * cell;
-          if (ex > strand && ey > strand) continue;
-          tHit = tn;
-          normal = Eigen::Vector3d(0, 0, 1);
-          break;
-        }
+// Where the ray o + t d (primitive frame) first meets the primitive: t > 0 and the normal there, or
+// false. In float: the rays are a few metres long and a depth is a pixel's.
+template <Kind K>
+inline bool hit(const Eigen::Vector3f& o, const Eigen::Vector3f& d, const Eigen::Vector3f& half,
+                float strandPerT, float& tHit, Eigen::Vector3f& normal) {
+  const float r = half.x();
+  if constexpr (K == Kind::Sphere) {
+    const float A = d.squaredNorm(), B = o.dot(d), C = o.squaredNorm() - r * r;
+    const float disc = B * B - A * C;
+    if (disc < 0) return false;
+    tHit = (-B - std::sqrt(disc)) / A;
+    normal = (o + tHit * d) / r;
+  } else if constexpr (K == Kind::Box) {
+    float tn = -1e30f, tf = 1e30f;
+    int axis = -1;
+    for (int i = 0; i < 3; ++i) {
+      if (std::abs(d[i]) < 1e-12f) {
+        if (std::abs(o[i]) > half[i]) return false;
+        continue;
       }
-      if (tHit <= 0) continue;
+      float t1 = (-half[i] - o[i]) / d[i], t2 = (half[i] - o[i]) / d[i];
+      if (t1 > t2) std::swap(t1, t2);
+      if (t1 > tn) tn = t1, axis = i;
+      tf = std::min(tf, t2);
+    }
+    if (tn > tf || axis < 0) return false;
+    tHit = tn;
+    normal = Eigen::Vector3f::Zero();
+    normal[axis] = d[axis] > 0 ? -1.0f : 1.0f;
+  } else if constexpr (K == Kind::Cylinder) {
+    const float A = d.x() * d.x() + d.y() * d.y(), B = o.x() * d.x() + o.y() * d.y(),
+                C = o.x() * o.x() + o.y() * o.y() - r * r;
+    const float disc = B * B - A * C;
+    if (A > 1e-18f && disc >= 0) {
+      const float ts = (-B - std::sqrt(disc)) / A;
+      const float z = o.z() + ts * d.z();
+      if (std::abs(z) <= half.z()) {
+        tHit = ts;
+        normal = Eigen::Vector3f(o.x() + ts * d.x(), o.y() + ts * d.y(), 0) / r;
+        return tHit > 0;
+      }
+    }
+    // Caps: the one facing the camera.
+    if (!(std::abs(d.z()) > 1e-12f && std::abs(o.z()) > half.z())) return false;
+    const float zc = o.z() > 0 ? half.z() : -half.z();
+    const float tc = (zc - o.z()) / d.z();
+    const Eigen::Vector3f q = o + tc * d;
+    if (q.x() * q.x() + q.y() * q.y() > r * r) return false;
+    tHit = tc;
+    normal = Eigen::Vector3f(0, 0, o.z() > 0 ? 1.0f : -1.0f);
+  } else {
+    if (std::abs(d.z()) < 1e-12f) return false;
+    const float tn = -o.z() / d.z();
+    const Eigen::Vector3f q = o + tn * d;
+    if (std::abs(q.x()) > half.x() || std::abs(q.y()) > half.y()) return false;
+    // Strands of a 6 cm mesh, at least about a pixel thick so that far nets do not vanish.
+    constexpr float cell = 0.06f;
+    const float strand = std::max(0.006f, strandPerT * tn);
+    const float mx = (q.x() + half.x()) / cell, my = (q.y() + half.y()) / cell;
+    // mx, my >= 0 inside the rectangle: truncation is floor.
+    const float ex = (mx - static_cast<float>(static_cast<int>(mx))) * cell,
+                ey = (my - static_cast<float>(static_cast<int>(my))) * cell;
+    if (ex > strand && ey > strand) return false;
+    tHit = tn;
+    normal = Eigen::Vector3f(0, 0, 1);
+  }
+  return tHit > 0;
+}
+
+template <Kind K>
+void drawKind(const Primitive& p, const ScreenBox& box, const vision::CameraModel& camera, const RayBasis& rb,
+              Target& t) {
+  const Eigen::Matrix3d toLocal = p.rotation.transpose();
+  const Eigen::Vector3f o = (toLocal * (rb.origin - p.centre)).cast<float>();
+  const Eigen::Vector3f a = (toLocal * rb.a).cast<float>(), b = (toLocal * rb.b).cast<float>(),
+                        c = (toLocal * rb.c).cast<float>();
+  const Eigen::Vector3f half = p.half.cast<float>();
+  const float strandPerT = static_cast<float>(0.8 / camera.intrinsics().fx);
+  // Shading of an object's surface: mostly the hall's diffuse light from everywhere above (so that faces
+  // turned towards any camera keep their colour), a main light from almost overhead, and a little less
+  // light underneath. The light, up and the ball's patch directions are taken to the primitive's frame.
+  const Eigen::Vector3f light = (toLocal * Eigen::Vector3d(0.1, 0.1, 1.0).normalized()).cast<float>();
+  const Eigen::Vector3f up = toLocal.col(2).cast<float>();
+  std::array<Eigen::Vector3f, 12> patches;
+  if (p.material == Material::Ball) {
+    const Eigen::Matrix3d printToLocal = (p.print * p.rotation).transpose();
+    for (std::size_t i = 0; i < patches.size(); ++i)
+      patches[i] = (printToLocal * patchDirections()[i]).cast<float>();
+  }
+  const float baseY = static_cast<float>(p.y), baseU = static_cast<float>(p.u - 128),
+              baseV = static_cast<float>(p.v - 128);
+  for (int v = box.v0; v < box.v1; ++v) {
+    const Eigen::Vector3f rowStart = c + static_cast<float>(v) * b;
+    for (int u = box.u0; u < box.u1; ++u) {
+      const Eigen::Vector3f d = rowStart + static_cast<float>(u) * a;
+      float tHit;
+      Eigen::Vector3f normal;  // local frame
+      if (!hit<K>(o, d, half, strandPerT, tHit, normal)) continue;
       const std::size_t idx = static_cast<std::size_t>(v) * t.width + u;
       if (tHit >= t.depth[idx]) continue;
-      t.depth[idx] = static_cast<float>(tHit);
-      double y = p.y, cu = p.u, cv = p.v;
-      double light = 0.9;
-      if (p.material != Material::Net) light = shade(p.rotation * normal);
+      t.depth[idx] = tHit;
+      float y = baseY, cu = baseU, cv = baseV;
+      float lit = 0.9f;
+      if (p.material != Material::Net)
+        lit = 0.74f + 0.26f * std::max(0.0f, normal.dot(light)) + 0.08f * normal.dot(up);
       if (p.material == Material::Ball) {
-        const Eigen::Vector3d n = p.print * (p.rotation * normal);
-        double best = -1;
-        for (const auto& dir : patchDirections())
-          best = std::max(best, n.dot(dir));
+        float best = -1;
+        for (const Eigen::Vector3f& dir : patches)
+          best = std::max(best, normal.dot(dir));
         // Patches of about 19 degrees' radius: roughly the black share of the real print.
-        if (best > 0.946) y = 28, cu = 128, cv = 128;
+        if (best > 0.946f) y = 28, cu = 0, cv = 0;
       }
-      const int Y = static_cast<int>(y * light + 0.5);
-      const int C = static_cast<int>(128.5 + ((u & 1) ? cv - 128 : cu - 128) * light);
+      const int Y = static_cast<int>(y * lit + 0.5f);
+      const int C = static_cast<int>(128.5f + ((u & 1) ? cv : cu) * lit);
       t.pixels[idx] = static_cast<std::uint16_t>(std::clamp(Y, 0, 255) | std::clamp(C, 0, 255) << 8);
     }
+  }
+}
+
+void drawPrimitive(const Primitive& p, const ScreenBox& box, const vision::CameraModel& camera,
+                   const RayBasis& rb, Target& t) {
+  switch (p.kind) {
+    case Kind::Sphere:
+      return drawKind<Kind::Sphere>(p, box, camera, rb, t);
+    case Kind::Box:
+      return drawKind<Kind::Box>(p, box, camera, rb, t);
+    case Kind::Cylinder:
+      return drawKind<Kind::Cylinder>(p, box, camera, rb, t);
+    case Kind::Net:
+      return drawKind<Kind::Net>(p, box, camera, rb, t);
   }
 }
 
@@ -718,36 +961,21 @@ void CameraRenderer::render(const RenderScene& scene, const vision::CameraModel&
               g20 = static_cast<float>(G(2, 0));
   const float det = static_cast<float>(detG);
   const float tw0 = static_cast<float>(im.mips[0].width), th0 = static_cast<float>(im.mips[0].height);
-  const int lastX = im.mips[0].width - 2, lastY = im.mips[0].height - 2;
+  std::vector<std::int32_t> scratch(static_cast<std::size_t>(W) * 3);  // per-row texel indices and weights
   // The carpet's far edge is some metres away; beyond 1 km a ray counts as parallel to the ground.
   const double minW = 1.0 / 1000.0;
 
-  auto bgSpan = [&](int v, int ua, int ub) {
-    if (ua >= ub) return;
-    std::uint16_t* row = pix + static_cast<std::size_t>(v) * W;
-    const Eigen::Vector3f rowStart = rc + static_cast<float>(v) * rbv;
-    auto at = [&](int u) { return im.background(o, rowStart + (static_cast<float>(u) + 0.5f) * ra); };
-    auto put = [&](int u, Texel t) {
-      if (u >= ua && u < ub) row[u] = static_cast<std::uint16_t>(t);
-      if (u + 1 < ub) row[u + 1] = static_cast<std::uint16_t>(t >> 16);
-    };
-    // One colour per pixel pair, from the pair's centre; the hall is large and plain, so a pair between
-    // two pairs of the same colour takes that colour without a look of its own.
-    int u = ua & ~1;
-    Texel left = at(u);
-    put(u, left);
-    for (; u + 4 < ub; u += 4) {
-      const Texel right = at(u + 4);
-      put(u + 2, left == right ? left : at(u + 2));
-      put(u + 4, right);
-      left = right;
-    }
-    for (u += 2; u < ub; u += 2)
-      put(u, at(u));
-  };
+  // The hall's floor as a rectangle of texel coordinates around the carpet.
+  const double hallX0 = (im.halfCarpetLength - im.hallX) / Impl::texelSize,
+               hallX1 = (im.halfCarpetLength + im.hallX) / Impl::texelSize,
+               hallY0 = (im.halfCarpetWidth - im.hallY) / Impl::texelSize,
+               hallY1 = (im.halfCarpetWidth + im.hallY) / Impl::texelSize;
+  Impl::HallScratch hallScratch(W);
 
   for (int v = 0; v < H; ++v) {
     std::uint16_t* row = pix + static_cast<std::size_t>(v) * W;
+    const Eigen::Vector3f rowStart = rc + static_cast<float>(v) * rbv;
+    auto background = [&](int u0, int u1) { im.backgroundSpan(o, rowStart, ra, u0, u1, row, hallScratch); };
     int ua = 0, ub = 0;  // the ground's span on this row
     double n0 = 0, n1 = 0, w0 = 0;
     if (aboveGround) {
@@ -766,43 +994,60 @@ void CameraRenderer::render(const RenderScene& scene, const vision::CameraModel&
         }
       }
     }
-    bgSpan(v, 0, ua);
-    const float fn0 = static_cast<float>(n0), fn1 = static_cast<float>(n1), fw0 = static_cast<float>(w0);
-    for (int u = ua; u < ub; ++u) {
+    background(0, ua);
+    background(ub, W);
+    if (ua >= ub) continue;
+    const GroundRow g{static_cast<float>(n0), static_cast<float>(n1), static_cast<float>(w0), g00, g10, g20};
+    // The exact path, pixel by pixel, where the carpet or the hall's floor ends.
+    auto groundPixel = [&](int u) {
       const float fu = static_cast<float>(u);
-      const float w = fw0 + fu * g20;
-      const float inv = 1.0f / w;
-      const float tx = (fn0 + fu * g00) * inv, ty = (fn1 + fu * g10) * inv;
+      const float inv = 1.0f / (g.w0 + fu * g20);
+      const float tx = (g.n0 + fu * g00) * inv, ty = (g.n1 + fu * g10) * inv;
       if (tx >= 0 && ty >= 0 && tx < tw0 && ty < th0) {
-        // Footprint of the pixel in texels^2 picks the mip level.
-        const float area = det * inv * inv * inv;
-        if (area < 0.06f) {
-          // Strongly magnified (near the camera, over 4 pixels a texel): bilinear, so that line edges
-          // and the grain do not show texel steps.
-          const float sx = std::max(tx - 0.5f, 0.0f), sy = std::max(ty - 0.5f, 0.0f);
-          const int ix = std::min(static_cast<int>(sx), lastX), iy = std::min(static_cast<int>(sy), lastY);
-          const int wx = std::min(static_cast<int>((sx - static_cast<float>(ix)) * 256.0f), 256);
-          const int wy = std::min(static_cast<int>((sy - static_cast<float>(iy)) * 256.0f), 256);
-          const auto& m = im.mips[0];
-          const int top = m.at(ix, iy) * (256 - wx) + m.at(ix + 1, iy) * wx;
-          const int bottom = m.at(ix, iy + 1) * (256 - wx) + m.at(ix + 1, iy + 1) * wx;
-          row[u] = halfOf(im.carpetPalette[(top * (256 - wy) + bottom * wy + 32768) >> 16], u);
-          continue;
-        }
-        const int L = area < 2.25f ? 0 : area < 9.0f ? 1 : area < 36.0f ? 2 : area < 144.0f ? 3 : 4;
-        const int ix = static_cast<int>(tx) >> L, iy = static_cast<int>(ty) >> L;
-        row[u] = halfOf(im.carpetPalette[im.mips[L].at(ix, iy)], u);
-      } else {
-        const double gx = tx * Impl::texelSize - im.halfCarpetLength,
-                     gy = ty * Impl::texelSize - im.halfCarpetWidth;
-        if (std::abs(gx) < im.hallX && std::abs(gy) < im.hallY) {
-          row[u] = halfOf(im.hallFloor(gx, gy), u);
+        const int L = levelOfArea(det * inv * inv * inv);
+        if (L < 0) {
+          im.bilinearSpan(g, u, u + 1, row, scratch.data());
         } else {
-          bgSpan(v, u, u + 1);
+          im.nearestSpan(L, g, u, u + 1, row, scratch.data());
         }
+      } else if (tx > hallX0 && ty > hallY0 && tx < hallX1 && ty < hallY1) {
+        im.hallFloorSpan(g, u, u + 1, row, scratch.data());
+      } else {
+        background(u, u + 1);
+      }
+    };
+    // The row in runs: the carpet, the hall's floor around it, the hall's walls beyond (rays that meet a
+    // wall before the ground), and the exact path at the ends of the first two.
+    const Columns carpet = columnsInside(g, 0, tw0, 0, th0),
+                  hall = columnsInside(g, hallX0, hallX1, hallY0, hallY1);
+    std::array<int, 10> cuts;
+    cuts.fill(ub);
+    std::size_t n = 0;
+    auto cut = [&](double u) {
+      cuts[n++] = static_cast<int>(std::clamp(u, static_cast<double>(ua), static_cast<double>(ub)));
+    };
+    cut(ua);
+    cut(ub);
+    for (const Columns* c : {&carpet, &hall}) {
+      if (c->empty) continue;
+      cut(std::ceil(c->lo + 1)), cut(std::floor(c->hi - 1) + 1), cut(std::floor(c->lo - 1) + 1),
+          cut(std::ceil(c->hi + 1));
+    }
+    std::sort(cuts.begin(), cuts.end());
+    for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
+      const int u0 = cuts[i], u1 = cuts[i + 1];
+      if (u0 >= u1) continue;
+      if (carpet.surelyIn(u0)) {
+        im.carpetSpan(g, det, u0, u1, row, scratch.data());
+      } else if (hall.surelyIn(u0) && carpet.surelyOut(u0)) {
+        im.hallFloorSpan(g, u0, u1, row, scratch.data());
+      } else if (hall.surelyOut(u0)) {
+        background(u0, u1);
+      } else {
+        for (int u = u0; u < u1; ++u)
+          groundPixel(u);
       }
     }
-    bgSpan(v, ub, W);
   }
 
   // Objects, depth-tested among themselves; every object is nearer than the ground or hall behind it.

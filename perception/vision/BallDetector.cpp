@@ -11,17 +11,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-void checkInput(const YuyvView& image, const CameraModel& camera, const char* who) {
-  if (image.empty()) throw ImageError(std::string(who) + ": empty image");
-  checkYuyvSize(image.width, image.height, who);
-  const CameraIntrinsics& k = camera.intrinsics();
-  if (k.width != image.width || k.height != image.height) {
-    throw ImageError(std::string(who) + ": image is " + std::to_string(image.width) + "x" +
-                     std::to_string(image.height) + " but the camera model is for " +
-                     std::to_string(k.width) + "x" + std::to_string(k.height));
-  }
-}
-
 using Pixel = YuyvPixel;
 inline Pixel at(const YuyvView& im, int u, int v) {
   return im.pixel(u, v);
@@ -461,7 +450,7 @@ BallDetector::BallDetector(const BallParameters& params) : params_(params) {
 std::vector<BallPercept> BallDetector::detect(const YuyvView& image, const CameraModel& camera,
                                               const FieldColour& colour,
                                               const FieldBoundaryPercept& boundary) const {
-  checkInput(image, camera, "ball detector");
+  checkImageMatchesCamera(image, camera, "ball detector");
   std::vector<BallPercept> out;
   if (!colour.valid) return out;
   const int W = image.width, H = image.height;
@@ -627,7 +616,7 @@ bool BallTracker::tracking() const {
 std::vector<BallPercept> BallTracker::update(const YuyvView& image, const CameraModel& camera,
                                              const FieldColour& colour, const FieldBoundaryPercept& boundary,
                                              const BallDetector& detector) {
-  checkInput(image, camera, "ball tracker");
+  checkImageMatchesCamera(image, camera, "ball tracker");
   State& s = *state_;
   const auto fullDetection = [&]() {
     std::vector<BallPercept> balls = detector.detect(image, camera, colour, boundary);

@@ -194,14 +194,8 @@ FieldBoundaryPercept FieldFeatureDetector::detectBoundary(const YuyvView& image,
 void FieldFeatureDetector::detect(const YuyvView& image, const CameraModel& camera, const FieldColour& colour,
                                   const FieldBoundaryPercept& boundary, CameraPercepts& out,
                                   BirdsEyeView* view) const {
-  if (image.empty()) throw ImageError("field features: empty image");
-  checkYuyvSize(image.width, image.height, "field features");
+  checkImageMatchesCamera(image, camera, "field features");
   const CameraIntrinsics& K = camera.intrinsics();
-  if (K.width != image.width || K.height != image.height) {
-    throw ImageError("field features: image is " + std::to_string(image.width) + "x" +
-                     std::to_string(image.height) + " but the camera model is for " +
-                     std::to_string(K.width) + "x" + std::to_string(K.height));
-  }
   if (!colour.valid || boundary.points.empty()) return;
   const int W = image.width, H = image.height;
   const double camH = camera.position().z();

@@ -62,14 +62,8 @@ RobotDetector::RobotDetector(const RobotParameters& params) : params_(params) {
 std::vector<RobotPercept> RobotDetector::detect(const YuyvView& image, const CameraModel& camera,
                                                 const FieldColour& colour,
                                                 const FieldBoundaryPercept& boundary) const {
-  if (image.empty()) throw ImageError("robot detector: empty image");
-  checkYuyvSize(image.width, image.height, "robot detector");
+  checkImageMatchesCamera(image, camera, "robot detector");
   const CameraIntrinsics& k = camera.intrinsics();
-  if (k.width != image.width || k.height != image.height) {
-    throw ImageError("robot detector: image is " + std::to_string(image.width) + "x" +
-                     std::to_string(image.height) + " but the camera model is for " +
-                     std::to_string(k.width) + "x" + std::to_string(k.height));
-  }
   std::vector<RobotPercept> out;
   if (!colour.valid) return out;
   const int W = image.width, H = image.height;

@@ -17,14 +17,7 @@ void VisionPipeline::reset() {
 }
 
 CameraPercepts VisionPipeline::process(const YuyvView& image, const CameraModel& camera, VisionDebug* debug) {
-  if (image.empty()) throw ImageError("vision: empty image");
-  checkYuyvSize(image.width, image.height, "vision");
-  const CameraIntrinsics& k = camera.intrinsics();
-  if (k.width != image.width || k.height != image.height) {
-    throw ImageError("vision: image is " + std::to_string(image.width) + "x" + std::to_string(image.height) +
-                     " but the camera model is for " + std::to_string(k.width) + "x" +
-                     std::to_string(k.height));
-  }
+  checkImageMatchesCamera(image, camera, "vision");
   CameraPercepts out;
   out.width = image.width;
   out.height = image.height;

@@ -1,5 +1,7 @@
 #include "perception/vision/Yuyv.h"
 
+#include "perception/vision/CameraModel.h"
+
 namespace splkit::vision {
 
 void checkYuyvSize(int width, int height, const std::string& what) {
@@ -9,6 +11,17 @@ void checkYuyvSize(int width, int height, const std::string& what) {
   }
   if (width % 2 != 0) {
     throw ImageError(what + ": width " + std::to_string(width) + " is odd; YUYV needs pixel pairs");
+  }
+}
+
+void checkImageMatchesCamera(const YuyvView& image, const CameraModel& camera, const std::string& what) {
+  if (image.empty()) throw ImageError(what + ": empty image");
+  checkYuyvSize(image.width, image.height, what);
+  const CameraIntrinsics& k = camera.intrinsics();
+  if (k.width != image.width || k.height != image.height) {
+    throw ImageError(what + ": image is " + std::to_string(image.width) + "x" + std::to_string(image.height) +
+                     " but the camera model is for " + std::to_string(k.width) + "x" +
+                     std::to_string(k.height));
   }
 }
 

@@ -48,6 +48,11 @@ struct YuyvView {
 // Checks a size for YUYV (positive, even width); throws ImageError naming `what` otherwise.
 void checkYuyvSize(int width, int height, const std::string& what);
 
+class CameraModel;
+// Checks what every detector needs of its input: a non-empty YUYV image of the size the camera model is
+// for. Throws ImageError naming `what` otherwise.
+void checkImageMatchesCamera(const YuyvView& image, const CameraModel& camera, const std::string& what);
+
 // BGR (CV_8UC3) to YUYV bytes; the chroma of each pixel pair is the mean of the two. Throws ImageError
 // on an empty image, another type, or an odd width.
 std::vector<std::uint8_t> yuyvFromBgr(const cv::Mat& bgr);
