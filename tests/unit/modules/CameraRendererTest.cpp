@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <stdexcept>
 #include <thread>
 
@@ -357,6 +358,39 @@ TEST_F(CameraRendererTest, CameraInsideARobotOrLookingUpDoesNotCrash) {
   std::vector<std::uint8_t> out;
   renderer.render(scene, up, {}, out);
   EXPECT_EQ(out.size(), 320u * 240 * 2);
+}
+
+// The ground and the hall are drawn in runs per row (carpet by mip level, hall floor, walls, and an exact
+// path where each ends): from any pose, however tilted, rolled, high, low or far outside the hall, every
+// pixel must be written by one of them. The buffer starts as a pattern (Y 1) no renderer colour makes.
+TEST_F(CameraRendererTest, EveryPixelIsWrittenFromAnyPose) {
+  RenderScene scene = visiontest::sceneWithBall({0.5, 0.3});
+  scene.robots.push_back(robotAt(1.5, -0.5, 2.0, vision::JerseyColour::Red));
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> unit(0, 1);
+  int poses = 0;
+  for (int i = 0; i < 60; ++i) {
+    const double reach = i % 5 == 4 ? 30.0 : 6.0;  // some cameras far outside the hall
+    const Eigen::Vector3d at(reach * (2 * unit(rng) - 1), reach * (2 * unit(rng) - 1),
+                             i % 7 == 0 ? 0.002 : 0.05 + 5.0 * unit(rng) * unit(rng));
+    const Eigen::Matrix3d turn =
+        (Eigen::AngleAxisd(2 * M_PI * unit(rng), Eigen::Vector3d::UnitZ()) *
+         Eigen::AngleAxisd(M_PI * (unit(rng) - 0.5), Eigen::Vector3d::UnitY()) *
+         Eigen::AngleAxisd(i % 3 == 0 ? M_PI * (2 * unit(rng) - 1) : 0.0, Eigen::Vector3d::UnitX()))
+            .toRotationMatrix();
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.translation() = at;
+    pose.linear() = turn;
+    const int w = i % 2 == 0 ? 320 : 102, h = i % 2 == 0 ? 240 : 76;
+    std::vector<std::uint8_t> out(static_cast<std::size_t>(w) * h * 2, 1);
+    renderer.render(scene, vision::CameraModel(vision::cameraIntrinsics(w, h), pose), clean(), out);
+    int unwritten = 0;
+    for (std::size_t k = 0; k < out.size(); k += 2)
+      unwritten += out[k] == 1;
+    EXPECT_EQ(unwritten, 0) << "pose " << i << " at " << at.transpose();
+    ++poses;
+  }
+  EXPECT_EQ(poses, 60);
 }
 
 }  // namespace
