@@ -233,8 +233,13 @@ struct CameraRenderer::Impl {
     std::vector<float> at, heights;
     std::vector<std::int32_t> codes, sampled, pending;
   };
+  // The hall's colour codes of the rays through the row's points u = at[i].
   void hallCodes(const Eigen::Vector3f& o, const Eigen::Vector3f& rowStart, const Eigen::Vector3f& ra,
                  const float* at, int n, std::int32_t* codes, float* heights) const;
+  enum class Flat { Floor, Ceiling, Either };  // which of the two a row's rays can meet
+  template <Flat F>
+  void hallCodesOf(const Eigen::Vector3f& o, const Eigen::Vector3f& rowStart, const Eigen::Vector3f& ra,
+                   const float* at, int n, std::int32_t* codes, float* heights) const;
   void backgroundSpan(const Eigen::Vector3f& o, const Eigen::Vector3f& rowStart, const Eigen::Vector3f& ra,
                       int ua, int ub, std::uint16_t* row, HallScratch& scratch) const;
   void hallFloorSpan(const GroundRow& g, int u0, int u1, std::uint16_t* row, std::int32_t* codes) const;
@@ -478,8 +483,21 @@ void CameraRenderer::Impl::hallFloorSpan(const GroundRow& g, int u0, int u1, std
 }
 
 void CameraRenderer::Impl::hallCodes(const Eigen::Vector3f& o, const Eigen::Vector3f& rowStart,
-                                     const Eigen::Vector3f& ra, const float* __restrict at, int n,
-                                     std::int32_t* __restrict codes, float* __restrict heights) const {
+                                     const Eigen::Vector3f& ra, const float* at, int n, std::int32_t* codes,
+                                     float* heights) const {
+  if (n <= 0) return;
+  // The rays' z is linear along the row: when it has one sign over the samples, only the floor or only
+  // the ceiling can be met, and the loop for that case leaves the other out.
+  const float z0 = rowStart.z() + at[0] * ra.z(), z1 = rowStart.z() + at[n - 1] * ra.z();
+  if (z0 < 0 && z1 < 0) return hallCodesOf<Flat::Floor>(o, rowStart, ra, at, n, codes, heights);
+  if (z0 > 0 && z1 > 0) return hallCodesOf<Flat::Ceiling>(o, rowStart, ra, at, n, codes, heights);
+  hallCodesOf<Flat::Either>(o, rowStart, ra, at, n, codes, heights);
+}
+
+template <CameraRenderer::Impl::Flat F>
+void CameraRenderer::Impl::hallCodesOf(const Eigen::Vector3f& o, const Eigen::Vector3f& rowStart,
+                                       const Eigen::Vector3f& ra, const float* __restrict at, int n,
+                                       std::int32_t* __restrict codes, float* __restrict heights) const {
   constexpr float inf = std::numeric_limits<float>::infinity(), eps = 1e-9f;
   const float ox = o.x(), oy = o.y(), oz = o.z();
   const float hx = hallX, hy = hallY, hz = hallHeight, perPanel = 1.0f / panelWidth;
@@ -495,9 +513,19 @@ void CameraRenderer::Impl::hallCodes(const Eigen::Vector3f& o, const Eigen::Vect
         std::abs(dz) > eps ? ((dz > 0 ? hz : 0.0f) - oz) / (std::abs(dz) > eps ? dz : 1.0f) : inf;
     // Floor or ceiling (rows of lamps on a light grey ceiling).
     const float x = ox + tz * dx, y = oy + tz * dy;
-    const float fx = x * 0.4f - static_cast<float>(floorClamped(x * 0.4f)),
-                fy = y * 0.5f - static_cast<float>(floorClamped(y * 0.5f));
-    const int flat = dz < 0 ? hallFloorCode(x, y) : ((fx < 0.3f) & (fy < 0.5f)) ? kLamp : kCeiling;
+    int flat;
+    if constexpr (F == Flat::Floor) {
+      flat = hallFloorCode(x, y);
+    } else {
+      const float fx = x * 0.4f - static_cast<float>(floorClamped(x * 0.4f)),
+                  fy = y * 0.5f - static_cast<float>(floorClamped(y * 0.5f));
+      const int ceiling = ((fx < 0.3f) & (fy < 0.5f)) ? kLamp : kCeiling;
+      if constexpr (F == Flat::Ceiling) {
+        flat = ceiling;
+      } else {
+        flat = dz < 0 ? hallFloorCode(x, y) : ceiling;
+      }
+    }
     // A wall: skirting, panels of clutter standing on the floor, the wall above them, beams under the roof.
     const bool alongX = tx <= ty;
     const float t = alongX ? tx : ty;
