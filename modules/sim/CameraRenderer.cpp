@@ -881,6 +881,31 @@ void drawPrimitive(const Primitive& p, const ScreenBox& box, const vision::Camer
   }
 }
 
+// One YUYV row blurred across: each byte with the same channel's neighbours, 2 bytes away for Y and 4 for
+// U and V, weighted wb, wc, wb (/ 256). Inside the row by pixel pairs (Y0 U Y1 V), unrolled so that the
+// compiler vectorises it; the first and last pair clamp at the row's ends.
+void blurRow(const std::uint8_t* __restrict s, std::uint8_t* __restrict d, int n, int wb, int wc) {
+  auto mix = [=](int l, int i, int r) {
+    return static_cast<std::uint8_t>((wb * (s[l] + s[r]) + wc * s[i] + 128) >> 8);
+  };
+  auto edge = [&](int i) {
+    const int step = (i & 1) ? 4 : 2;
+    d[i] = mix(i - step >= 0 ? i - step : i, i, i + step < n ? i + step : i);
+  };
+  const int pairs = n / 4;
+  for (int i = 0; i < std::min(4, n); ++i)
+    edge(i);
+  for (int p = 1; p + 1 < pairs; ++p) {
+    const int i = 4 * p;
+    d[i] = mix(i - 2, i, i + 2);
+    d[i + 1] = mix(i - 3, i + 1, i + 5);
+    d[i + 2] = mix(i, i + 2, i + 4);
+    d[i + 3] = mix(i - 1, i + 3, i + 7);
+  }
+  for (int i = std::max(4, 4 * (pairs - 1)); i < n; ++i)
+    edge(i);
+}
+
 // Noise bytes t (scaled by s / 256) onto n image bytes: in fixed blocks so that the compiler's cheapest
 // vectoriser takes the loop.
 void addNoise(std::uint8_t* __restrict d, const std::int8_t* __restrict t, std::size_t n, int s) {
@@ -1121,16 +1146,8 @@ void CameraRenderer::render(const RenderScene& scene, const vision::CameraModel&
   if (imaging.blur > 0) {
     const int wb = static_cast<int>(std::lround(imaging.blur * 64)), wc = 256 - 2 * wb;
     std::vector<std::uint8_t> tmp(yuyv.size());
-    for (int v = 0; v < H; ++v) {
-      const std::uint8_t* s = bytes + v * rowBytes;
-      std::uint8_t* d = tmp.data() + v * rowBytes;
-      const int n = static_cast<int>(rowBytes);
-      for (int i = 0; i < n; ++i) {
-        const int step = (i & 1) ? 4 : 2;  // the same channel's neighbours
-        const int l = i - step >= 0 ? i - step : i, r = i + step < n ? i + step : i;
-        d[i] = static_cast<std::uint8_t>((wb * (s[l] + s[r]) + wc * s[i] + 128) >> 8);
-      }
-    }
+    for (int v = 0; v < H; ++v)
+      blurRow(bytes + v * rowBytes, tmp.data() + v * rowBytes, static_cast<int>(rowBytes), wb, wc);
     for (int v = 0; v < H; ++v) {
       const std::uint8_t* up = tmp.data() + (v > 0 ? v - 1 : v) * rowBytes;
       const std::uint8_t* mid = tmp.data() + v * rowBytes;
@@ -1158,26 +1175,22 @@ void CameraRenderer::render(const RenderScene& scene, const vision::CameraModel&
     Eigen::Matrix3d T;
     T << 0.299, 0.587, 0.114, -0.168736, -0.331264, 0.5, 0.5, -0.418688, -0.081312;
     const Eigen::Matrix3d M = T * gain.asDiagonal() * T.inverse();
-    // tab[out][in][value], 16.16 fixed point; chroma inputs are centred, outputs get their 128 back.
-    std::array<std::array<std::array<int, 256>, 3>, 3> tab;
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c)
-        for (int x = 0; x < 256; ++x) {
-          const double in = c == 0 ? x : x - 128.0;
-          tab[r][c][x] =
-              static_cast<int>(std::lround((M(r, c) * in + (c == 0 && r > 0 ? 128.0 : 0.0)) * 65536.0));
-        }
-    auto clamp8 = [](int x) { return static_cast<std::uint8_t>(std::clamp((x + 32768) >> 16, 0, 255)); };
+    // In float over pixel pairs (Y0 U Y1 V), a loop the compiler vectorises; chroma is centred on 128.
+    const float m00 = static_cast<float>(M(0, 0)), m01 = static_cast<float>(M(0, 1)),
+                m02 = static_cast<float>(M(0, 2)), m10 = static_cast<float>(M(1, 0)),
+                m11 = static_cast<float>(M(1, 1)), m12 = static_cast<float>(M(1, 2)),
+                m20 = static_cast<float>(M(2, 0)), m21 = static_cast<float>(M(2, 1)),
+                m22 = static_cast<float>(M(2, 2));
+    auto byte = [](float x) { return static_cast<std::uint8_t>(std::min(std::max(x + 0.5f, 0.0f), 255.0f)); };
     const std::size_t pairs = yuyv.size() / 4;
     for (std::size_t i = 0; i < pairs; ++i) {
-      std::uint8_t* q = bytes + 4 * i;
-      const int y0 = q[0], cu = q[1], y1 = q[2], cv = q[3];
-      const int chromaY = tab[0][1][cu] + tab[0][2][cv];
-      const int ym = (y0 + y1 + 1) >> 1;
-      q[0] = clamp8(tab[0][0][y0] + chromaY);
-      q[2] = clamp8(tab[0][0][y1] + chromaY);
-      q[1] = clamp8(tab[1][0][ym] + tab[1][1][cu] + tab[1][2][cv]);
-      q[3] = clamp8(tab[2][0][ym] + tab[2][1][cu] + tab[2][2][cv]);
+      const float y0 = bytes[4 * i], cu = static_cast<float>(bytes[4 * i + 1]) - 128.0f,
+                  y1 = bytes[4 * i + 2], cv = static_cast<float>(bytes[4 * i + 3]) - 128.0f;
+      const float chromaY = m01 * cu + m02 * cv, ym = 0.5f * (y0 + y1);
+      bytes[4 * i] = byte(m00 * y0 + chromaY);
+      bytes[4 * i + 1] = byte(m10 * ym + m11 * cu + m12 * cv + 128.0f);
+      bytes[4 * i + 2] = byte(m00 * y1 + chromaY);
+      bytes[4 * i + 3] = byte(m20 * ym + m21 * cu + m22 * cv + 128.0f);
     }
   }
 
