@@ -21,6 +21,12 @@ endif()
 if(SPLKIT_WERROR)
   add_compile_options(-Werror)
 endif()
+# A unity source #includes the .cpp files, so GCC takes a class that uses one from a file's anonymous
+# namespace (a test fixture, a private Impl) for a header's and warns (-Wsubobject-linkage). That cannot
+# happen to a file compiled once; the release build, never unity, keeps the warning where it means something.
+if(CMAKE_UNITY_BUILD AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-Wno-subobject-linkage)
+endif()
 
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -22,7 +22,9 @@ run: build
 test: build
 	ctest --test-dir build/$(PRESET) $(CTEST_FLAGS)
 
-# Sanitizer builds running every test (but the long benchmark smoke runs), the NAO V6 build, and fuzz smoke runs.
+# Sanitizer builds running every test (but the long benchmark smoke runs), the NAO V6 build, and fuzz smoke
+# runs. The fuzz targets are built in the ASan build (clang, with libFuzzer's coverage instrumentation),
+# so `fuzz` after `asan` only runs them.
 check: asan tsan cross fuzz
 
 asan: setup
@@ -31,21 +33,24 @@ asan: setup
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  ctest --test-dir build/asan $(CTEST_FLAGS) -LE long
 
+# TSan finds races between threads: tests labelled single_threaded start no second thread (tests/README.md
+# says how that was established) and are left out here; they run in the release and ASan builds.
 tsan: setup
 	cmake --preset tsan >/dev/null
 	cmake --build --preset tsan -j $(JOBS)
 	TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=$(CURDIR)/tests/tsan.supp \
-	  ctest --test-dir build/tsan $(CTEST_FLAGS) -LE long
+	  ctest --test-dir build/tsan $(CTEST_FLAGS) -LE 'long|single_threaded'
 
 cross: setup
 	cmake --preset nao-v6 >/dev/null
 	cmake --build --preset nao-v6 -j $(JOBS)
 
 FUZZ_SECONDS ?= 30
+FUZZ_TARGETS := ConfigFuzz MethodCallFuzz GameControllerFuzz TeamMessageFuzz VisionFuzz
 fuzz: setup
-	cmake --preset fuzz >/dev/null
-	cmake --build --preset fuzz -j $(JOBS) --target ConfigFuzz MethodCallFuzz GameControllerFuzz TeamMessageFuzz
-	./tests/fuzz/run.sh build/fuzz/bin $(FUZZ_SECONDS)
+	cmake --preset asan >/dev/null
+	cmake --build --preset asan -j $(JOBS) --target $(FUZZ_TARGETS)
+	./tests/fuzz/run.sh build/asan/bin $(FUZZ_SECONDS) $(JOBS)
 
 bench: build
 	./build/bin/splkit bench memory --json build/bench_memory.json

@@ -13,8 +13,41 @@ target_link_libraries(splkit_integration_tests PRIVATE splkit_app GTest::gtest G
 target_compile_definitions(splkit_integration_tests PRIVATE SPLKIT_CONFIG_DIR="${SPLKIT_ROOT}/config")
 
 set(SPLKIT_TEST_ENV "SPLKIT_LOG_LEVEL=warn")
-gtest_discover_tests(splkit_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${SPLKIT_TEST_ENV}")
-gtest_discover_tests(splkit_integration_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${SPLKIT_TEST_ENV}")
+
+# Suites labelled single_threaded, which `make tsan` leaves out (ThreadSanitizer finds races between
+# threads and lock-order inversions; these have neither, and they still run in the release and ASan
+# builds). A suite is listed only when it tests a library without threads or locks (behaviour, motion,
+# perception, teamcomm codecs and sockets, the simulator's single-threaded parts, the get-up and fall
+# trials on one physics thread) and none of its tests starts a thread, as shown by
+#   strace -f -qq -e trace=clone,clone3 bin/splkit_unit_tests --gtest_filter='Suite.*' 2>&1 | grep -c CLONE_THREAD
+# Framework suites stay under TSan even where single-threaded: the framework owns the locks. A suite
+# whose test comes to start a thread (a worker, a Controller, a parallel Sim run) must leave this list.
+set(SPLKIT_SINGLE_THREADED_SUITES
+  # unit/behaviour
+  Ahp AhpFastPath AllianceAgent BehaviourLayer Capability CbbaAgent CbbaRules GlobalGreedy Greedy Hungarian
+  HybridAllocator NearestGreedy Problem RoleAssigner SoccerRoles
+  # unit/modules
+  AhpTool FieldDescription Kernels KinematicModel KinematicRobot MassMatrix MinimalBody PlotTest PlotTicks
+  Referee RobotDescription RobotMotions SimBody SimRobot SimSolver SimWorld TruthPerception
+  # unit/motion
+  ArmKinematics BodyModel FallDetector ForwardKinematics HeadKinematics KeyframeMotion LegKinematics
+  PoseInterpolator WalkEngine
+  # unit/perception
+  BallDetectorRendered BallDetectorSynthetic BallTrackerRendered CameraModelTest FieldColourEstimate
+  FieldFeatureDetector RobotDetectorRendered VisionPipelineTest YuyvTest
+  # unit/teamcomm
+  BitStream BudgetGovernor GameControllerCodec GameControllerReceiver GameControllerReturnData Ipv4
+  SimNetwork TeamChannel TeamChannelOverUdp TeamMessage TeamReceiver UdpNetwork UdpSocket
+  # integration
+  FallDetection GetUp LyingStart)
+list(TRANSFORM SPLKIT_SINGLE_THREADED_SUITES APPEND ".*" OUTPUT_VARIABLE SPLKIT_SINGLE_THREADED_FILTER)
+list(JOIN SPLKIT_SINGLE_THREADED_FILTER ":" SPLKIT_SINGLE_THREADED_FILTER)
+foreach(binary IN ITEMS splkit_unit_tests splkit_integration_tests)
+  gtest_discover_tests(${binary} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${SPLKIT_SINGLE_THREADED_FILTER}"
+    PROPERTIES ENVIRONMENT "${SPLKIT_TEST_ENV}")
+  gtest_discover_tests(${binary} DISCOVERY_TIMEOUT 60 TEST_FILTER "${SPLKIT_SINGLE_THREADED_FILTER}"
+    PROPERTIES ENVIRONMENT "${SPLKIT_TEST_ENV}" LABELS single_threaded)
+endforeach()
 
 # The program itself: errors at the command line are part of its contract.
 add_test(NAME cli.help COMMAND splkit --help)
@@ -113,7 +146,9 @@ set_tests_properties(cli.ahp_worked_example cli.ahp_energy_first cli.ahp_inconsi
 # The task allocator: bench allocation's quick run prints the comparison table; a reach-the-goal run
 # writes its plots beside the summary.
 add_test(NAME cli.bench_allocation_quick COMMAND splkit bench allocation --quick --json ${CMAKE_CURRENT_BINARY_DIR}/bench_allocation.json)
-set_tests_properties(cli.bench_allocation_quick PROPERTIES PASS_REGULAR_EXPRESSION "hybrid .*cbba .*hybrid_exact" ENVIRONMENT "${SPLKIT_TEST_ENV}")
+# The allocation bench runs the allocators on one thread (no thread started; see SPLKIT_SINGLE_THREADED_SUITES).
+set_tests_properties(cli.bench_allocation_quick PROPERTIES PASS_REGULAR_EXPRESSION "hybrid .*cbba .*hybrid_exact"
+  ENVIRONMENT "${SPLKIT_TEST_ENV}" LABELS single_threaded)
 add_test(NAME cli.bench_walk_quick COMMAND splkit --config ${SPLKIT_ROOT}/config bench walk --quick --json ${CMAKE_CURRENT_BINARY_DIR}/bench_walk.json)
 set_tests_properties(cli.bench_walk_quick PROPERTIES
   PASS_REGULAR_EXPRESSION "ik_roundtrip_max_error_m .*walk_cycle_us .*max_forward_mps .*max_sideways_mps .*max_turn_dps .*falls_per_10min .*odometry_drift_pct .*get up from the back"

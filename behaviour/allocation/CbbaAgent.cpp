@@ -10,9 +10,9 @@
 namespace splkit::alloc {
 namespace {
 
-constexpr double kNever = -std::numeric_limits<double>::infinity();
+constexpr double kCbbaNever = -std::numeric_limits<double>::infinity();
 // Steps land on multiples of dt that are not exact in binary; a broadcast due "now" must not slip a step.
-constexpr double kTimeSlack = 1e-9;
+constexpr double kCbbaTimeSlack = 1e-9;
 
 // (yA, zA) beats (yB, zB): the higher bid, and between equal bids the lower robot index, so every robot
 // breaks a tie the same way. "No winner" (z = -1, y = 0) loses to any positive bid and to nothing else.
@@ -22,7 +22,7 @@ bool beats(double yA, int zA, double yB, int zB) {
   return zA >= 0 && zB >= 0 && zA < zB;
 }
 
-void requirePositive(double value, const char* what) {
+void requireCbbaPositive(double value, const char* what) {
   if (!(value > 0) || !std::isfinite(value)) {
     throw std::invalid_argument(std::string("CbbaAgent: ") + what + " must be positive and finite, got " +
                                 std::to_string(value));
@@ -46,14 +46,14 @@ CbbaAgent::CbbaAgent(int index, int robots, Eigen::VectorXd criteriaWeights, Eig
     throw std::invalid_argument("CbbaAgent: " + std::to_string(weights_.size()) +
                                 " criteria weights, expected " + std::to_string(kCriteria));
   }
-  requirePositive(params_.broadcastPeriod, "broadcastPeriod");
-  requirePositive(params_.staleTimeout, "staleTimeout");
+  requireCbbaPositive(params_.broadcastPeriod, "broadcastPeriod");
+  requireCbbaPositive(params_.staleTimeout, "staleTimeout");
   if (!std::isfinite(params_.scoreOffset))
     throw std::invalid_argument("CbbaAgent: scoreOffset is not finite");
   for (int k = 0; k < kCriteria; ++k)
-    requirePositive(scales_(k), "scale");
-  s_.assign(static_cast<std::size_t>(robots), kNever);
-  lastDirect_.assign(static_cast<std::size_t>(robots), kNever);
+    requireCbbaPositive(scales_(k), "scale");
+  s_.assign(static_cast<std::size_t>(robots), kCbbaNever);
+  lastDirect_.assign(static_cast<std::size_t>(robots), kCbbaNever);
 }
 
 void CbbaAgent::ensureTasks(std::size_t count) {
@@ -114,7 +114,7 @@ void CbbaAgent::receive(int from, const BundleMessage& message, double now) {
   ensureTasks(n);
   auto senderStamp = [&](int m) {
     const auto mm = static_cast<std::size_t>(m);
-    double stamp = mm < message.timestamps.size() ? message.timestamps[mm] : kNever;
+    double stamp = mm < message.timestamps.size() ? message.timestamps[mm] : kCbbaNever;
     if (m == from) stamp = std::max(stamp, message.sentAt);
     return stamp;
   };
@@ -326,7 +326,7 @@ void CbbaAgent::step(const AgentSense& sense, std::span<const Delivery> inbox, s
   // Periodic, and at once when what this robot tells the team has changed or a teammate has it wrong about
   // this robot's own tasks: waiting a period there leaves two robots walking to one task.
   const bool urgent = bundle_ != before || z_ != winnersBefore || contradicted_;
-  if (urgent || now >= nextBroadcast_ - kTimeSlack) {
+  if (urgent || now >= nextBroadcast_ - kCbbaTimeSlack) {
     out.emplace_back(BundleMessage{y_, z_, s_, now});
     ++sent_;
     nextBroadcast_ = now + params_.broadcastPeriod;

@@ -34,7 +34,9 @@ using namespace alloc;
 class TimedAgent final : public Agent {
  public:
   explicit TimedAgent(std::unique_ptr<Agent> inner) : inner_(std::move(inner)) {}
-  void step(const AgentSense& sense, std::span<const Delivery> inbox, std::vector<Payload>& out) override {
+  // alloc::Delivery spelled out: framework/Events.h's splkit::Delivery is visible too in a unity build.
+  void step(const AgentSense& sense, std::span<const alloc::Delivery> inbox,
+            std::vector<Payload>& out) override {
     const auto start = std::chrono::steady_clock::now();
     inner_->step(sense, inbox, out);
     seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -134,15 +136,6 @@ std::vector<Allocator> allocators(const std::vector<int>* incapable) {
 
 double mean(const std::vector<double>& v) {
   return v.empty() ? std::nan("") : std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
-}
-
-double percentile(std::vector<double> v, double q) {
-  if (v.empty()) return std::nan("");
-  std::sort(v.begin(), v.end());
-  const double pos = q * static_cast<double>(v.size() - 1);
-  const auto lo = static_cast<std::size_t>(std::floor(pos));
-  const auto hi = std::min(lo + 1, v.size() - 1);
-  return v[lo] + (v[hi] - v[lo]) * (pos - static_cast<double>(lo));
 }
 
 // Robots on their own half, tasks on the other: every task takes a while, so a failure at t = 4 s hits a

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 #include <optional>
@@ -26,8 +27,7 @@ namespace splkit {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-using Clock = std::chrono::steady_clock;
+using SteadyClock = std::chrono::steady_clock;
 using vision::Camera;
 using vision::CameraModel;
 
@@ -143,7 +143,8 @@ struct Generator {
 
   Eigen::Vector3d pose(double margin) {
     return {random.uniform(-field.length / 2 + margin, field.length / 2 - margin),
-            random.uniform(-field.width / 2 + margin, field.width / 2 - margin), random.uniform(-kPi, kPi)};
+            random.uniform(-field.width / 2 + margin, field.width / 2 - margin),
+            random.uniform(-std::numbers::pi, std::numbers::pi)};
   }
 
   // Robots around the view that stay clear of the sight line to `keepClear` (robot frame) when given.
@@ -158,13 +159,13 @@ struct Generator {
       if (keepClear) {
         // Clear of the ball by 0.5 m and of the sight line by 2.5 robot radii (angularly) when nearer.
         const double ang = std::abs(std::remainder(
-            std::atan2(rel.y(), rel.x()) - std::atan2(keepClear->y(), keepClear->x()), 2 * kPi));
+            std::atan2(rel.y(), rel.x()) - std::atan2(keepClear->y(), keepClear->x()), 2 * std::numbers::pi));
         clear = (rel - *keepClear).norm() > 0.5 &&
                 (rel.norm() > keepClear->norm() + 0.5 || ang > std::atan2(2.5 * kRobotRadius, rel.norm()));
       }
       for (const Other& o : f.others)
         clear &= (o.position - world).norm() > 0.6;
-      if (clear) f.others.push_back({world, random.uniform(-kPi, kPi), jersey()});
+      if (clear) f.others.push_back({world, random.uniform(-std::numbers::pi, std::numbers::pi), jersey()});
     }
   }
 
@@ -210,8 +211,8 @@ struct Generator {
       const double frac = random.uniform(0.4, 0.6);
       const Eigen::Vector2d across = Eigen::Vector2d(-rel.y(), rel.x()).normalized();
       const double shift = (random.uniform() < 0.5 ? -1 : 1) * (0.11 + random.uniform(-0.03, 0.03));
-      f.others.push_back(
-          {toField(f.robot, frac * rel + shift * across), random.uniform(-kPi, kPi), jersey()});
+      f.others.push_back({toField(f.robot, frac * rel + shift * across),
+                          random.uniform(-std::numbers::pi, std::numbers::pi), jersey()});
       return f;
     }
     addOthers(f, static_cast<int>(random.next() % 3), rel);
@@ -225,7 +226,7 @@ struct Generator {
     if (pick < 0.3) {
       // Looking at a penalty mark from 1-3 m.
       const Eigen::Vector2d mark = field.penaltyMarks()[random.next() % 2];
-      const double d = random.uniform(1.0, 3.0), a = random.uniform(-kPi, kPi);
+      const double d = random.uniform(1.0, 3.0), a = random.uniform(-std::numbers::pi, std::numbers::pi);
       const Eigen::Vector2d at = mark + d * Eigen::Vector2d(std::cos(a), std::sin(a));
       f.robot = {std::clamp(at.x(), -4.4, 4.4), std::clamp(at.y(), -2.9, 2.9), 0};
       const Eigen::Vector2d to = mark - f.robot.head<2>();
@@ -367,7 +368,7 @@ void score(const Scripted& f, const CameraModel& cam, const vision::CameraPercep
       const Eigen::Vector2d dt = (lines[i].to - lines[i].from).normalized(), dd = (b - a).normalized();
       if (distanceToSegment(a, lines[i].from, lines[i].to) <= tolerance(a) &&
           distanceToSegment(b, lines[i].from, lines[i].to) <= tolerance(b) &&
-          std::abs(dt.dot(dd)) >= std::cos(10.0 * kPi / 180)) {
+          std::abs(dt.dot(dd)) >= std::cos(10.0 * std::numbers::pi / 180)) {
         ok = true;
         matched[i] = true;
       }
@@ -435,19 +436,7 @@ void score(const Scripted& f, const CameraModel& cam, const vision::CameraPercep
   }
 }
 
-double median(std::vector<double> v) {
-  if (v.empty()) return std::nan("");
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
-double percentile(std::vector<double> v, double q) {
-  if (v.empty()) return std::nan("");
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size())))];
-}
-
-double ms(Clock::duration d) {
+double ms(SteadyClock::duration d) {
   return std::chrono::duration<double, std::milli>(d).count();
 }
 
@@ -558,30 +547,30 @@ nlohmann::json benchVision(const BenchOptions& options, const std::filesystem::p
       ImagingSettings imaging = setting.imaging;
       imaging.seed = 1000 + i;
       const RenderScene scene = sceneOf(f, field);
-      const auto t0 = Clock::now();
+      const auto t0 = SteadyClock::now();
       renderer.render(scene, fieldCam, imaging, yuyv);
-      const auto t1 = Clock::now();
+      const auto t1 = SteadyClock::now();
       pipeline.reset();
       vision::CameraPercepts p = pipeline.process(vision::YuyvView(yuyv.data(), w, h), cam);
-      const auto t2 = Clock::now();
+      const auto t2 = SteadyClock::now();
       if (f.camera == Camera::Top) {
         e.renderMs640.push_back(ms(t1 - t0));
         (f.others.empty() ? e.renderMs640Alone : e.renderMs640Robots).push_back(ms(t1 - t0));
         e.visionMs640.push_back(ms(t2 - t1));
         if (setting.name == std::string("nominal") && i % 4 == 0) {
           const cv::Mat src(h, w, CV_8UC2, yuyv.data());
-          const auto b0 = Clock::now();
+          const auto b0 = SteadyClock::now();
           cv::cvtColor(src, bgr, cv::COLOR_YUV2BGR_YUYV);
-          e.baselineMs640.push_back(ms(Clock::now() - b0));
+          e.baselineMs640.push_back(ms(SteadyClock::now() - b0));
         }
       }
       score(f, cam, p, field, e);
     }
     nlohmann::json fig = figures(e);
-    fig["render_ms_640"] = median(e.renderMs640);
-    fig["render_ms_640_without_robots"] = median(e.renderMs640Alone);
-    fig["render_ms_640_with_robots"] = median(e.renderMs640Robots);
-    fig["vision_ms_640"] = median(e.visionMs640);
+    fig["render_ms_640"] = percentile(e.renderMs640, 0.5);
+    fig["render_ms_640_without_robots"] = percentile(e.renderMs640Alone, 0.5);
+    fig["render_ms_640_with_robots"] = percentile(e.renderMs640Robots, 0.5);
+    fig["vision_ms_640"] = percentile(e.visionMs640, 0.5);
     fig["vision_ms_640_p95"] = percentile(e.visionMs640, 0.95);
     std::printf("  %-12s %7.3f %7.3f %8.4f %7.3f %7.3f %7.3f %6.2f %6.2f %6.2f %6.2f %6.2f %9.2f %9.2f\n",
                 setting.name, fig["ball_recall_3m"].get<double>(), fig["ball_recall_5m"].get<double>(),
@@ -593,7 +582,7 @@ nlohmann::json benchVision(const BenchOptions& options, const std::filesystem::p
                 fig["vision_ms_640"].get<double>());
     if (setting.name == std::string("nominal") || &setting == &chosen.front()) {
       out.update(fig);
-      const double base = e.baselineMs640.empty() ? std::nan("") : median(e.baselineMs640);
+      const double base = e.baselineMs640.empty() ? std::nan("") : percentile(e.baselineMs640, 0.5);
       out["baseline_yuyv_to_bgr_ms_640"] = base;
       out["vision_to_baseline_ratio"] = fig["vision_ms_640"].get<double>() / base;
       out["render_to_baseline_ratio"] = fig["render_ms_640"].get<double>() / base;
@@ -611,17 +600,17 @@ nlohmann::json benchVision(const BenchOptions& options, const std::filesystem::p
       const Scripted& f = script[i];
       const CameraModel cam = robotCamera(f, 320, 240);
       const CameraModel fieldCam(cam.intrinsics(), robotToField(f.robot) * cam.cameraToGround());
-      const auto t0 = Clock::now();
+      const auto t0 = SteadyClock::now();
       renderer.render(sceneOf(f, field), fieldCam, ImagingSettings{}, yuyv);
-      const auto t1 = Clock::now();
+      const auto t1 = SteadyClock::now();
       pipeline.reset();
       (void)pipeline.process(vision::YuyvView(yuyv.data(), 320, 240), cam);
-      const auto t2 = Clock::now();
+      const auto t2 = SteadyClock::now();
       renderMs.push_back(ms(t1 - t0));
       visionMs.push_back(ms(t2 - t1));
     }
-    out["render_ms_320"] = median(renderMs);
-    out["vision_ms_320"] = median(visionMs);
+    out["render_ms_320"] = percentile(renderMs, 0.5);
+    out["vision_ms_320"] = percentile(visionMs, 0.5);
   }
   // One fixed frame rendered many times: a robot at (-2, 0) looking along the field over the ball at the
   // centre mark with two robots and the far goal in view (the scripted frames above vary far more).
@@ -629,7 +618,8 @@ nlohmann::json benchVision(const BenchOptions& options, const std::filesystem::p
     Scripted f;
     f.robot = Eigen::Vector3d(-2.0, 0.0, 0.0);
     f.ball = Eigen::Vector2d(0.0, 0.0);
-    f.others = {{{1.0, 0.8}, kPi, vision::JerseyColour::Red}, {{2.5, -1.0}, kPi, vision::JerseyColour::Blue}};
+    f.others = {{{1.0, 0.8}, std::numbers::pi, vision::JerseyColour::Red},
+                {{2.5, -1.0}, std::numbers::pi, vision::JerseyColour::Blue}};
     const CameraModel cam = robotCamera(f, w, h);
     const CameraModel fieldCam(cam.intrinsics(), robotToField(f.robot) * cam.cameraToGround());
     const RenderScene scene = sceneOf(f, field);
@@ -638,18 +628,18 @@ nlohmann::json benchVision(const BenchOptions& options, const std::filesystem::p
     for (int k = 0; k < (options.quick ? 20 : 200); ++k) {
       ImagingSettings imaging;
       imaging.seed = static_cast<std::uint64_t>(k);
-      const auto t0 = Clock::now();
+      const auto t0 = SteadyClock::now();
       renderer.render(scene, fieldCam, imaging, yuyv);
-      const auto t1 = Clock::now();
+      const auto t1 = SteadyClock::now();
       (void)pipeline.process(vision::YuyvView(yuyv.data(), w, h), cam);
-      const auto t2 = Clock::now();
+      const auto t2 = SteadyClock::now();
       renderMs.push_back(ms(t1 - t0));
       visionMs.push_back(ms(t2 - t1));
     }
-    out["render_ms_640_typical_frame"] = median(renderMs);
-    out["vision_ms_640_typical_frame"] = median(visionMs);
+    out["render_ms_640_typical_frame"] = percentile(renderMs, 0.5);
+    out["vision_ms_640_typical_frame"] = percentile(visionMs, 0.5);
     std::printf("  one typical frame at 640x480, %zu times: render %.2f ms, vision %.2f ms (ball tracked)\n",
-                renderMs.size(), median(renderMs), median(visionMs));
+                renderMs.size(), percentile(renderMs, 0.5), percentile(visionMs, 0.5));
   }
   out["robustness"] = robustness;
   out["targets"] = {{"ball_recall_5m", ">= 0.99"},  {"ball_false_positive_rate", "<= 0.001"},

@@ -16,6 +16,10 @@ struct BenchOptions {
   std::vector<std::string> settings;  // vision: only these imaging settings (empty: all)
 };
 
+// The q-quantile (q in [0, 1]) of the samples, linear between neighbouring order statistics; NaN when
+// there are none. The benchmarks' medians and percentiles.
+double percentile(std::vector<double> samples, double q);
+
 nlohmann::json benchMemory(const BenchOptions& options);
 nlohmann::json benchController(const BenchOptions& options);
 // The simulated world: ball roll calibration now, robot figures as the bodies land.

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
@@ -19,8 +20,6 @@
 namespace splkit {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // A command-line mistake: the message names the option and the value.
 struct UsageError : std::runtime_error {
@@ -70,7 +69,7 @@ void checkPose(const VisionToolOptions& o) {
     throw UsageError("--torso-height " + std::to_string(o.torsoHeight) +
                      ": a NAO's torso is between 0.05 and 1 m above the ground");
   }
-  if (std::abs(o.torsoRoll) > kPi / 2 || std::abs(o.torsoPitch) > kPi / 2) {
+  if (std::abs(o.torsoRoll) > std::numbers::pi / 2 || std::abs(o.torsoPitch) > std::numbers::pi / 2) {
     throw UsageError("--torso-roll/--torso-pitch: beyond 90 degrees the robot is lying, not looking");
   }
 }
@@ -263,8 +262,8 @@ int runVision(const VisionToolOptions& o, std::ostream& out, std::ostream& err) 
       if (o.fov.size() != 2 || !(o.fov[0] > 10 && o.fov[0] < 170 && o.fov[1] > 10 && o.fov[1] < 170)) {
         throw UsageError("--fov: two angles in degrees between 10 and 170 expected (horizontal,vertical)");
       }
-      mounts.horizontalFov = o.fov[0] * kPi / 180;
-      mounts.verticalFov = o.fov[1] * kPi / 180;
+      mounts.horizontalFov = o.fov[0] * std::numbers::pi / 180;
+      mounts.verticalFov = o.fov[1] * std::numbers::pi / 180;
     }
     const LoadedImage img = loadImage(o);
     if (img.width * 3 != img.height * 4) {

@@ -10,7 +10,7 @@ namespace splkit::motion {
 namespace {
 
 using ArmAngles = std::array<double, 5>;  // the four solved joints and WristYaw
-constexpr double kReachTolerance = 1e-6;
+constexpr double kArmReachTolerance = 1e-6;
 constexpr double kDamping = 0.01;  // m: keeps steps bounded near the stretched-arm singularity
 
 struct ArmState {
@@ -120,12 +120,12 @@ ArmIk solveArm(const BodyModel& model, Side side, const Eigen::Vector3d& handInT
   for (std::size_t k = 1; k < 5; ++k)
     reach += model.links[static_cast<std::size_t>(arm.links[k])].origin.norm();
   const Eigen::Vector3d shoulder = model.links[static_cast<std::size_t>(arm.links[0])].origin;
-  if (bestErr > kReachTolerance && (handInTorso - shoulder).norm() < reach) {
+  if (bestErr > kArmReachTolerance && (handInTorso - shoulder).norm() < reach) {
     const double pitches[] = {-2.0, -1.0, 0.0, 1.0, 2.0};
     const double elbowYaws[] = {-2.0, -1.0, 0.0, 1.0, 2.0};
     for (const double p : pitches) {
       for (const double y : elbowYaws) {
-        if (bestErr <= kReachTolerance) break;
+        if (bestErr <= kArmReachTolerance) break;
         ArmAngles a = start;
         for (std::size_t k = 0; k < 4; ++k) {
           const auto j = static_cast<std::size_t>(arm.joints[k]);
@@ -140,7 +140,7 @@ ArmIk solveArm(const BodyModel& model, Side side, const Eigen::Vector3d& handInT
   }
   std::copy_n(best.begin(), 4, r.angles.begin());
   r.positionError = bestErr;
-  r.reachable = bestErr <= kReachTolerance;
+  r.reachable = bestErr <= kArmReachTolerance;
   return r;
 }
 

@@ -11,7 +11,7 @@ namespace splkit::motion {
 namespace {
 
 using Angles = std::array<double, 6>;
-constexpr double kReachTolerance = 1e-6;  // m and rad
+constexpr double kLegReachTolerance = 1e-6;  // m and rad
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 Eigen::Matrix3d rotX(double a) {
@@ -159,7 +159,7 @@ LegIk evaluate(const BodyModel& m, Side side, const Eigen::Isometry3d& target, A
   r.positionError = std::hypot(dp.x(), dp.y(), dp.z());
   r.rotationError = rotationAngle(reached.linear(), target.linear());
   if (!std::isfinite(r.positionError)) r.positionError = kInf;
-  r.reachable = r.positionError <= kReachTolerance && r.rotationError <= kReachTolerance;
+  r.reachable = r.positionError <= kLegReachTolerance && r.rotationError <= kLegReachTolerance;
   return r;
 }
 

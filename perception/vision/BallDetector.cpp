@@ -11,13 +11,8 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-using Pixel = YuyvPixel;
-inline Pixel at(const YuyvView& im, int u, int v) {
-  return im.pixel(u, v);
-}
-
 inline bool greenAt(const YuyvView& im, const FieldColour& c, int u, int v) {
-  const Pixel p = at(im, u, v);
+  const YuyvPixel p = im.pixel(u, v);
   return c.isGreen(p.y, p.u, p.v);
 }
 
@@ -318,7 +313,7 @@ std::optional<BallPercept> verifyBall(const YuyvView& im, const CameraModel& cam
     const int u = static_cast<int>(std::floor(fit.centre.x() + ringR * std::cos(a)));
     const int v = static_cast<int>(std::floor(fit.centre.y() + ringR * std::sin(a)));
     if (u < 0 || v < 0 || u >= im.width || v >= im.height) continue;
-    const Pixel p = at(im, u, v);
+    const YuyvPixel p = im.pixel(u, v);
     const bool g = colour.isGreen(p.y, p.u, p.v);
     // A line under or beside the ball neither speaks for nor against it.
     if (!g && colour.isWhite(p.y, p.u, p.v)) continue;
@@ -346,7 +341,7 @@ std::optional<BallPercept> verifyBall(const YuyvView& im, const CameraModel& cam
       const int u = static_cast<int>(std::floor(fit.centre.x() + du));
       const int v = static_cast<int>(std::floor(fit.centre.y() + dv));
       if (u < 0 || v < 0 || u >= im.width || v >= im.height) continue;
-      const Pixel p = at(im, u, v);
+      const YuyvPixel p = im.pixel(u, v);
       ++n;
       ++hist[p.y];
       // Without colour means near the light's own white (a colour cast shifts every grey by it, scaled
@@ -526,7 +521,7 @@ std::vector<BallPercept> BallDetector::detect(const YuyvView& image, const Camer
         runStart = -1;
         continue;
       }
-      const Pixel p = at(image, u, v);
+      const YuyvPixel p = image.pixel(u, v);
       if (!colour.isGreen(p.y, p.u, p.v)) {
         if (runStart < 0) runStart = u, runDark = -1;
         if (runDark < 0 && p.y <= std::max(colour.blackY, colour.yMean - 20)) runDark = u;
@@ -565,7 +560,7 @@ Histogram patchHistogram(const YuyvView& im, const Eigen::Vector2d& c, double ha
   int n = 0;
   for (int v = v0; v <= v1; v += step) {
     for (int u = u0; u <= u1; u += step) {
-      const Pixel p = at(im, u, v);
+      const YuyvPixel p = im.pixel(u, v);
       h[p.y * kYBins / 256] += 1.f;
       h[kYBins + p.u * kCBins / 256] += 1.f;
       h[kYBins + kCBins + p.v * kCBins / 256] += 1.f;

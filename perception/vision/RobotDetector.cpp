@@ -12,11 +12,6 @@ namespace splkit::vision {
 
 namespace {
 
-using Pixel = YuyvPixel;
-inline Pixel at(const YuyvView& im, int u, int v) {
-  return im.pixel(u, v);
-}
-
 // One sampled column's tallest non-green stretch standing on the field.
 struct ColumnHit {
   int u;
@@ -82,7 +77,7 @@ std::vector<RobotPercept> RobotDetector::detect(const YuyvView& image, const Cam
     int v = H - 1;
     while (v >= 0) {
       while (v >= 0) {
-        const Pixel p = at(image, u, v);
+        const YuyvPixel p = image.pixel(u, v);
         if (!colour.isGreen(p.y, p.u, p.v)) break;
         v -= vs;
       }
@@ -98,7 +93,7 @@ std::vector<RobotPercept> RobotDetector::detect(const YuyvView& image, const Cam
       const int stopAt = std::max(0, static_cast<int>(bottom - 1.1 * hExp));
       int top = bottom, gap = 0, samples = 0, white = 0, coloured = 0;
       for (; v >= stopAt; v -= vs) {
-        const Pixel p = at(image, u, v);
+        const YuyvPixel p = image.pixel(u, v);
         if (colour.isGreen(p.y, p.u, p.v)) {
           if (++gap > 1) break;
           continue;
@@ -119,7 +114,7 @@ std::vector<RobotPercept> RobotDetector::detect(const YuyvView& image, const Cam
         break;  // one robot per column: the nearest one
       }
       // Too short (a line, the ball): go on above it.
-      while (v >= 0 && !colour.isGreen(at(image, u, v).y, at(image, u, v).u, at(image, u, v).v))
+      while (v >= 0 && !colour.isGreen(image.pixel(u, v).y, image.pixel(u, v).u, image.pixel(u, v).v))
         v -= vs;
     }
   }
@@ -191,7 +186,7 @@ std::vector<RobotPercept> RobotDetector::detect(const YuyvView& image, const Cam
       const int step = std::max(1, (vb - va) / 12);
       for (int v = va; v <= vb; v += step) {
         for (int u = ua; u <= ub; u += std::max(1, (ub - ua) / 12)) {
-          const Pixel p = at(image, u, v);
+          const YuyvPixel p = image.pixel(u, v);
           if (colour.isGreen(p.y, p.u, p.v)) continue;
           ++total;
           const double du = p.u - 128.0, dv = p.v - 128.0;

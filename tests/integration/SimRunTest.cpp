@@ -13,7 +13,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-SimOptions options(const std::string& scenario) {
+SimOptions simOptions(const std::string& scenario) {
   SimOptions o;
   o.configDir = SPLKIT_CONFIG_DIR;
   o.scenario = scenario;
@@ -31,7 +31,7 @@ fs::path writeTemp(const std::string& name, const std::string& text) {
 }  // namespace
 
 TEST(SimRun, StandScenarioRunsTheRobotOnTheDynamicBodyAndReportsIt) {
-  const auto s = runSimulation(options("stand"));
+  const auto s = runSimulation(simOptions("stand"));
   EXPECT_EQ(s["scenario"], "stand");
   EXPECT_DOUBLE_EQ(s["sim_seconds"].get<double>(), 7.992);  // 666 body cycles of 12 ms
   EXPECT_EQ(s["physics"], true);
@@ -54,8 +54,8 @@ TEST(SimRun, StandScenarioRunsTheRobotOnTheDynamicBodyAndReportsIt) {
 }
 
 TEST(SimRun, SameSeedSameDigestWhetherThreadsRunInParallelOrNot) {
-  auto a = options("stand");
-  auto b = options("stand");
+  auto a = simOptions("stand");
+  auto b = simOptions("stand");
   b.parallel = false;
   const auto ra = runSimulation(a);
   const auto rb = runSimulation(b);
@@ -65,14 +65,14 @@ TEST(SimRun, SameSeedSameDigestWhetherThreadsRunInParallelOrNot) {
 }
 
 TEST(SimRun, AnotherSeedChangesTheDigest) {
-  auto a = options("stand");
-  auto b = options("stand");
+  auto a = simOptions("stand");
+  auto b = simOptions("stand");
   b.seed = 99;  // the sensor noise differs
   EXPECT_NE(runSimulation(a)["log_digest"], runSimulation(b)["log_digest"]);
 }
 
 TEST(SimRun, WatchdogScenarioTakesTheSafeStanceAfterPlanningStops) {
-  const auto s = runSimulation(options("watchdog"));
+  const auto s = runSimulation(simOptions("watchdog"));
   const auto& r = s["robots"][0];
   EXPECT_EQ(r["final_motion"]["safeStance"], true);
   EXPECT_EQ(r["final_motion"]["pose"], "crouch");
@@ -92,7 +92,7 @@ TEST(SimRun, KinematicRobotWalksAtTheCommandedVelocityLessSlip) {
                               "teams: [{robots: [{player: 1, at: [-3, 0, 0]}]}]\n"
                               "modules: {MotionScript: {steps: [{at: 1.0, walk: [0.2, 0, 0]}, "
                               "{at: 11.0, walk: [0, 0, 0]}]}}\n");
-  const auto s = runSimulation(options(file.string()));
+  const auto s = runSimulation(simOptions(file.string()));
   const auto& pose = s["robots"][0]["final_pose"];
   // 10 s at 0.2 m/s, 10 % lost to slip: 1.8 m (the speed noise averages out over 800 cycles).
   EXPECT_NEAR(pose[0].get<double>() + 3.0, 1.8, 0.1);
@@ -101,7 +101,7 @@ TEST(SimRun, KinematicRobotWalksAtTheCommandedVelocityLessSlip) {
 }
 
 TEST(SimRun, ScriptedFailuresHappenWhenTheScenarioSays) {
-  const auto s = runSimulation(options("failures"));
+  const auto s = runSimulation(simOptions("failures"));
   EXPECT_EQ(s["robots"][1]["silent_at_end"], true);
   EXPECT_EQ(s["robots"][2]["falls"], 1);
   EXPECT_EQ(s["falls"], 1);
@@ -117,7 +117,7 @@ TEST(SimRun, ScriptedFailuresHappenWhenTheScenarioSays) {
 }
 
 TEST(SimRun, TheRefereeRunsTheGameAndEveryRobotReceivesItsPackets) {
-  const auto s = runSimulation(options("lineup"));
+  const auto s = runSimulation(simOptions("lineup"));
   ASSERT_EQ(s["robots"].size(), 14u);
   std::vector<std::string> states;
   for (const auto& e : s["state_timeline"])
@@ -129,8 +129,8 @@ TEST(SimRun, TheRefereeRunsTheGameAndEveryRobotReceivesItsPackets) {
 }
 
 TEST(SimRun, ManyRobotsAreDeterministicInParallelAndSequentialRuns) {
-  auto a = options("failures");
-  auto b = options("failures");
+  auto a = simOptions("failures");
+  auto b = simOptions("failures");
   b.parallel = false;
   a.duration = b.duration = 35.0;
   EXPECT_EQ(runSimulation(a)["log_digest"], runSimulation(b)["log_digest"]);
@@ -138,7 +138,7 @@ TEST(SimRun, ManyRobotsAreDeterministicInParallelAndSequentialRuns) {
 
 TEST(SimRun, MissingScenarioFileIsAnErrorNamingIt) {
   try {
-    runSimulation(options("/nonexistent/dir/nothing.yaml"));
+    runSimulation(simOptions("/nonexistent/dir/nothing.yaml"));
     FAIL() << "expected an error";
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/dir/nothing.yaml"), std::string::npos) << e.what();
@@ -147,7 +147,7 @@ TEST(SimRun, MissingScenarioFileIsAnErrorNamingIt) {
 
 TEST(SimRun, UnknownScenarioNameListsTheBuiltInOnes) {
   try {
-    runSimulation(options("no-such-scenario"));
+    runSimulation(simOptions("no-such-scenario"));
     FAIL() << "expected an error";
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("stand"), std::string::npos) << e.what();
@@ -157,7 +157,7 @@ TEST(SimRun, UnknownScenarioNameListsTheBuiltInOnes) {
 TEST(SimRun, MalformedScenarioYamlNamesFileAndLine) {
   const auto file = writeTemp("broken.yaml", "name: broken\nduration: 3\nmodules: {MotionScript: [\n");
   try {
-    runSimulation(options(file.string()));
+    runSimulation(simOptions(file.string()));
     FAIL() << "expected an error";
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find(file.string() + ":"), std::string::npos) << e.what();
@@ -172,7 +172,7 @@ TEST(SimRun, BadParameterInScenarioNamesFileLineAndKey) {
                               "  MotionEngine:\n"
                               "    stiffness: 3.5\n");
   try {
-    runSimulation(options(file.string()));
+    runSimulation(simOptions(file.string()));
     FAIL() << "expected an error";
   } catch (const ConfigError& e) {
     const std::string what = e.what();
@@ -184,7 +184,7 @@ TEST(SimRun, BadParameterInScenarioNamesFileLineAndKey) {
 TEST(SimRun, UnknownScenarioKeyIsRejectedWithASuggestion) {
   const auto file = writeTemp("typo.yaml", "name: typo\nduraton: 1\n");
   try {
-    runSimulation(options(file.string()));
+    runSimulation(simOptions(file.string()));
     FAIL() << "expected an error";
   } catch (const ConfigError& e) {
     const std::string what = e.what();
@@ -201,8 +201,8 @@ TEST(SimRun, WatchdogPauseAndResumeIsDeterministicInParallelAndSequentialRuns) {
                 "duration: 5\n"
                 "events: [{at: 2.0, robot: 1, pause: planning}, {at: 3.6, robot: 1, resume: planning}]\n"
                 "modules: {MotionScript: {steps: [{at: 0.1, pose: stand}, {at: 4.0, pose: crouch}]}}\n");
-  auto parallel = options(file.string());
-  auto sequential = options(file.string());
+  auto parallel = simOptions(file.string());
+  auto sequential = simOptions(file.string());
   sequential.parallel = false;
   const auto reference = runSimulation(sequential);
   EXPECT_EQ(reference["robots"][0]["final_motion"]["safeStance"], false);
@@ -235,7 +235,7 @@ TEST(SimRun, ScenarioMistakesAreErrorsWithFileAndLine) {
   for (const auto& c : cases) {
     const auto file = writeTemp("bad" + std::to_string(i++) + ".yaml", c.text);
     try {
-      runSimulation(options(file.string()));
+      runSimulation(simOptions(file.string()));
       ADD_FAILURE() << "expected an error for:\n" << c.text;
     } catch (const ConfigError& e) {
       const std::string what = e.what();
@@ -253,7 +253,7 @@ TEST(SimRun, APenalisedRobotLeavesTheFieldAndComesBackAfterItsPenalty) {
                               "teams: [{robots: [{player: 2, at: [-2, 1, 0]}]}]\n"
                               "events: [{at: 1, robot: 1, penalize: pushing}]\n"
                               "modules: {MotionScript: {steps: [{at: 0.1, walk: [0.05, 0, 0]}]}}\n");
-  auto o = options(file.string());
+  auto o = simOptions(file.string());
   o.duration = 5.0;
   const auto during = runSimulation(o);
   const auto& r = during["robots"][0];
@@ -294,14 +294,14 @@ TEST(SimRun, PhysicsThreadsDoNotChangeADynamicRun) {
                               "    steps:\n"
                               "      - {at: 0.5, pose: reach, duration: 0.5}\n"
                               "      - {at: 2.0, pose: stand, duration: 0.5}\n");
-  auto one = options(file.string());
+  auto one = simOptions(file.string());
   one.parallel = false;
   const auto reference = runSimulation(one);
   // The interactions happened: the ball stopped at robot 1, robot 3 fell and took robot 5 down.
   EXPECT_LT(reference["ball_distance_m"].get<double>(), 2.0);
   EXPECT_EQ(reference["falls"], 2);
   for (int threads : {2, 3}) {
-    auto many = options(file.string());
+    auto many = simOptions(file.string());
     many.parallel = false;
     many.physicsThreads = threads;
     const auto run = runSimulation(many);

@@ -41,7 +41,7 @@ fs::path writeScenario(const std::string& name, const std::string& extra) {
   return file;
 }
 
-nlohmann::json run(const fs::path& scenario, bool parallel = true) {
+nlohmann::json runTeamScenario(const fs::path& scenario, bool parallel = true) {
   SimOptions o;
   o.configDir = SPLKIT_CONFIG_DIR;
   o.scenario = scenario.string();
@@ -58,7 +58,7 @@ const nlohmann::json* mate(const nlohmann::json& robot, int player) {
 }  // namespace
 
 TEST(TeamCommRun, TeammatesHearEachOtherAndTheGameControllerCountsTheBudget) {
-  const auto s = run(writeScenario("talk", ""));
+  const auto s = runTeamScenario(writeScenario("talk", ""));
   EXPECT_EQ(s["module_errors"], 0);
   const auto& robots = s["robots"];
   ASSERT_EQ(robots.size(), 5u);
@@ -95,7 +95,7 @@ TEST(TeamCommRun, TeammatesHearEachOtherAndTheGameControllerCountsTheBudget) {
 }
 
 TEST(TeamCommRun, ASilentRobotIsNoLongerHeardAndTheOthersCarryOn) {
-  const auto s = run(writeScenario("silent", "events:\n  - {at: 10, robot: 2, silent: true}\n"));
+  const auto s = runTeamScenario(writeScenario("silent", "events:\n  - {at: 10, robot: 2, silent: true}\n"));
   const auto& robots = s["robots"];
   for (int r : {0, 2}) {
     const auto* two = mate(robots[static_cast<std::size_t>(r)], 2);
@@ -115,7 +115,7 @@ TEST(TeamCommRun, LossCorruptionAndDuplicatesAreRejectedCountedAndDeterministic)
   const auto file = writeScenario(
       "lossy",
       "network: {loss: 0.3, delay: 0.01, jitter: 0.05, duplicate: 0.2, reorder: 0.2, corrupt: 0.2}\n");
-  const auto s = run(file);
+  const auto s = runTeamScenario(file);
   EXPECT_EQ(s["module_errors"], 0);
   EXPECT_GT(s["network"]["lost"].get<int>(), 0);
   EXPECT_GT(s["network"]["corrupted"].get<int>(), 0);
@@ -129,7 +129,7 @@ TEST(TeamCommRun, LossCorruptionAndDuplicatesAreRejectedCountedAndDeterministic)
   EXPECT_GT(rejected, 0u);
   EXPECT_GT(gcRejected, 0u);
   // The radio's randomness is the run's seed: the same run again, on one OS thread, is identical.
-  const auto again = run(file, false);
+  const auto again = runTeamScenario(file, false);
   EXPECT_EQ(again["log_digest"], s["log_digest"]);
   EXPECT_EQ(again["network"], s["network"]);
 }
@@ -137,7 +137,7 @@ TEST(TeamCommRun, LossCorruptionAndDuplicatesAreRejectedCountedAndDeterministic)
 TEST(TeamCommRun, ANetworkSectionWithAnImpossibleValueIsAnErrorWithItsLine) {
   const auto file = writeScenario("bad", "network: {loss: 1.5}\n");
   try {
-    run(file);
+    runTeamScenario(file);
     FAIL() << "loss 1.5 accepted";
   } catch (const std::exception& e) {
     const std::string what = e.what();

@@ -11,7 +11,7 @@
 namespace splkit::ahp {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kQuietNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // "Reproduced to 4 decimals": the value rounds to the printed one.
 constexpr double kFourDecimals = 5e-5;
@@ -199,7 +199,7 @@ TEST(Ahp, MalformedMatricesAreRejectedClearly) {
   EXPECT_EQ(errorOf([] { checkPairwise(Eigen::MatrixXd::Ones(2, 3), "m"); }),
             "m: the matrix is not square (2 x 3)");
   Eigen::MatrixXd a = specCriteria();
-  a(0, 2) = kNaN;
+  a(0, 2) = kQuietNaN;
   EXPECT_EQ(errorOf([&] { checkPairwise(a, "m"); }), "m: a(1,3) = nan is not finite");
   a(0, 2) = kInf;
   EXPECT_EQ(errorOf([&] { checkPairwise(a, "m"); }), "m: a(1,3) = inf is not finite");
@@ -226,7 +226,7 @@ TEST(Ahp, LookupTableBoundariesBelongToTheLowerCell) {
   for (const Case& c : cases)
     EXPECT_EQ(lookupIntensity(c.ratio), c.intensity) << "ratio " << c.ratio;
   EXPECT_THROW(lookupIntensity(0.5), AhpError);
-  EXPECT_THROW(lookupIntensity(kNaN), AhpError);
+  EXPECT_THROW(lookupIntensity(kQuietNaN), AhpError);
 }
 
 TEST(Ahp, LookupBoundariesThroughCosts) {
@@ -341,7 +341,7 @@ TEST(Ahp, CrOfSmallMatricesIsZero) {
 }
 
 TEST(Ahp, MissingCostIsLeastPreferredNeverZero) {
-  const Eigen::MatrixXd b = optionMatrix(Eigen::Vector3d(kNaN, 5, kNaN), RatioMode::Lookup);
+  const Eigen::MatrixXd b = optionMatrix(Eigen::Vector3d(kQuietNaN, 5, kQuietNaN), RatioMode::Lookup);
   EXPECT_DOUBLE_EQ(b(0, 1), 1.0 / 9);
   EXPECT_EQ(b(1, 0), 9);
   EXPECT_EQ(b(0, 2), 1);
@@ -351,7 +351,7 @@ TEST(Ahp, MissingCostIsLeastPreferredNeverZero) {
   // Bidder 0 has no time estimate; bidder 1's time is awful (as a zero would be best). On time alone
   // bidder 1 must still win, in both ratio modes.
   Eigen::MatrixXd costs(2, 1);
-  costs << kNaN, 1e6;
+  costs << kQuietNaN, 1e6;
   for (const RatioMode mode : {RatioMode::Lookup, RatioMode::Exact}) {
     Settings s;
     s.ratios = mode;
@@ -361,20 +361,20 @@ TEST(Ahp, MissingCostIsLeastPreferredNeverZero) {
     EXPECT_EQ(e.missing, std::vector<std::size_t>{1});
   }
   // A true zero wins over a missing cost.
-  costs << kNaN, 0;
+  costs << kQuietNaN, 0;
   EXPECT_EQ(evaluate(Eigen::VectorXd::Ones(1), costs, Settings{}).winner, 1);
 }
 
 TEST(Ahp, MissingCostOnlyCountsOnItsCriterion) {
   Eigen::MatrixXd costs = specCosts();
-  costs(2, 1) = kNaN;  // C cannot estimate energy; it was already the worst there
+  costs(2, 1) = kQuietNaN;  // C cannot estimate energy; it was already the worst there
   const Evaluation e =
       evaluate(priorities(specCriteria(), WeightMethod::ColumnMean).weights, costs, Settings{});
   EXPECT_EQ(e.missing, (std::vector<std::size_t>{0, 1, 0}));
   expectVector(e.options[0].weights, {0.0685, 0.1549, 0.7766}, kFourDecimals);
   EXPECT_EQ(e.winner, 2);
   // All missing: no information, equal weights.
-  costs.col(0).setConstant(kNaN);
+  costs.col(0).setConstant(kQuietNaN);
   const Evaluation none = evaluate(Eigen::Vector3d(1, 0, 0), costs, Settings{});
   expectVector(none.options[0].weights, {1.0 / 3, 1.0 / 3, 1.0 / 3}, 1e-15);
   EXPECT_EQ(none.winner, 0);
@@ -401,7 +401,7 @@ TEST(Ahp, SizeMismatchesAreErrors) {
       errorOf([] { evaluate(Eigen::Vector3d(0.5, 0.3, 0.2), Eigen::MatrixXd::Ones(4, 2), Settings{}); }),
       "evaluate: costs have 2 criteria (columns) but there are 3 criteria weights");
   EXPECT_THROW(evaluate(Eigen::VectorXd(), Eigen::MatrixXd::Ones(4, 2), Settings{}), AhpError);
-  EXPECT_THROW(evaluate(Eigen::Vector2d(kNaN, 1), Eigen::MatrixXd::Ones(4, 2), Settings{}), AhpError);
+  EXPECT_THROW(evaluate(Eigen::Vector2d(kQuietNaN, 1), Eigen::MatrixXd::Ones(4, 2), Settings{}), AhpError);
   const Eigen::Vector3d w(0.5, 0.3, 0.2);
   EXPECT_EQ(errorOf([&] {
               evaluateMatrices(w, {specTime(), specEnergy()}, WeightMethod::ColumnMean);
@@ -440,7 +440,7 @@ TEST(Ahp, NoBiddersAndOneBidder) {
   EXPECT_EQ(evaluate(Eigen::Vector3d(0.5, 0.3, 0.2), Eigen::MatrixXd(), Settings{}).winner, -1);
 
   Eigen::MatrixXd one(1, 3);
-  one << 4, kNaN, 0;
+  one << 4, kQuietNaN, 0;
   const Evaluation single = evaluate(Eigen::Vector3d(0.5, 0.3, 0.2), one, Settings{});
   EXPECT_EQ(single.winner, 0);
   for (const Priorities& p : single.options)

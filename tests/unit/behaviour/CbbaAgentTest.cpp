@@ -16,14 +16,14 @@ namespace {
 
 constexpr double kNever = -std::numeric_limits<double>::infinity();
 
-Robot robotAt(double x, double y, double speed = 0.25) {
+Robot cbbaRobotAt(double x, double y, double speed = 0.25) {
   Robot r;
   r.position = Eigen::Vector2d(x, y);
   r.speed = speed;
   return r;
 }
 
-Task taskAt(double x, double y) {
+Task cbbaTaskAt(double x, double y) {
   Task t;
   t.target = Eigen::Vector2d(x, y);
   return t;
@@ -100,8 +100,8 @@ void expectConflictFree(PerfectTeam& team) {
 
 TEST(CbbaAgent, TwoByTwoFindsTheClearOptimumWhichIsNotTheIdentity) {
   Instance inst;
-  inst.robots = {robotAt(-3, 0), robotAt(3, 0)};
-  inst.tasks = {taskAt(2.5, 0.5), taskAt(-2.5, -0.5)};
+  inst.robots = {cbbaRobotAt(-3, 0), cbbaRobotAt(3, 0)};
+  inst.tasks = {cbbaTaskAt(2.5, 0.5), cbbaTaskAt(-2.5, -0.5)};
   const Eigen::MatrixXd cost = utilityCosts(inst);
   const double crossed = cost(0, 1) + cost(1, 0);
   const double straight = cost(0, 0) + cost(1, 1);
@@ -116,8 +116,8 @@ TEST(CbbaAgent, TwoByTwoFindsTheClearOptimumWhichIsNotTheIdentity) {
 
 TEST(CbbaAgent, TwoByTwoThroughTheWorldHoldsTheOptimumFromTheStart) {
   Instance inst;
-  inst.robots = {robotAt(-3, 0), robotAt(3, 0)};
-  inst.tasks = {taskAt(2.5, 0.5), taskAt(-2.5, -0.5)};
+  inst.robots = {cbbaRobotAt(-3, 0), cbbaRobotAt(3, 0)};
+  inst.tasks = {cbbaTaskAt(2.5, 0.5), cbbaTaskAt(-2.5, -0.5)};
   WorldConfig config;
   config.move = false;
   config.duration = 3;
@@ -175,8 +175,8 @@ TEST(CbbaAgent, LargerBundlesCoverEveryTaskWithoutConflictAndNonIncreasingBids) 
 
 TEST(CbbaAgent, PathInsertionOrdersTheTasksAlongTheWay) {
   Instance inst;
-  inst.robots = {robotAt(0, 0)};
-  inst.tasks = {taskAt(3, 0), taskAt(1, 0), taskAt(2, 0)};
+  inst.robots = {cbbaRobotAt(0, 0)};
+  inst.tasks = {cbbaTaskAt(3, 0), cbbaTaskAt(1, 0), cbbaTaskAt(2, 0)};
   PerfectTeam team(inst, CbbaParams{.bundleSize = 3});
   team.step();
   EXPECT_EQ(team.agent(0).bundle(), (std::vector<int>{1, 2, 0}));
@@ -188,8 +188,8 @@ TEST(CbbaAgent, PathInsertionOrdersTheTasksAlongTheWay) {
 // task 0, so after task 0 it costs little distance and energy. Its bid is capped at task 0's bid.
 TEST(CbbaAgent, BidsAreWarpedSoTheyNeverIncreaseAlongTheBundle) {
   Instance inst;
-  inst.robots = {robotAt(0, 0)};
-  inst.tasks = {taskAt(3, 0), taskAt(3.1, 0), taskAt(-3, 3)};
+  inst.robots = {cbbaRobotAt(0, 0)};
+  inst.tasks = {cbbaTaskAt(3, 0), cbbaTaskAt(3.1, 0), cbbaTaskAt(-3, 3)};
   const Eigen::Vector3d scales = criterionScales(inst);
   const CbbaParams params{.bundleSize = 2};
   CbbaAgent agent(0, 1, inst.criteriaWeights, scales, params);
@@ -208,13 +208,13 @@ TEST(CbbaAgent, BidsAreWarpedSoTheyNeverIncreaseAlongTheBundle) {
 // The holder's bid on the task it walks to follows its score up as it gets nearer, never down.
 TEST(CbbaAgent, TheActiveBidRisesAsTheRobotApproachesAndNeverFalls) {
   Instance inst;
-  inst.robots = {robotAt(0, 0)};
-  inst.tasks = {taskAt(4, 0)};
+  inst.robots = {cbbaRobotAt(0, 0)};
+  inst.tasks = {cbbaTaskAt(4, 0)};
   CbbaAgent agent(0, 1, inst.criteriaWeights, criterionScales(inst));
   std::vector<bool> done(1, false);
   std::vector<Payload> out;
   auto bidFrom = [&](double x, double t) {
-    AgentSense sense{t, 0, robotAt(x, 0), &inst.tasks, &done};
+    AgentSense sense{t, 0, cbbaRobotAt(x, 0), &inst.tasks, &done};
     agent.step(sense, {}, out);
     return agent.winningBids()[0];
   };
@@ -228,8 +228,8 @@ TEST(CbbaAgent, TheActiveBidRisesAsTheRobotApproachesAndNeverFalls) {
 // goes, and so does task 0, added after it (its bid assumed the path through task 2); task 1 stays.
 TEST(CbbaAgent, OutbidTaskIsReleasedWithEveryTaskAddedAfterIt) {
   Instance inst;
-  inst.robots = {robotAt(0, 0), robotAt(5, 5)};
-  inst.tasks = {taskAt(3, 0), taskAt(1, 0), taskAt(2, 0)};
+  inst.robots = {cbbaRobotAt(0, 0), cbbaRobotAt(5, 5)};
+  inst.tasks = {cbbaTaskAt(3, 0), cbbaTaskAt(1, 0), cbbaTaskAt(2, 0)};
   const Eigen::Vector3d scales = criterionScales(inst);
   CbbaAgent agent(0, 2, inst.criteriaWeights, scales, CbbaParams{.bundleSize = 3});
   std::vector<bool> done(3, false);
@@ -264,8 +264,8 @@ TEST(CbbaAgent, OutbidTaskIsReleasedWithEveryTaskAddedAfterIt) {
 
 TEST(CbbaAgent, OutbiddingTheFirstTaskEmptiesTheBundleThroughStep) {
   Instance inst;
-  inst.robots = {robotAt(0, 0), robotAt(5, 5)};
-  inst.tasks = {taskAt(1, 0), taskAt(2, 0)};
+  inst.robots = {cbbaRobotAt(0, 0), cbbaRobotAt(5, 5)};
+  inst.tasks = {cbbaTaskAt(1, 0), cbbaTaskAt(2, 0)};
   const Eigen::Vector3d scales = criterionScales(inst);
   CbbaAgent agent(0, 2, inst.criteriaWeights, scales, CbbaParams{.bundleSize = 2});
   std::vector<bool> done(2, false);
@@ -287,8 +287,8 @@ TEST(CbbaAgent, OutbiddingTheFirstTaskEmptiesTheBundleThroughStep) {
 // its tasks with a losing bid (that teammate would otherwise walk to the task for up to a period).
 TEST(CbbaAgent, BroadcastsAtOnceOnNewsOrAContradictionOtherwiseOnlyPeriodically) {
   Instance inst;
-  inst.robots = {robotAt(0, 0), robotAt(5, 5), robotAt(-5, 5)};
-  inst.tasks = {taskAt(1, 0), taskAt(-4, 4)};
+  inst.robots = {cbbaRobotAt(0, 0), cbbaRobotAt(5, 5), cbbaRobotAt(-5, 5)};
+  inst.tasks = {cbbaTaskAt(1, 0), cbbaTaskAt(-4, 4)};
   const Eigen::Vector3d scales = criterionScales(inst);
   CbbaAgent agent(0, 3, inst.criteriaWeights, scales);
   std::vector<bool> done(2, false);
@@ -325,8 +325,8 @@ class CbbaRules : public ::testing::Test {
   CbbaParams params{.bundleSize = 1, .broadcastPeriod = 0.5, .scoreOffset = 10, .staleTimeout = 1000};
   Instance inst = [] {
     Instance i;
-    i.robots = {robotAt(0, 0), robotAt(1, 1), robotAt(2, 2), robotAt(3, 3)};
-    i.tasks = {taskAt(4, 0)};
+    i.robots = {cbbaRobotAt(0, 0), cbbaRobotAt(1, 1), cbbaRobotAt(2, 2), cbbaRobotAt(3, 3)};
+    i.tasks = {cbbaTaskAt(4, 0)};
     return i;
   }();
   CbbaAgent agent{0, 4, inst.criteriaWeights, criterionScales(inst), params};
@@ -448,8 +448,8 @@ TEST_F(CbbaRules, BeliefInTheSenderFollowsItsNewerNewsOfTheThirdWinnerElseResets
 
 TEST(CbbaAgent, AClaimForARobotNobodyHasHeardOfWithinTheTimeoutIsNoClaim) {
   Instance inst;
-  inst.robots = {robotAt(0, 0), robotAt(1, 1), robotAt(2, 2)};
-  inst.tasks = {taskAt(4, 0)};
+  inst.robots = {cbbaRobotAt(0, 0), cbbaRobotAt(1, 1), cbbaRobotAt(2, 2)};
+  inst.tasks = {cbbaTaskAt(4, 0)};
   const CbbaParams params{.staleTimeout = 1.0};
   CbbaAgent agent(0, 3, inst.criteriaWeights, criterionScales(inst), params);
   // Robot 2 still believes robot 1 won, from news of robot 1 that is 4 s old.
@@ -473,8 +473,8 @@ TEST_F(CbbaRules, TimestampsBecomeTheNewestKnownAndLateMessagesAreIgnored) {
 
 Instance lineInstance() {
   Instance inst;
-  inst.robots = {robotAt(-1, 0, 0.3), robotAt(-4, 0, 0.2)};
-  inst.tasks = {taskAt(3, 0)};
+  inst.robots = {cbbaRobotAt(-1, 0, 0.3), cbbaRobotAt(-4, 0, 0.2)};
+  inst.tasks = {cbbaTaskAt(3, 0)};
   return inst;
 }
 

@@ -11,7 +11,7 @@ namespace {
 
 // A synthetic frame: a hall wall above the horizon, a carpet of the given colour below it with white
 // lines, a black-and-white blob for a ball, and some sensor noise (fixed seed).
-struct Synthetic {
+struct SyntheticField {
   std::vector<std::uint8_t> yuyv;
   CameraModel camera;
   YuyvView view() const { return YuyvView(yuyv.data(), 640, 480); }
@@ -24,8 +24,9 @@ cv::Vec3b scaled(cv::Vec3b c, double gain) {
 
 // `cast` multiplies the B, G, R channels: light of another colour temperature than the camera's white
 // balance expects.
-Synthetic makeField(cv::Vec3b green, double gain, double noise = 3.0, cv::Scalar cast = cv::Scalar(1, 1, 1)) {
-  Synthetic s;
+SyntheticField makeField(cv::Vec3b green, double gain, double noise = 3.0,
+                         cv::Scalar cast = cv::Scalar(1, 1, 1)) {
+  SyntheticField s;
   s.camera = standingCamera(Camera::Top, 640, 480, 0.0, 0.35);
   const int horizon = static_cast<int>(s.camera.horizonV(320));
   cv::Mat bgr(480, 640, CV_8UC3, scaled(cv::Vec3b(120, 110, 100), gain));
@@ -75,7 +76,7 @@ void expectClasses(const FieldColour& c, cv::Vec3b green, double gain) {
 
 TEST(FieldColourEstimate, FindsTheCarpetGreenAndItsWhiteLines) {
   const cv::Vec3b green(50, 140, 40);
-  const Synthetic s = makeField(green, 1.0);
+  const SyntheticField s = makeField(green, 1.0);
   const FieldColour c = estimateFieldColour(s.view(), s.camera, {});
   ASSERT_TRUE(c.valid);
   int y, u, v;
@@ -93,14 +94,14 @@ TEST(FieldColourEstimate, FollowsExposureAndHue) {
   for (const double gain : {0.4, 1.0, 1.5}) {
     for (const cv::Vec3b& green : {cv::Vec3b(50, 140, 40), cv::Vec3b(90, 150, 30), cv::Vec3b(30, 150, 90)}) {
       SCOPED_TRACE(testing::Message() << "gain " << gain << " green " << green);
-      const Synthetic s = makeField(green, gain);
+      const SyntheticField s = makeField(green, gain);
       const FieldColour c = estimateFieldColour(s.view(), s.camera, {});
       ASSERT_TRUE(c.valid);
       expectClasses(c, green, gain);
     }
   }
   // The same green at two exposures is judged by different Y ranges: not fixed thresholds.
-  const Synthetic darkFrame = makeField({50, 140, 40}, 0.4), brightFrame = makeField({50, 140, 40}, 1.5);
+  const SyntheticField darkFrame = makeField({50, 140, 40}, 0.4), brightFrame = makeField({50, 140, 40}, 1.5);
   const FieldColour dark = estimateFieldColour(darkFrame.view(), darkFrame.camera, {});
   const FieldColour bright = estimateFieldColour(brightFrame.view(), brightFrame.camera, {});
   EXPECT_LT(dark.yMax, bright.yMin);
@@ -118,7 +119,7 @@ TEST(FieldColourEstimate, FollowsAWarmAndACoolColourCast) {
   for (const cv::Scalar& k : {cv::Scalar(0.65, 1.0, 1.25), cv::Scalar(1.35, 1.0, 0.7)}) {
     SCOPED_TRACE(testing::Message() << "cast " << k);
     const cv::Vec3b green(50, 140, 40);
-    const Synthetic s = makeField(green, 1.0, 3.0, k);
+    const SyntheticField s = makeField(green, 1.0, 3.0, k);
     const FieldColour c = estimateFieldColour(s.view(), s.camera, {});
     ASSERT_TRUE(c.valid);
     int y, u, v;
@@ -148,7 +149,7 @@ TEST(FieldColourEstimate, FollowsAWarmAndACoolColourCast) {
 TEST(FieldColourEstimate, WhiteThresholdFollowsADarkExposure) {
   // At a low exposure the field's mean Y is low: the white threshold lies closer above it, so that
   // dim white (a post's shaded side at 75 % of the line's brightness) still passes.
-  const Synthetic s = makeField({50, 140, 40}, 0.4);
+  const SyntheticField s = makeField({50, 140, 40}, 0.4);
   const FieldColour c = estimateFieldColour(s.view(), s.camera, {});
   ASSERT_TRUE(c.valid);
   int y, u, v;
@@ -162,7 +163,7 @@ TEST(FieldColourEstimate, WhiteThresholdFollowsADarkExposure) {
 
 TEST(FieldColourEstimate, HeavyNoiseStillClassifies) {
   const cv::Vec3b green(50, 140, 40);
-  const Synthetic s = makeField(green, 1.0, 8.0);
+  const SyntheticField s = makeField(green, 1.0, 8.0);
   const FieldColour c = estimateFieldColour(s.view(), s.camera, {});
   ASSERT_TRUE(c.valid);
   expectClasses(c, green, 1.0);
@@ -189,8 +190,8 @@ TEST(FieldColourEstimate, NoFieldIsInvalid) {
 }
 
 TEST(FieldColourEstimate, SmoothsWithThePreviousFrame) {
-  const Synthetic a = makeField({50, 140, 40}, 0.6);
-  const Synthetic b = makeField({50, 140, 40}, 1.4);
+  const SyntheticField a = makeField({50, 140, 40}, 0.6);
+  const SyntheticField b = makeField({50, 140, 40}, 1.4);
   const FieldColour ca = estimateFieldColour(a.view(), a.camera, {});
   const FieldColour cb = estimateFieldColour(b.view(), b.camera, {});
   FieldColourParameters p;
@@ -211,7 +212,7 @@ TEST(FieldColourEstimate, BadInputIsAClearError) {
   EXPECT_THROW(estimateFieldColour(YuyvView(), cam, {}), ImageError);
   std::vector<std::uint8_t> odd(641 * 480 * 2);
   EXPECT_THROW(estimateFieldColour(YuyvView(odd.data(), 641, 480), cam, {}), ImageError);
-  const Synthetic s = makeField({50, 140, 40}, 1.0);
+  const SyntheticField s = makeField({50, 140, 40}, 1.0);
   FieldColourParameters p;
   p.sampleStep = 0;
   EXPECT_THROW(estimateFieldColour(s.view(), s.camera, p), std::invalid_argument);
