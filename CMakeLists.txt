@@ -9,6 +9,9 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(SPLKIT_BUILD_TESTS "Build the unit and integration tests" ON)
 option(SPLKIT_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" ON)
+# The simulator (Bullet), the splkit program and everything built on them. The NAO build leaves them out:
+# what remains is what the robot runs, and it must build without them.
+option(SPLKIT_BUILD_SIM "Build the simulator and the splkit program" ON)
 option(SPLKIT_BUILD_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 option(SPLKIT_WERROR "Treat warnings as errors" OFF)
 
@@ -40,21 +43,22 @@ find_package(CLI11 REQUIRED)
 set(SPLKIT_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_subdirectory(framework)
+add_subdirectory(field)
 add_subdirectory(motion)
 add_subdirectory(perception)
 add_subdirectory(teamcomm)
 add_subdirectory(behaviour)
 add_subdirectory(modules)
 
-if(SPLKIT_BUILD_FUZZ)
+if(SPLKIT_BUILD_FUZZ AND SPLKIT_BUILD_SIM)
   add_subdirectory(tests/fuzz)
 endif()
 
-if(SPLKIT_BUILD_BENCH)
+if(SPLKIT_BUILD_BENCH AND SPLKIT_BUILD_SIM)
   add_subdirectory(tests/bench)
 endif()
 
-if(SPLKIT_BUILD_TESTS)
+if(SPLKIT_BUILD_TESTS AND SPLKIT_BUILD_SIM)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)

@@ -1,16 +1,6 @@
-# Unit tests mirror the source tree (tests/unit/<folder>/<Type>Test.cpp); integration tests run short
+# Unit tests mirror the source tree (tests/unit/<folder>/<sub>/<Type>Test.cpp); integration tests run short
 # lockstep scenarios. Every test binary is registered with CTest through gtest_discover_tests.
 include(GoogleTest)
-
-file(GLOB_RECURSE SPLKIT_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*Test.cpp)
-add_executable(splkit_unit_tests ${SPLKIT_UNIT_TESTS})
-target_link_libraries(splkit_unit_tests PRIVATE splkit_app GTest::gtest GTest::gtest_main)
-target_compile_definitions(splkit_unit_tests PRIVATE SPLKIT_CONFIG_DIR="${SPLKIT_ROOT}/config")
-
-file(GLOB_RECURSE SPLKIT_INTEGRATION_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/integration/*Test.cpp)
-add_executable(splkit_integration_tests ${SPLKIT_INTEGRATION_TESTS})
-target_link_libraries(splkit_integration_tests PRIVATE splkit_app GTest::gtest GTest::gtest_main)
-target_compile_definitions(splkit_integration_tests PRIVATE SPLKIT_CONFIG_DIR="${SPLKIT_ROOT}/config")
 
 set(SPLKIT_TEST_ENV "SPLKIT_LOG_LEVEL=warn")
 
@@ -19,7 +9,7 @@ set(SPLKIT_TEST_ENV "SPLKIT_LOG_LEVEL=warn")
 # builds). A suite is listed only when it tests a library without threads or locks (behaviour, motion,
 # perception, teamcomm codecs and sockets, the simulator's single-threaded parts, the get-up and fall
 # trials on one physics thread) and none of its tests starts a thread, as shown by
-#   strace -f -qq -e trace=clone,clone3 bin/splkit_unit_tests --gtest_filter='Suite.*' 2>&1 | grep -c CLONE_THREAD
+#   strace -f -qq -e trace=clone,clone3 bin/splkit_<library>_tests --gtest_filter='Suite.*' 2>&1 | grep -c CLONE_THREAD
 # Framework suites stay under TSan even where single-threaded: the framework owns the locks. A suite
 # whose test comes to start a thread (a worker, a Controller, a parallel Sim run) must leave this list.
 set(SPLKIT_SINGLE_THREADED_SUITES
@@ -42,12 +32,31 @@ set(SPLKIT_SINGLE_THREADED_SUITES
   FallDetection GetUp LyingStart)
 list(TRANSFORM SPLKIT_SINGLE_THREADED_SUITES APPEND ".*" OUTPUT_VARIABLE SPLKIT_SINGLE_THREADED_FILTER)
 list(JOIN SPLKIT_SINGLE_THREADED_FILTER ":" SPLKIT_SINGLE_THREADED_FILTER)
-foreach(binary IN ITEMS splkit_unit_tests splkit_integration_tests)
-  gtest_discover_tests(${binary} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${SPLKIT_SINGLE_THREADED_FILTER}"
+
+# One test binary per library, from the folder that mirrors it, linking only that library (and what it
+# links): a motion test links neither Bullet nor OpenCV, and a change to one library rebuilds its tests
+# and those of the libraries above it, no others.
+function(splkit_test_binary name folder)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*Test.cpp)
+  add_executable(${name} ${sources})
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE SPLKIT_CONFIG_DIR="${SPLKIT_ROOT}/config")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${SPLKIT_SINGLE_THREADED_FILTER}"
     PROPERTIES ENVIRONMENT "${SPLKIT_TEST_ENV}")
-  gtest_discover_tests(${binary} DISCOVERY_TIMEOUT 60 TEST_FILTER "${SPLKIT_SINGLE_THREADED_FILTER}"
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "${SPLKIT_SINGLE_THREADED_FILTER}"
     PROPERTIES ENVIRONMENT "${SPLKIT_TEST_ENV}" LABELS single_threaded)
-endforeach()
+endfunction()
+
+splkit_test_binary(splkit_framework_tests unit/framework splkit_framework)
+splkit_test_binary(splkit_motion_tests unit/motion splkit_motion)
+splkit_test_binary(splkit_teamcomm_tests unit/teamcomm splkit_teamcomm)
+splkit_test_binary(splkit_behaviour_tests unit/behaviour splkit_behaviour)
+# Vision's tests render their scenes (the renderer needs no physics: splkit_sim_render has no Bullet).
+splkit_test_binary(splkit_perception_tests unit/perception splkit_perception splkit_sim_render)
+splkit_test_binary(splkit_modules_tests unit/modules/robot splkit_modules)
+splkit_test_binary(splkit_sim_tests unit/modules/sim splkit_sim)
+splkit_test_binary(splkit_app_tests unit/modules/app splkit_app)
+splkit_test_binary(splkit_integration_tests integration splkit_app)
 
 # The program itself: errors at the command line are part of its contract.
 add_test(NAME cli.help COMMAND splkit --help)

@@ -191,6 +191,133 @@ ScenarioEvent parseEvent(const ConfigNode& e, std::size_t robotCount) {
   return ev;
 }
 
+void parseBall(const ConfigNode& b, Scenario& s) {
+  b.checkKeys({"at", "velocity"});
+  if (b.has("at")) s.ball = numbers<2>(b["at"], "[x, y]");
+  if (b.has("velocity")) s.ballVelocity = numbers<2>(b["velocity"], "[vx, vy]");
+}
+
+void parseSensors(const ConfigNode& n, SensorNoise& noise) {
+  n.checkKeys({"joint_rad", "gyro_rad_per_s", "gyro_bias_rad_per_s", "accel_m_per_s2", "accel_bias_m_per_s2",
+               "torso_angle_rad", "fsr_kg", "sonar_m"});
+  auto sigma = [&](const char* key, double& value) {
+    if (n.has(key)) value = n[key].asInRange<double>(0.0, 10.0);
+  };
+  sigma("joint_rad", noise.jointRad);
+  sigma("gyro_rad_per_s", noise.gyroRadPerS);
+  sigma("gyro_bias_rad_per_s", noise.gyroBiasRadPerS);
+  sigma("accel_m_per_s2", noise.accelMPerS2);
+  sigma("accel_bias_m_per_s2", noise.accelBiasMPerS2);
+  sigma("torso_angle_rad", noise.torsoAngleRad);
+  sigma("fsr_kg", noise.fsrKg);
+  sigma("sonar_m", noise.sonarM);
+}
+
+void parseKinematic(const ConfigNode& k, KinematicOptions& o) {
+  k.checkKeys({"velocity_noise", "slip", "max_velocity", "get_up_seconds"});
+  if (k.has("velocity_noise")) o.velocityNoise = k["velocity_noise"].asInRange<double>(0.0, 1.0);
+  if (k.has("slip")) o.slip = k["slip"].asInRange<double>(0.0, 0.9);
+  if (k.has("max_velocity")) {
+    o.maxVelocity = numbers<3>(k["max_velocity"], "[vx, vy, vtheta]");
+    if (!(o.maxVelocity.array() > 0.0).all()) k["max_velocity"].fail("speeds are > 0");
+  }
+  if (k.has("get_up_seconds")) o.getUpSeconds = k["get_up_seconds"].asInRange<double>(0.0, 60.0);
+}
+
+void parseLink(const ConfigNode& node, LinkOptions& l) {
+  auto p = [&](const char* key, double& v) {
+    if (node.has(key)) v = node[key].asInRange<double>(0.0, 1.0);
+  };
+  auto sec = [&](const char* key, double& v) {
+    if (node.has(key)) v = node[key].asInRange<double>(0.0, 60.0);
+  };
+  p("loss", l.loss);
+  p("duplicate", l.duplicate);
+  p("reorder", l.reorder);
+  p("corrupt", l.corrupt);
+  sec("delay", l.delay);
+  sec("jitter", l.jitter);
+  sec("reorder_delay", l.reorderDelay);
+}
+
+void parseNetwork(const ConfigNode& n, Scenario& s) {
+  n.checkKeys(
+      {"loss", "delay", "jitter", "duplicate", "reorder", "reorder_delay", "corrupt", "gamecontroller"});
+  parseLink(n, s.network);
+  // The GameController's broadcast travels the same air unless the scenario says otherwise, but is not
+  // corrupted by default: it carries no checksum of its own, and on a real link UDP's checksum and the
+  // radio's drop damaged frames (team packets keep the corruption to test their CRC).
+  s.gameControllerLink = s.network;
+  s.gameControllerLink.corrupt = 0.0;
+  if (n.has("gamecontroller")) {
+    const ConfigNode g = n["gamecontroller"];
+    g.checkKeys({"loss", "delay", "jitter", "duplicate", "reorder", "reorder_delay", "corrupt"});
+    parseLink(g, s.gameControllerLink);
+  }
+}
+
+ScenarioRobot parseRobot(const ConfigNode& r, int team, const std::vector<ScenarioRobot>& earlier) {
+  r.checkKeys({"player", "at", "pose", "lying"});
+  ScenarioRobot robot;
+  robot.team = team;
+  robot.player = r.required<int>("player");
+  if (robot.player < 1 || robot.player > static_cast<int>(kMaxPlayers))
+    r["player"].fail("player numbers are 1.." + std::to_string(kMaxPlayers));
+  for (const auto& other : earlier) {
+    if (other.team == team && other.player == robot.player)
+      r["player"].fail("player " + std::to_string(robot.player) + " is listed twice in this team");
+  }
+  if (!r.has("at")) r.fail("missing required key 'at' ([x, y, yaw])");
+  robot.at = numbers<3>(r["at"], "[x, y, yaw]");
+  for (std::size_t k = 0; k < earlier.size(); ++k) {
+    // Two NAOs placed inside each other would be blown apart by the physics.
+    if ((earlier[k].at.head<2>() - robot.at.head<2>()).norm() < 0.3)
+      r["at"].fail("closer than 0.3 m to robot " + std::to_string(k + 1) + " of the list");
+  }
+  robot.pose = r.get<std::string>("pose", robot.pose);
+  if (r.has("lying")) {
+    const auto lying = r["lying"].as<std::string>();
+    if (lying == "front") {
+      robot.lying = SimLying::Front;
+    } else if (lying == "back") {
+      robot.lying = SimLying::Back;
+    } else {
+      r["lying"].fail("expected front or back, got '" + lying + "'");
+    }
+  }
+  return robot;
+}
+
+void parseTeams(const ConfigNode& teams, Scenario& s) {
+  if (!teams.isSequence() || teams.elements().empty() || teams.elements().size() > 2)
+    teams.fail("expected a list of one or two teams, each {number, robots}");
+  int t = 0;
+  for (const auto& team : teams.elements()) {
+    team.checkKeys({"number", "robots", "jersey"});
+    if (team.has("jersey")) s.jerseys[static_cast<std::size_t>(t)] = parseJersey(team["jersey"]);
+    if (team.has("number")) {
+      s.teamNumbers[static_cast<std::size_t>(t)] =
+          static_cast<std::uint8_t>(team["number"].asInRange<int>(1, 255));
+    }
+    if (!team.has("robots")) team.fail("missing required key 'robots'");
+    const ConfigNode robots = team["robots"];
+    if (!robots.isSequence() || robots.elements().size() > 7)
+      robots.fail("expected a list of at most 7 robots (an SPL team)");
+    for (const auto& r : robots.elements())
+      s.robots.push_back(parseRobot(r, t, s.robots));
+    ++t;
+  }
+  if (s.teamNumbers[0] == s.teamNumbers[1]) teams.fail("the two teams need different numbers");
+}
+
+void parseEvents(const ConfigNode& events, Scenario& s) {
+  if (!events.isSequence()) events.fail("expected a list of events, each {at, ...}");
+  for (const auto& e : events.elements())
+    s.events.push_back(parseEvent(e, s.robots.size()));
+  std::stable_sort(s.events.begin(), s.events.end(),
+                   [](const auto& a, const auto& b) { return a.at < b.at; });
+}
+
 Scenario parse(const Config& config, const fs::path& file) {
   const ConfigNode root = config.root();
   if (!root.isMap()) root.fail("a scenario file is a map (name, duration, seed, ...)");
@@ -211,131 +338,14 @@ Scenario parse(const Config& config, const fs::path& file) {
     root["fidelity"].fail("fidelity is dynamic or kinematic, not '" + s.fidelity + "'");
   if (root.has("physics_hz")) s.physicsHz = root["physics_hz"].asInRange<double>(100.0, 10000.0);
   if (root.has("game")) parseGame(root["game"], s);
-  if (root.has("ball")) {
-    const ConfigNode b = root["ball"];
-    b.checkKeys({"at", "velocity"});
-    if (b.has("at")) s.ball = numbers<2>(b["at"], "[x, y]");
-    if (b.has("velocity")) s.ballVelocity = numbers<2>(b["velocity"], "[vx, vy]");
-  }
-  if (root.has("sensors")) {
-    const ConfigNode n = root["sensors"];
-    n.checkKeys({"joint_rad", "gyro_rad_per_s", "gyro_bias_rad_per_s", "accel_m_per_s2",
-                 "accel_bias_m_per_s2", "torso_angle_rad", "fsr_kg", "sonar_m"});
-    auto sigma = [&](const char* key, double& value) {
-      if (n.has(key)) value = n[key].asInRange<double>(0.0, 10.0);
-    };
-    sigma("joint_rad", s.noise.jointRad);
-    sigma("gyro_rad_per_s", s.noise.gyroRadPerS);
-    sigma("gyro_bias_rad_per_s", s.noise.gyroBiasRadPerS);
-    sigma("accel_m_per_s2", s.noise.accelMPerS2);
-    sigma("accel_bias_m_per_s2", s.noise.accelBiasMPerS2);
-    sigma("torso_angle_rad", s.noise.torsoAngleRad);
-    sigma("fsr_kg", s.noise.fsrKg);
-    sigma("sonar_m", s.noise.sonarM);
-  }
-  if (root.has("kinematic")) {
-    const ConfigNode k = root["kinematic"];
-    k.checkKeys({"velocity_noise", "slip", "max_velocity", "get_up_seconds"});
-    if (k.has("velocity_noise")) s.kinematic.velocityNoise = k["velocity_noise"].asInRange<double>(0.0, 1.0);
-    if (k.has("slip")) s.kinematic.slip = k["slip"].asInRange<double>(0.0, 0.9);
-    if (k.has("max_velocity")) {
-      s.kinematic.maxVelocity = numbers<3>(k["max_velocity"], "[vx, vy, vtheta]");
-      if (!(s.kinematic.maxVelocity.array() > 0.0).all()) k["max_velocity"].fail("speeds are > 0");
-    }
-    if (k.has("get_up_seconds")) s.kinematic.getUpSeconds = k["get_up_seconds"].asInRange<double>(0.0, 60.0);
-  }
-  if (root.has("network")) {
-    const ConfigNode n = root["network"];
-    n.checkKeys(
-        {"loss", "delay", "jitter", "duplicate", "reorder", "reorder_delay", "corrupt", "gamecontroller"});
-    auto link = [](const ConfigNode& node, LinkOptions& l) {
-      auto p = [&](const char* key, double& v) {
-        if (node.has(key)) v = node[key].asInRange<double>(0.0, 1.0);
-      };
-      auto sec = [&](const char* key, double& v) {
-        if (node.has(key)) v = node[key].asInRange<double>(0.0, 60.0);
-      };
-      p("loss", l.loss);
-      p("duplicate", l.duplicate);
-      p("reorder", l.reorder);
-      p("corrupt", l.corrupt);
-      sec("delay", l.delay);
-      sec("jitter", l.jitter);
-      sec("reorder_delay", l.reorderDelay);
-    };
-    link(n, s.network);
-    // The GameController's broadcast travels the same air unless the scenario says otherwise, but is
-    // not corrupted by default: it carries no checksum of its own, and on a real link UDP's checksum
-    // and the radio's drop damaged frames (team packets keep the corruption to test their CRC).
-    s.gameControllerLink = s.network;
-    s.gameControllerLink.corrupt = 0.0;
-    if (n.has("gamecontroller")) {
-      const ConfigNode g = n["gamecontroller"];
-      g.checkKeys({"loss", "delay", "jitter", "duplicate", "reorder", "reorder_delay", "corrupt"});
-      link(g, s.gameControllerLink);
-    }
-  }
+  if (root.has("ball")) parseBall(root["ball"], s);
+  if (root.has("sensors")) parseSensors(root["sensors"], s.noise);
+  if (root.has("kinematic")) parseKinematic(root["kinematic"], s.kinematic);
+  if (root.has("network")) parseNetwork(root["network"], s);
   if (root.has("cameras")) parseCameras(root["cameras"], s.cameras);
-  if (root.has("teams")) {
-    const ConfigNode teams = root["teams"];
-    if (!teams.isSequence() || teams.elements().empty() || teams.elements().size() > 2)
-      teams.fail("expected a list of one or two teams, each {number, robots}");
-    int t = 0;
-    for (const auto& team : teams.elements()) {
-      team.checkKeys({"number", "robots", "jersey"});
-      if (team.has("jersey")) s.jerseys[static_cast<std::size_t>(t)] = parseJersey(team["jersey"]);
-      if (team.has("number")) {
-        s.teamNumbers[static_cast<std::size_t>(t)] =
-            static_cast<std::uint8_t>(team["number"].asInRange<int>(1, 255));
-      }
-      if (!team.has("robots")) team.fail("missing required key 'robots'");
-      const ConfigNode robots = team["robots"];
-      if (!robots.isSequence() || robots.elements().size() > 7)
-        robots.fail("expected a list of at most 7 robots (an SPL team)");
-      for (const auto& r : robots.elements()) {
-        r.checkKeys({"player", "at", "pose", "lying"});
-        ScenarioRobot robot;
-        robot.team = t;
-        robot.player = r.required<int>("player");
-        if (robot.player < 1 || robot.player > static_cast<int>(kMaxPlayers))
-          r["player"].fail("player numbers are 1.." + std::to_string(kMaxPlayers));
-        for (const auto& other : s.robots) {
-          if (other.team == t && other.player == robot.player)
-            r["player"].fail("player " + std::to_string(robot.player) + " is listed twice in this team");
-        }
-        if (!r.has("at")) r.fail("missing required key 'at' ([x, y, yaw])");
-        robot.at = numbers<3>(r["at"], "[x, y, yaw]");
-        for (std::size_t k = 0; k < s.robots.size(); ++k) {
-          // Two NAOs placed inside each other would be blown apart by the physics.
-          if ((s.robots[k].at.head<2>() - robot.at.head<2>()).norm() < 0.3)
-            r["at"].fail("closer than 0.3 m to robot " + std::to_string(k + 1) + " of the list");
-        }
-        robot.pose = r.get<std::string>("pose", robot.pose);
-        if (r.has("lying")) {
-          const auto lying = r["lying"].as<std::string>();
-          if (lying == "front") {
-            robot.lying = SimLying::Front;
-          } else if (lying == "back") {
-            robot.lying = SimLying::Back;
-          } else {
-            r["lying"].fail("expected front or back, got '" + lying + "'");
-          }
-        }
-        s.robots.push_back(robot);
-      }
-      ++t;
-    }
-    if (s.teamNumbers[0] == s.teamNumbers[1]) teams.fail("the two teams need different numbers");
-  }
+  if (root.has("teams")) parseTeams(root["teams"], s);
   if (s.robots.empty()) s.robots.push_back(ScenarioRobot{});  // one robot of team 0 at (-1, 0)
-  if (root.has("events")) {
-    const ConfigNode events = root["events"];
-    if (!events.isSequence()) events.fail("expected a list of events, each {at, ...}");
-    for (const auto& e : events.elements())
-      s.events.push_back(parseEvent(e, s.robots.size()));
-    std::stable_sort(s.events.begin(), s.events.end(),
-                     [](const auto& a, const auto& b) { return a.at < b.at; });
-  }
+  if (root.has("events")) parseEvents(root["events"], s);
   return s;
 }
 

@@ -2,10 +2,11 @@
 
 #include <stdexcept>
 
+#include "field/FieldDescription.h"
 #include "framework/Logging.h"
+#include "modules/field/FieldConfig.h"
 #include "modules/robot/KinematicModel.h"
 #include "modules/robot/RobotDescription.h"
-#include "modules/sim/FieldDescription.h"
 #include "perception/vision/CameraMounts.h"
 
 namespace splkit {
@@ -30,7 +31,7 @@ void VisionModule::init() {
   }
   if (config != nullptr && config->root().has("field")) {
     // The markings' sizes from the field the run plays on, rather than the defaults.
-    const FieldDescription field = FieldDescription::fromConfig(config->root()["field"]);
+    const FieldDescription field = fieldFromConfig(config->root()["field"]);
     p.features.lineWidth = field.lineWidth;
     p.features.centreCircleRadius = field.centreCircleRadius();
     p.features.penaltyMarkSize = field.penaltyMarkSize;

@@ -12,7 +12,7 @@
 #include <memory>
 #include <vector>
 
-#include "modules/sim/FieldDescription.h"
+#include "field/FieldDescription.h"
 #include "perception/vision/CameraModel.h"
 #include "perception/vision/Percepts.h"
 

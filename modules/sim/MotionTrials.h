@@ -7,8 +7,8 @@
 #include <cstdint>
 #include <string>
 
+#include "field/FieldDescription.h"
 #include "modules/robot/RobotDescription.h"
-#include "modules/sim/FieldDescription.h"
 
 namespace splkit {
 

@@ -26,8 +26,8 @@
 #include <string>
 #include <vector>
 
+#include "field/FieldDescription.h"
 #include "framework/Time.h"
-#include "modules/sim/FieldDescription.h"
 #include "teamcomm/GameControlData.h"
 
 namespace splkit {

@@ -13,8 +13,8 @@
 #include <memory>
 #include <vector>
 
+#include "field/FieldDescription.h"
 #include "framework/Time.h"
-#include "modules/sim/FieldDescription.h"
 
 class btMultiBodyDynamicsWorld;
 

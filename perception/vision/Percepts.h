@@ -9,6 +9,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "field/FieldDescription.h"
+
 namespace splkit::vision {
 
 struct BallPercept {
@@ -39,7 +41,7 @@ struct LinePercept {
   }
 };
 
-enum class IntersectionType : std::uint8_t { L, T, X };
+using splkit::IntersectionType;  // the field model's (field/FieldDescription.h)
 const char* intersectionTypeName(IntersectionType t);
 
 struct IntersectionPercept {

@@ -8,9 +8,10 @@ set(SPLKIT_FUZZ_COVERAGE -fsanitize=fuzzer-no-link)
 target_compile_options(splkit_framework PRIVATE ${SPLKIT_FUZZ_COVERAGE})
 target_compile_options(splkit_teamcomm PRIVATE ${SPLKIT_FUZZ_COVERAGE})
 target_compile_options(splkit_perception PRIVATE ${SPLKIT_FUZZ_COVERAGE})
-set_source_files_properties(${SPLKIT_ROOT}/modules/app/Scenario.cpp ${SPLKIT_ROOT}/modules/robot/RobotDescription.cpp
-  ${SPLKIT_ROOT}/modules/sim/FieldDescription.cpp
+set_source_files_properties(${SPLKIT_ROOT}/modules/robot/RobotDescription.cpp ${SPLKIT_ROOT}/modules/field/FieldConfig.cpp
   DIRECTORY ${SPLKIT_ROOT}/modules PROPERTIES COMPILE_OPTIONS ${SPLKIT_FUZZ_COVERAGE})
+set_source_files_properties(${SPLKIT_ROOT}/modules/app/Scenario.cpp
+  DIRECTORY ${SPLKIT_ROOT}/modules/app PROPERTIES COMPILE_OPTIONS ${SPLKIT_FUZZ_COVERAGE})
 
 foreach(target IN ITEMS ConfigFuzz MethodCallFuzz)
   add_executable(${target} ${target}.cpp)

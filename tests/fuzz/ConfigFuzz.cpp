@@ -5,11 +5,12 @@
 #include <cstdint>
 #include <string>
 
+#include "field/FieldDescription.h"
 #include "framework/Config.h"
 #include "framework/ControllerSpec.h"
 #include "modules/app/Scenario.h"
+#include "modules/field/FieldConfig.h"
 #include "modules/robot/RobotDescription.h"
-#include "modules/sim/FieldDescription.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
@@ -29,7 +30,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     } catch (const splkit::ConfigError&) {
     }
     try {
-      splkit::FieldDescription::fromConfig(root["field"]);
+      splkit::fieldFromConfig(root["field"]);
     } catch (const splkit::ConfigError&) {
     }
     // Layering the input over itself exercises the merge on arbitrary trees.

@@ -15,7 +15,7 @@
 #include "modules/sim/SimRobot.h"
 #include "motion/fall/FallDetector.h"
 #include "motion/special/KeyframeMotion.h"
-#include "tests/unit/modules/SimRig.h"
+#include "tests/unit/modules/sim/SimRig.h"
 
 using namespace splkit;
 

@@ -1,0 +1,133 @@
+// `splkit sim` and `splkit scenarios`.
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "modules/app/Command.h"
+#include "modules/app/Paths.h"
+#include "modules/app/Scenario.h"
+#include "modules/app/SimRun.h"
+
+namespace splkit {
+
+namespace fs = std::filesystem;
+
+void writeJsonFile(const std::string& file, const nlohmann::json& j) {
+  std::ofstream out(file);
+  if (!out) throw std::runtime_error(file + ": cannot write");
+  out << j.dump(2) << "\n";
+  if (!out) throw std::runtime_error(file + ": write failed");
+}
+
+namespace {
+
+void printSummary(const nlohmann::json& summary) {
+  std::printf("scenario %s (seed %llu, %s): %.1f s simulated in %.3f s wall (rtf %.1f)\n",
+              summary["scenario"].get<std::string>().c_str(),
+              static_cast<unsigned long long>(summary["seed"].get<std::uint64_t>()),
+              summary["fidelity"].get<std::string>().c_str(), summary["sim_seconds"].get<double>(),
+              summary["wall_seconds"].get<double>(), summary["rtf"].get<double>());
+  std::printf("body: %s; %zu robots, %d falls, ball travelled %.2f m\n",
+              summary["body"].get<std::string>().c_str(), summary["robots"].size(),
+              summary["falls"].get<int>(), summary["ball_distance_m"].get<double>());
+  if (summary.contains("game_state")) {
+    std::printf("game: %s, score %d:%d\n", summary["game_state"].get<std::string>().c_str(),
+                summary["score"][0].get<int>(), summary["score"][1].get<int>());
+  }
+  std::printf("log_digest %s, %llu module errors\n", summary["log_digest"].get<std::string>().c_str(),
+              static_cast<unsigned long long>(summary["module_errors"].get<std::uint64_t>()));
+}
+
+class SimCommand : public Command {
+ public:
+  CLI::App* add(CLI::App& app) override {
+    auto* sim = app.add_subcommand("sim", "Run a simulated scenario in lockstep and write a summary");
+    sim->add_option("--scenario", scenario_, "Built-in scenario name or a YAML file")->capture_default_str();
+    sim->add_option("--duration", options_.duration, "Simulated seconds (default: the scenario's)")
+        ->check(CLI::PositiveNumber);
+    sim->add_option("--seed", options_.seed, "Random seed (default: the scenario's)");
+    sim->add_option("--out", outDir_, "Folder for summary.json");
+    sim->add_option("--fidelity", options_.fidelity, "dynamic|kinematic (default: the scenario's)")
+        ->check(CLI::IsMember({"dynamic", "kinematic"}));
+    sim->add_option("--perception", options_.perception,
+                    "camera (render the cameras, run vision) | truth (percepts from the ground truth)")
+        ->check(CLI::IsMember({"camera", "truth"}));
+    sim->add_flag("--realtime", options_.realtime,
+                  "Pace the lockstep run on the wall clock (to watch it; the results do not change)");
+    sim->add_flag("--sequential", sequential_, "Run lockstep threads one after another on one OS thread");
+    sim->add_flag("--quiet", quiet_, "No progress output");
+    options_.physicsThreads = defaultPhysicsThreads();
+    sim->add_option("--physics-threads", options_.physicsThreads,
+                    "Threads for the physics step's per-robot work (default: 2 on a machine with two or "
+                    "more cores; the results do not change)")
+        ->check(CLI::Range(1, 64));
+    return sim;
+  }
+
+  int run(const GlobalOptions& globals) override {
+    options_.configDir = findConfigDir(globals.configDir);
+    options_.scenario = scenario_;
+    options_.parallel = !sequential_;
+    options_.pictures = outDir_;
+    const bool tty = isatty(fileno(stderr)) != 0;
+    if (!quiet_) options_.progress = progress(tty);
+    const nlohmann::json summary = runSimulation(options_);
+    if (!quiet_ && tty) std::fprintf(stderr, "\n");
+    if (!outDir_.empty()) {
+      std::error_code ec;
+      fs::create_directories(outDir_, ec);
+      if (ec) throw std::runtime_error(outDir_ + ": cannot create folder: " + ec.message());
+      writeJsonFile((fs::path(outDir_) / "summary.json").string(), summary);
+    }
+    printSummary(summary);
+    if (!outDir_.empty()) std::printf("wrote %s\n", (fs::path(outDir_) / "summary.json").string().c_str());
+    return 0;
+  }
+
+ private:
+  static std::function<void(double, double)> progress(bool tty) {
+    return [tty](double t, double total) {
+      if (tty) {
+        std::fprintf(stderr, "\rsim %.0f / %.0f s", t, total);
+      } else if (static_cast<int>(t) % 10 == 0) {
+        std::fprintf(stderr, "sim %.0f / %.0f s\n", t, total);
+      }
+    };
+  }
+
+  SimOptions options_;
+  std::string scenario_ = "stand";
+  std::string outDir_;
+  bool sequential_ = false, quiet_ = false;
+};
+
+class ScenariosCommand : public Command {
+ public:
+  CLI::App* add(CLI::App& app) override {
+    return app.add_subcommand("scenarios", "List the built-in scenarios");
+  }
+  int run(const GlobalOptions& globals) override {
+    for (const auto& s : listScenarios(findConfigDir(globals.configDir))) {
+      if (s.error.empty()) {
+        std::printf("%-16s %s\n", s.name.c_str(), s.description.c_str());
+      } else {
+        std::printf("%-16s (broken: %s)\n", s.name.c_str(), s.error.c_str());
+      }
+    }
+    return 0;
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<Command> simCommand() {
+  return std::make_unique<SimCommand>();
+}
+std::unique_ptr<Command> scenariosCommand() {
+  return std::make_unique<ScenariosCommand>();
+}
+
+}  // namespace splkit

@@ -1,0 +1,64 @@
+// `splkit bench NAME`.
+
+#include <cstdio>
+
+#include "modules/app/Command.h"
+#include "modules/app/Paths.h"
+#include "modules/app/bench/Benchmarks.h"
+
+namespace splkit {
+
+namespace {
+
+class BenchCommand : public Command {
+ public:
+  CLI::App* add(CLI::App& app) override {
+    auto* c = app.add_subcommand(
+        "bench", "Run a benchmark (memory, controller, sim, teamcomm, allocation, walk, vision)");
+    c->add_option("name", name_, "memory | controller | sim | teamcomm | allocation | walk | vision")
+        ->required()
+        ->check(CLI::IsMember({"memory", "controller", "sim", "teamcomm", "allocation", "walk", "vision"}));
+    c->add_option("--json", json_, "Write the figures as JSON to this file");
+    c->add_option("--seconds", options_.seconds, "Seconds per timed phase (controller)")
+        ->check(CLI::Range(0.5, 3600.0));
+    c->add_flag("--quick", options_.quick, "Short run (smoke test)");
+    c->add_option("--settings", options_.settings,
+                  "vision: only these imaging settings (nominal, noisiest, darkest, bright, warm_3000K, "
+                  "cool_8000K, blurred)")
+        ->delimiter(',');
+    return c;
+  }
+
+  int run(const GlobalOptions& globals) override {
+    nlohmann::json result = measure(globals);
+    result["benchmark"] = name_;
+    if (!json_.empty()) {
+      writeJsonFile(json_, result);
+      std::printf("wrote %s\n", json_.c_str());
+    }
+    return 0;
+  }
+
+ private:
+  nlohmann::json measure(const GlobalOptions& globals) const {
+    if (name_ == "memory") return benchMemory(options_);
+    if (name_ == "controller") return benchController(options_);
+    if (name_ == "allocation") return benchAllocation(options_);
+    const auto config = findConfigDir(globals.configDir);
+    if (name_ == "teamcomm") return benchTeamComm(options_, config);
+    if (name_ == "walk") return benchWalk(options_, config);
+    if (name_ == "vision") return benchVision(options_, config);
+    return benchSim(options_, config);
+  }
+
+  std::string name_, json_;
+  BenchOptions options_;
+};
+
+}  // namespace
+
+std::unique_ptr<Command> benchCommand() {
+  return std::make_unique<BenchCommand>();
+}
+
+}  // namespace splkit

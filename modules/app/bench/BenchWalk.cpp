@@ -1,0 +1,290 @@
+// `splkit bench walk`: the kinematics and the walk in full dynamics, every figure measured on the
+// simulated NAO through the whole program (controller, MotionEngine, SimBody), never from the plan.
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <vector>
+
+#include "framework/Config.h"
+#include "modules/app/SimRun.h"
+#include "modules/app/bench/Benchmarks.h"
+#include "modules/robot/KinematicModel.h"
+#include "modules/robot/RobotDescription.h"
+#include "motion/kinematics/ForwardKinematics.h"
+#include "motion/kinematics/LegKinematics.h"
+#include "motion/walk/WalkEngine.h"
+
+namespace splkit {
+
+namespace {
+
+struct WalkRun {
+  bool fell = false;
+  int falls = 0;
+  double walkedSpeed = 0.0;  // along the commanded axis, from the ground truth
+  double pathLength = 0.0;
+  double odometryError = 0.0;
+  std::string mode;
+  std::string fallState;
+  bool fallenAtEnd = false;
+};
+
+// A scenario with one dynamic NAO and scripted motion requests, written where runSimulation can read it.
+std::filesystem::path writeScenario(const std::filesystem::path& dir, const std::string& name,
+                                    const std::string& robot, double duration, std::uint64_t seed,
+                                    const std::string& steps, const std::string& moduleExtra) {
+  std::filesystem::create_directories(dir);
+  const auto file = dir / (name + ".yaml");
+  std::ofstream out(file);
+  out << "name: " << name << "\nduration: " << duration << "\nseed: " << seed
+      << "\nfidelity: dynamic\ngame: {referee: false}\nteams:\n  - number: 5\n    robots: [" << robot
+      << "]\nmodules:\n  MotionEngine: {max_forward: 0.6, max_sideways: 0.4, max_turn: 3.0" << moduleExtra
+      << "}\n  MotionScript:\n    steps:\n"
+      << steps;
+  return file;
+}
+
+WalkRun run(const std::filesystem::path& configDir, const std::filesystem::path& scenario, double walkSeconds,
+            int axis) {
+  SimOptions sim;
+  sim.configDir = configDir;
+  sim.scenario = scenario.string();
+  sim.physicsThreads = 1;
+  sim.parallel = false;
+  const nlohmann::json summary = runSimulation(sim);
+  WalkRun r;
+  const auto& robot = summary.at("robots").at(0);
+  r.falls = robot.at("falls").get<int>();
+  r.fallenAtEnd = robot.at("fallen_at_end").get<bool>();
+  if (robot.contains("motion")) {
+    r.mode = robot["motion"].value("mode", "");
+    r.fallState = robot["motion"].value("fallState", "");
+    r.falls = std::max(r.falls, robot["motion"].value("falls", 0));
+  }
+  r.fell = r.falls > 0 || r.fallenAtEnd;
+  if (robot.contains("odometry")) {
+    const auto& o = robot["odometry"];
+    r.pathLength = o.at("path_length").get<double>();
+    r.odometryError = o.at("position_error").get<double>();
+    // Headings wrap: a turn is measured by what the robot turned, sampled once a second.
+    const double moved = axis == 2 ? o.at("turned").get<double>()
+                                   : o.at("truth").at(static_cast<std::size_t>(axis)).get<double>();
+    if (walkSeconds > 0.0) r.walkedSpeed = moved / walkSeconds;
+  }
+  return r;
+}
+
+std::string walkStep(double at, double vx, double vy, double vtheta) {
+  std::ostringstream s;
+  s << "      - {at: " << at << ", walk: [" << vx << ", " << vy << ", " << vtheta << "]}\n";
+  return s.str();
+}
+std::string poseStep(double at, const char* pose) {
+  std::ostringstream s;
+  s << "      - {at: " << at << ", pose: " << pose << ", duration: 0.5}\n";
+  return s.str();
+}
+
+}  // namespace
+
+nlohmann::json benchWalk(const BenchOptions& options, const std::filesystem::path& configDir) {
+  nlohmann::json out;
+  const RobotDescription robot = RobotDescription::fromConfig(
+      Config::loadFile((configDir / "robots" / "nao_v6.yaml").string()).root()["robot"]);
+  const motion::BodyModel model = kinematicModel(robot);
+  const auto tmp =
+      std::filesystem::temp_directory_path() / ("splkit_bench_walk_" + std::to_string(::getpid()));
+
+  // Kinematics: FK of IK over random reachable foot poses, and the cost of one solve against FK alone.
+  const int samples = options.quick ? 2000 : 100000;
+  const double ikError = motion::legIkRoundTripMaxError(model, samples, 7);
+  out["ik_roundtrip_max_error_m"] = ikError;
+  out["ik_roundtrip_samples"] = samples;
+  std::printf("walk benchmark\n  ik_roundtrip_max_error_m %.3g over %d random reachable poses\n", ikError,
+              samples);
+
+  // Compute per 12 ms cycle: the walk engine offline on a realistic request, with the forward
+  // kinematics of the whole body (one call) as the same-run baseline.
+  {
+    motion::JointAngles stand{};
+    const auto& pose = robot.pose("stand");
+    for (std::size_t i = 0; i < stand.size(); ++i)
+      stand[i] = pose[i];
+    motion::WalkParameters p;
+    motion::WalkEngine engine(model, p, stand);
+    motion::WalkInput in;
+    in.walk = true;
+    in.request = Eigen::Vector3d(0.2, 0.05, 0.3);
+    const int cycles = options.quick ? 2000 : 50000;
+    double sink = 0.0;
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int i = 0; i < cycles; ++i) {
+      // The support foot carries the weight; the swing foot lands at the end of its step.
+      const auto& o = engine.output();
+      in.fsrLeft = o.leftSupport ? 4.0 : (o.phase > 0.9 ? 5.0 : 0.0);
+      in.fsrRight = o.leftSupport ? (o.phase > 0.9 ? 5.0 : 0.0) : 4.0;
+      sink += engine.cycle(in).q[9];
+    }
+    const auto t1 = std::chrono::steady_clock::now();
+    motion::Poses poses;
+    for (int i = 0; i < cycles; ++i) {
+      stand[9] = 0.001 * (i % 7);
+      motion::linkPoses(model, stand, poses);
+      sink += poses.back().translation().x();
+    }
+    const auto t2 = std::chrono::steady_clock::now();
+    const double walkUs = std::chrono::duration<double, std::micro>(t1 - t0).count() / cycles;
+    const double fkUs = std::chrono::duration<double, std::micro>(t2 - t1).count() / cycles;
+    out["walk_cycle_us"] = walkUs;
+    out["fk_all_links_us"] = fkUs;
+    out["walk_cycle_over_fk"] = fkUs > 0 ? walkUs / fkUs : 0.0;
+    out["walk_cycle_budget_fraction"] = walkUs / 12000.0;
+    std::printf("  walk_cycle_us %.2f (whole-body FK %.2f us: %.1fx; %.3f%% of the 12 ms cycle)%s\n", walkUs,
+                fkUs, fkUs > 0 ? walkUs / fkUs : 0.0, 100.0 * walkUs / 12000.0, sink == 1.2345 ? " " : "");
+  }
+
+  // Highest commanded speeds walked for 30 s without a fall: a ladder per axis, stopping at the first
+  // fall. The robot stands, starts, ramps (the walk accelerates at its limit), then holds the speed.
+  const double hold = options.quick ? 6.0 : 30.0;
+  struct Axis {
+    const char* key;
+    int index;
+    std::vector<double> ladder;
+    const char* start;
+    double scale;  // printed unit per request unit
+    const char* unit;
+  };
+  const std::vector<Axis> axes = {
+      {"max_forward_mps",
+       0,
+       {0.15, 0.2, 0.25, 0.3, 0.35, 0.4},
+       "{player: 1, at: [-4.9, 1.5, 0.0], pose: stand}",
+       1.0,
+       "m/s"},
+      {"max_sideways_mps",
+       1,
+       {0.1, 0.15, 0.2, 0.25},
+       "{player: 1, at: [0.0, -3.3, 0.0], pose: stand}",
+       1.0,
+       "m/s"},
+      {"max_turn_dps",
+       2,
+       {40, 60, 80, 100, 110},
+       "{player: 1, at: [0.0, 0.0, 0.0], pose: stand}",
+       M_PI / 180.0,
+       "deg/s"},
+  };
+  Eigen::Vector3d limits = Eigen::Vector3d::Zero();
+  for (const Axis& axis : axes) {
+    double best = 0.0;
+    nlohmann::json tried = nlohmann::json::array();
+    for (double rung : axis.ladder) {
+      const double v = rung * axis.scale;
+      Eigen::Vector3d req = Eigen::Vector3d::Zero();
+      req(axis.index) = v;
+      const double ramp = 1.5 + std::abs(v) / (axis.index == 2 ? 2.0 : 0.4) + 1.0;
+      const std::string steps = poseStep(0.3, "stand") + walkStep(1.0, req.x(), req.y(), req.z()) +
+                                poseStep(1.0 + ramp + hold, "stand");
+      const auto file = writeScenario(tmp, std::string("speed_") + axis.key, axis.start,
+                                      1.0 + ramp + hold + 2.0, 11, steps, "");
+      const WalkRun r = run(configDir, file, ramp + hold, axis.index);
+      // The speed walked: the ground truth's displacement over the ramp and the hold (the start included,
+      // so it understates the speed held).
+      const double walked = r.walkedSpeed / axis.scale;
+      tried.push_back({{"commanded", rung},
+                       {"fell", r.fell},
+                       {"walked", walked},
+                       {"path_m", r.pathLength},
+                       {"odometry_error_m", r.odometryError}});
+      std::printf("  %-17s %6.2f %s: %s (walked %.2f %s on average; path %.2f m, odometry error %.3f m)\n",
+                  axis.key, rung, axis.unit, r.fell ? "FELL" : "ok", walked, axis.unit, r.pathLength,
+                  r.odometryError);
+      if (r.fell) break;
+      best = rung;
+    }
+    out[axis.key] = best;
+    out[std::string(axis.key) + "_tried"] = tried;
+    limits(axis.index) = best * axis.scale;
+  }
+
+  // Ten simulated minutes of random requests inside those limits (as ten one-minute walks from the
+  // centre circle, so the robot stays on the carpet), counting falls; odometry against ground truth.
+  const int minutes = options.quick ? 1 : 10;
+  std::mt19937_64 rng(2026);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0), hold2(2.0, 5.0);
+  int falls = 0;
+  bool keep = false;  // a run that fell keeps its scenario file, to be replayed with `splkit sim`
+  double path = 0.0, error = 0.0, worstDrift = 0.0;
+  for (int m = 0; m < minutes; ++m) {
+    std::string steps = poseStep(0.3, "stand");
+    double at = 1.0;
+    while (at < 59.0) {
+      Eigen::Vector3d v(unit(rng) * limits.x(), unit(rng) * limits.y(), unit(rng) * limits.z());
+      if (v.x() < 0) v.x() *= 0.5;  // backward at half the forward limit
+      // Inside the ellipsoid the limits span.
+      const double n = std::sqrt((limits.array() > 0).select(v.array() / limits.array(), 0.0).square().sum());
+      if (n > 1.0) v /= n;
+      steps += walkStep(at, v.x(), v.y(), v.z());
+      at += hold2(rng);
+    }
+    steps += poseStep(59.0, "stand");
+    const auto file = writeScenario(tmp, "random_walk_" + std::to_string(m + 1),
+                                    "{player: 1, at: [0.0, 0.0, 0.0], pose: stand}", 61.0,
+                                    100 + static_cast<std::uint64_t>(m), steps, "");
+    const WalkRun r = run(configDir, file, 0.0, 0);
+    falls += r.falls + (r.fallenAtEnd && r.falls == 0 ? 1 : 0);
+    path += r.pathLength;
+    error += r.odometryError;
+    if (r.pathLength > 0.5) worstDrift = std::max(worstDrift, 100.0 * r.odometryError / r.pathLength);
+    std::printf("  random walk minute %d: %d falls, path %.2f m, odometry error %.3f m%s%s\n", m + 1, r.falls,
+                r.pathLength, r.odometryError, r.fell ? "; kept " : "", r.fell ? file.string().c_str() : "");
+    keep = keep || r.fell;
+  }
+  out["falls_per_10min"] = falls * 10.0 / minutes;
+  out["random_walk_minutes"] = minutes;
+  out["odometry_drift_pct"] = path > 0 ? 100.0 * error / path : 0.0;
+  out["odometry_drift_worst_run_pct"] = worstDrift;
+  out["random_walk_path_m"] = path;
+  std::printf("  falls_per_10min %.1f; odometry_drift_pct %.2f (worst minute %.2f) over %.1f m\n",
+              out["falls_per_10min"].get<double>(), out["odometry_drift_pct"].get<double>(), worstDrift,
+              path);
+
+  // Get-ups: lying on the front and on the back at seeded positions and headings; a success is a robot
+  // standing (MotionEngine back in a pose, the fall detector upright, the ground truth not fallen) at the
+  // end.
+  const int trials = options.quick ? 2 : 10;
+  std::mt19937_64 grng(99);
+  std::uniform_real_distribution<double> yaw(-M_PI, M_PI), pos(-1.0, 1.0);
+  nlohmann::json getups;
+  int successes = 0;
+  for (const char* side : {"front", "back"}) {
+    int ok = 0;
+    for (int i = 0; i < trials; ++i) {
+      std::ostringstream robotSpec;
+      robotSpec << "{player: 1, at: [" << pos(grng) << ", " << pos(grng) << ", " << yaw(grng)
+                << "], lying: " << side << "}";
+      const auto file = writeScenario(tmp, std::string("getup_") + side, robotSpec.str(), 40.0,
+                                      200 + static_cast<std::uint64_t>(i), "      []\n", "");
+      const WalkRun r = run(configDir, file, 0.0, 0);
+      const bool success = !r.fallenAtEnd && r.mode == "pose" && r.fallState == "upright";
+      ok += success ? 1 : 0;
+    }
+    getups[side] = static_cast<double>(ok) / trials;
+    successes += ok;
+    std::printf("  get up from the %s: %d of %d\n", side, ok, trials);
+  }
+  out["getup_success_rate"] = static_cast<double>(successes) / (2.0 * trials);
+  out["getup_success_by_side"] = getups;
+  if (keep) {
+    std::printf("  scenarios of the runs that fell kept in %s\n", tmp.string().c_str());
+  } else {
+    std::filesystem::remove_all(tmp);
+  }
+  return out;
+}
+
+}  // namespace splkit

@@ -1,0 +1,21 @@
+#include "modules/assembly/RobotConfig.h"
+
+#include "modules/field/FieldConfig.h"
+
+namespace splkit {
+
+RobotConfig loadRobotConfig(const RobotConfigSources& sources) {
+  const std::filesystem::path& dir = sources.configDir;
+  const Config fieldConfig = Config::loadFile((dir / "fields" / (sources.field + ".yaml")).string());
+  RobotConfig out;
+  out.config =
+      fieldConfig.overlay(Config::loadFile((dir / "modules.yaml").string()))
+          .overlay(Config::loadFile((dir / "robots" / (sources.robot + ".yaml")).string()))
+          .overlay(sources.run)
+          .overlay(sources.overrides.empty() ? Config() : Config::fromString(sources.overrides, "overrides"));
+  out.robot = RobotDescription::fromConfig(out.config.root()["robot"]);
+  out.field = fieldFromConfig(fieldConfig.root()["field"]);
+  return out;
+}
+
+}  // namespace splkit

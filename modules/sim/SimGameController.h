@@ -1,0 +1,59 @@
+#pragma once
+
+// The GameController of a simulated game, as a host of its own on the simulated radio: it broadcasts the
+// referee's packet on 3838 (twice a second, and at once when the state, a set play, the score or a
+// penalty changes), listens on both teams' ports to count their message budget (the referee does the
+// counting), and on 3939 for the robots' return packets.
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "framework/Time.h"
+#include "modules/sim/Referee.h"
+#include "teamcomm/GameControllerCodec.h"
+#include "teamcomm/SimNetwork.h"
+
+namespace splkit {
+
+class SimGameController {
+ public:
+  // `host` is the GameController's place on `network`; both and the referee must outlive this.
+  SimGameController(SimNetwork& network, DatagramNetwork& host, Referee& referee,
+                    const std::array<std::uint8_t, 2>& teamNumbers);
+  SimGameController(const SimGameController&) = delete;
+  SimGameController& operator=(const SimGameController&) = delete;
+
+  // Sends the referee's packet when it is due (a change, or half a second since the last).
+  void deliver(Time t);
+  // What it heard since the last call: the team packets, which the referee counts against the budget
+  // under the state they were sent in (what the referee said of them is returned), and return packets.
+  std::vector<std::string> listen(Time t);
+
+  // The game states in the order they came, with their times.
+  const nlohmann::json& stateTimeline() const { return timeline_; }
+  // Per team: packets counted, budget left, illegal communication, packets per minute; and the return
+  // packets valid and rejected.
+  nlohmann::json teamcommSummary() const;
+
+ private:
+  SimNetwork& network_;
+  Referee& referee_;
+  std::array<std::uint8_t, 2> teamNumbers_;
+  std::unique_ptr<DatagramSocket> out_, returns_;
+  const GameControllerProtocol protocol_;
+  // Team packets as they are sent (before any loss), per team, for the referee's count.
+  std::array<std::vector<std::size_t>, 2> teamPackets_;
+  std::array<std::vector<std::uint32_t>, 2> packetsPerMinute_;
+  std::uint64_t returnsValid_ = 0, returnsRejected_ = 0;
+  nlohmann::json timeline_ = nlohmann::json::array();
+  GameState lastState_ = GameState::Finished;
+  std::uint64_t lastPacket_ = 0;
+  Time lastDelivery_ = 0;
+  std::uint64_t packetsSent_ = 0;
+};
+
+}  // namespace splkit
