@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -47,10 +48,7 @@ int median(std::vector<int>& values) {
   return *mid;
 }
 
-}  // namespace
-
-FieldColour estimateFieldColour(const YuyvView& image, const CameraModel& camera,
-                                const FieldColourParameters& params, const FieldColour* previous) {
+void checkParameters(const YuyvView& image, const FieldColourParameters& params) {
   if (image.empty()) throw ImageError("field colour: empty image");
   checkYuyvSize(image.width, image.height, "field colour");
   if (params.sampleStep < 1) {
@@ -60,13 +58,17 @@ FieldColour estimateFieldColour(const YuyvView& image, const CameraModel& camera
   if (params.minChromaRadius < 1 || params.maxChromaRadius < params.minChromaRadius) {
     throw std::invalid_argument("field colour: need 1 <= minChromaRadius <= maxChromaRadius");
   }
-  FieldColour result;
-  const int step = params.sampleStep;
+}
+
+using ChromaHistogram = std::array<int, kBins * kBins>;
+
+// Samples every step-th pixel below the horizon, and their chroma histogram.
+std::vector<Sample> sampleBelowHorizon(const YuyvView& image, const CameraModel& camera, int step,
+                                       ChromaHistogram& hist) {
   // Start a couple of steps below the horizon: the hall beyond the carpet lies just above it.
   const double h0 = camera.horizonV(0.0), h1 = camera.horizonV(image.width);
   std::vector<Sample> samples;
   samples.reserve(static_cast<std::size_t>(image.width / step + 1) * (image.height / step + 1));
-  std::array<int, kBins * kBins> hist{};
   for (int u = step / 2 & ~1; u < image.width; u += step) {
     const double hu = h0 + (h1 - h0) * u / image.width;
     int vStart = 0;
@@ -79,21 +81,28 @@ FieldColour estimateFieldColour(const YuyvView& image, const CameraModel& camera
       ++hist[(s.u >> kBinShift) * kBins + (s.v >> kBinShift)];
     }
   }
-  if (samples.size() < 16) return result;
+  return samples;
+}
 
-  // The field-like peak: far enough from grey that a grey or dark picture does not pass as a field, and
-  // green to yellow-green: U below neutral, V not above neutral by more than U is below it (an orange
-  // or red floor is not a field). V is not required below neutral: under warm light the camera sees
-  // the carpet yellower. The histogram is box-smoothed so that noise does not split the peak.
+// Field-like: far enough from grey that a grey or dark picture does not pass as a field, and green to
+// yellow-green: U below neutral, V not above neutral by more than U is below it (an orange or red floor
+// is not a field). V is not required below neutral: under warm light the camera sees the carpet
+// yellower. du = 128 - U, dv = 128 - V.
+bool fieldLike(double du, double dv, const FieldColourParameters& params) {
+  return du > 0 && -dv < du && std::abs(du) + std::abs(dv) >= params.minGreenChroma;
+}
+
+// The field-like peak of the histogram, box-smoothed so that noise does not split the peak: its bins
+// (bestU, bestV); false when there is none, or it holds too small a share of the samples.
+bool histogramPeak(const ChromaHistogram& hist, const FieldColourParameters& params, std::size_t samples,
+                   int& bestU, int& bestV) {
   const int neutral = 128 >> kBinShift;
-  const auto fieldLike = [&](double du, double dv) {  // du = 128 - U, dv = 128 - V
-    return du > 0 && -dv < du && std::abs(du) + std::abs(dv) >= params.minGreenChroma;
-  };
-  int best = 0, bestU = -1, bestV = -1;
+  int best = 0;
+  bestU = -1, bestV = -1;
   for (int bu = 1; bu < neutral; ++bu) {
     for (int bv = 1; bv < kBins - 1; ++bv) {
       const int du = 128 - (bu << kBinShift) - 2, dv = 128 - (bv << kBinShift) - 2;
-      if (!fieldLike(du, dv)) continue;
+      if (!fieldLike(du, dv, params)) continue;
       int s = 0;
       for (int a = -1; a <= 1; ++a)
         for (int b = -1; b <= 1; ++b)
@@ -101,9 +110,19 @@ FieldColour estimateFieldColour(const YuyvView& image, const CameraModel& camera
       if (s > best) best = s, bestU = bu, bestV = bv;
     }
   }
-  if (bestU < 0 || best < params.minPeakFraction * samples.size()) return result;
+  return bestU >= 0 && !(best < params.minPeakFraction * samples);
+}
 
-  // Refine the peak by the mean of the samples near it, then the radius from their spread.
+// The green's chroma (pu, pv) and the radius around it that green accepts.
+struct GreenChroma {
+  double pu = 128, pv = 128;
+  int radius = 0;
+};
+
+// Refine the peak by the mean of the samples near it, then the radius from their spread; none when the
+// refined peak is not field-like.
+std::optional<GreenChroma> refinePeak(const std::vector<Sample>& samples, int bestU, int bestV,
+                                      const FieldColourParameters& params) {
   double su = 0, sv = 0;
   int n = 0;
   const int lo = (bestU - 1) << kBinShift, hiU = (bestU + 2) << kBinShift;
@@ -122,7 +141,7 @@ FieldColour estimateFieldColour(const YuyvView& image, const CameraModel& camera
   }
   if (m > 0) pu = su / m, pv = sv / m;
   // Checked again on the refined peak: the smoothed histogram lets a grey peak leak into a green bin.
-  if (!fieldLike(128 - pu, 128 - pv)) return result;
+  if (!fieldLike(128 - pu, 128 - pv, params)) return std::nullopt;
   // A 2-D Gaussian holds 99 % of its mass within about 2.15 times its RMS distance; a little extra
   // covers the chroma quantisation.
   const double rms = m > 0 ? std::sqrt(sumD2 / m) : 0.0;
@@ -132,8 +151,15 @@ FieldColour estimateFieldColour(const YuyvView& image, const CameraModel& camera
   const int radius = std::clamp(
       std::min(static_cast<int>(std::lround(2.5 * rms + 2.0)), static_cast<int>(0.5 * neutralDistance)),
       params.minChromaRadius, params.maxChromaRadius);
+  return GreenChroma{pu, pv, radius};
+}
 
-  // Y of the green samples: a robust range by percentiles, widened for the field's shading.
+// Y of the green samples: a robust range by percentiles, widened for the field's shading, into
+// `result` (made valid); returns the upper percentile, none when too few samples are green.
+std::optional<int> greenBrightness(const std::vector<Sample>& samples, const GreenChroma& g,
+                                   const FieldColourParameters& params, FieldColour& result) {
+  const double pu = g.pu, pv = g.pv;
+  const int radius = g.radius;
   std::array<int, 256> yHist{};
   int greens = 0;
   long ySum = 0;
@@ -141,7 +167,7 @@ FieldColour estimateFieldColour(const YuyvView& image, const CameraModel& camera
     const double du = s.u - pu, dv = s.v - pv;
     if (du * du + dv * dv <= radius * radius) ++yHist[s.y], ++greens;
   }
-  if (greens < params.minPeakFraction * samples.size()) return result;
+  if (greens < params.minPeakFraction * samples.size()) return std::nullopt;
   const int yLo = percentile(yHist, greens, 0.01), yMed = percentile(yHist, greens, 0.5),
             yHi = percentile(yHist, greens, 0.97);
   // The mean over the central part only, so that lines inside the chroma radius do not lift it.
@@ -156,56 +182,80 @@ FieldColour estimateFieldColour(const YuyvView& image, const CameraModel& camera
   const int spread = std::max(yHi - yLo, 8);
   result.yMin = std::max(0, yLo - spread / 2 - params.yMargin);
   result.yMax = std::min(255, yHi + spread / 4 + params.yMargin);
+  return yHi;
+}
 
-  // The white point, gray-world over the brightest samples that are clearly not carpet: brighter than
-  // the green and outside its chroma, with a chroma no further from neutral than a colour cast moves
-  // white. The brighter half of them decides, so that shaded white and pale colours weigh less.
-  {
-    std::vector<int> ys, us, vs;
-    const int yFloor = yHi + params.yMargin + 4;
+// The white point, gray-world over the brightest samples that are clearly not carpet: brighter than
+// the green and outside its chroma, with a chroma no further from neutral than a colour cast moves
+// white. The brighter half of them decides, so that shaded white and pale colours weigh less.
+void whitePoint(const std::vector<Sample>& samples, const GreenChroma& g, int yHi,
+                const FieldColourParameters& params, const FieldColour* previous, FieldColour& result) {
+  const double pu = g.pu, pv = g.pv;
+  const int radius = g.radius;
+  std::vector<int> ys, us, vs;
+  const int yFloor = yHi + params.yMargin + 4;
+  for (const Sample& s : samples) {
+    const double du = s.u - pu, dv = s.v - pv;
+    if (s.y <= yFloor || du * du + dv * dv <= radius * radius) continue;
+    if (std::abs(s.u - 128) + std::abs(s.v - 128) > params.maxWhiteCast) continue;
+    ys.push_back(s.y);
+  }
+  if (static_cast<int>(ys.size()) >= params.minWhiteSamples) {
+    std::vector<int> sortedY = ys;
+    const int yCut = median(sortedY);
     for (const Sample& s : samples) {
       const double du = s.u - pu, dv = s.v - pv;
-      if (s.y <= yFloor || du * du + dv * dv <= radius * radius) continue;
+      if (s.y < yCut || s.y <= yFloor || du * du + dv * dv <= radius * radius) continue;
       if (std::abs(s.u - 128) + std::abs(s.v - 128) > params.maxWhiteCast) continue;
-      ys.push_back(s.y);
+      us.push_back(s.u), vs.push_back(s.v);
     }
-    if (static_cast<int>(ys.size()) >= params.minWhiteSamples) {
-      std::vector<int> sortedY = ys;
-      const int yCut = median(sortedY);
-      for (const Sample& s : samples) {
-        const double du = s.u - pu, dv = s.v - pv;
-        if (s.y < yCut || s.y <= yFloor || du * du + dv * dv <= radius * radius) continue;
-        if (std::abs(s.u - 128) + std::abs(s.v - 128) > params.maxWhiteCast) continue;
-        us.push_back(s.u), vs.push_back(s.v);
-      }
-      std::vector<int> top;
-      for (int y : ys)
-        if (y >= yCut) top.push_back(y);
-      result.uWhite = median(us);
-      result.vWhite = median(vs);
-      result.yWhite = median(top);
-    } else if (previous && previous->valid && previous->yWhite > 0) {
-      result.uWhite = previous->uWhite, result.vWhite = previous->vWhite, result.yWhite = previous->yWhite;
-    }
+    std::vector<int> top;
+    for (int y : ys)
+      if (y >= yCut) top.push_back(y);
+    result.uWhite = median(us);
+    result.vWhite = median(vs);
+    result.yWhite = median(top);
+  } else if (previous && previous->valid && previous->yWhite > 0) {
+    result.uWhite = previous->uWhite, result.vWhite = previous->vWhite, result.yWhite = previous->yWhite;
   }
+}
 
-  if (previous && previous->valid) {
-    const double a = std::clamp(params.smoothing, 0.0, 1.0);
-    const auto mix = [a](int now, int before) {
-      return static_cast<int>(std::lround(a * now + (1.0 - a) * before));
-    };
-    result.uPeak = mix(result.uPeak, previous->uPeak);
-    result.vPeak = mix(result.vPeak, previous->vPeak);
-    result.chromaRadius = mix(result.chromaRadius, previous->chromaRadius);
-    result.yMean = mix(result.yMean, previous->yMean);
-    result.yMin = mix(result.yMin, previous->yMin);
-    result.yMax = mix(result.yMax, previous->yMax);
-    if (previous->yWhite > 0 && result.yWhite > 0) {
-      result.uWhite = mix(result.uWhite, previous->uWhite);
-      result.vWhite = mix(result.vWhite, previous->vWhite);
-      result.yWhite = mix(result.yWhite, previous->yWhite);
-    }
+// Smooths this frame's estimate with the previous frame's.
+void mixWithPrevious(const FieldColour& previous, const FieldColourParameters& params, FieldColour& result) {
+  const double a = std::clamp(params.smoothing, 0.0, 1.0);
+  const auto mix = [a](int now, int before) {
+    return static_cast<int>(std::lround(a * now + (1.0 - a) * before));
+  };
+  result.uPeak = mix(result.uPeak, previous.uPeak);
+  result.vPeak = mix(result.vPeak, previous.vPeak);
+  result.chromaRadius = mix(result.chromaRadius, previous.chromaRadius);
+  result.yMean = mix(result.yMean, previous.yMean);
+  result.yMin = mix(result.yMin, previous.yMin);
+  result.yMax = mix(result.yMax, previous.yMax);
+  if (previous.yWhite > 0 && result.yWhite > 0) {
+    result.uWhite = mix(result.uWhite, previous.uWhite);
+    result.vWhite = mix(result.vWhite, previous.vWhite);
+    result.yWhite = mix(result.yWhite, previous.yWhite);
   }
+}
+
+}  // namespace
+
+FieldColour estimateFieldColour(const YuyvView& image, const CameraModel& camera,
+                                const FieldColourParameters& params, const FieldColour* previous) {
+  checkParameters(image, params);
+  FieldColour result;
+  ChromaHistogram hist{};
+  const std::vector<Sample> samples = sampleBelowHorizon(image, camera, params.sampleStep, hist);
+  if (samples.size() < 16) return result;
+  int bestU = -1, bestV = -1;
+  if (!histogramPeak(hist, params, samples.size(), bestU, bestV)) return result;
+  const std::optional<GreenChroma> green = refinePeak(samples, bestU, bestV, params);
+  if (!green) return result;
+  const std::optional<int> yHi = greenBrightness(samples, *green, params, result);
+  if (!yHi) return result;
+  whitePoint(samples, *green, *yHi, params, previous, result);
+  if (previous && previous->valid) mixWithPrevious(*previous, params, result);
   deriveWhiteBlack(result, params);
   return result;
 }
