@@ -218,6 +218,14 @@ struct CameraRenderer::Impl {
 
   explicit Impl(const FieldDescription& f);
   void buildTexture();
+  // buildTexture's stages: the lines' coverage per texel, the texels' luminance, the mip levels from
+  // it, the chroma palette, and the 2x2 quads of level 0.
+  std::vector<std::uint8_t> lineCoverage(int W, int H) const;
+  std::vector<float> carpetLuminance(const std::vector<std::uint8_t>& cover, int W, int H, int gy,
+                                     double lineY) const;
+  void buildMips(std::vector<float> Y, int W, int H);
+  void buildPalette(int gy, int gu, int gv, double lineY);
+  void buildQuads();
   void buildHall();
   void buildGoals();
   void buildNoise();
@@ -248,6 +256,37 @@ struct CameraRenderer::Impl {
   void carpetSpan(const GroundRow& g, float det, int ca, int cb, std::uint16_t* row,
                   std::int32_t* scratch) const;
   std::vector<Texel> hallColours;  // by HallCode
+
+  // render's stages. What the ground pass reads on every row: the camera's rays (ray(u, v) = rc + u ra
+  // + v rbv from o), and image -> texel coordinates of level 0 (G, numerators and denominator linear
+  // along a row).
+  struct GroundFrame {
+    // The carpet's far edge is some metres away; beyond 1 km a ray counts as parallel to the ground.
+    static constexpr double minW = 1.0 / 1000.0;
+    int W = 0, H = 0;
+    Eigen::Vector3f o, ra, rbv, rc;
+    bool aboveGround = false;
+    Eigen::Matrix3d G;
+    float g00 = 0, g10 = 0, g20 = 0, det = 0;
+    float tw0 = 0, th0 = 0;                                 // level 0's size in texels
+    double hallX0 = 0, hallX1 = 0, hallY0 = 0, hallY1 = 0;  // the hall's floor in texel coordinates
+  };
+  // One image row being drawn, with the scratch of its spans.
+  struct GroundRowOut {
+    std::uint16_t* row;
+    Eigen::Vector3f rowStart;
+    std::int32_t* scratch;
+    HallScratch& hall;
+  };
+  GroundFrame groundFrame(const vision::CameraModel& camera, const RayBasis& rb) const;
+  // The ground, the hall and the background behind the objects, row by row.
+  void drawGround(const GroundFrame& f, std::uint16_t* pix) const;
+  void drawGroundRow(const GroundFrame& f, int v, GroundRowOut& out) const;
+  void groundRuns(const GroundFrame& f, const GroundRow& g, int ua, int ub, GroundRowOut& out) const;
+  void groundPixel(const GroundFrame& f, const GroundRow& g, int u, GroundRowOut& out) const;
+  std::vector<Primitive> scenePrimitives(const RenderScene& scene) const;
+  void drawObjects(const RenderScene& scene, const vision::CameraModel& camera, const RayBasis& rb,
+                   std::uint16_t* pix, int W, int H) const;
 };
 
 CameraRenderer::Impl::Impl(const FieldDescription& f) : field(f) {
@@ -265,6 +304,17 @@ CameraRenderer::Impl::Impl(const FieldDescription& f) : field(f) {
 void CameraRenderer::Impl::buildTexture() {
   const int W = static_cast<int>(std::ceil(field.carpetLength() / texelSize));
   const int H = static_cast<int>(std::ceil(field.carpetWidth() / texelSize));
+  const std::vector<std::uint8_t> cover = lineCoverage(W, H);
+  // Colours: carpet green with a mild grain and mowing stripes across the field, lines white.
+  int gy, gu, gv;
+  vision::bgrToYuv(58, 138, 62, gy, gu, gv);
+  constexpr double lineY = 232;
+  buildMips(carpetLuminance(cover, W, H, gy, lineY), W, H);
+  buildPalette(gy, gu, gv, lineY);
+  buildQuads();
+}
+
+std::vector<std::uint8_t> CameraRenderer::Impl::lineCoverage(int W, int H) const {
   // Line coverage per texel, from the distance of the texel's centre to each painted stripe (a box
   // filter of one texel across the edge).
   std::vector<std::uint8_t> cover(static_cast<std::size_t>(W) * H, 0);  // 0..255
@@ -308,11 +358,11 @@ void CameraRenderer::Impl::buildTexture() {
       return coverage(hw - std::abs((p - field.centreCircleCentre()).norm() - R));
     });
   }
+  return cover;
+}
 
-  // Colours: carpet green with a mild grain and mowing stripes across the field, lines white.
-  int gy, gu, gv;
-  vision::bgrToYuv(58, 138, 62, gy, gu, gv);
-  constexpr double lineY = 232;
+std::vector<float> CameraRenderer::Impl::carpetLuminance(const std::vector<std::uint8_t>& cover, int W, int H,
+                                                         int gy, double lineY) const {
   std::vector<float> Y(cover.size());
   for (int iy = 0; iy < H; ++iy)
     for (int ix = 0; ix < W; ++ix) {
@@ -324,13 +374,19 @@ void CameraRenderer::Impl::buildTexture() {
       const double c = cover[i] * (1.0 / 255.0);
       Y[i] = static_cast<float>((1 - c) * (gy + stripe + grain) + c * (lineY + lineGrain));
     }
+  return Y;
+}
+
+void CameraRenderer::Impl::buildPalette(int gy, int gu, int gv, double lineY) {
   // Chroma of a texel from its Y: the share of line white in a blend of green and white.
   for (int y = 0; y < 256; ++y) {
     const double c = std::clamp((y - (gy + 4.0)) / (lineY - 4.0 - gy), 0.0, 1.0);
     carpetPalette[y] = packYuv(y, static_cast<int>(std::lround(gu + c * (128 - gu))),
                                static_cast<int>(std::lround(gv + c * (128 - gv))));
   }
+}
 
+void CameraRenderer::Impl::buildMips(std::vector<float> Y, int W, int H) {
   // Mip levels by 2x2 averages (odd sizes repeat their last texel).
   int w = W, h = H;
   for (int L = 0; L < levels; ++L) {
@@ -362,6 +418,9 @@ void CameraRenderer::Impl::buildTexture() {
     Y.swap(Y2);
     w = w2, h = h2;
   }
+}
+
+void CameraRenderer::Impl::buildQuads() {
   const Level& m0 = mips[0];
   quads.assign(m0.texels.size(), 0);
   const int paddedW = m0.tilesX * 8, paddedH = static_cast<int>(m0.texels.size() / 64) / m0.tilesX * 8;
@@ -955,9 +1014,10 @@ void robotPrimitives(const RenderRobot& robot, std::vector<Primitive>& out) {
 
 }  // namespace
 
-void CameraRenderer::render(const RenderScene& scene, const vision::CameraModel& camera,
-                            const ImagingSettings& imaging, std::vector<std::uint8_t>& yuyv) const {
-  const Impl& im = *impl_;
+namespace {
+
+void validateRender(const RenderScene& scene, const vision::CameraModel& camera,
+                    const ImagingSettings& imaging) {
   const auto& k = camera.intrinsics();
   if (!k.valid())
     throw std::invalid_argument("CameraRenderer::render: invalid camera intrinsics (" +
@@ -988,123 +1048,212 @@ void CameraRenderer::render(const RenderScene& scene, const vision::CameraModel&
         !(scene.robots[i].torsoHeight > 0 && scene.robots[i].torsoHeight < 5))
       throw std::invalid_argument("CameraRenderer::render: robot " + std::to_string(i) +
                                   " has a non-finite pose or a torso height outside (0, 5) m");
+}
 
-  const int W = k.width, H = k.height;
-  yuyv.resize(static_cast<std::size_t>(W) * H * 2);
-  std::uint16_t* pix = reinterpret_cast<std::uint16_t*>(yuyv.data());
-  const RayBasis rb = rayBasis(camera);
-  const Eigen::Vector3f o = rb.origin.cast<float>();
-  const Eigen::Vector3f ra = rb.a.cast<float>(), rbv = rb.b.cast<float>(), rc = rb.c.cast<float>();
+// Optics blur: across each row into a copy, then down the columns back into the image.
+void blurImage(std::uint8_t* bytes, std::size_t size, int H, std::size_t rowBytes, double blur) {
+  const int wb = static_cast<int>(std::lround(blur * 64)), wc = 256 - 2 * wb;
+  std::vector<std::uint8_t> tmp(size);
+  for (int v = 0; v < H; ++v)
+    blurRow(bytes + v * rowBytes, tmp.data() + v * rowBytes, static_cast<int>(rowBytes), wb, wc);
+  for (int v = 0; v < H; ++v) {
+    const std::uint8_t* up = tmp.data() + (v > 0 ? v - 1 : v) * rowBytes;
+    const std::uint8_t* mid = tmp.data() + v * rowBytes;
+    const std::uint8_t* dn = tmp.data() + (v + 1 < H ? v + 1 : v) * rowBytes;
+    std::uint8_t* d = bytes + v * rowBytes;
+    for (std::size_t i = 0; i < rowBytes; ++i)
+      d[i] = static_cast<std::uint8_t>((wb * (up[i] + dn[i]) + wc * mid[i] + 128) >> 8);
+  }
+}
 
+// The light's RGB against the 5000 K white balance (a fit of the black body's colour), at equal
+// luminance, times the exposure; applied in YUV as T diag(gain) T^-1.
+Eigen::Matrix3d lightInYuv(const ImagingSettings& imaging) {
+  auto blackBody = [](double kelvin) {
+    const double t = kelvin / 100.0;
+    const double r = t <= 66 ? 255.0 : 329.698727446 * std::pow(t - 60, -0.1332047592);
+    const double g = t <= 66 ? 99.4708025861 * std::log(t) - 161.1195681661
+                             : 288.1221695283 * std::pow(t - 60, -0.0755148492);
+    const double b = t >= 66 ? 255.0 : t <= 19 ? 1.0 : 138.5177312231 * std::log(t - 10) - 305.0447927307;
+    return Eigen::Vector3d(std::max(r, 1.0), std::max(g, 1.0), std::max(b, 1.0));
+  };
+  Eigen::Vector3d gain = blackBody(imaging.colourTemperature).cwiseQuotient(blackBody(5000.0));
+  gain /= 0.299 * gain.x() + 0.587 * gain.y() + 0.114 * gain.z();
+  gain *= imaging.exposure;
+  Eigen::Matrix3d T;
+  T << 0.299, 0.587, 0.114, -0.168736, -0.331264, 0.5, 0.5, -0.418688, -0.081312;
+  return T * gain.asDiagonal() * T.inverse();
+}
+
+// The light's matrix M onto the image, in float over pixel pairs (Y0 U Y1 V), a loop the compiler
+// vectorises; chroma is centred on 128.
+void applyLight(std::uint8_t* bytes, std::size_t size, const Eigen::Matrix3d& M) {
+  const float m00 = static_cast<float>(M(0, 0)), m01 = static_cast<float>(M(0, 1)),
+              m02 = static_cast<float>(M(0, 2)), m10 = static_cast<float>(M(1, 0)),
+              m11 = static_cast<float>(M(1, 1)), m12 = static_cast<float>(M(1, 2)),
+              m20 = static_cast<float>(M(2, 0)), m21 = static_cast<float>(M(2, 1)),
+              m22 = static_cast<float>(M(2, 2));
+  auto byte = [](float x) { return static_cast<std::uint8_t>(std::min(std::max(x + 0.5f, 0.0f), 255.0f)); };
+  const std::size_t pairs = size / 4;
+  for (std::size_t i = 0; i < pairs; ++i) {
+    const float y0 = bytes[4 * i], cu = static_cast<float>(bytes[4 * i + 1]) - 128.0f, y1 = bytes[4 * i + 2],
+                cv = static_cast<float>(bytes[4 * i + 3]) - 128.0f;
+    const float chromaY = m01 * cu + m02 * cv, ym = 0.5f * (y0 + y1);
+    bytes[4 * i] = byte(m00 * y0 + chromaY);
+    bytes[4 * i + 1] = byte(m10 * ym + m11 * cu + m12 * cv + 128.0f);
+    bytes[4 * i + 2] = byte(m00 * y1 + chromaY);
+    bytes[4 * i + 3] = byte(m20 * ym + m21 * cu + m22 * cv + 128.0f);
+  }
+}
+
+// Sensor noise: each row in chunks from the noise table (span entries) at offsets hashed from the seed,
+// the row and the chunk.
+void addImageNoise(std::uint8_t* bytes, int H, std::size_t rowBytes, const ImagingSettings& imaging,
+                   const std::int8_t* table, std::size_t span) {
+  const int s = static_cast<int>(std::lround(imaging.noiseSigma * 16.0));
+  for (int v = 0; v < H; ++v) {
+    std::uint8_t* d = bytes + v * rowBytes;
+    std::size_t done = 0;
+    int chunk = 0;
+    while (done < rowBytes) {
+      const std::uint64_t h = splitmix(imaging.seed * 0x9E3779B97F4A7C15ull + splitmix(v * 131 + chunk));
+      const std::size_t n = std::min(rowBytes - done, span / 2);
+      const std::size_t off = (h % (span - n)) & ~std::size_t{1};
+      addNoise(d + done, table + off, n, s);
+      done += n;
+      ++chunk;
+    }
+  }
+}
+
+}  // namespace
+
+CameraRenderer::Impl::GroundFrame CameraRenderer::Impl::groundFrame(const vision::CameraModel& camera,
+                                                                    const RayBasis& rb) const {
+  GroundFrame f;
+  f.W = camera.intrinsics().width, f.H = camera.intrinsics().height;
+  f.o = rb.origin.cast<float>();
+  f.ra = rb.a.cast<float>(), f.rbv = rb.b.cast<float>(), f.rc = rb.c.cast<float>();
   // Ground: image -> texel coordinates of level 0 through the inverse homography, numerator and
   // denominator linear along a row.
   Eigen::Matrix3d S;
-  S << 1 / Impl::texelSize, 0, im.halfCarpetLength / Impl::texelSize, 0, 1 / Impl::texelSize,
-      im.halfCarpetWidth / Impl::texelSize, 0, 0, 1;
-  const bool aboveGround = rb.origin.z() > 1e-6;
-  Eigen::Matrix3d G = Eigen::Matrix3d::Zero();
+  S << 1 / texelSize, 0, halfCarpetLength / texelSize, 0, 1 / texelSize, halfCarpetWidth / texelSize, 0, 0, 1;
+  f.aboveGround = rb.origin.z() > 1e-6;
+  f.G = Eigen::Matrix3d::Zero();
   double detG = 0;
-  if (aboveGround) {
-    G = S * camera.groundToImage().inverse();
+  if (f.aboveGround) {
+    f.G = S * camera.groundToImage().inverse();
     // Pixel centres by integer index.
-    G.col(2) += 0.5 * (G.col(0) + G.col(1));
-    detG = std::abs(G.determinant());
+    f.G.col(2) += 0.5 * (f.G.col(0) + f.G.col(1));
+    detG = std::abs(f.G.determinant());
   }
-  const float g00 = static_cast<float>(G(0, 0)), g10 = static_cast<float>(G(1, 0)),
-              g20 = static_cast<float>(G(2, 0));
-  const float det = static_cast<float>(detG);
-  const float tw0 = static_cast<float>(im.mips[0].width), th0 = static_cast<float>(im.mips[0].height);
-  std::vector<std::int32_t> scratch(static_cast<std::size_t>(W) * 3);  // per-row texel indices and weights
-  // The carpet's far edge is some metres away; beyond 1 km a ray counts as parallel to the ground.
-  const double minW = 1.0 / 1000.0;
-
+  f.g00 = static_cast<float>(f.G(0, 0)), f.g10 = static_cast<float>(f.G(1, 0)),
+  f.g20 = static_cast<float>(f.G(2, 0));
+  f.det = static_cast<float>(detG);
+  f.tw0 = static_cast<float>(mips[0].width), f.th0 = static_cast<float>(mips[0].height);
   // The hall's floor as a rectangle of texel coordinates around the carpet.
-  const double hallX0 = (im.halfCarpetLength - im.hallX) / Impl::texelSize,
-               hallX1 = (im.halfCarpetLength + im.hallX) / Impl::texelSize,
-               hallY0 = (im.halfCarpetWidth - im.hallY) / Impl::texelSize,
-               hallY1 = (im.halfCarpetWidth + im.hallY) / Impl::texelSize;
-  Impl::HallScratch hallScratch(W);
+  f.hallX0 = (halfCarpetLength - hallX) / texelSize, f.hallX1 = (halfCarpetLength + hallX) / texelSize,
+  f.hallY0 = (halfCarpetWidth - hallY) / texelSize, f.hallY1 = (halfCarpetWidth + hallY) / texelSize;
+  return f;
+}
 
-  for (int v = 0; v < H; ++v) {
-    std::uint16_t* row = pix + static_cast<std::size_t>(v) * W;
-    const Eigen::Vector3f rowStart = rc + static_cast<float>(v) * rbv;
-    auto background = [&](int u0, int u1) { im.backgroundSpan(o, rowStart, ra, u0, u1, row, hallScratch); };
-    int ua = 0, ub = 0;  // the ground's span on this row
-    double n0 = 0, n1 = 0, w0 = 0;
-    if (aboveGround) {
-      n0 = G(0, 1) * v + G(0, 2), n1 = G(1, 1) * v + G(1, 2), w0 = G(2, 1) * v + G(2, 2);
-      // w(u) = w0 + u g20 > minW
-      if (std::abs(G(2, 0)) < 1e-15) {
-        if (w0 > minW) ua = 0, ub = W;
+void CameraRenderer::Impl::drawGround(const GroundFrame& f, std::uint16_t* pix) const {
+  std::vector<std::int32_t> scratch(static_cast<std::size_t>(f.W) * 3);  // per-row texel indices and weights
+  HallScratch hallScratch(f.W);
+  for (int v = 0; v < f.H; ++v) {
+    GroundRowOut out{pix + static_cast<std::size_t>(v) * f.W, f.rc + static_cast<float>(v) * f.rbv,
+                     scratch.data(), hallScratch};
+    drawGroundRow(f, v, out);
+  }
+}
+
+void CameraRenderer::Impl::drawGroundRow(const GroundFrame& f, int v, GroundRowOut& out) const {
+  const int W = f.W;
+  const Eigen::Matrix3d& G = f.G;
+  int ua = 0, ub = 0;  // the ground's span on this row
+  double n0 = 0, n1 = 0, w0 = 0;
+  if (f.aboveGround) {
+    n0 = G(0, 1) * v + G(0, 2), n1 = G(1, 1) * v + G(1, 2), w0 = G(2, 1) * v + G(2, 2);
+    // w(u) = w0 + u g20 > minW
+    if (std::abs(G(2, 0)) < 1e-15) {
+      if (w0 > GroundFrame::minW) ua = 0, ub = W;
+    } else {
+      const double uc = (GroundFrame::minW - w0) / G(2, 0);
+      if (G(2, 0) > 0) {
+        ua = static_cast<int>(std::clamp(std::floor(uc) + 1, 0.0, static_cast<double>(W)));
+        ub = W;
       } else {
-        const double uc = (minW - w0) / G(2, 0);
-        if (G(2, 0) > 0) {
-          ua = static_cast<int>(std::clamp(std::floor(uc) + 1, 0.0, static_cast<double>(W)));
-          ub = W;
-        } else {
-          ua = 0;
-          ub = static_cast<int>(std::clamp(std::ceil(uc), 0.0, static_cast<double>(W)));
-        }
-      }
-    }
-    background(0, ua);
-    background(ub, W);
-    if (ua >= ub) continue;
-    const GroundRow g{static_cast<float>(n0), static_cast<float>(n1), static_cast<float>(w0), g00, g10, g20};
-    // The exact path, pixel by pixel, where the carpet or the hall's floor ends.
-    auto groundPixel = [&](int u) {
-      const float fu = static_cast<float>(u);
-      const float inv = 1.0f / (g.w0 + fu * g20);
-      const float tx = (g.n0 + fu * g00) * inv, ty = (g.n1 + fu * g10) * inv;
-      if (tx >= 0 && ty >= 0 && tx < tw0 && ty < th0) {
-        const int L = levelOfArea(det * inv * inv * inv);
-        if (L < 0) {
-          im.bilinearSpan(g, u, u + 1, row, scratch.data());
-        } else {
-          im.nearestSpan(L, g, u, u + 1, row, scratch.data());
-        }
-      } else if (tx > hallX0 && ty > hallY0 && tx < hallX1 && ty < hallY1) {
-        im.hallFloorSpan(g, u, u + 1, row, scratch.data());
-      } else {
-        background(u, u + 1);
-      }
-    };
-    // The row in runs: the carpet, the hall's floor around it, the hall's walls beyond (rays that meet a
-    // wall before the ground), and the exact path at the ends of the first two.
-    const Columns carpet = columnsInside(g, 0, tw0, 0, th0),
-                  hall = columnsInside(g, hallX0, hallX1, hallY0, hallY1);
-    std::array<int, 10> cuts;
-    cuts.fill(ub);
-    std::size_t n = 0;
-    auto cut = [&](double u) {
-      cuts[n++] = static_cast<int>(std::clamp(u, static_cast<double>(ua), static_cast<double>(ub)));
-    };
-    cut(ua);
-    cut(ub);
-    for (const Columns* c : {&carpet, &hall}) {
-      if (c->empty) continue;
-      cut(std::ceil(c->lo + 1)), cut(std::floor(c->hi - 1) + 1), cut(std::floor(c->lo - 1) + 1),
-          cut(std::ceil(c->hi + 1));
-    }
-    std::sort(cuts.begin(), cuts.end());
-    for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
-      const int u0 = cuts[i], u1 = cuts[i + 1];
-      if (u0 >= u1) continue;
-      if (carpet.surelyIn(u0)) {
-        im.carpetSpan(g, det, u0, u1, row, scratch.data());
-      } else if (hall.surelyIn(u0) && carpet.surelyOut(u0)) {
-        im.hallFloorSpan(g, u0, u1, row, scratch.data());
-      } else if (hall.surelyOut(u0)) {
-        background(u0, u1);
-      } else {
-        for (int u = u0; u < u1; ++u)
-          groundPixel(u);
+        ua = 0;
+        ub = static_cast<int>(std::clamp(std::ceil(uc), 0.0, static_cast<double>(W)));
       }
     }
   }
+  backgroundSpan(f.o, out.rowStart, f.ra, 0, ua, out.row, out.hall);
+  backgroundSpan(f.o, out.rowStart, f.ra, ub, W, out.row, out.hall);
+  if (ua >= ub) return;
+  const GroundRow g{
+      static_cast<float>(n0), static_cast<float>(n1), static_cast<float>(w0), f.g00, f.g10, f.g20};
+  groundRuns(f, g, ua, ub, out);
+}
 
-  // Objects, depth-tested among themselves; every object is nearer than the ground or hall behind it.
-  std::vector<Primitive> prims = im.goals;
+void CameraRenderer::Impl::groundRuns(const GroundFrame& f, const GroundRow& g, int ua, int ub,
+                                      GroundRowOut& out) const {
+  // The row in runs: the carpet, the hall's floor around it, the hall's walls beyond (rays that meet a
+  // wall before the ground), and the exact path at the ends of the first two.
+  const Columns carpet = columnsInside(g, 0, f.tw0, 0, f.th0),
+                hall = columnsInside(g, f.hallX0, f.hallX1, f.hallY0, f.hallY1);
+  std::array<int, 10> cuts;
+  cuts.fill(ub);
+  std::size_t n = 0;
+  auto cut = [&](double u) {
+    cuts[n++] = static_cast<int>(std::clamp(u, static_cast<double>(ua), static_cast<double>(ub)));
+  };
+  cut(ua);
+  cut(ub);
+  for (const Columns* c : {&carpet, &hall}) {
+    if (c->empty) continue;
+    cut(std::ceil(c->lo + 1)), cut(std::floor(c->hi - 1) + 1), cut(std::floor(c->lo - 1) + 1),
+        cut(std::ceil(c->hi + 1));
+  }
+  std::sort(cuts.begin(), cuts.end());
+  for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
+    const int u0 = cuts[i], u1 = cuts[i + 1];
+    if (u0 >= u1) continue;
+    if (carpet.surelyIn(u0)) {
+      carpetSpan(g, f.det, u0, u1, out.row, out.scratch);
+    } else if (hall.surelyIn(u0) && carpet.surelyOut(u0)) {
+      hallFloorSpan(g, u0, u1, out.row, out.scratch);
+    } else if (hall.surelyOut(u0)) {
+      backgroundSpan(f.o, out.rowStart, f.ra, u0, u1, out.row, out.hall);
+    } else {
+      for (int u = u0; u < u1; ++u)
+        groundPixel(f, g, u, out);
+    }
+  }
+}
+
+// The exact path, pixel by pixel, where the carpet or the hall's floor ends.
+void CameraRenderer::Impl::groundPixel(const GroundFrame& f, const GroundRow& g, int u,
+                                       GroundRowOut& out) const {
+  const float fu = static_cast<float>(u);
+  const float inv = 1.0f / (g.w0 + fu * f.g20);
+  const float tx = (g.n0 + fu * f.g00) * inv, ty = (g.n1 + fu * f.g10) * inv;
+  if (tx >= 0 && ty >= 0 && tx < f.tw0 && ty < f.th0) {
+    const int L = levelOfArea(f.det * inv * inv * inv);
+    if (L < 0) {
+      bilinearSpan(g, u, u + 1, out.row, out.scratch);
+    } else {
+      nearestSpan(L, g, u, u + 1, out.row, out.scratch);
+    }
+  } else if (tx > f.hallX0 && ty > f.hallY0 && tx < f.hallX1 && ty < f.hallY1) {
+    hallFloorSpan(g, u, u + 1, out.row, out.scratch);
+  } else {
+    backgroundSpan(f.o, out.rowStart, f.ra, u, u + 1, out.row, out.hall);
+  }
+}
+
+std::vector<Primitive> CameraRenderer::Impl::scenePrimitives(const RenderScene& scene) const {
+  std::vector<Primitive> prims = goals;
   for (const RenderBall& ball : scene.balls) {
     Primitive p = colouredPrimitive(Kind::Sphere, 242, 242, 242);
     p.material = Material::Ball;
@@ -1115,6 +1264,13 @@ void CameraRenderer::render(const RenderScene& scene, const vision::CameraModel&
   }
   for (const RenderRobot& robot : scene.robots)
     robotPrimitives(robot, prims);
+  return prims;
+}
+
+void CameraRenderer::Impl::drawObjects(const RenderScene& scene, const vision::CameraModel& camera,
+                                       const RayBasis& rb, std::uint16_t* pix, int W, int H) const {
+  // Objects, depth-tested among themselves; every object is nearer than the ground or hall behind it.
+  const std::vector<Primitive> prims = scenePrimitives(scene);
   std::vector<ScreenBox> boxes;
   std::vector<std::size_t> visible;
   boxes.reserve(prims.size());
@@ -1127,91 +1283,37 @@ void CameraRenderer::render(const RenderScene& scene, const vision::CameraModel&
     for (int v = b.v0; v < b.v1; ++v)
       spanStart[v] = std::min(spanStart[v], b.u0), spanEnd[v] = std::max(spanEnd[v], b.u1);
   }
-  if (!visible.empty()) {
-    // Only the rows' spans that objects may cover are initialised (and so touched at all).
-    auto depth = std::make_unique_for_overwrite<float[]>(static_cast<std::size_t>(W) * H);
-    for (int v = 0; v < H; ++v)
-      if (spanStart[v] < spanEnd[v])
-        std::fill(depth.get() + static_cast<std::size_t>(v) * W + spanStart[v],
-                  depth.get() + static_cast<std::size_t>(v) * W + spanEnd[v],
-                  std::numeric_limits<float>::infinity());
-    Target target{pix, depth.get(), W, H};
-    for (std::size_t j = 0; j < visible.size(); ++j)
-      drawPrimitive(prims[visible[j]], boxes[j], camera, rb, target);
-  }
+  if (visible.empty()) return;
+  // Only the rows' spans that objects may cover are initialised (and so touched at all).
+  auto depth = std::make_unique_for_overwrite<float[]>(static_cast<std::size_t>(W) * H);
+  for (int v = 0; v < H; ++v)
+    if (spanStart[v] < spanEnd[v])
+      std::fill(depth.get() + static_cast<std::size_t>(v) * W + spanStart[v],
+                depth.get() + static_cast<std::size_t>(v) * W + spanEnd[v],
+                std::numeric_limits<float>::infinity());
+  Target target{pix, depth.get(), W, H};
+  for (std::size_t j = 0; j < visible.size(); ++j)
+    drawPrimitive(prims[visible[j]], boxes[j], camera, rb, target);
+}
+
+void CameraRenderer::render(const RenderScene& scene, const vision::CameraModel& camera,
+                            const ImagingSettings& imaging, std::vector<std::uint8_t>& yuyv) const {
+  const Impl& im = *impl_;
+  validateRender(scene, camera, imaging);
+  const int W = camera.intrinsics().width, H = camera.intrinsics().height;
+  yuyv.resize(static_cast<std::size_t>(W) * H * 2);
+  std::uint16_t* pix = reinterpret_cast<std::uint16_t*>(yuyv.data());
+  const RayBasis rb = rayBasis(camera);
+  im.drawGround(im.groundFrame(camera, rb), pix);
+  im.drawObjects(scene, camera, rb, pix, W, H);
 
   // Imaging: optics blur, then the light's gain and colour against the white balance, then noise.
   std::uint8_t* bytes = yuyv.data();
   const std::size_t rowBytes = static_cast<std::size_t>(W) * 2;
-  if (imaging.blur > 0) {
-    const int wb = static_cast<int>(std::lround(imaging.blur * 64)), wc = 256 - 2 * wb;
-    std::vector<std::uint8_t> tmp(yuyv.size());
-    for (int v = 0; v < H; ++v)
-      blurRow(bytes + v * rowBytes, tmp.data() + v * rowBytes, static_cast<int>(rowBytes), wb, wc);
-    for (int v = 0; v < H; ++v) {
-      const std::uint8_t* up = tmp.data() + (v > 0 ? v - 1 : v) * rowBytes;
-      const std::uint8_t* mid = tmp.data() + v * rowBytes;
-      const std::uint8_t* dn = tmp.data() + (v + 1 < H ? v + 1 : v) * rowBytes;
-      std::uint8_t* d = bytes + v * rowBytes;
-      for (std::size_t i = 0; i < rowBytes; ++i)
-        d[i] = static_cast<std::uint8_t>((wb * (up[i] + dn[i]) + wc * mid[i] + 128) >> 8);
-    }
-  }
-
-  if (imaging.exposure != 1.0 || imaging.colourTemperature != 5000.0) {
-    // The light's RGB against the 5000 K white balance (a fit of the black body's colour), at equal
-    // luminance, times the exposure; applied in YUV as T diag(gain) T^-1 through per-frame tables.
-    auto blackBody = [](double kelvin) {
-      const double t = kelvin / 100.0;
-      const double r = t <= 66 ? 255.0 : 329.698727446 * std::pow(t - 60, -0.1332047592);
-      const double g = t <= 66 ? 99.4708025861 * std::log(t) - 161.1195681661
-                               : 288.1221695283 * std::pow(t - 60, -0.0755148492);
-      const double b = t >= 66 ? 255.0 : t <= 19 ? 1.0 : 138.5177312231 * std::log(t - 10) - 305.0447927307;
-      return Eigen::Vector3d(std::max(r, 1.0), std::max(g, 1.0), std::max(b, 1.0));
-    };
-    Eigen::Vector3d gain = blackBody(imaging.colourTemperature).cwiseQuotient(blackBody(5000.0));
-    gain /= 0.299 * gain.x() + 0.587 * gain.y() + 0.114 * gain.z();
-    gain *= imaging.exposure;
-    Eigen::Matrix3d T;
-    T << 0.299, 0.587, 0.114, -0.168736, -0.331264, 0.5, 0.5, -0.418688, -0.081312;
-    const Eigen::Matrix3d M = T * gain.asDiagonal() * T.inverse();
-    // In float over pixel pairs (Y0 U Y1 V), a loop the compiler vectorises; chroma is centred on 128.
-    const float m00 = static_cast<float>(M(0, 0)), m01 = static_cast<float>(M(0, 1)),
-                m02 = static_cast<float>(M(0, 2)), m10 = static_cast<float>(M(1, 0)),
-                m11 = static_cast<float>(M(1, 1)), m12 = static_cast<float>(M(1, 2)),
-                m20 = static_cast<float>(M(2, 0)), m21 = static_cast<float>(M(2, 1)),
-                m22 = static_cast<float>(M(2, 2));
-    auto byte = [](float x) { return static_cast<std::uint8_t>(std::min(std::max(x + 0.5f, 0.0f), 255.0f)); };
-    const std::size_t pairs = yuyv.size() / 4;
-    for (std::size_t i = 0; i < pairs; ++i) {
-      const float y0 = bytes[4 * i], cu = static_cast<float>(bytes[4 * i + 1]) - 128.0f,
-                  y1 = bytes[4 * i + 2], cv = static_cast<float>(bytes[4 * i + 3]) - 128.0f;
-      const float chromaY = m01 * cu + m02 * cv, ym = 0.5f * (y0 + y1);
-      bytes[4 * i] = byte(m00 * y0 + chromaY);
-      bytes[4 * i + 1] = byte(m10 * ym + m11 * cu + m12 * cv + 128.0f);
-      bytes[4 * i + 2] = byte(m00 * y1 + chromaY);
-      bytes[4 * i + 3] = byte(m20 * ym + m21 * cu + m22 * cv + 128.0f);
-    }
-  }
-
-  if (imaging.noiseSigma > 0) {
-    const int s = static_cast<int>(std::lround(imaging.noiseSigma * 16.0));
-    const std::int8_t* table = im.noise.data();
-    const std::size_t span = Impl::noiseSize;
-    for (int v = 0; v < H; ++v) {
-      std::uint8_t* d = bytes + v * rowBytes;
-      std::size_t done = 0;
-      int chunk = 0;
-      while (done < rowBytes) {
-        const std::uint64_t h = splitmix(imaging.seed * 0x9E3779B97F4A7C15ull + splitmix(v * 131 + chunk));
-        const std::size_t n = std::min(rowBytes - done, span / 2);
-        const std::size_t off = (h % (span - n)) & ~std::size_t{1};
-        addNoise(d + done, table + off, n, s);
-        done += n;
-        ++chunk;
-      }
-    }
-  }
+  if (imaging.blur > 0) blurImage(bytes, yuyv.size(), H, rowBytes, imaging.blur);
+  if (imaging.exposure != 1.0 || imaging.colourTemperature != 5000.0)
+    applyLight(bytes, yuyv.size(), lightInYuv(imaging));
+  if (imaging.noiseSigma > 0) addImageNoise(bytes, H, rowBytes, imaging, im.noise.data(), Impl::noiseSize);
 }
 
 }  // namespace splkit
