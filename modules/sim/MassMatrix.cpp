@@ -84,6 +84,14 @@ MassMatrix::MassMatrix(const btMultiBody& body) : body_(body) {
 }
 
 void MassMatrix::update() {
+  bodyInertias();
+  assembleMatrix();
+  factor();
+  invertFactor();
+  assembleInverse();
+}
+
+void MassMatrix::bodyInertias() {
   const btMultiBody& mb = body_;
   const int links = mb.getNumLinks();
   // Each body's own inertia about the world origin: mass m, first moment m c, and the rotational part
@@ -122,6 +130,11 @@ void MassMatrix::update() {
     moment_[p] += moment_[b];
     rotational_[p] += rotational_[b];
   }
+}
+
+void MassMatrix::assembleMatrix() {
+  const btMultiBody& mb = body_;
+  const int links = mb.getNumLinks();
   // Composite inertia of body b's subtree times a motion [w; v]: [J w + h x v; m v - h x w].
   auto force = [&](std::size_t b, const Eigen::Matrix<double, 6, 1>& s) {
     Eigen::Matrix<double, 6, 1> f;
@@ -156,6 +169,9 @@ void MassMatrix::update() {
     m_.block(0, col, 6, 1) = onBase;
     m_.block(col, 0, 1, 6) = onBase.transpose();
   }
+}
+
+void MassMatrix::factor() {
   // L^T D L, eliminating from the leaves up: each dof only updates entries among its ancestors, so the
   // factor lives in the packed ancestor rows (entry (i, p_t) at start_[i] + t - 1, p_1 the parent).
   const int n = size();
@@ -183,6 +199,9 @@ void MassMatrix::update() {
   }
   for (int i = 0; i < n; ++i)
     inverseDiagonal_[static_cast<std::size_t>(i)] = 1.0 / diagonal_[static_cast<std::size_t>(i)];
+}
+
+void MassMatrix::invertFactor() {
   // W = L^-1 has L's pattern too. With i's ancestors p_1 (its parent) .. p_m (the root), and p_t at
   // place t - s - 1 among p_s's ancestors: W(i, p_t) = -sum_{s <= t} L(i, p_s) W(p_s, p_t), W(p, p) = 1.
   for (int i = 0; i < size(); ++i) {
@@ -198,6 +217,10 @@ void MassMatrix::update() {
       unlower_[static_cast<std::size_t>(e0 + t - 1)] = -sum;
     }
   }
+}
+
+void MassMatrix::assembleInverse() {
+  const int n = size();
   // M^-1 = W D^-1 W^T: a rank-one term per dof k over k and its descendants (column k of W). The base's
   // six reach every dof: together they are one rank-6 product. The joints' terms are small blocks.
   for (int k = 0; k < 6; ++k) {

@@ -54,6 +54,13 @@ class MassMatrix {
   const Eigen::Vector3d& centreOfMass(int link) const { return com_[static_cast<std::size_t>(link + 1)]; }
 
  private:
+  // update's stages: each body's pose, joint motion and own and composite inertia; M from them; its
+  // L^T D L factor; L^-1; and M^-1 = L^-1 D^-1 L^-T.
+  void bodyInertias();
+  void assembleMatrix();
+  void factor();
+  void invertFactor();
+  void assembleInverse();
   // The generalized force of the wrench [moment about the world origin; force] on `link` (jac, size()
   // values) and the velocity change it causes (response).
   void wrench(int link, const Eigen::Vector3d& moment, const Eigen::Vector3d& force, double* jac,
