@@ -135,7 +135,6 @@ void SimSolver::setupRow(btMultiBodySolverConstraint& row, const btVector3& norm
   // The row Bullet's setupMultiBodyContactConstraint builds for a multibody against a static body in
   // these solver modes, with the response from the mass matrix.
   btMultiBody* mb = robot.body;
-  const int ndof = 6 + mb->getNumDofs();
   row.m_orgConstraint = nullptr;
   row.m_orgDofIndex = -1;
   row.m_originalContactPoint = &cp;
@@ -145,27 +144,45 @@ void SimSolver::setupRow(btMultiBodySolverConstraint& row, const btVector3& norm
   row.m_multiBodyB = robot.isA ? nullptr : mb;
   row.m_linkA = robot.isA ? robot.link : -1;
   row.m_linkB = robot.isA ? -1 : robot.link;
-  const double dt = info.m_timeStep;
-  const double cfm = (friction ? info.m_frictionCFM : info.m_globalCfm) / dt;
-  const double erp = friction ? info.m_frictionERP : info.m_erp2;
 
   // Robot side: Jacobian along the normal as seen from it (+normal on A, -normal on B).
   const btVector3& position = robot.isA ? cp.getPositionWorldOnA() : cp.getPositionWorldOnB();
   const Eigen::Vector3d& com = robot.mass->centreOfMass(robot.link);  // the basis's reference point
   const btVector3 centre(com.x(), com.y(), com.z());
   const btVector3 torqueAxis = (position - centre).cross(normal);
-  int velocities = mb->getCompanionId();
-  if (velocities < 0) {
-    velocities = m_data.m_deltaVelocities.size();
-    mb->setCompanionId(velocities);
-    m_data.m_deltaVelocities.resize(velocities + ndof, 0.0);
+  const RowJacobian jacobian = robotJacobian(robot, position, centre, normal);
+
+  // Static side: no response and no velocity, but the solver reads its vectors, so they are set.
+  const btSolverBody& other = m_tmpSolverBodyPool[robot.otherId];
+  const btVector3& otherPosition = robot.isA ? cp.getPositionWorldOnB() : cp.getPositionWorldOnA();
+  const btVector3 otherTorqueAxis = (otherPosition - other.getWorldTransform().getOrigin()).cross(normal);
+  (robot.isA ? row.m_deltaVelAindex : row.m_deltaVelBindex) = jacobian.velocities;
+  (robot.isA ? row.m_jacAindex : row.m_jacBindex) = jacobian.jacobian;
+  row.m_relpos1CrossNormal = robot.isA ? torqueAxis : otherTorqueAxis;
+  row.m_relpos2CrossNormal = -(robot.isA ? otherTorqueAxis : torqueAxis);
+  row.m_contactNormal1 = normal;
+  row.m_contactNormal2 = -normal;
+  row.m_angularComponentA = row.m_angularComponentB = btVector3(0, 0, 0);
+  setRowTarget(row, cp, info, friction, jacobian.denominator, jacobian.relativeVelocity);
+}
+
+SimSolver::RowJacobian SimSolver::robotJacobian(const RobotSide& robot, const btVector3& position,
+                                                const btVector3& centre, const btVector3& normal) {
+  btMultiBody* mb = robot.body;
+  const int ndof = 6 + mb->getNumDofs();
+  RowJacobian out;
+  out.velocities = mb->getCompanionId();
+  if (out.velocities < 0) {
+    out.velocities = m_data.m_deltaVelocities.size();
+    mb->setCompanionId(out.velocities);
+    m_data.m_deltaVelocities.resize(out.velocities + ndof, 0.0);
   }
-  const int jacobian = m_data.m_jacobians.size();
+  out.jacobian = m_data.m_jacobians.size();
   // Both written whole below (the basis combination, or pointForce's own fill): no zeroing first.
-  m_data.m_jacobians.resizeNoInitialize(jacobian + ndof);
-  m_data.m_deltaVelocitiesUnitImpulse.resizeNoInitialize(jacobian + ndof);
-  double* jac = &m_data.m_jacobians[jacobian];
-  double* response = &m_data.m_deltaVelocitiesUnitImpulse[jacobian];
+  m_data.m_jacobians.resizeNoInitialize(out.jacobian + ndof);
+  m_data.m_deltaVelocitiesUnitImpulse.resizeNoInitialize(out.jacobian + ndof);
+  double* jac = &m_data.m_jacobians[out.jacobian];
+  double* response = &m_data.m_deltaVelocitiesUnitImpulse[out.jacobian];
   const btVector3 direction = robot.isA ? normal : -normal;
   if (robot.basis != nullptr) {
     // d . v(p) = ((p - c) x d) . omega + d . v(c): six weights on the basis rows.
@@ -179,25 +196,20 @@ void SimSolver::setupRow(btMultiBodySolverConstraint& row, const btVector3& norm
     robot.mass->pointForce(robot.link, {position.x(), position.y(), position.z()},
                            {direction.x(), direction.y(), direction.z()}, jac, response);
   }
-  double denominator = 0.0, relativeVelocity = 0.0;
   const double* v = mb->getVelocityVector();
   for (int i = 0; i < ndof; ++i) {
-    denominator += jac[i] * response[i];
-    relativeVelocity += v[i] * jac[i];
+    out.denominator += jac[i] * response[i];
+    out.relativeVelocity += v[i] * jac[i];
   }
+  return out;
+}
 
-  // Static side: no response and no velocity, but the solver reads its vectors, so they are set.
-  const btSolverBody& other = m_tmpSolverBodyPool[robot.otherId];
-  const btVector3& otherPosition = robot.isA ? cp.getPositionWorldOnB() : cp.getPositionWorldOnA();
-  const btVector3 otherTorqueAxis = (otherPosition - other.getWorldTransform().getOrigin()).cross(normal);
-  (robot.isA ? row.m_deltaVelAindex : row.m_deltaVelBindex) = velocities;
-  (robot.isA ? row.m_jacAindex : row.m_jacBindex) = jacobian;
-  row.m_relpos1CrossNormal = robot.isA ? torqueAxis : otherTorqueAxis;
-  row.m_relpos2CrossNormal = -(robot.isA ? otherTorqueAxis : torqueAxis);
-  row.m_contactNormal1 = normal;
-  row.m_contactNormal2 = -normal;
-  row.m_angularComponentA = row.m_angularComponentB = btVector3(0, 0, 0);
-
+void SimSolver::setRowTarget(btMultiBodySolverConstraint& row, const btManifoldPoint& cp,
+                             const btContactSolverInfo& info, bool friction, double denominator,
+                             double relativeVelocity) {
+  const double dt = info.m_timeStep;
+  const double cfm = (friction ? info.m_frictionCFM : info.m_globalCfm) / dt;
+  const double erp = friction ? info.m_frictionERP : info.m_erp2;
   const double d = denominator + cfm;
   row.m_jacDiagABInv = d > SIMD_EPSILON ? info.m_sor / d : 0.0;
   row.m_friction = cp.m_combinedFriction;
@@ -382,6 +394,35 @@ btScalar SimSolver::solveGroupCacheFriendlyFinish(btCollisionObject** bodies, in
   return btMultiBodyConstraintSolver::solveGroupCacheFriendlyFinish(bodies, numBodies, info);
 }
 
+namespace {
+
+// Bullet's rows mark their bodies (the fast rows did so once, when indexed).
+void touched(const btMultiBodySolverConstraint& c) {
+  if (c.m_multiBodyA) c.m_multiBodyA->setPosUpdated(false);
+  if (c.m_multiBodyB) c.m_multiBodyB->setPosUpdated(false);
+}
+
+void limitTo(btMultiBodySolverConstraint& f, double impulse) {
+  f.m_lowerLimit = -(f.m_friction * impulse);
+  f.m_upperLimit = f.m_friction * impulse;
+}
+
+}  // namespace
+
+void SimSolver::touchedUnlessFast(const btMultiBodySolverConstraint& c, const FastRow& f) {
+  if (f.begin < 0) touched(c);
+}
+
+// A friction row's limits, on the copy the iterations read.
+void SimSolver::limitRowTo(btMultiBodySolverConstraint& c, FastRow& f, double impulse) {
+  if (f.begin < 0) {
+    limitTo(c, impulse);
+  } else {
+    f.lower = -(f.friction * impulse);
+    f.upper = f.friction * impulse;
+  }
+}
+
 btScalar SimSolver::solveSingleIteration(int iteration, btCollisionObject** bodies, int numBodies,
                                          btPersistentManifold** manifolds, int numManifolds,
                                          btTypedConstraint** constraints, int numConstraints,
@@ -401,14 +442,16 @@ btScalar SimSolver::solveSingleIteration(int iteration, btCollisionObject** bodi
   // contacts, and the friction.
   double residual = btSequentialImpulseConstraintSolver::solveSingleIteration(
       iteration, bodies, numBodies, manifolds, numManifolds, constraints, numConstraints, info, debugDrawer);
-  // Bullet's rows mark their bodies (the fast rows did so once, when indexed).
-  auto touched = [](const btMultiBodySolverConstraint& c) {
-    if (c.m_multiBodyA) c.m_multiBodyA->setPosUpdated(false);
-    if (c.m_multiBodyB) c.m_multiBodyB->setPosUpdated(false);
-  };
-  auto touchedUnlessFast = [&touched](const btMultiBodySolverConstraint& c, const FastRow& f) {
-    if (f.begin < 0) touched(c);
-  };
+  residual = std::max(residual, solveNonContactRows(iteration, info));
+  const bool contactIteration = iteration < info.m_numIterations;
+  residual = solveNormalRows(contactIteration, residual);
+  if (!contactIteration) return residual;
+  const bool cone = (info.m_solverMode & SOLVER_USE_2_FRICTION_DIRECTIONS) != 0 &&
+                    (info.m_solverMode & SOLVER_DISABLE_IMPLICIT_CONE_FRICTION) == 0;
+  return cone ? solveConeFriction(residual) : solveFrictionRows(residual);
+}
+
+double SimSolver::solveNonContactRows(int iteration, const btContactSolverInfo& info) {
   const int nonContact = m_multiBodyNonContactConstraints.size();
   double nonContactResidual = 0.0;
   for (int inner = 0; inner < info.m_numNonContactInnerIterations; ++inner) {
@@ -422,8 +465,10 @@ btScalar SimSolver::solveSingleIteration(int iteration, btCollisionObject** bodi
       touchedUnlessFast(c, f);
     }
   }
-  residual = std::max(residual, nonContactResidual);
-  const bool contactIteration = iteration < info.m_numIterations;
+  return nonContactResidual;
+}
+
+double SimSolver::solveNormalRows(bool contactIteration, double residual) {
   for (int r = 0; r < m_multiBodyNormalContactConstraints.size(); ++r) {
     btMultiBodySolverConstraint& c = m_multiBodyNormalContactConstraints[r];
     FastRow& f = normalRows_[static_cast<std::size_t>(r)];
@@ -431,71 +476,61 @@ btScalar SimSolver::solveSingleIteration(int iteration, btCollisionObject** bodi
     residual = std::max(residual, v * v);
     touchedUnlessFast(c, f);
   }
-  if (!contactIteration) return residual;
-  auto limitTo = [](btMultiBodySolverConstraint& f, double impulse) {
-    f.m_lowerLimit = -(f.m_friction * impulse);
-    f.m_upperLimit = f.m_friction * impulse;
-  };
-  // A friction row's limits, on the copy the iterations read.
-  auto limitRowTo = [&limitTo](btMultiBodySolverConstraint& c, FastRow& f, double impulse) {
-    if (f.begin < 0) {
-      limitTo(c, impulse);
-    } else {
-      f.lower = -(f.friction * impulse);
-      f.upper = f.friction * impulse;
+  return residual;
+}
+
+// The implicit friction cone: spinning, torsional, then the pairs of lateral rows.
+double SimSolver::solveConeFriction(double residual) {
+  for (int r = 0; r < m_multiBodySpinningFrictionContactConstraints.size(); ++r) {
+    btMultiBodySolverConstraint& f = m_multiBodySpinningFrictionContactConstraints[r];
+    const double impulse = normalImpulse(f.m_frictionIndex);
+    if (impulse > 0.0) {
+      limitTo(f, impulse);
+      const double v = resolveSingleConstraintRowGeneric(f);
+      residual = std::max(residual, v * v);
+      touched(f);
     }
-  };
-  const bool cone = (info.m_solverMode & SOLVER_USE_2_FRICTION_DIRECTIONS) != 0 &&
-                    (info.m_solverMode & SOLVER_DISABLE_IMPLICIT_CONE_FRICTION) == 0;
-  if (cone) {
-    for (int r = 0; r < m_multiBodySpinningFrictionContactConstraints.size(); ++r) {
-      btMultiBodySolverConstraint& f = m_multiBodySpinningFrictionContactConstraints[r];
-      const double impulse = normalImpulse(f.m_frictionIndex);
-      if (impulse > 0.0) {
-        limitTo(f, impulse);
-        const double v = resolveSingleConstraintRowGeneric(f);
-        residual = std::max(residual, v * v);
-        touched(f);
-      }
+  }
+  for (int r = 0; r + 1 < m_multiBodyTorsionalFrictionContactConstraints.size(); r += 2) {
+    btMultiBodySolverConstraint& f = m_multiBodyTorsionalFrictionContactConstraints[r];
+    btMultiBodySolverConstraint& g = m_multiBodyTorsionalFrictionContactConstraints[r + 1];
+    const double impulse = normalImpulse(f.m_frictionIndex);
+    if (impulse > 0.0 && f.m_frictionIndex == g.m_frictionIndex) {
+      limitTo(f, impulse);
+      limitTo(g, impulse);
+      const double v = resolveConeFrictionConstraintRows(f, g);
+      residual = std::max(residual, v * v);
+      touched(f);
+      touched(g);
     }
-    for (int r = 0; r + 1 < m_multiBodyTorsionalFrictionContactConstraints.size(); r += 2) {
-      btMultiBodySolverConstraint& f = m_multiBodyTorsionalFrictionContactConstraints[r];
-      btMultiBodySolverConstraint& g = m_multiBodyTorsionalFrictionContactConstraints[r + 1];
-      const double impulse = normalImpulse(f.m_frictionIndex);
-      if (impulse > 0.0 && f.m_frictionIndex == g.m_frictionIndex) {
-        limitTo(f, impulse);
-        limitTo(g, impulse);
-        const double v = resolveConeFrictionConstraintRows(f, g);
-        residual = std::max(residual, v * v);
-        touched(f);
-        touched(g);
-      }
-    }
-    for (int r = 0; r + 1 < m_multiBodyFrictionContactConstraints.size(); r += 2) {
-      btMultiBodySolverConstraint& f = m_multiBodyFrictionContactConstraints[r];
-      btMultiBodySolverConstraint& g = m_multiBodyFrictionContactConstraints[r + 1];
-      if (f.m_frictionIndex != g.m_frictionIndex) continue;
-      FastRow& ff = frictionRows_[static_cast<std::size_t>(r)];
-      FastRow& fg = frictionRows_[static_cast<std::size_t>(r) + 1];
-      const double impulse = normalImpulse(f.m_frictionIndex);
+  }
+  for (int r = 0; r + 1 < m_multiBodyFrictionContactConstraints.size(); r += 2) {
+    btMultiBodySolverConstraint& f = m_multiBodyFrictionContactConstraints[r];
+    btMultiBodySolverConstraint& g = m_multiBodyFrictionContactConstraints[r + 1];
+    if (f.m_frictionIndex != g.m_frictionIndex) continue;
+    FastRow& ff = frictionRows_[static_cast<std::size_t>(r)];
+    FastRow& fg = frictionRows_[static_cast<std::size_t>(r) + 1];
+    const double impulse = normalImpulse(f.m_frictionIndex);
+    limitRowTo(f, ff, impulse);
+    limitRowTo(g, fg, impulse);
+    const double v = resolveCone(f, ff, g, fg);
+    residual = std::max(residual, v * v);
+    touchedUnlessFast(f, ff);
+    touchedUnlessFast(g, fg);
+  }
+  return residual;
+}
+
+double SimSolver::solveFrictionRows(double residual) {
+  for (int r = 0; r < m_multiBodyFrictionContactConstraints.size(); ++r) {
+    btMultiBodySolverConstraint& f = m_multiBodyFrictionContactConstraints[r];
+    FastRow& ff = frictionRows_[static_cast<std::size_t>(r)];
+    const double impulse = normalImpulse(f.m_frictionIndex);
+    if (impulse > 0.0) {
       limitRowTo(f, ff, impulse);
-      limitRowTo(g, fg, impulse);
-      const double v = resolveCone(f, ff, g, fg);
+      const double v = resolve(f, ff);
       residual = std::max(residual, v * v);
       touchedUnlessFast(f, ff);
-      touchedUnlessFast(g, fg);
-    }
-  } else {
-    for (int r = 0; r < m_multiBodyFrictionContactConstraints.size(); ++r) {
-      btMultiBodySolverConstraint& f = m_multiBodyFrictionContactConstraints[r];
-      FastRow& ff = frictionRows_[static_cast<std::size_t>(r)];
-      const double impulse = normalImpulse(f.m_frictionIndex);
-      if (impulse > 0.0) {
-        limitRowTo(f, ff, impulse);
-        const double v = resolve(f, ff);
-        residual = std::max(residual, v * v);
-        touchedUnlessFast(f, ff);
-      }
     }
   }
   return residual;

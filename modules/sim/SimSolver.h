@@ -66,6 +66,18 @@ class SimSolver final : public btMultiBodyConstraintSolver {
   void buildBasis(RobotSide& robot);
   void setupRow(btMultiBodySolverConstraint& row, const btVector3& normal, btManifoldPoint& cp,
                 const RobotSide& robot, const btContactSolverInfo& info, bool friction);
+  // A row's robot side: its velocity and Jacobian entries (indices into m_data, the Jacobian and
+  // response written there), J M^-1 J^T and the relative velocity along it.
+  struct RowJacobian {
+    int velocities = 0, jacobian = 0;
+    double denominator = 0.0, relativeVelocity = 0.0;
+  };
+  RowJacobian robotJacobian(const RobotSide& robot, const btVector3& position, const btVector3& centre,
+                            const btVector3& normal);
+  // A row's limits, right-hand side and constraint force mixing, as Bullet sets them.
+  void setRowTarget(btMultiBodySolverConstraint& row, const btManifoldPoint& cp,
+                    const btContactSolverInfo& info, bool friction, double denominator,
+                    double relativeVelocity);
 
   // A row the iterations solve on the sparse path, copied out of Bullet's row (352 bytes, most of it
   // unused here) into what the iterations read: its impulse lives here until the finish writes it back.
@@ -82,6 +94,15 @@ class SimSolver final : public btMultiBodyConstraintSolver {
   };
   void indexRows(btMultiBodyConstraintArray& rows, std::vector<FastRow>& index);
   double resolve(btMultiBodySolverConstraint& row, FastRow& fast);
+  // solveSingleIteration's passes: the joint rows (their own residual), then the normal contacts and the
+  // friction (with the implicit cone or without), which take the residual so far and return it with
+  // their rows'.
+  double solveNonContactRows(int iteration, const btContactSolverInfo& info);
+  double solveNormalRows(bool contactIteration, double residual);
+  double solveConeFriction(double residual);
+  double solveFrictionRows(double residual);
+  static void touchedUnlessFast(const btMultiBodySolverConstraint& c, const FastRow& f);
+  static void limitRowTo(btMultiBodySolverConstraint& c, FastRow& f, double impulse);
   double resolveCone(btMultiBodySolverConstraint& a, FastRow& fa, btMultiBodySolverConstraint& b,
                      FastRow& fb);
   // The impulse of normal row r as the iterations see it.
