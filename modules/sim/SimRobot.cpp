@@ -84,6 +84,16 @@ struct SimRobot::Parts {
   btAlignedObjectArray<btQuaternion> scratchQ;
   btAlignedObjectArray<btVector3> scratchM;
   std::size_t preStep = 0;
+
+  // The constructor's stages: the links' collision shapes (each primitive in a compound placing it
+  // relative to the link's centre of mass), the multibody, and its colliders.
+  struct LinkShapes {
+    std::vector<btCollisionShape*> primitive;  // by link, null: none
+    std::vector<std::unique_ptr<btCompoundShape>> compound;
+  };
+  LinkShapes makeShapes(const std::vector<LinkDescription>& links);
+  void makeBody(const std::vector<LinkDescription>& links, const LinkShapes& linkShapes);
+  void makeColliders(const std::vector<LinkDescription>& links, LinkShapes& linkShapes);
 };
 
 void SimRobot::placeOnGround(const Eigen::Vector2d& position, double yaw, SimLying lying) {
@@ -125,44 +135,94 @@ SimRobot::SimRobot(SimWorld& world, const RobotDescription& robot, const SimRobo
     : world_(world), robot_(robot), parts_(std::make_unique<Parts>()) {
   if (robot_.links.empty())
     throw std::invalid_argument("robot '" + robot_.name + "' has no link tree to simulate");
-  const auto& links = robot_.links;
-  const int n = static_cast<int>(links.size()) - 1;
   Parts& P = *parts_;
   P.linkOf.fill(-1);
   P.servo.fill(-1);
+  Parts::LinkShapes shapes = P.makeShapes(robot_.links);
+  P.makeBody(robot_.links, shapes);
+  setStartPose(placement);
+  P.makeColliders(robot_.links, shapes);
+  placeOnGround(placement.position, placement.yaw, placement.lying);
 
-  std::vector<btCollisionShape*> shapeOf(links.size(), nullptr);
-  std::vector<std::unique_ptr<btCompoundShape>> compounds(links.size());
+  btMultiBodyDynamicsWorld& w = world_.bullet();
+  w.addMultiBody(P.body.get());
+  for (auto& c : P.colliders)
+    w.addCollisionObject(c.get(), btBroadphaseProxy::DefaultFilter, btBroadphaseProxy::AllFilter);
+
+  if (!placement.bulletRowResponse) P.mass = std::make_unique<MassMatrix>(*P.body);
+  addJointRows();
+  for (auto& c : P.constraints)
+    w.addMultiBodyConstraint(c.get());
+  if (P.mass) world_.solver().addMassMatrix(P.body.get(), P.mass.get());
+  P.preStep = world_.addPreStep([this](double dt) { applyServos(dt); }, true);
+}
+
+SimRobot::Parts::LinkShapes SimRobot::Parts::makeShapes(const std::vector<LinkDescription>& links) {
+  LinkShapes out;
+  out.primitive.assign(links.size(), nullptr);
+  out.compound.resize(links.size());
   for (std::size_t i = 0; i < links.size(); ++i) {
     auto shape = makeShape(links[i].shape);
     if (!shape) continue;
-    shapeOf[i] = shape.get();
+    out.primitive[i] = shape.get();
     // Bullet's link frames sit at the centre of mass: place the primitive relative to it.
     auto compound = std::make_unique<btCompoundShape>();
     btTransform t;
     t.setIdentity();
     t.setOrigin(bt(links[i].shape.at - links[i].com));
     compound->addChildShape(t, shape.get());
-    P.shapes.push_back(std::move(shape));
-    compounds[i] = std::move(compound);
+    shapes.push_back(std::move(shape));
+    out.compound[i] = std::move(compound);
   }
+  return out;
+}
 
-  P.body = std::make_unique<btMultiBody>(n, links[0].mass, inertiaOf(links[0], shapeOf[0]), false, false);
-  btMultiBody& mb = *P.body;
+void SimRobot::Parts::makeBody(const std::vector<LinkDescription>& links, const LinkShapes& linkShapes) {
+  const int n = static_cast<int>(links.size()) - 1;
+  body = std::make_unique<btMultiBody>(n, links[0].mass, inertiaOf(links[0], linkShapes.primitive[0]), false,
+                                       false);
+  btMultiBody& mb = *body;
   for (int i = 1; i <= n; ++i) {
     const LinkDescription& l = links[static_cast<std::size_t>(i)];
     const LinkDescription& parent = links[static_cast<std::size_t>(l.parent)];
-    mb.setupRevolute(i - 1, l.mass, inertiaOf(l, shapeOf[static_cast<std::size_t>(i)]), l.parent - 1,
-                     btQuaternion::getIdentity(), bt(l.axis), bt(l.origin - parent.com), bt(l.com), true);
-    if (l.joint) P.linkOf[static_cast<std::size_t>(*l.joint)] = i - 1;
+    mb.setupRevolute(i - 1, l.mass, inertiaOf(l, linkShapes.primitive[static_cast<std::size_t>(i)]),
+                     l.parent - 1, btQuaternion::getIdentity(), bt(l.axis), bt(l.origin - parent.com),
+                     bt(l.com), true);
+    if (l.joint) linkOf[static_cast<std::size_t>(*l.joint)] = i - 1;
   }
   mb.finalizeMultiDof();
   mb.setHasSelfCollision(false);
   mb.setLinearDamping(0.0);
   mb.setAngularDamping(0.0);
   mb.setCanSleep(false);
+}
 
+void SimRobot::Parts::makeColliders(const std::vector<LinkDescription>& links, LinkShapes& linkShapes) {
+  btMultiBody& mb = *body;
+  for (std::size_t i = 0; i < links.size(); ++i) {
+    if (!linkShapes.compound[i]) continue;
+    const int link = static_cast<int>(i) - 1;
+    auto collider = std::make_unique<btMultiBodyLinkCollider>(&mb, link);
+    collider->setCollisionShape(linkShapes.compound[i].get());
+    collider->setFriction(1.0);
+    collider->setRestitution(0.0);
+    if (i == 0) {
+      mb.setBaseCollider(collider.get());
+    } else {
+      mb.getLink(link).m_collider = collider.get();
+    }
+    const std::string& name = links[i].name;
+    if (name == "LAnkleRoll") footCollider[0] = collider.get();
+    if (name == "RAnkleRoll") footCollider[1] = collider.get();
+    colliders.push_back(std::move(collider));
+    shapes.push_back(std::move(linkShapes.compound[i]));
+  }
+}
+
+void SimRobot::setStartPose(const SimRobotPlacement& placement) {
   // Start: placed on the field, in the requested pose, then lowered until the lowest point touches z = 0.
+  Parts& P = *parts_;
+  btMultiBody& mb = *P.body;
   const JointArray<float> start = placement.pose.empty() ? JointArray<float>{} : robot_.pose(placement.pose);
   for (std::size_t j = 0; j < kJointCount; ++j) {
     if (P.linkOf[j] >= 0) mb.setJointPos(P.linkOf[j], start[j]);
@@ -170,38 +230,19 @@ SimRobot::SimRobot(SimWorld& world, const RobotDescription& robot, const SimRobo
     command_.position[j] = start[j];
     command_.stiffness[j] = std::clamp(placement.stiffness, 0.0f, 1.0f);
   }
-  for (int i = 1; i <= n; ++i) {
-    const LinkDescription& l = links[static_cast<std::size_t>(i)];
-    if (l.gearedTo > 0) mb.setJointPos(i - 1, mb.getJointPos(l.gearedTo - 1));
+  for (std::size_t i = 1; i < robot_.links.size(); ++i) {
+    const LinkDescription& l = robot_.links[i];
+    if (l.gearedTo > 0) mb.setJointPos(static_cast<int>(i) - 1, mb.getJointPos(l.gearedTo - 1));
   }
-  btMultiBodyDynamicsWorld& w = world_.bullet();
-  for (int i = 0; i <= n; ++i) {
-    if (!compounds[static_cast<std::size_t>(i)]) continue;
-    auto collider = std::make_unique<btMultiBodyLinkCollider>(&mb, i - 1);
-    collider->setCollisionShape(compounds[static_cast<std::size_t>(i)].get());
-    collider->setFriction(1.0);
-    collider->setRestitution(0.0);
-    if (i == 0) {
-      mb.setBaseCollider(collider.get());
-    } else {
-      mb.getLink(i - 1).m_collider = collider.get();
-    }
-    const std::string& name = links[static_cast<std::size_t>(i)].name;
-    if (name == "LAnkleRoll") P.footCollider[0] = collider.get();
-    if (name == "RAnkleRoll") P.footCollider[1] = collider.get();
-    P.colliders.push_back(std::move(collider));
-    P.shapes.push_back(std::move(compounds[static_cast<std::size_t>(i)]));
-  }
-  placeOnGround(placement.position, placement.yaw, placement.lying);
+}
 
-  w.addMultiBody(&mb);
-  for (auto& c : P.colliders)
-    w.addCollisionObject(c.get(), btBroadphaseProxy::DefaultFilter, btBroadphaseProxy::AllFilter);
-
-  if (!placement.bulletRowResponse) P.mass = std::make_unique<MassMatrix>(mb);
-  auto joints = std::make_unique<JointRows>(&mb, P.mass.get());
-  for (int i = 1; i <= n; ++i) {
-    const LinkDescription& l = links[static_cast<std::size_t>(i)];
+void SimRobot::addJointRows() {
+  Parts& P = *parts_;
+  const auto& links = robot_.links;
+  auto joints = std::make_unique<JointRows>(P.body.get(), P.mass.get());
+  for (std::size_t li = 1; li < links.size(); ++li) {
+    const int i = static_cast<int>(li);
+    const LinkDescription& l = links[li];
     const int source = l.gearedTo > 0 ? l.gearedTo : i;
     const auto joint = links[static_cast<std::size_t>(source)].joint;
     if (!joint) continue;
@@ -217,10 +258,6 @@ SimRobot::SimRobot(SimWorld& world, const RobotDescription& robot, const SimRobo
   }
   P.joints = joints.get();
   P.constraints.push_back(std::move(joints));
-  for (auto& c : P.constraints)
-    w.addMultiBodyConstraint(c.get());
-  if (P.mass) world_.solver().addMassMatrix(&mb, P.mass.get());
-  P.preStep = world_.addPreStep([this](double dt) { applyServos(dt); }, true);
 }
 
 SimRobot::~SimRobot() {

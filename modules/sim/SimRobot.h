@@ -82,6 +82,10 @@ class SimRobot final : public SimEmbodiment {
   Eigen::Vector3d pendingImpulse_ = Eigen::Vector3d::Zero();
 
   void placeOnGround(const Eigen::Vector2d& position, double yaw, SimLying lying = SimLying::None);
+  // The constructor's stages after the body is built: the start pose (joints and commands), and the
+  // joint rows (servos and the hip coupling).
+  void setStartPose(const SimRobotPlacement& placement);
+  void addJointRows();
 };
 
 }  // namespace splkit
