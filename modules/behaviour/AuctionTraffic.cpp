@@ -46,91 +46,101 @@ void AuctionTraffic::cycle() {
   const bool fallen = self && self->fallen;
 
   if (const TeamInbox* in = inbox_().get(); in && inbox_().writeTime() == now()) {
-    for (const InboxEntry& e : in->messages) {
-      if (const auto* a = std::get_if<TaskAnnouncement>(&e.message)) {
-        if (fallen) continue;  // a robot that cannot act does not bid
-        Bid b;
-        b.task = a->task;
-        b.round = a->round;
-        b.auctioneer = a->task.origin;
-        b.costs = costsFor(*a);
-        post(b, std::max(0.1, a->biddingSeconds));
-        ++counts_.bids;
-      } else if (const auto* b = std::get_if<Bid>(&e.message)) {
-        if (b->auctioneer != identity_.playerNumber) continue;
-        auto it = auctions_.find(b->task.serial);
-        if (it == auctions_.end() || it->second.awarded || it->second.announcement.round != b->round)
-          continue;
-        float sum = 0.0f;
-        for (std::size_t k = 0; k < b->costs.count; ++k)
-          sum += std::isnan(b->costs.value[k]) ? 100.0f : b->costs.value[k];
-        it->second.bids.push_back({static_cast<std::uint8_t>(e.player), sum});
-      } else if (const auto* w = std::get_if<Award>(&e.message)) {
-        if (w->winner != identity_.playerNumber) continue;
-        ++counts_.awardsReceived;
-        held_.push_back({w->task, w->round, t, random_.uniform(taskMin_(), taskMax_()), -1e9});
-      } else if (const auto* k = std::get_if<Acknowledgement>(&e.message)) {
-        if (k->task.origin != identity_.playerNumber) continue;
-        auto it = auctions_.find(k->task.serial);
-        if (it != auctions_.end()) it->second.lastAck = t;
-      } else if (const auto* c = std::get_if<Completion>(&e.message)) {
-        if (c->task.origin == identity_.playerNumber) auctions_.erase(c->task.serial);
-      }
-    }
+    for (const InboxEntry& e : in->messages)
+      receive(e, t, fallen);
   }
+  if (playing && !fallen && random_.uniform() < dt / (announceInterval_() * teamSize_())) announce(t);
+  for (auto& [serial, au] : auctions_)
+    runAuction(au, t);
+  progressHeld(t);
+  counts_.tasksHeld = held_.size();
+  if (!pending_.messages.empty()) outbox_.set(pending_);
+  status_.set(counts_);
+}
 
-  if (playing && !fallen && random_.uniform() < dt / (announceInterval_() * teamSize_())) {
-    TaskAnnouncement a;
-    a.task = {identity_.playerNumber, serial_++};
-    a.taskType = static_cast<std::uint8_t>(random_.next() % 4);
-    a.criteria = 3;
-    a.hasTarget = true;
-    a.targetX = random_.uniform(-4.5, 4.5);
-    a.targetY = random_.uniform(-3.0, 3.0);
-    a.biddingSeconds = bidding_();
-    auctions_[a.task.serial] = {a, t + bidding_() + 0.5, {}, false, t, 0};  // a little slack for delivery
-    post(a, bidding_());
+void AuctionTraffic::receive(const InboxEntry& e, double t, bool fallen) {
+  if (const auto* a = std::get_if<TaskAnnouncement>(&e.message)) {
+    if (fallen) return;  // a robot that cannot act does not bid
+    Bid b;
+    b.task = a->task;
+    b.round = a->round;
+    b.auctioneer = a->task.origin;
+    b.costs = costsFor(*a);
+    post(b, std::max(0.1, a->biddingSeconds));
+    ++counts_.bids;
+  } else if (const auto* b = std::get_if<Bid>(&e.message)) {
+    if (b->auctioneer != identity_.playerNumber) return;
+    auto it = auctions_.find(b->task.serial);
+    if (it == auctions_.end() || it->second.awarded || it->second.announcement.round != b->round) return;
+    it->second.bids.push_back({static_cast<std::uint8_t>(e.player), summedCost(b->costs)});
+  } else if (const auto* w = std::get_if<Award>(&e.message)) {
+    if (w->winner != identity_.playerNumber) return;
+    ++counts_.awardsReceived;
+    held_.push_back({w->task, w->round, t, random_.uniform(taskMin_(), taskMax_()), -1e9});
+  } else if (const auto* k = std::get_if<Acknowledgement>(&e.message)) {
+    if (k->task.origin != identity_.playerNumber) return;
+    auto it = auctions_.find(k->task.serial);
+    if (it != auctions_.end()) it->second.lastAck = t;
+  } else if (const auto* c = std::get_if<Completion>(&e.message)) {
+    if (c->task.origin == identity_.playerNumber) auctions_.erase(c->task.serial);
+  }
+}
+
+float AuctionTraffic::summedCost(const CostVector& costs) {
+  // A missing cost counts as a high one.
+  float sum = 0.0f;
+  for (std::size_t k = 0; k < costs.count; ++k)
+    sum += std::isnan(costs.value[k]) ? 100.0f : costs.value[k];
+  return sum;
+}
+
+void AuctionTraffic::announce(double t) {
+  TaskAnnouncement a;
+  a.task = {identity_.playerNumber, serial_++};
+  a.taskType = static_cast<std::uint8_t>(random_.next() % 4);
+  a.criteria = 3;
+  a.hasTarget = true;
+  a.targetX = random_.uniform(-4.5, 4.5);
+  a.targetY = random_.uniform(-3.0, 3.0);
+  a.biddingSeconds = bidding_();
+  auctions_[a.task.serial] = {a, t + bidding_() + 0.5, {}, false, t, 0};  // a little slack for delivery
+  post(a, bidding_());
+  ++counts_.announced;
+}
+
+void AuctionTraffic::runAuction(Auction& au, double t) {
+  if (!au.awarded && t >= au.closes) {
+    // The auctioneer bids too, with its own costs.
+    au.bids.push_back({identity_.playerNumber, summedCost(costsFor(au.announcement))});
+    const auto best = std::min_element(au.bids.begin(), au.bids.end(),
+                                       [](const auto& a, const auto& b) { return a.second < b.second; });
+    au.winner = best->first;
+    au.awarded = true;
+    au.lastAck = t;
+    ++counts_.awards;
+    if (au.winner == identity_.playerNumber) {
+      held_.push_back(
+          {au.announcement.task, au.announcement.round, t, random_.uniform(taskMin_(), taskMax_()), -1e9});
+    } else {
+      Award w;
+      w.task = au.announcement.task;
+      w.round = au.announcement.round;
+      w.winner = au.winner;
+      post(w, 2.0);
+    }
+  } else if (au.awarded && au.winner != identity_.playerNumber && t - au.lastAck > ackTimeout_()) {
+    // Monitoring: no acknowledgement in time, so the task is announced again.
+    au.announcement.round = static_cast<std::uint8_t>((au.announcement.round + 1) & 15);
+    au.bids.clear();
+    au.awarded = false;
+    au.closes = t + bidding_() + 0.5;
+    post(au.announcement, bidding_());
+    ++counts_.reauctions;
     ++counts_.announced;
   }
+}
 
-  for (auto it = auctions_.begin(); it != auctions_.end();) {
-    Auction& au = it->second;
-    if (!au.awarded && t >= au.closes) {
-      // The auctioneer bids too, with its own costs.
-      CostVector own = costsFor(au.announcement);
-      float sum = 0.0f;
-      for (std::size_t k = 0; k < own.count; ++k)
-        sum += std::isnan(own.value[k]) ? 100.0f : own.value[k];
-      au.bids.push_back({identity_.playerNumber, sum});
-      const auto best = std::min_element(au.bids.begin(), au.bids.end(),
-                                         [](const auto& a, const auto& b) { return a.second < b.second; });
-      au.winner = best->first;
-      au.awarded = true;
-      au.lastAck = t;
-      ++counts_.awards;
-      if (au.winner == identity_.playerNumber) {
-        held_.push_back(
-            {au.announcement.task, au.announcement.round, t, random_.uniform(taskMin_(), taskMax_()), -1e9});
-      } else {
-        Award w;
-        w.task = au.announcement.task;
-        w.round = au.announcement.round;
-        w.winner = au.winner;
-        post(w, 2.0);
-      }
-    } else if (au.awarded && au.winner != identity_.playerNumber && t - au.lastAck > ackTimeout_()) {
-      // Monitoring: no acknowledgement in time, so the task is announced again.
-      au.announcement.round = static_cast<std::uint8_t>((au.announcement.round + 1) & 15);
-      au.bids.clear();
-      au.awarded = false;
-      au.closes = t + bidding_() + 0.5;
-      post(au.announcement, bidding_());
-      ++counts_.reauctions;
-      ++counts_.announced;
-    }
-    ++it;
-  }
-
+void AuctionTraffic::progressHeld(double t) {
   for (auto h = held_.begin(); h != held_.end();) {
     const double progress = std::clamp((t - h->started) / h->duration, 0.0, 1.0);
     if (progress >= 1.0) {
@@ -161,9 +171,6 @@ void AuctionTraffic::cycle() {
     }
     ++h;
   }
-  counts_.tasksHeld = held_.size();
-  if (!pending_.messages.empty()) outbox_.set(pending_);
-  status_.set(counts_);
 }
 
 }  // namespace splkit

@@ -53,6 +53,13 @@ class AuctionTraffic final : public Module {
   // then and goes by itself only when due (acknowledgements, heartbeats, completions).
   void post(const TeamMessage& m, double expiresIn, double dueIn = 0.0);
   CostVector costsFor(const TaskAnnouncement& a);
+  static float summedCost(const CostVector& costs);
+  // cycle's stages: a received message, a new announcement, an auction of ours (closing it or
+  // re-announcing it when its winner went silent), and the tasks held (acknowledged, completed).
+  void receive(const InboxEntry& e, double t, bool fallen);
+  void announce(double t);
+  void runAuction(Auction& au, double t);
+  void progressHeld(double t);
 
   Input<TeamInbox> inbox_{this, "teamcomm.inbox", Need::Optional};
   Input<RobotStateMessage> self_{this, "teamcomm.self", Need::Optional};
