@@ -96,6 +96,18 @@ class TeamAllocator final : public Module {
   };
   std::vector<std::string> extraConfigKeys() const override { return {"natures", "tasks", "robots"}; }
   void configureExtra(const ConfigNode& section) override;
+  // configureExtra's sections: the task natures (with each one's capability needs), the scripted
+  // tasks, and the robots' bodies.
+  void readNatures(const ConfigNode& natures);
+  static alloc::Needs readNeeds(const ConfigNode& nature);
+  void readTasks(const ConfigNode& tasks);
+  void readRobots(const ConfigNode& robots);
+  // cycle's stages: this robot's state for the allocator (and whether it can bid), the walk to the
+  // active task, and the allocator's events and decisions into the status.
+  alloc::SelfState selfState(const RobotStateMessage& self, const Eigen::Vector2d& position);
+  void walkToActiveTask(const RobotStateMessage& self, const Eigen::Vector2d& position, bool playing,
+                        motion::MotionRequest& request);
+  void recordAllocator(double t);
 
   Input<TeamInbox> inbox_{this, "teamcomm.inbox", Need::Optional};
   Input<RobotStateMessage> self_{this, "teamcomm.self", Need::Optional};
