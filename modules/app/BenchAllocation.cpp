@@ -231,21 +231,11 @@ DynamicResult runDynamic(const Allocator& a, const Instance& inst, std::uint64_t
   return r;
 }
 
-}  // namespace
+using PerAllocator = std::map<std::string, nlohmann::json>;
 
-nlohmann::json benchAllocation(const BenchOptions& options) {
-  nlohmann::json out;
-  const int seeds = options.quick ? 6 : 40;
-  const int dynSeeds = options.quick ? 4 : 20;
-  const std::vector<Allocator> list = allocators(nullptr);
-  std::printf("bench allocation (%s): %d seeds per static size, %d per failure scenario\n",
-              options.quick ? "quick" : "full", seeds, dynSeeds);
-
-  // Static assignment.
+// Static assignment: n robots and n tasks, the cost against the optimum and the messages per auction.
+void benchStatic(const std::vector<Allocator>& list, int seeds, PerAllocator& perAllocator) {
   std::map<std::string, std::vector<double>> ratios, messages;
-  std::map<std::string, nlohmann::json> perAllocator;
-  for (const Allocator& a : list)
-    perAllocator[a.name] = nlohmann::json::object();
   for (int n : {3, 5, 7}) {
     for (const Allocator& a : list) {
       std::vector<double> r, m;
@@ -268,8 +258,11 @@ nlohmann::json benchAllocation(const BenchOptions& options) {
     perAllocator[a.name]["cost_ratio_p95"] = percentile(ratios[a.name], 0.95);
     perAllocator[a.name]["messages_per_auction"] = mean(messages[a.name]);
   }
-  // Scale: 20 and 50 robots, as many tasks; alloc_ms_50x50 is the busiest robot's computing time for the
-  // whole 50 x 50 allocation.
+}
+
+// Scale: 20 and 50 robots, as many tasks; alloc_ms_50x50 is the busiest robot's computing time for the
+// whole 50 x 50 allocation.
+void benchScale(const BenchOptions& options, const std::vector<Allocator>& list, PerAllocator& perAllocator) {
   for (int n : {20, 50}) {
     const int scaleSeeds = options.quick ? 1 : (n == 20 ? 5 : 3);
     for (const Allocator& a : list) {
@@ -287,8 +280,10 @@ nlohmann::json benchAllocation(const BenchOptions& options) {
     }
     std::printf("  static n=%d done\n", n);
   }
+}
 
-  // Failures: five robots, three tasks on the far half; the holder of task 0 fails at 4 s.
+// Failures: five robots, three tasks on the far half; the holder of task 0 fails at 4 s.
+void benchFailures(const std::vector<Allocator>& list, int dynSeeds, PerAllocator& perAllocator) {
   for (const bool stuck : {false, true}) {
     for (const Allocator& a : list) {
       std::vector<double> rec, expected, ratio;
@@ -322,31 +317,33 @@ nlohmann::json benchAllocation(const BenchOptions& options) {
     }
     std::printf("  %s done\n", stuck ? "stuck robot" : "silent robot");
   }
+}
 
-  // A robot that cannot walk (robot 0, its legs' feedback says so from the start): the capability matrix
-  // keeps it out of the auctions; without it, the robot may win a task and stand still on it.
-  {
-    const std::vector<int> incapable{0};
-    for (const Allocator& a : allocators(&incapable)) {
-      std::vector<double> finish;
-      int done = 0;
-      for (int s = 1; s <= dynSeeds; ++s) {
-        Instance inst = farInstance(5, 3, static_cast<std::uint64_t>(900 + s));
-        inst.robots[0].position = inst.tasks[0].target - Eigen::Vector2d(1.5, 0.0);  // the nearest robot
-        WorldConfig wc;
-        wc.duration = 60;
-        wc.failures.push_back(Failure{0.0, 0, -1, Failure::Kind::Stuck});
-        const DynamicResult d = runDynamic(a, inst, static_cast<std::uint64_t>(s), wc);
-        if (d.allDone) ++done;
-        finish.push_back(d.allDone ? d.finishSeconds : wc.duration);
-      }
-      perAllocator[a.name]["incapable_robot_finish_s"] = mean(finish);
-      perAllocator[a.name]["incapable_robot_all_done_fraction"] = double(done) / dynSeeds;
+// A robot that cannot walk (robot 0, its legs' feedback says so from the start): the capability matrix
+// keeps it out of the auctions; without it, the robot may win a task and stand still on it.
+void benchIncapable(int dynSeeds, PerAllocator& perAllocator) {
+  const std::vector<int> incapable{0};
+  for (const Allocator& a : allocators(&incapable)) {
+    std::vector<double> finish;
+    int done = 0;
+    for (int s = 1; s <= dynSeeds; ++s) {
+      Instance inst = farInstance(5, 3, static_cast<std::uint64_t>(900 + s));
+      inst.robots[0].position = inst.tasks[0].target - Eigen::Vector2d(1.5, 0.0);  // the nearest robot
+      WorldConfig wc;
+      wc.duration = 60;
+      wc.failures.push_back(Failure{0.0, 0, -1, Failure::Kind::Stuck});
+      const DynamicResult d = runDynamic(a, inst, static_cast<std::uint64_t>(s), wc);
+      if (d.allDone) ++done;
+      finish.push_back(d.allDone ? d.finishSeconds : wc.duration);
     }
-    std::printf("  incapable robot done\n");
+    perAllocator[a.name]["incapable_robot_finish_s"] = mean(finish);
+    perAllocator[a.name]["incapable_robot_all_done_fraction"] = double(done) / dynSeeds;
   }
+  std::printf("  incapable robot done\n");
+}
 
-  // Message loss with delay: five robots, three tasks, no failure.
+// Message loss with delay: five robots, three tasks, no failure.
+void benchLoss(const std::vector<Allocator>& list, int dynSeeds, PerAllocator& perAllocator) {
   for (const double loss : {0.0, 0.1, 0.2, 0.3, 0.4, 0.5}) {
     for (const Allocator& a : list) {
       std::vector<double> cf, finish;
@@ -372,45 +369,41 @@ nlohmann::json benchAllocation(const BenchOptions& options) {
     }
     std::printf("  loss %.0f %% done\n", loss * 100);
   }
+}
 
-  // One AHP decision for 7 bidders and 3 criteria, against the weighted sum (the same decision without
-  // pairwise matrices) as the baseline.
-  {
-    Eigen::MatrixXd costs(7, 3);
-    for (int i = 0; i < 7; ++i)
-      costs.row(i) << 3.0 + i * 1.7, 10.0 - i, 2.0 + (i % 3);
-    const Eigen::VectorXd w = Eigen::Vector3d(0.7482, 0.1804, 0.0714);
-    const ahp::Settings settings;
-    const int reps = options.quick ? 20000 : 200000;
-    double sink = 0;
-    auto t0 = std::chrono::steady_clock::now();
-    for (int r = 0; r < reps; ++r) {
-      costs(r % 7, 0) += 1e-9;
-      sink += ahp::evaluate(w, costs, settings).fitness(0);
-    }
-    const double ahpUs =
-        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count() / reps;
-    t0 = std::chrono::steady_clock::now();
-    for (int r = 0; r < reps; ++r) {
-      costs(r % 7, 0) += 1e-9;
-      const Eigen::RowVector3d m = costs.colwise().mean();
-      Eigen::VectorXd f = -(costs.array().rowwise() / m.array()).matrix() * w;
-      sink += f(0);
-    }
-    const double sumUs =
-        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count() / reps;
-    perAllocator["hybrid"]["decision_us_7"] = ahpUs;
-    perAllocator["hybrid_weighted_sum"]["decision_us_7"] = sumUs;
-    out["decision_ahp_over_weighted_sum"] = sumUs > 0 ? ahpUs / sumUs : std::nan("");
-    if (sink == 42.0) std::printf(" ");  // keeps the loops from being optimised away
+// One AHP decision for 7 bidders and 3 criteria, against the weighted sum (the same decision without
+// pairwise matrices) as the baseline.
+void benchDecision(const BenchOptions& options, PerAllocator& perAllocator, nlohmann::json& out) {
+  Eigen::MatrixXd costs(7, 3);
+  for (int i = 0; i < 7; ++i)
+    costs.row(i) << 3.0 + i * 1.7, 10.0 - i, 2.0 + (i % 3);
+  const Eigen::VectorXd w = Eigen::Vector3d(0.7482, 0.1804, 0.0714);
+  const ahp::Settings settings;
+  const int reps = options.quick ? 20000 : 200000;
+  double sink = 0;
+  auto t0 = std::chrono::steady_clock::now();
+  for (int r = 0; r < reps; ++r) {
+    costs(r % 7, 0) += 1e-9;
+    sink += ahp::evaluate(w, costs, settings).fitness(0);
   }
+  const double ahpUs =
+      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count() / reps;
+  t0 = std::chrono::steady_clock::now();
+  for (int r = 0; r < reps; ++r) {
+    costs(r % 7, 0) += 1e-9;
+    const Eigen::RowVector3d m = costs.colwise().mean();
+    Eigen::VectorXd f = -(costs.array().rowwise() / m.array()).matrix() * w;
+    sink += f(0);
+  }
+  const double sumUs =
+      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count() / reps;
+  perAllocator["hybrid"]["decision_us_7"] = ahpUs;
+  perAllocator["hybrid_weighted_sum"]["decision_us_7"] = sumUs;
+  out["decision_ahp_over_weighted_sum"] = sumUs > 0 ? ahpUs / sumUs : std::nan("");
+  if (sink == 42.0) std::printf(" ");  // keeps the loops from being optimised away
+}
 
-  for (const Allocator& a : list)
-    out[a.name] = perAllocator[a.name];
-  out["seeds_static"] = seeds;
-  out["seeds_failure"] = dynSeeds;
-
-  // The table.
+void printTable(const std::vector<Allocator>& list, PerAllocator& perAllocator) {
   auto fmt = [](const nlohmann::json& j, const char* key) {
     char b[32];
     if (!j.contains(key) || j[key].is_null()) return std::string("-");
@@ -427,6 +420,31 @@ nlohmann::json benchAllocation(const BenchOptions& options) {
                 fmt(j, "messages_per_auction").c_str(), fmt(j, "decision_us_7").c_str(),
                 fmt(j, "alloc_ms_50x50").c_str());
   }
+}
+
+}  // namespace
+
+nlohmann::json benchAllocation(const BenchOptions& options) {
+  nlohmann::json out;
+  const int seeds = options.quick ? 6 : 40;
+  const int dynSeeds = options.quick ? 4 : 20;
+  const std::vector<Allocator> list = allocators(nullptr);
+  std::printf("bench allocation (%s): %d seeds per static size, %d per failure scenario\n",
+              options.quick ? "quick" : "full", seeds, dynSeeds);
+  PerAllocator perAllocator;
+  for (const Allocator& a : list)
+    perAllocator[a.name] = nlohmann::json::object();
+  benchStatic(list, seeds, perAllocator);
+  benchScale(options, list, perAllocator);
+  benchFailures(list, dynSeeds, perAllocator);
+  benchIncapable(dynSeeds, perAllocator);
+  benchLoss(list, dynSeeds, perAllocator);
+  benchDecision(options, perAllocator, out);
+  for (const Allocator& a : list)
+    out[a.name] = perAllocator[a.name];
+  out["seeds_static"] = seeds;
+  out["seeds_failure"] = dynSeeds;
+  printTable(list, perAllocator);
   return out;
 }
 

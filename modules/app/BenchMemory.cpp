@@ -68,13 +68,14 @@ std::vector<std::string> keyNames(int n) {
   return names;
 }
 
-}  // namespace
+constexpr int kKeys = 100;
 
-nlohmann::json benchMemory(const BenchOptions& options) {
-  const std::size_t iterations = options.quick ? 200'000 : 5'000'000;
-  constexpr int kKeys = 100;
-  const auto names = keyNames(kKeys);
+struct AccessTimes {
+  double typedWrite = 0, typedRead = 0, baselineWrite = 0, baselineRead = 0;  // ns per operation
+};
 
+AccessTimes timeAccess(std::size_t iterations, const std::vector<std::string>& names) {
+  AccessTimes t;
   // splkit: typed keys, one thread's view (what a module's Input/Output does).
   Memory memory;
   std::vector<Key<double>> keys;
@@ -87,24 +88,27 @@ nlohmann::json benchMemory(const BenchOptions& options) {
   MemoryView& view = memory.view(1);
   for (const auto& k : keys)
     view.write(k, 1.0);
-
-  const double typedWrite = nanosPerOp(iterations, [&](std::size_t i) {
+  t.typedWrite = nanosPerOp(iterations, [&](std::size_t i) {
     view.write(keys[i % kKeys], static_cast<double>(i));
     benchmark::ClobberMemory();
   });
   // Each read's value is forced into a register (DoNotOptimize), with no dependency between reads.
-  const double typedRead = nanosPerOp(
+  t.typedRead = nanosPerOp(
       iterations, [&](std::size_t i) { benchmark::DoNotOptimize(view.read(keys[i % kKeys]).value()); });
 
   StringKeyedMemory baseline;
   for (const auto& n : names)
     baseline.insertData(n, 1.0);
-  const double baselineWrite = nanosPerOp(
+  t.baselineWrite = nanosPerOp(
       iterations, [&](std::size_t i) { baseline.insertData(names[i % kKeys], static_cast<double>(i)); });
-  const double baselineRead = nanosPerOp(iterations, [&](std::size_t i) {
+  t.baselineRead = nanosPerOp(iterations, [&](std::size_t i) {
     benchmark::DoNotOptimize(std::any_cast<double>(baseline.getData(names[i % kKeys])));
   });
+  return t;
+}
 
+// Returns the latencies seen (us), sorted.
+std::vector<double> exchangeLatencies(int messages) {
   // Cross-thread exchange: a writer on one core publishes its cycle (stamped with the wall clock), a
   // reader on the other core polls with acquire() and measures how late it saw each publish.
   Memory exchangeMemory;
@@ -113,7 +117,6 @@ nlohmann::json benchMemory(const BenchOptions& options) {
   exchangeMemory.freeze({"writer", "reader"}, {{stamp.id(), 1}, {payload.id(), 1}});
   MemoryView& writer = exchangeMemory.view(1);
   MemoryView& reader = exchangeMemory.view(2);
-  const int messages = options.quick ? 20'000 : 200'000;
   std::vector<double> latencies;
   latencies.reserve(static_cast<std::size_t>(messages));
   std::atomic<bool> readerReady{false};
@@ -151,6 +154,19 @@ nlohmann::json benchMemory(const BenchOptions& options) {
   done = true;
   readerThread.join();
   std::sort(latencies.begin(), latencies.end());
+  return latencies;
+}
+
+}  // namespace
+
+nlohmann::json benchMemory(const BenchOptions& options) {
+  const std::size_t iterations = options.quick ? 200'000 : 5'000'000;
+  const auto names = keyNames(kKeys);
+  const AccessTimes t = timeAccess(iterations, names);
+  const double typedWrite = t.typedWrite, typedRead = t.typedRead, baselineWrite = t.baselineWrite,
+               baselineRead = t.baselineRead;
+  const int messages = options.quick ? 20'000 : 200'000;
+  const std::vector<double> latencies = exchangeLatencies(messages);
   auto pct = [&](double p) {
     if (latencies.empty()) return 0.0;
     return latencies[std::min(latencies.size() - 1,

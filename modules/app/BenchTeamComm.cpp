@@ -56,6 +56,81 @@ double nanosPer(std::size_t n, F&& f) {
 }
 
 // One whole game: the figures from the robots' and the referee's counters.
+// Sums over a game's robots, per team index (team number & 1).
+struct RobotTotals {
+  std::uint64_t maxBytes = 0;
+  std::array<std::uint64_t, 2> sent{}, allocation{}, received{}, rejected{}, expired{}, over1s{};
+  std::array<double, 2> delaySum{}, delayMax{};
+  nlohmann::json traffic = nlohmann::json::object();
+};
+
+RobotTotals robotTotals(const nlohmann::json& summary) {
+  RobotTotals s;
+  for (const auto& r : summary["robots"]) {
+    const std::size_t team = r.at("team").get<std::size_t>() & 1;
+    const auto& tc = r.at("teamcomm");
+    s.maxBytes = std::max(s.maxBytes, tc["maxPacketBytes"].get<std::uint64_t>());
+    s.sent[team] += tc["packetsSentCounted"].get<std::uint64_t>();
+    s.allocation[team] += tc["allocationMessagesSent"].get<std::uint64_t>();
+    s.received[team] += tc["packetsReceived"].get<std::uint64_t>();
+    s.rejected[team] += tc["packetsRejected"].get<std::uint64_t>();
+    s.expired[team] += tc["pendingExpired"].get<std::uint64_t>();
+    s.over1s[team] += tc["allocationDelayedOver1s"].get<std::uint64_t>();
+    s.delaySum[team] += tc["allocationDelayMean"].get<double>() * tc["allocationMessagesSent"].get<double>();
+    s.delayMax[team] = std::max(s.delayMax[team], tc["allocationDelayMax"].get<double>());
+    if (r.contains("traffic"))
+      for (const auto& [k, v] : r["traffic"].items())
+        s.traffic[k] = s.traffic.value(k, 0ull) + v.get<std::uint64_t>();
+  }
+  return s;
+}
+
+// The GameController's view of both teams: packets counted, budget, legality, the busiest minute.
+void teamFigures(const nlohmann::json& summary, nlohmann::json& out) {
+  std::uint64_t perTeam = 0;
+  std::int64_t budgetLeft = 65535;
+  bool illegal = false;
+  std::uint32_t busiest = 0;
+  for (const auto& t : summary["teamcomm"]["teams"]) {
+    perTeam = std::max(perTeam, t["packets_counted"].get<std::uint64_t>());
+    budgetLeft = std::min(budgetLeft, t["message_budget_left"].get<std::int64_t>());
+    illegal = illegal || t["illegal_communication"].get<bool>();
+    for (const auto& m : t["packets_per_minute"])
+      busiest = std::max(busiest, m.get<std::uint32_t>());
+  }
+  out["packets_per_team_per_game"] = perTeam;
+  out["budget_left_min"] = budgetLeft;
+  out["illegal_communication"] = illegal;
+  out["busiest_minute_packets"] = busiest;
+}
+
+void printGame(const nlohmann::json& summary, const RobotTotals& totals, const nlohmann::json& out) {
+  std::printf("    %.0f s simulated (rtf %.0f), game %s\n", summary["sim_seconds"].get<double>(),
+              summary["rtf"].get<double>(), out["game_state_at_end"].get<std::string>().c_str());
+  for (std::size_t i = 0; i < 2; ++i) {
+    const auto& t = summary["teamcomm"]["teams"][i];
+    std::printf(
+        "    team %3d: %4llu packets counted by the GameController (robots counted %llu), budget left %d, "
+        "%llu allocation messages, illegal communication: %s\n",
+        t["team"].get<int>(), static_cast<unsigned long long>(t["packets_counted"].get<std::uint64_t>()),
+        static_cast<unsigned long long>(totals.sent[i]), t["message_budget_left"].get<int>(),
+        static_cast<unsigned long long>(totals.allocation[i]),
+        t["illegal_communication"].get<bool>() ? "yes" : "no");
+  }
+  for (std::size_t i = 0; i < 2; ++i) {
+    const auto& t = out["per_team"][i];
+    std::printf(
+        "    team index %zu: allocation messages waited %.3f s on average for the budget (max %.2f s, %llu "
+        "over "
+        "1 s, %llu expired unsent)\n",
+        i, t["allocation_delay_mean_s"].get<double>(), t["allocation_delay_max_s"].get<double>(),
+        static_cast<unsigned long long>(totals.over1s[i]),
+        static_cast<unsigned long long>(totals.expired[i]));
+  }
+  std::printf("    auctions: %s\n", totals.traffic.dump().c_str());
+  std::printf("    radio: %s\n", summary["network"].dump().c_str());
+}
+
 nlohmann::json playGame(const BenchOptions& options, const std::filesystem::path& configDir,
                         const char* label, const std::string& overrides) {
   nlohmann::json out;
@@ -68,82 +143,28 @@ nlohmann::json playGame(const BenchOptions& options, const std::filesystem::path
   std::printf("  %s: %s (%s)%s%s\n", label, sim.scenario.c_str(), options.quick ? "first 75 s" : "whole game",
               overrides.empty() ? "" : ", ", overrides.c_str());
   const nlohmann::json summary = runSimulation(sim);
-  std::uint64_t maxBytes = 0;
-  std::array<std::uint64_t, 2> sent{}, allocation{}, received{}, rejected{}, expired{}, over1s{};
-  std::array<double, 2> delaySum{}, delayMax{};
-  nlohmann::json traffic = nlohmann::json::object();
-  for (const auto& r : summary["robots"]) {
-    const std::size_t team = r.at("team").get<std::size_t>() & 1;
-    const auto& tc = r.at("teamcomm");
-    maxBytes = std::max(maxBytes, tc["maxPacketBytes"].get<std::uint64_t>());
-    sent[team] += tc["packetsSentCounted"].get<std::uint64_t>();
-    allocation[team] += tc["allocationMessagesSent"].get<std::uint64_t>();
-    received[team] += tc["packetsReceived"].get<std::uint64_t>();
-    rejected[team] += tc["packetsRejected"].get<std::uint64_t>();
-    expired[team] += tc["pendingExpired"].get<std::uint64_t>();
-    over1s[team] += tc["allocationDelayedOver1s"].get<std::uint64_t>();
-    delaySum[team] += tc["allocationDelayMean"].get<double>() * tc["allocationMessagesSent"].get<double>();
-    delayMax[team] = std::max(delayMax[team], tc["allocationDelayMax"].get<double>());
-    if (r.contains("traffic"))
-      for (const auto& [k, v] : r["traffic"].items())
-        traffic[k] = traffic.value(k, 0ull) + v.get<std::uint64_t>();
-  }
-  std::uint64_t perTeam = 0;
-  std::int64_t budgetLeft = 65535;
-  bool illegal = false;
-  std::uint32_t busiest = 0;
-  for (const auto& t : summary["teamcomm"]["teams"]) {
-    perTeam = std::max(perTeam, t["packets_counted"].get<std::uint64_t>());
-    budgetLeft = std::min(budgetLeft, t["message_budget_left"].get<std::int64_t>());
-    illegal = illegal || t["illegal_communication"].get<bool>();
-    for (const auto& m : t["packets_per_minute"])
-      busiest = std::max(busiest, m.get<std::uint32_t>());
-  }
-  out["max_message_bytes"] = maxBytes;
-  out["packets_per_team_per_game"] = perTeam;
-  out["budget_left_min"] = budgetLeft;
-  out["illegal_communication"] = illegal;
-  out["busiest_minute_packets"] = busiest;
+  const RobotTotals totals = robotTotals(summary);
+  teamFigures(summary, out);
+  out["max_message_bytes"] = totals.maxBytes;
   out["game_state_at_end"] = summary.value("game_state", "");
   out["sim_seconds"] = summary["sim_seconds"];
   out["rtf"] = summary["rtf"];
   out["network"] = summary["network"];
-  out["traffic"] = traffic;
+  out["traffic"] = totals.traffic;
   out["teams"] = summary["teamcomm"]["teams"];
   for (std::size_t i = 0; i < 2; ++i) {
     out["per_team"].push_back(
-        {{"packets_sent_counted", sent[i]},
-         {"allocation_messages_sent", allocation[i]},
-         {"packets_received", received[i]},
-         {"packets_rejected", rejected[i]},
-         {"messages_expired_unsent", expired[i]},
-         {"allocation_delay_mean_s", allocation[i] ? delaySum[i] / static_cast<double>(allocation[i]) : 0.0},
-         {"allocation_delay_max_s", delayMax[i]},
-         {"allocation_delayed_over_1s", over1s[i]}});
+        {{"packets_sent_counted", totals.sent[i]},
+         {"allocation_messages_sent", totals.allocation[i]},
+         {"packets_received", totals.received[i]},
+         {"packets_rejected", totals.rejected[i]},
+         {"messages_expired_unsent", totals.expired[i]},
+         {"allocation_delay_mean_s",
+          totals.allocation[i] ? totals.delaySum[i] / static_cast<double>(totals.allocation[i]) : 0.0},
+         {"allocation_delay_max_s", totals.delayMax[i]},
+         {"allocation_delayed_over_1s", totals.over1s[i]}});
   }
-  std::printf("    %.0f s simulated (rtf %.0f), game %s\n", summary["sim_seconds"].get<double>(),
-              summary["rtf"].get<double>(), out["game_state_at_end"].get<std::string>().c_str());
-  for (std::size_t i = 0; i < 2; ++i) {
-    const auto& t = summary["teamcomm"]["teams"][i];
-    std::printf(
-        "    team %3d: %4llu packets counted by the GameController (robots counted %llu), budget left %d, "
-        "%llu allocation messages, illegal communication: %s\n",
-        t["team"].get<int>(), static_cast<unsigned long long>(t["packets_counted"].get<std::uint64_t>()),
-        static_cast<unsigned long long>(sent[i]), t["message_budget_left"].get<int>(),
-        static_cast<unsigned long long>(allocation[i]),
-        t["illegal_communication"].get<bool>() ? "yes" : "no");
-  }
-  for (std::size_t i = 0; i < 2; ++i) {
-    const auto& t = out["per_team"][i];
-    std::printf(
-        "    team index %zu: allocation messages waited %.3f s on average for the budget (max %.2f s, %llu "
-        "over "
-        "1 s, %llu expired unsent)\n",
-        i, t["allocation_delay_mean_s"].get<double>(), t["allocation_delay_max_s"].get<double>(),
-        static_cast<unsigned long long>(over1s[i]), static_cast<unsigned long long>(expired[i]));
-  }
-  std::printf("    auctions: %s\n", traffic.dump().c_str());
-  std::printf("    radio: %s\n", summary["network"].dump().c_str());
+  printGame(summary, totals, out);
   return out;
 }
 

@@ -304,34 +304,39 @@ struct Evaluation {
 
 const std::vector<double> kDistances = {0.3, 0.5, 1.0, 1.5, 2.0, 3.0, 4.0, 5.0, 6.0};
 
-// Scores one frame's percepts against its script.
-void score(const Scripted& f, const CameraModel& cam, const vision::CameraPercepts& p,
-           const FieldDescription& field, Evaluation& e) {
-  const double r = field.ball.radius;
-  if (f.ball) {
-    const Eigen::Vector2d truth = toRobot(f.robot, *f.ball);
-    const double d = truth.norm();
-    double best = 1e9;
-    for (const auto& b : p.balls)
-      best = std::min(best, (b.position - truth).norm());
-    const bool found = best <= std::max(0.15, 0.1 * d);
-    for (const auto& b : p.balls)
-      e.wrongBall.add((b.position - truth).norm() > std::max(0.3, 0.2 * d));
-    if (f.kind == Kind::BallVisible) {
-      const std::size_t i = static_cast<std::size_t>(
-          std::find(kDistances.begin(), kDistances.end(), f.ballDistance) - kDistances.begin());
-      e.ballByDistance[i].add(found);
-      if (found) e.errorByDistance[i].add(best);
-    } else if (f.kind == Kind::BallOccluded) {
-      e.occluded.add(found);
-    } else {
-      e.border.add(found);
-    }
-    return;
+// Whether a field point is within 5 m of the robot and in the image, margin pixels inside its border.
+bool inView(const Scripted& f, const CameraModel& cam, const Eigen::Vector2d& fieldPoint, double margin) {
+  const int w = cam.intrinsics().width, h = cam.intrinsics().height;
+  const Eigen::Vector2d rel = toRobot(f.robot, fieldPoint);
+  if (rel.norm() > 5.0) return false;
+  const auto px = cam.pointToPixel({rel.x(), rel.y(), 0.0});
+  return px && px->x() >= margin && px->y() >= margin && px->x() < w - margin && px->y() < h - margin;
+}
+
+// A frame with a ball: found, where, wrong detections.
+void scoreBall(const Scripted& f, const vision::CameraPercepts& p, Evaluation& e) {
+  const Eigen::Vector2d truth = toRobot(f.robot, *f.ball);
+  const double d = truth.norm();
+  double best = 1e9;
+  for (const auto& b : p.balls)
+    best = std::min(best, (b.position - truth).norm());
+  const bool found = best <= std::max(0.15, 0.1 * d);
+  for (const auto& b : p.balls)
+    e.wrongBall.add((b.position - truth).norm() > std::max(0.3, 0.2 * d));
+  if (f.kind == Kind::BallVisible) {
+    const std::size_t i = static_cast<std::size_t>(
+        std::find(kDistances.begin(), kDistances.end(), f.ballDistance) - kDistances.begin());
+    e.ballByDistance[i].add(found);
+    if (found) e.errorByDistance[i].add(best);
+  } else if (f.kind == Kind::BallOccluded) {
+    e.occluded.add(found);
+  } else {
+    e.border.add(found);
   }
-  e.falseBallFrames.add(!p.balls.empty());
-  (void)r;
-  // Robots: those fully in view within 4 m, not hidden behind another.
+}
+
+// Robots: those fully in view within 4 m, not hidden behind another.
+void scoreRobots(const Scripted& f, const CameraModel& cam, const vision::CameraPercepts& p, Evaluation& e) {
   for (std::size_t i = 0; i < f.others.size(); ++i) {
     const Eigen::Vector2d rel = toRobot(f.robot, f.others[i].position);
     const auto box = robotBox(cam, rel);
@@ -353,8 +358,11 @@ void score(const Scripted& f, const CameraModel& cam, const vision::CameraPercep
     e.robotRecall.add(match != nullptr);
     if (match) e.jersey.add(match->jersey == f.others[i].jersey);
   }
-  if (!f.others.empty()) return;  // field features are scored on frames without robots in the way
-  // Lines: precision over detections, recall over truth lines with > 0.5 m visible within 5 m.
+}
+
+// Lines: precision over detections, recall over truth lines with > 0.5 m visible within 5 m.
+void scoreLines(const Scripted& f, const CameraModel& cam, const vision::CameraPercepts& p,
+                const FieldDescription& field, Evaluation& e) {
   const auto lines = field.lines();
   const double circleR = field.centreCircleRadius();
   const auto tolerance = [&](const Eigen::Vector2d& fieldPoint) {
@@ -377,26 +385,24 @@ void score(const Scripted& f, const CameraModel& cam, const vision::CameraPercep
     ok |= std::abs(a.norm() - circleR) <= tolerance(a) && std::abs(b.norm() - circleR) <= tolerance(b);
     e.linePrecision.add(ok);
   }
-  const int w = cam.intrinsics().width, h = cam.intrinsics().height;
-  const auto visible = [&](const Eigen::Vector2d& fieldPoint, double margin) {
-    const Eigen::Vector2d rel = toRobot(f.robot, fieldPoint);
-    if (rel.norm() > 5.0) return false;
-    const auto px = cam.pointToPixel({rel.x(), rel.y(), 0.0});
-    return px && px->x() >= margin && px->y() >= margin && px->x() < w - margin && px->y() < h - margin;
-  };
   for (std::size_t i = 0; i < lines.size(); ++i) {
     const double length = (lines[i].to - lines[i].from).norm();
     if (length < 0.5) continue;
     int seen = 0;
     const int steps = static_cast<int>(length / 0.02);
     for (int k = 0; k <= steps; ++k) {
-      seen += visible(lines[i].from + (lines[i].to - lines[i].from) * (static_cast<double>(k) / steps), 3)
-                  ? 1
-                  : 0;
+      seen +=
+          inView(f, cam, lines[i].from + (lines[i].to - lines[i].from) * (static_cast<double>(k) / steps), 3)
+              ? 1
+              : 0;
     }
     if (seen * 0.02 > 0.5) e.lineRecall.add(matched[i]);
   }
-  // Intersections: type accuracy over detections near a true one; recall over those visible within 4 m.
+}
+
+// Intersections: type accuracy over detections near a true one; recall over those visible within 4 m.
+void scoreIntersections(const Scripted& f, const CameraModel& cam, const vision::CameraPercepts& p,
+                        const FieldDescription& field, Evaluation& e) {
   const auto truthX = field.intersections();
   std::vector<bool> xSeen(truthX.size(), false);
   for (const auto& x : p.intersections) {
@@ -413,11 +419,15 @@ void score(const Scripted& f, const CameraModel& cam, const vision::CameraPercep
     }
   }
   for (std::size_t i = 0; i < truthX.size(); ++i) {
-    if (visible(truthX[i].point, 20) && (truthX[i].point - f.robot.head<2>()).norm() <= 4.0) {
+    if (inView(f, cam, truthX[i].point, 20) && (truthX[i].point - f.robot.head<2>()).norm() <= 4.0) {
       e.intersectionRecall.add(xSeen[i]);
     }
   }
-  // Goal posts whose foot is in view within 5 m.
+}
+
+// Goal posts whose foot is in view within 5 m.
+void scorePosts(const Scripted& f, const CameraModel& cam, const vision::CameraPercepts& p,
+                const FieldDescription& field, Evaluation& e) {
   const auto posts = field.goalPosts();
   for (const auto& g : p.goalPosts) {
     const Eigen::Vector2d at = toField(f.robot, g.position);
@@ -427,13 +437,25 @@ void score(const Scripted& f, const CameraModel& cam, const vision::CameraPercep
     e.postPrecision.add(ok);
   }
   for (const auto& q : posts) {
-    if (!visible(q, 10)) continue;
+    if (!inView(f, cam, q, 10)) continue;
     bool ok = false;
     for (const auto& g : p.goalPosts) {
       ok |= (toField(f.robot, g.position) - q).norm() <= 0.25 + 0.1 * (q - f.robot.head<2>()).norm();
     }
     e.postRecall.add(ok);
   }
+}
+
+// Scores one frame's percepts against its script.
+void score(const Scripted& f, const CameraModel& cam, const vision::CameraPercepts& p,
+           const FieldDescription& field, Evaluation& e) {
+  if (f.ball) return scoreBall(f, p, e);
+  e.falseBallFrames.add(!p.balls.empty());
+  scoreRobots(f, cam, p, e);
+  if (!f.others.empty()) return;  // field features are scored on frames without robots in the way
+  scoreLines(f, cam, p, field, e);
+  scoreIntersections(f, cam, p, field, e);
+  scorePosts(f, cam, p, field, e);
 }
 
 double ms(SteadyClock::duration d) {
@@ -486,19 +508,22 @@ nlohmann::json figures(const Evaluation& e) {
             {"robots_truth", e.robotRecall.n}}}};
 }
 
-}  // namespace
+// What every phase renders and evaluates: the field, its renderer, the scripted frames at w x h, and
+// the image buffers reused from frame to frame.
+struct VisionBench {
+  const FieldDescription& field;
+  const CameraRenderer& renderer;
+  std::vector<Scripted> script;
+  int w = 0, h = 0;
+  std::vector<std::uint8_t> yuyv;
+  cv::Mat bgr;
+};
 
-nlohmann::json benchVision(const BenchOptions& options, const std::filesystem::path& configDir) {
-  cv::setNumThreads(1);  // one core, as on the robot's perception thread
-  const FieldDescription field = FieldDescription::fromConfig(
-      Config::loadFile((configDir / "fields" / "spl2025.yaml").string()).root()["field"]);
-  const CameraRenderer renderer(field);
+// One script for every setting, so that the settings differ only in imaging.
+std::vector<Scripted> makeScript(const BenchOptions& options, const FieldDescription& field, int w, int h) {
   const int perDistance = options.quick ? 4 : 40;
   const int perSpecial = options.quick ? 4 : 30;
   const int fieldFrames = options.quick ? 100 : 1000;
-  const int w = 640, h = 480;
-
-  // One script for every setting, so that the settings differ only in imaging.
   Generator gen{field, Random(20261215), w, h};
   std::vector<Scripted> script;
   for (double d : kDistances) {
@@ -515,7 +540,10 @@ nlohmann::json benchVision(const BenchOptions& options, const std::filesystem::p
   }
   for (int k = 0; k < fieldFrames; ++k)
     script.push_back(gen.fieldFrame(k % 2 == 1));
+  return script;
+}
 
+std::vector<Setting> chosenSettings(const BenchOptions& options) {
   std::vector<Setting> chosen;
   for (const Setting& s : settings()) {
     if (options.settings.empty() ||
@@ -524,62 +552,150 @@ nlohmann::json benchVision(const BenchOptions& options, const std::filesystem::p
     }
   }
   if (chosen.empty()) throw std::invalid_argument("bench vision: --settings names none of the settings");
+  return chosen;
+}
+
+// Every scripted frame rendered in one setting and run through the vision pipeline, scored and timed.
+Evaluation evaluate(VisionBench& b, const Setting& setting) {
+  const FieldDescription& field = b.field;
+  const CameraRenderer& renderer = b.renderer;
+  const std::vector<Scripted>& script = b.script;
+  const int w = b.w, h = b.h;
+  std::vector<std::uint8_t>& yuyv = b.yuyv;
+  cv::Mat& bgr = b.bgr;
+  Evaluation e;
+  e.ballByDistance.resize(kDistances.size());
+  e.errorByDistance.resize(kDistances.size());
+  vision::VisionParameters params;
+  params.trackBall = false;  // independent scenes: every frame a full detection
+  vision::VisionPipeline pipeline(params);
+  for (std::size_t i = 0; i < script.size(); ++i) {
+    const Scripted& f = script[i];
+    const CameraModel cam = robotCamera(f, w, h);
+    const CameraModel fieldCam(cam.intrinsics(), robotToField(f.robot) * cam.cameraToGround());
+    ImagingSettings imaging = setting.imaging;
+    imaging.seed = 1000 + i;
+    const RenderScene scene = sceneOf(f, field);
+    const auto t0 = SteadyClock::now();
+    renderer.render(scene, fieldCam, imaging, yuyv);
+    const auto t1 = SteadyClock::now();
+    pipeline.reset();
+    vision::CameraPercepts p = pipeline.process(vision::YuyvView(yuyv.data(), w, h), cam);
+    const auto t2 = SteadyClock::now();
+    if (f.camera == Camera::Top) {
+      e.renderMs640.push_back(ms(t1 - t0));
+      (f.others.empty() ? e.renderMs640Alone : e.renderMs640Robots).push_back(ms(t1 - t0));
+      e.visionMs640.push_back(ms(t2 - t1));
+      if (setting.name == std::string("nominal") && i % 4 == 0) {
+        const cv::Mat src(h, w, CV_8UC2, yuyv.data());
+        const auto b0 = SteadyClock::now();
+        cv::cvtColor(src, bgr, cv::COLOR_YUV2BGR_YUYV);
+        e.baselineMs640.push_back(ms(SteadyClock::now() - b0));
+      }
+    }
+    score(f, cam, p, field, e);
+  }
+  return e;
+}
+
+// A setting's figures, with its row of the table.
+nlohmann::json settingFigures(const Setting& setting, const Evaluation& e) {
+  nlohmann::json fig = figures(e);
+  fig["render_ms_640"] = percentile(e.renderMs640, 0.5);
+  fig["render_ms_640_without_robots"] = percentile(e.renderMs640Alone, 0.5);
+  fig["render_ms_640_with_robots"] = percentile(e.renderMs640Robots, 0.5);
+  fig["vision_ms_640"] = percentile(e.visionMs640, 0.5);
+  fig["vision_ms_640_p95"] = percentile(e.visionMs640, 0.95);
+  std::printf("  %-12s %7.3f %7.3f %8.4f %7.3f %7.3f %7.3f %6.2f %6.2f %6.2f %6.2f %6.2f %9.2f %9.2f\n",
+              setting.name, fig["ball_recall_3m"].get<double>(), fig["ball_recall_5m"].get<double>(),
+              fig["ball_false_positive_rate"].get<double>(), fig["ball_error_1m_m"].get<double>(),
+              fig["ball_error_2m_m"].get<double>(), fig["ball_error_4m_m"].get<double>(),
+              fig["line_precision"].get<double>(), fig["line_recall"].get<double>(),
+              fig["intersection_type_accuracy"].get<double>(), fig["goal_post_recall"].get<double>(),
+              fig["robot_recall_4m"].get<double>(), fig["render_ms_640"].get<double>(),
+              fig["vision_ms_640"].get<double>());
+  return fig;
+}
+
+// 320x240: the same scenes at the bottom camera's usual size (timings only; the ball figures at 640 above).
+void bench320(VisionBench& b, nlohmann::json& out) {
+  const FieldDescription& field = b.field;
+  const std::vector<Scripted>& script = b.script;
+  std::vector<std::uint8_t>& yuyv = b.yuyv;
+  vision::VisionParameters params;
+  params.trackBall = false;
+  vision::VisionPipeline pipeline(params);
+  std::vector<double> visionMs, renderMs;
+  for (std::size_t i = 0; i < script.size(); i += 2) {
+    const Scripted& f = script[i];
+    const CameraModel cam = robotCamera(f, 320, 240);
+    const CameraModel fieldCam(cam.intrinsics(), robotToField(f.robot) * cam.cameraToGround());
+    const auto t0 = SteadyClock::now();
+    b.renderer.render(sceneOf(f, field), fieldCam, ImagingSettings{}, yuyv);
+    const auto t1 = SteadyClock::now();
+    pipeline.reset();
+    (void)pipeline.process(vision::YuyvView(yuyv.data(), 320, 240), cam);
+    const auto t2 = SteadyClock::now();
+    renderMs.push_back(ms(t1 - t0));
+    visionMs.push_back(ms(t2 - t1));
+  }
+  out["render_ms_320"] = percentile(renderMs, 0.5);
+  out["vision_ms_320"] = percentile(visionMs, 0.5);
+}
+
+// One fixed frame rendered many times: a robot at (-2, 0) looking along the field over the ball at the
+// centre mark with two robots and the far goal in view (the scripted frames above vary far more).
+void benchTypicalFrame(const BenchOptions& options, VisionBench& b, nlohmann::json& out) {
+  const FieldDescription& field = b.field;
+  const int w = b.w, h = b.h;
+  std::vector<std::uint8_t>& yuyv = b.yuyv;
+  Scripted f;
+  f.robot = Eigen::Vector3d(-2.0, 0.0, 0.0);
+  f.ball = Eigen::Vector2d(0.0, 0.0);
+  f.others = {{{1.0, 0.8}, std::numbers::pi, vision::JerseyColour::Red},
+              {{2.5, -1.0}, std::numbers::pi, vision::JerseyColour::Blue}};
+  const CameraModel cam = robotCamera(f, w, h);
+  const CameraModel fieldCam(cam.intrinsics(), robotToField(f.robot) * cam.cameraToGround());
+  const RenderScene scene = sceneOf(f, field);
+  std::vector<double> renderMs, visionMs;
+  vision::VisionPipeline pipeline;
+  for (int k = 0; k < (options.quick ? 20 : 200); ++k) {
+    ImagingSettings imaging;
+    imaging.seed = static_cast<std::uint64_t>(k);
+    const auto t0 = SteadyClock::now();
+    b.renderer.render(scene, fieldCam, imaging, yuyv);
+    const auto t1 = SteadyClock::now();
+    (void)pipeline.process(vision::YuyvView(yuyv.data(), w, h), cam);
+    const auto t2 = SteadyClock::now();
+    renderMs.push_back(ms(t1 - t0));
+    visionMs.push_back(ms(t2 - t1));
+  }
+  out["render_ms_640_typical_frame"] = percentile(renderMs, 0.5);
+  out["vision_ms_640_typical_frame"] = percentile(visionMs, 0.5);
+  std::printf("  one typical frame at 640x480, %zu times: render %.2f ms, vision %.2f ms (ball tracked)\n",
+              renderMs.size(), percentile(renderMs, 0.5), percentile(visionMs, 0.5));
+}
+
+}  // namespace
+
+nlohmann::json benchVision(const BenchOptions& options, const std::filesystem::path& configDir) {
+  cv::setNumThreads(1);  // one core, as on the robot's perception thread
+  const FieldDescription field = FieldDescription::fromConfig(
+      Config::loadFile((configDir / "fields" / "spl2025.yaml").string()).root()["field"]);
+  const CameraRenderer renderer(field);
+  const int w = 640, h = 480;
+  VisionBench b{field, renderer, makeScript(options, field, w, h), w, h, {}, {}};
+  const std::vector<Setting> chosen = chosenSettings(options);
   std::printf("vision benchmark: %zu scripted frames at %dx%d per setting, %zu settings, one core\n",
-              script.size(), w, h, chosen.size());
+              b.script.size(), b.w, b.h, chosen.size());
   std::printf("  %-12s %7s %7s %8s %7s %7s %7s %6s %6s %6s %6s %6s %9s %9s\n", "setting", "rec3m", "rec5m",
               "fp", "err1m", "err2m", "err4m", "lineP", "lineR", "xType", "post", "robot", "render_ms",
               "vision_ms");
   nlohmann::json out;
   nlohmann::json robustness = nlohmann::json::object();
-  std::vector<std::uint8_t> yuyv;
-  cv::Mat bgr;
   for (const Setting& setting : chosen) {
-    Evaluation e;
-    e.ballByDistance.resize(kDistances.size());
-    e.errorByDistance.resize(kDistances.size());
-    vision::VisionParameters params;
-    params.trackBall = false;  // independent scenes: every frame a full detection
-    vision::VisionPipeline pipeline(params);
-    for (std::size_t i = 0; i < script.size(); ++i) {
-      const Scripted& f = script[i];
-      const CameraModel cam = robotCamera(f, w, h);
-      const CameraModel fieldCam(cam.intrinsics(), robotToField(f.robot) * cam.cameraToGround());
-      ImagingSettings imaging = setting.imaging;
-      imaging.seed = 1000 + i;
-      const RenderScene scene = sceneOf(f, field);
-      const auto t0 = SteadyClock::now();
-      renderer.render(scene, fieldCam, imaging, yuyv);
-      const auto t1 = SteadyClock::now();
-      pipeline.reset();
-      vision::CameraPercepts p = pipeline.process(vision::YuyvView(yuyv.data(), w, h), cam);
-      const auto t2 = SteadyClock::now();
-      if (f.camera == Camera::Top) {
-        e.renderMs640.push_back(ms(t1 - t0));
-        (f.others.empty() ? e.renderMs640Alone : e.renderMs640Robots).push_back(ms(t1 - t0));
-        e.visionMs640.push_back(ms(t2 - t1));
-        if (setting.name == std::string("nominal") && i % 4 == 0) {
-          const cv::Mat src(h, w, CV_8UC2, yuyv.data());
-          const auto b0 = SteadyClock::now();
-          cv::cvtColor(src, bgr, cv::COLOR_YUV2BGR_YUYV);
-          e.baselineMs640.push_back(ms(SteadyClock::now() - b0));
-        }
-      }
-      score(f, cam, p, field, e);
-    }
-    nlohmann::json fig = figures(e);
-    fig["render_ms_640"] = percentile(e.renderMs640, 0.5);
-    fig["render_ms_640_without_robots"] = percentile(e.renderMs640Alone, 0.5);
-    fig["render_ms_640_with_robots"] = percentile(e.renderMs640Robots, 0.5);
-    fig["vision_ms_640"] = percentile(e.visionMs640, 0.5);
-    fig["vision_ms_640_p95"] = percentile(e.visionMs640, 0.95);
-    std::printf("  %-12s %7.3f %7.3f %8.4f %7.3f %7.3f %7.3f %6.2f %6.2f %6.2f %6.2f %6.2f %9.2f %9.2f\n",
-                setting.name, fig["ball_recall_3m"].get<double>(), fig["ball_recall_5m"].get<double>(),
-                fig["ball_false_positive_rate"].get<double>(), fig["ball_error_1m_m"].get<double>(),
-                fig["ball_error_2m_m"].get<double>(), fig["ball_error_4m_m"].get<double>(),
-                fig["line_precision"].get<double>(), fig["line_recall"].get<double>(),
-                fig["intersection_type_accuracy"].get<double>(), fig["goal_post_recall"].get<double>(),
-                fig["robot_recall_4m"].get<double>(), fig["render_ms_640"].get<double>(),
-                fig["vision_ms_640"].get<double>());
+    const Evaluation e = evaluate(b, setting);
+    nlohmann::json fig = settingFigures(setting, e);
     if (setting.name == std::string("nominal") || &setting == &chosen.front()) {
       out.update(fig);
       const double base = e.baselineMs640.empty() ? std::nan("") : percentile(e.baselineMs640, 0.5);
@@ -590,57 +706,8 @@ nlohmann::json benchVision(const BenchOptions& options, const std::filesystem::p
       robustness[setting.name] = fig;
     }
   }
-  // 320x240: the same scenes at the bottom camera's usual size (timings only; the ball figures at 640 above).
-  {
-    vision::VisionParameters params;
-    params.trackBall = false;
-    vision::VisionPipeline pipeline(params);
-    std::vector<double> visionMs, renderMs;
-    for (std::size_t i = 0; i < script.size(); i += 2) {
-      const Scripted& f = script[i];
-      const CameraModel cam = robotCamera(f, 320, 240);
-      const CameraModel fieldCam(cam.intrinsics(), robotToField(f.robot) * cam.cameraToGround());
-      const auto t0 = SteadyClock::now();
-      renderer.render(sceneOf(f, field), fieldCam, ImagingSettings{}, yuyv);
-      const auto t1 = SteadyClock::now();
-      pipeline.reset();
-      (void)pipeline.process(vision::YuyvView(yuyv.data(), 320, 240), cam);
-      const auto t2 = SteadyClock::now();
-      renderMs.push_back(ms(t1 - t0));
-      visionMs.push_back(ms(t2 - t1));
-    }
-    out["render_ms_320"] = percentile(renderMs, 0.5);
-    out["vision_ms_320"] = percentile(visionMs, 0.5);
-  }
-  // One fixed frame rendered many times: a robot at (-2, 0) looking along the field over the ball at the
-  // centre mark with two robots and the far goal in view (the scripted frames above vary far more).
-  {
-    Scripted f;
-    f.robot = Eigen::Vector3d(-2.0, 0.0, 0.0);
-    f.ball = Eigen::Vector2d(0.0, 0.0);
-    f.others = {{{1.0, 0.8}, std::numbers::pi, vision::JerseyColour::Red},
-                {{2.5, -1.0}, std::numbers::pi, vision::JerseyColour::Blue}};
-    const CameraModel cam = robotCamera(f, w, h);
-    const CameraModel fieldCam(cam.intrinsics(), robotToField(f.robot) * cam.cameraToGround());
-    const RenderScene scene = sceneOf(f, field);
-    std::vector<double> renderMs, visionMs;
-    vision::VisionPipeline pipeline;
-    for (int k = 0; k < (options.quick ? 20 : 200); ++k) {
-      ImagingSettings imaging;
-      imaging.seed = static_cast<std::uint64_t>(k);
-      const auto t0 = SteadyClock::now();
-      renderer.render(scene, fieldCam, imaging, yuyv);
-      const auto t1 = SteadyClock::now();
-      (void)pipeline.process(vision::YuyvView(yuyv.data(), w, h), cam);
-      const auto t2 = SteadyClock::now();
-      renderMs.push_back(ms(t1 - t0));
-      visionMs.push_back(ms(t2 - t1));
-    }
-    out["render_ms_640_typical_frame"] = percentile(renderMs, 0.5);
-    out["vision_ms_640_typical_frame"] = percentile(visionMs, 0.5);
-    std::printf("  one typical frame at 640x480, %zu times: render %.2f ms, vision %.2f ms (ball tracked)\n",
-                renderMs.size(), percentile(renderMs, 0.5), percentile(visionMs, 0.5));
-  }
+  bench320(b, out);
+  benchTypicalFrame(options, b, out);
   out["robustness"] = robustness;
   out["targets"] = {{"ball_recall_5m", ">= 0.99"},  {"ball_false_positive_rate", "<= 0.001"},
                     {"ball_error_2m_m", "<= 0.05"}, {"intersection_type_accuracy", ">= 0.90"},

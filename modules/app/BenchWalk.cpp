@@ -89,76 +89,18 @@ std::string poseStep(double at, const char* pose) {
   return s.str();
 }
 
-}  // namespace
+struct Axis {
+  const char* key;
+  int index;
+  std::vector<double> ladder;
+  const char* start;
+  double scale;  // printed unit per request unit
+  const char* unit;
+};
 
-nlohmann::json benchWalk(const BenchOptions& options, const std::filesystem::path& configDir) {
-  nlohmann::json out;
-  const RobotDescription robot = RobotDescription::fromConfig(
-      Config::loadFile((configDir / "robots" / "nao_v6.yaml").string()).root()["robot"]);
-  const motion::BodyModel model = kinematicModel(robot);
-  const auto tmp =
-      std::filesystem::temp_directory_path() / ("splkit_bench_walk_" + std::to_string(::getpid()));
-
-  // Kinematics: FK of IK over random reachable foot poses, and the cost of one solve against FK alone.
-  const int samples = options.quick ? 2000 : 100000;
-  const double ikError = motion::legIkRoundTripMaxError(model, samples, 7);
-  out["ik_roundtrip_max_error_m"] = ikError;
-  out["ik_roundtrip_samples"] = samples;
-  std::printf("walk benchmark\n  ik_roundtrip_max_error_m %.3g over %d random reachable poses\n", ikError,
-              samples);
-
-  // Compute per 12 ms cycle: the walk engine offline on a realistic request, with the forward
-  // kinematics of the whole body (one call) as the same-run baseline.
-  {
-    motion::JointAngles stand{};
-    const auto& pose = robot.pose("stand");
-    for (std::size_t i = 0; i < stand.size(); ++i)
-      stand[i] = pose[i];
-    motion::WalkParameters p;
-    motion::WalkEngine engine(model, p, stand);
-    motion::WalkInput in;
-    in.walk = true;
-    in.request = Eigen::Vector3d(0.2, 0.05, 0.3);
-    const int cycles = options.quick ? 2000 : 50000;
-    double sink = 0.0;
-    const auto t0 = std::chrono::steady_clock::now();
-    for (int i = 0; i < cycles; ++i) {
-      // The support foot carries the weight; the swing foot lands at the end of its step.
-      const auto& o = engine.output();
-      in.fsrLeft = o.leftSupport ? 4.0 : (o.phase > 0.9 ? 5.0 : 0.0);
-      in.fsrRight = o.leftSupport ? (o.phase > 0.9 ? 5.0 : 0.0) : 4.0;
-      sink += engine.cycle(in).q[9];
-    }
-    const auto t1 = std::chrono::steady_clock::now();
-    motion::Poses poses;
-    for (int i = 0; i < cycles; ++i) {
-      stand[9] = 0.001 * (i % 7);
-      motion::linkPoses(model, stand, poses);
-      sink += poses.back().translation().x();
-    }
-    const auto t2 = std::chrono::steady_clock::now();
-    const double walkUs = std::chrono::duration<double, std::micro>(t1 - t0).count() / cycles;
-    const double fkUs = std::chrono::duration<double, std::micro>(t2 - t1).count() / cycles;
-    out["walk_cycle_us"] = walkUs;
-    out["fk_all_links_us"] = fkUs;
-    out["walk_cycle_over_fk"] = fkUs > 0 ? walkUs / fkUs : 0.0;
-    out["walk_cycle_budget_fraction"] = walkUs / 12000.0;
-    std::printf("  walk_cycle_us %.2f (whole-body FK %.2f us: %.1fx; %.3f%% of the 12 ms cycle)%s\n", walkUs,
-                fkUs, fkUs > 0 ? walkUs / fkUs : 0.0, 100.0 * walkUs / 12000.0, sink == 1.2345 ? " " : "");
-  }
-
-  // Highest commanded speeds walked for 30 s without a fall: a ladder per axis, stopping at the first
-  // fall. The robot stands, starts, ramps (the walk accelerates at its limit), then holds the speed.
-  const double hold = options.quick ? 6.0 : 30.0;
-  struct Axis {
-    const char* key;
-    int index;
-    std::vector<double> ladder;
-    const char* start;
-    double scale;  // printed unit per request unit
-    const char* unit;
-  };
-  const std::vector<Axis> axes = {
+// The three axes' ladders of commanded speeds, each from a start with room to walk.
+std::vector<Axis> speedAxes() {
+  return {
       {"max_forward_mps",
        0,
        {0.15, 0.2, 0.25, 0.3, 0.35, 0.4},
@@ -178,8 +120,67 @@ nlohmann::json benchWalk(const BenchOptions& options, const std::filesystem::pat
        M_PI / 180.0,
        "deg/s"},
   };
+}
+
+// Kinematics: FK of IK over random reachable foot poses, and the cost of one solve against FK alone.
+void benchIk(const BenchOptions& options, const motion::BodyModel& model, nlohmann::json& out) {
+  const int samples = options.quick ? 2000 : 100000;
+  const double ikError = motion::legIkRoundTripMaxError(model, samples, 7);
+  out["ik_roundtrip_max_error_m"] = ikError;
+  out["ik_roundtrip_samples"] = samples;
+  std::printf("walk benchmark\n  ik_roundtrip_max_error_m %.3g over %d random reachable poses\n", ikError,
+              samples);
+}
+
+// Compute per 12 ms cycle: the walk engine offline on a realistic request, with the forward
+// kinematics of the whole body (one call) as the same-run baseline.
+void benchCycleCost(const BenchOptions& options, const RobotDescription& robot,
+                    const motion::BodyModel& model, nlohmann::json& out) {
+  motion::JointAngles stand{};
+  const auto& pose = robot.pose("stand");
+  for (std::size_t i = 0; i < stand.size(); ++i)
+    stand[i] = pose[i];
+  motion::WalkParameters p;
+  motion::WalkEngine engine(model, p, stand);
+  motion::WalkInput in;
+  in.walk = true;
+  in.request = Eigen::Vector3d(0.2, 0.05, 0.3);
+  const int cycles = options.quick ? 2000 : 50000;
+  double sink = 0.0;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int i = 0; i < cycles; ++i) {
+    // The support foot carries the weight; the swing foot lands at the end of its step.
+    const auto& o = engine.output();
+    in.fsrLeft = o.leftSupport ? 4.0 : (o.phase > 0.9 ? 5.0 : 0.0);
+    in.fsrRight = o.leftSupport ? (o.phase > 0.9 ? 5.0 : 0.0) : 4.0;
+    sink += engine.cycle(in).q[9];
+  }
+  const auto t1 = std::chrono::steady_clock::now();
+  motion::Poses poses;
+  for (int i = 0; i < cycles; ++i) {
+    stand[9] = 0.001 * (i % 7);
+    motion::linkPoses(model, stand, poses);
+    sink += poses.back().translation().x();
+  }
+  const auto t2 = std::chrono::steady_clock::now();
+  const double walkUs = std::chrono::duration<double, std::micro>(t1 - t0).count() / cycles;
+  const double fkUs = std::chrono::duration<double, std::micro>(t2 - t1).count() / cycles;
+  out["walk_cycle_us"] = walkUs;
+  out["fk_all_links_us"] = fkUs;
+  out["walk_cycle_over_fk"] = fkUs > 0 ? walkUs / fkUs : 0.0;
+  out["walk_cycle_budget_fraction"] = walkUs / 12000.0;
+  std::printf("  walk_cycle_us %.2f (whole-body FK %.2f us: %.1fx; %.3f%% of the 12 ms cycle)%s\n", walkUs,
+              fkUs, fkUs > 0 ? walkUs / fkUs : 0.0, 100.0 * walkUs / 12000.0, sink == 1.2345 ? " " : "");
+}
+
+// Highest commanded speeds walked for 30 s without a fall: a ladder per axis, stopping at the first
+// fall. The robot stands, starts, ramps (the walk accelerates at its limit), then holds the speed.
+// Returns the limits found (request units).
+Eigen::Vector3d benchMaxSpeeds(const BenchOptions& options, const std::filesystem::path& configDir,
+                               const std::filesystem::path& tmp, nlohmann::json& out) {
+  const double hold = options.quick ? 6.0 : 30.0;
   Eigen::Vector3d limits = Eigen::Vector3d::Zero();
-  for (const Axis& axis : axes) {
+  for (const Axis& axis : speedAxes()) {
     double best = 0.0;
     nlohmann::json tried = nlohmann::json::array();
     for (double rung : axis.ladder) {
@@ -211,13 +212,19 @@ nlohmann::json benchWalk(const BenchOptions& options, const std::filesystem::pat
     limits(axis.index) = best * axis.scale;
   }
 
-  // Ten simulated minutes of random requests inside those limits (as ten one-minute walks from the
-  // centre circle, so the robot stays on the carpet), counting falls; odometry against ground truth.
+  return limits;
+}
+
+// Ten simulated minutes of random requests inside those limits (as ten one-minute walks from the
+// centre circle, so the robot stays on the carpet), counting falls; odometry against ground truth.
+// Returns whether a run fell (its scenario file is kept, to be replayed with `splkit sim`).
+bool benchRandomWalk(const BenchOptions& options, const std::filesystem::path& configDir,
+                     const std::filesystem::path& tmp, const Eigen::Vector3d& limits, nlohmann::json& out) {
   const int minutes = options.quick ? 1 : 10;
   std::mt19937_64 rng(2026);
   std::uniform_real_distribution<double> unit(-1.0, 1.0), hold2(2.0, 5.0);
   int falls = 0;
-  bool keep = false;  // a run that fell keeps its scenario file, to be replayed with `splkit sim`
+  bool keep = false;
   double path = 0.0, error = 0.0, worstDrift = 0.0;
   for (int m = 0; m < minutes; ++m) {
     std::string steps = poseStep(0.3, "stand");
@@ -253,9 +260,14 @@ nlohmann::json benchWalk(const BenchOptions& options, const std::filesystem::pat
               out["falls_per_10min"].get<double>(), out["odometry_drift_pct"].get<double>(), worstDrift,
               path);
 
-  // Get-ups: lying on the front and on the back at seeded positions and headings; a success is a robot
-  // standing (MotionEngine back in a pose, the fall detector upright, the ground truth not fallen) at the
-  // end.
+  return keep;
+}
+
+// Get-ups: lying on the front and on the back at seeded positions and headings; a success is a robot
+// standing (MotionEngine back in a pose, the fall detector upright, the ground truth not fallen) at the
+// end.
+void benchGetUps(const BenchOptions& options, const std::filesystem::path& configDir,
+                 const std::filesystem::path& tmp, nlohmann::json& out) {
   const int trials = options.quick ? 2 : 10;
   std::mt19937_64 grng(99);
   std::uniform_real_distribution<double> yaw(-M_PI, M_PI), pos(-1.0, 1.0);
@@ -279,6 +291,22 @@ nlohmann::json benchWalk(const BenchOptions& options, const std::filesystem::pat
   }
   out["getup_success_rate"] = static_cast<double>(successes) / (2.0 * trials);
   out["getup_success_by_side"] = getups;
+}
+
+}  // namespace
+
+nlohmann::json benchWalk(const BenchOptions& options, const std::filesystem::path& configDir) {
+  nlohmann::json out;
+  const RobotDescription robot = RobotDescription::fromConfig(
+      Config::loadFile((configDir / "robots" / "nao_v6.yaml").string()).root()["robot"]);
+  const motion::BodyModel model = kinematicModel(robot);
+  const auto tmp =
+      std::filesystem::temp_directory_path() / ("splkit_bench_walk_" + std::to_string(::getpid()));
+  benchIk(options, model, out);
+  benchCycleCost(options, robot, model, out);
+  const Eigen::Vector3d limits = benchMaxSpeeds(options, configDir, tmp, out);
+  const bool keep = benchRandomWalk(options, configDir, tmp, limits, out);
+  benchGetUps(options, configDir, tmp, out);
   if (keep) {
     std::printf("  scenarios of the runs that fell kept in %s\n", tmp.string().c_str());
   } else {
