@@ -80,6 +80,88 @@ void nameThisThread(const std::string& name) {
 
 }  // namespace
 
+// The keys the modules provide (and where), and the keys that come from outside: what configure()'s
+// wiring checks and the ordering of each thread need.
+struct Controller::Wiring {
+  struct Provider {
+    Module* module;
+    int thread;
+  };
+  std::unordered_map<KeyId, Provider> providers;
+  std::set<std::string> external;
+};
+
+namespace {
+
+// Which modules of one thread must run before which, and through which keys.
+struct DependencyGraph {
+  std::size_t n = 0;
+  std::vector<std::vector<std::size_t>> after;   // after[p]: the consumers waiting for p
+  std::vector<std::vector<std::string>> viaKey;  // viaKey[p * n + c]: the keys c reads from p
+  std::vector<int> indegree;
+};
+
+DependencyGraph dependencyGraph(const Controller::Runtime& rt, const Controller::Wiring& wiring) {
+  DependencyGraph g;
+  const std::size_t n = g.n = rt.modules.size();
+  g.after.resize(n);
+  g.viaKey.resize(n * n);
+  g.indegree.assign(n, 0);
+  std::unordered_map<const Module*, std::size_t> position;
+  for (std::size_t i = 0; i < n; ++i)
+    position[rt.modules[i].get()] = i;
+  for (std::size_t c = 0; c < n; ++c) {
+    for (auto* port : rt.modules[c]->ports()) {
+      if (port->isOutput() || !port->ordersProvider()) continue;
+      auto it = wiring.providers.find(port->id());
+      if (it == wiring.providers.end() || it->second.thread != rt.index) continue;
+      const std::size_t p = position.at(it->second.module);
+      if (p == c) continue;  // a module reading its own output sees its previous value
+      if (g.viaKey[p * n + c].empty()) {
+        g.after[p].push_back(c);
+        ++g.indegree[c];
+      }
+      g.viaKey[p * n + c].push_back(port->key());
+    }
+  }
+  return g;
+}
+
+// Every remaining module waits for another: walk the waits until one repeats to name the cycle.
+[[noreturn]] void throwDependencyCycle(const Controller::Runtime& rt, const DependencyGraph& g,
+                                       const std::vector<bool>& done) {
+  const std::size_t n = g.n;
+  std::size_t start = 0;
+  while (done[start])
+    ++start;
+  std::vector<std::size_t> path{start};
+  std::vector<int> seenAt(n, -1);
+  seenAt[start] = 0;
+  for (;;) {
+    const std::size_t cur = path.back();
+    std::size_t pred = n;
+    for (std::size_t p = 0; p < n && pred == n; ++p) {
+      if (!done[p] && !g.viaKey[p * n + cur].empty()) pred = p;
+    }
+    if (seenAt[pred] >= 0) {
+      std::vector<std::size_t> cyc(path.begin() + seenAt[pred], path.end());
+      std::reverse(cyc.begin(), cyc.end());
+      std::string text;
+      for (std::size_t k = 0; k < cyc.size(); ++k) {
+        const std::size_t a = cyc[k];
+        const std::size_t b = cyc[(k + 1) % cyc.size()];
+        text += rt.modules[a]->name() + " -(" + join(g.viaKey[a * n + b]) + ")-> ";
+      }
+      text += rt.modules[cyc.front()]->name();
+      throw ControllerError("dependency cycle in thread '" + rt.spec.name + "': " + text);
+    }
+    seenAt[pred] = static_cast<int>(path.size());
+    path.push_back(pred);
+  }
+}
+
+}  // namespace
+
 Controller::Controller(Memory& memory, Broker& broker, const ModuleFactory& factory,
                        ModuleEnvironment environment)
     : memory_(memory), broker_(broker), factory_(factory), environment_(environment) {
@@ -116,6 +198,25 @@ void Controller::configure(const ControllerSpec& spec, const ConfigNode& paramet
   spec_ = spec;
 
   // 1. Modules, by name from the factory, each in exactly one thread.
+  createModules(parameters);
+  checkParameterNames(parameters);
+  // 2. Keys, providers and consumers.
+  Wiring wiring = collectProviders();
+  setUpWatchdog(wiring);
+  checkInputsProvided(wiring);
+  // 3. Order inside each thread: providers before their consumers.
+  for (auto& rt : threads_)
+    orderModules(*rt, wiring);
+  // 4. Freeze memory: each provided key belongs to its provider's thread.
+  freezeMemory(wiring);
+  // 5. Attach, register with the broker, init.
+  attachAndInit();
+  // 6. Triggers: a triggered thread runs once per raise of its event (coalesced when it falls behind).
+  subscribeTriggers();
+  configured_ = true;
+}
+
+void Controller::createModules(const ConfigNode& parameters) {
   std::map<std::string, std::string> placed;  // module -> thread
   for (std::size_t ti = 0; ti < spec_.threads.size(); ++ti) {
     const ThreadSpec& ts = spec_.threads[ti];
@@ -145,21 +246,19 @@ void Controller::configure(const ControllerSpec& spec, const ConfigNode& paramet
     }
     threads_.push_back(std::move(rt));
   }
-  if (parameters.isDefined() && parameters.isMap()) {
-    for (const auto& name : parameters.keys()) {
-      // Defaults may cover modules this run does not place; a name no factory knows is a typo.
-      if (factory_.find(name) == nullptr)
-        parameters[name].fail("parameters for unknown module '" + name + "'");
-    }
-  }
+}
 
-  // 2. Keys, providers and consumers.
-  struct Provider {
-    Module* module;
-    int thread;
-  };
-  std::unordered_map<KeyId, Provider> providers;
-  std::set<std::string> external(spec_.externalKeys.begin(), spec_.externalKeys.end());
+void Controller::checkParameterNames(const ConfigNode& parameters) const {
+  if (!parameters.isDefined() || !parameters.isMap()) return;
+  for (const auto& name : parameters.keys()) {
+    // Defaults may cover modules this run does not place; a name no factory knows is a typo.
+    if (factory_.find(name) == nullptr) parameters[name].fail("parameters for unknown module '" + name + "'");
+  }
+}
+
+Controller::Wiring Controller::collectProviders() {
+  Wiring wiring;
+  wiring.external.insert(spec_.externalKeys.begin(), spec_.externalKeys.end());
   for (auto& rt : threads_) {
     for (auto& m : rt->modules) {
       for (auto* port : m->ports()) {
@@ -169,11 +268,11 @@ void Controller::configure(const ControllerSpec& spec, const ConfigNode& paramet
           throw ControllerError("module '" + m->name() + "' port '" + port->key() + "': " + e.what());
         }
         if (!port->isOutput()) continue;
-        if (external.count(port->key())) {
+        if (wiring.external.count(port->key())) {
           throw ControllerError("key '" + port->key() + "' is listed in external_keys but module '" +
                                 m->name() + "' provides it");
         }
-        auto [it, fresh] = providers.emplace(port->id(), Provider{m.get(), rt->index});
+        auto [it, fresh] = wiring.providers.emplace(port->id(), Wiring::Provider{m.get(), rt->index});
         if (!fresh) {
           throw ControllerError("key '" + port->key() + "' is provided by module '" +
                                 it->second.module->name() + "' (thread '" +
@@ -184,27 +283,33 @@ void Controller::configure(const ControllerSpec& spec, const ConfigNode& paramet
       }
     }
   }
+  return wiring;
+}
+
+void Controller::setUpWatchdog(const Wiring& wiring) {
   watchdogReporter_ = -1;
   watched_.clear();
-  if (!spec_.watchdog.reportTo.empty()) {
-    watchdogKey_ = memory_.key<WatchdogStatus>(kWatchdogKey);
-    for (std::size_t i = 0; i < threads_.size(); ++i) {
-      if (threads_[i]->spec.name == spec_.watchdog.reportTo) watchdogReporter_ = static_cast<int>(i);
-      for (const auto& w : spec_.watchdog.watch) {
-        if (threads_[i]->spec.name == w) watched_.push_back(static_cast<int>(i));
-      }
-    }
-    if (providers.count(watchdogKey_.id())) {
-      throw ControllerError(std::string("key '") + kWatchdogKey +
-                            "' is written by the controller's watchdog; module '" +
-                            providers.at(watchdogKey_.id()).module->name() + "' may not provide it");
+  if (spec_.watchdog.reportTo.empty()) return;
+  watchdogKey_ = memory_.key<WatchdogStatus>(kWatchdogKey);
+  for (std::size_t i = 0; i < threads_.size(); ++i) {
+    if (threads_[i]->spec.name == spec_.watchdog.reportTo) watchdogReporter_ = static_cast<int>(i);
+    for (const auto& w : spec_.watchdog.watch) {
+      if (threads_[i]->spec.name == w) watched_.push_back(static_cast<int>(i));
     }
   }
-  for (auto& rt : threads_) {
-    for (auto& m : rt->modules) {
+  if (wiring.providers.count(watchdogKey_.id())) {
+    throw ControllerError(std::string("key '") + kWatchdogKey +
+                          "' is written by the controller's watchdog; module '" +
+                          wiring.providers.at(watchdogKey_.id()).module->name() + "' may not provide it");
+  }
+}
+
+void Controller::checkInputsProvided(const Wiring& wiring) const {
+  for (const auto& rt : threads_) {
+    for (const auto& m : rt->modules) {
       for (auto* port : m->ports()) {
-        if (port->isOutput() || port->optional() || providers.count(port->id()) ||
-            external.count(port->key())) {
+        if (port->isOutput() || port->optional() || wiring.providers.count(port->id()) ||
+            wiring.external.count(port->key())) {
           continue;
         }
         if (watchdogReporter_ >= 0 && port->id() == watchdogKey_.id()) continue;
@@ -215,85 +320,37 @@ void Controller::configure(const ControllerSpec& spec, const ConfigNode& paramet
       }
     }
   }
+}
 
-  // 3. Order inside each thread: providers before their consumers (Kahn's algorithm; ties keep the
-  //    configured order, so the result is predictable).
-  for (auto& rt : threads_) {
-    const std::size_t n = rt->modules.size();
-    std::vector<std::vector<std::size_t>> after(n);
-    std::vector<std::vector<std::string>> viaKey(n * n);
-    std::vector<int> indegree(n, 0);
-    std::unordered_map<const Module*, std::size_t> position;
-    for (std::size_t i = 0; i < n; ++i)
-      position[rt->modules[i].get()] = i;
-    for (std::size_t c = 0; c < n; ++c) {
-      for (auto* port : rt->modules[c]->ports()) {
-        if (port->isOutput() || !port->ordersProvider()) continue;
-        auto it = providers.find(port->id());
-        if (it == providers.end() || it->second.thread != rt->index) continue;
-        const std::size_t p = position.at(it->second.module);
-        if (p == c) continue;  // a module reading its own output sees its previous value
-        if (viaKey[p * n + c].empty()) {
-          after[p].push_back(c);
-          ++indegree[c];
-        }
-        viaKey[p * n + c].push_back(port->key());
+// Kahn's algorithm; ties keep the configured order, so the result is predictable.
+void Controller::orderModules(Runtime& rt, const Wiring& wiring) {
+  DependencyGraph g = dependencyGraph(rt, wiring);
+  const std::size_t n = g.n;
+  std::vector<std::size_t> order;
+  std::vector<bool> done(n, false);
+  while (order.size() < n) {
+    std::size_t pick = n;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!done[i] && g.indegree[i] == 0) {
+        pick = i;
+        break;
       }
     }
-    std::vector<std::size_t> order;
-    std::vector<bool> done(n, false);
-    while (order.size() < n) {
-      std::size_t pick = n;
-      for (std::size_t i = 0; i < n; ++i) {
-        if (!done[i] && indegree[i] == 0) {
-          pick = i;
-          break;
-        }
-      }
-      if (pick == n) {
-        // Every remaining module waits for another: walk the waits until one repeats to name the cycle.
-        std::size_t start = 0;
-        while (done[start])
-          ++start;
-        std::vector<std::size_t> path{start};
-        std::vector<int> seenAt(n, -1);
-        seenAt[start] = 0;
-        for (;;) {
-          const std::size_t cur = path.back();
-          std::size_t pred = n;
-          for (std::size_t p = 0; p < n && pred == n; ++p) {
-            if (!done[p] && !viaKey[p * n + cur].empty()) pred = p;
-          }
-          if (seenAt[pred] >= 0) {
-            std::vector<std::size_t> cyc(path.begin() + seenAt[pred], path.end());
-            std::reverse(cyc.begin(), cyc.end());
-            std::string text;
-            for (std::size_t k = 0; k < cyc.size(); ++k) {
-              const std::size_t a = cyc[k];
-              const std::size_t b = cyc[(k + 1) % cyc.size()];
-              text += rt->modules[a]->name() + " -(" + join(viaKey[a * n + b]) + ")-> ";
-            }
-            text += rt->modules[cyc.front()]->name();
-            throw ControllerError("dependency cycle in thread '" + rt->spec.name + "': " + text);
-          }
-          seenAt[pred] = static_cast<int>(path.size());
-          path.push_back(pred);
-        }
-      }
-      done[pick] = true;
-      order.push_back(pick);
-      for (std::size_t c : after[pick])
-        --indegree[c];
-    }
-    std::vector<std::shared_ptr<Module>> sorted;
-    for (std::size_t i : order)
-      sorted.push_back(rt->modules[i]);
-    rt->modules = std::move(sorted);
+    if (pick == n) throwDependencyCycle(rt, g, done);
+    done[pick] = true;
+    order.push_back(pick);
+    for (std::size_t c : g.after[pick])
+      --g.indegree[c];
   }
+  std::vector<std::shared_ptr<Module>> sorted;
+  for (std::size_t i : order)
+    sorted.push_back(rt.modules[i]);
+  rt.modules = std::move(sorted);
+}
 
-  // 4. Freeze memory: each provided key belongs to its provider's thread.
+void Controller::freezeMemory(const Wiring& wiring) {
   std::unordered_map<KeyId, int> owners;
-  for (const auto& [id, p] : providers)
+  for (const auto& [id, p] : wiring.providers)
     owners[id] = p.thread;
   if (watchdogReporter_ >= 0) owners[watchdogKey_.id()] = watchdogReporter_ + 1;
   std::vector<std::string> names;
@@ -301,8 +358,9 @@ void Controller::configure(const ControllerSpec& spec, const ConfigNode& paramet
     names.push_back(rt->spec.name);
   memory_.freeze(names, owners);
   memory_.setClock(clock_);
+}
 
-  // 5. Attach, register with the broker, init.
+void Controller::attachAndInit() {
   for (auto& rt : threads_) {
     rt->view = &memory_.view(rt->index);
     rt->placement.mailbox = &rt->mailbox;
@@ -328,7 +386,9 @@ void Controller::configure(const ControllerSpec& spec, const ConfigNode& paramet
       m->init();
     }
   }
-  // 6. Triggers: a triggered thread runs once per raise of its event (coalesced when it falls behind).
+}
+
+void Controller::subscribeTriggers() {
   for (auto& rt : threads_) {
     if (rt->spec.trigger.empty()) continue;
     Runtime* raw = rt.get();
@@ -344,7 +404,6 @@ void Controller::configure(const ControllerSpec& spec, const ConfigNode& paramet
                             e.what() + ")");
     }
   }
-  configured_ = true;
 }
 
 Controller::Runtime& Controller::runtime(const std::string& thread) const {

@@ -86,8 +86,18 @@ class Controller {
   void setPaused(const std::string& thread, bool paused);
 
   struct Runtime;
+  struct Wiring;  // while configure() runs: who provides which key
 
  private:
+  void createModules(const ConfigNode& parameters);
+  void checkParameterNames(const ConfigNode& parameters) const;
+  Wiring collectProviders();
+  void setUpWatchdog(const Wiring& wiring);
+  void checkInputsProvided(const Wiring& wiring) const;
+  void orderModules(Runtime& rt, const Wiring& wiring);
+  void freezeMemory(const Wiring& wiring);
+  void attachAndInit();
+  void subscribeTriggers();
   Runtime& runtime(const std::string& thread) const;
   void runCycle(Runtime& rt, Time t, std::uint64_t tick);
   void runTick(Time t);
