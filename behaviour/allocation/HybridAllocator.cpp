@@ -326,122 +326,128 @@ void HybridAllocator::hear(double now, const SelfState& self, const Heard& h, st
   const int from = h.from;
   if (from == self_) return;
   if (const auto* a = std::get_if<TaskAnnouncement>(&h.message)) {
-    Known& k = known(a->task);
-    if (k.done || a->round < k.round) return;
-    if (a->taskType >= kinds_.size()) return;  // a kind this robot has no nature for: it cannot bid
-    // Bids may overtake their announcement on the radio: keep those of this round.
-    if (a->round > k.round) k.bids.clear();
-    k.round = a->round;
-    k.kind = a->taskType;
-    k.site.target = Eigen::Vector2d(a->targetX, a->targetY);
-    k.auctioneer = from;
+    hearAnnouncement(now, self, from, *a, out);
+  } else if (const auto* b = std::get_if<Bid>(&h.message)) {
+    hearBid(now, from, *b);
+  } else if (const auto* w = std::get_if<Award>(&h.message)) {
+    hearAward(now, self, from, *w, out);
+  } else if (const auto* ack = std::get_if<Acknowledgement>(&h.message)) {
+    hearProgress(now, from, ack->task, ack->round, ack->progress, false, out);
+  } else if (const auto* hb = std::get_if<Heartbeat>(&h.message)) {
+    hearProgress(now, from, hb->task, hb->round, hb->progress, true, out);
+  } else if (const auto* c = std::get_if<Completion>(&h.message)) {
+    hearCompletion(now, from, *c);
+  }
+}
+
+void HybridAllocator::hearAnnouncement(double now, const SelfState& self, int from, const TaskAnnouncement& a,
+                                       std::vector<Outgoing>& out) {
+  Known& k = known(a.task);
+  if (k.done || a.round < k.round) return;
+  if (a.taskType >= kinds_.size()) return;  // a kind this robot has no nature for: it cannot bid
+  // Bids may overtake their announcement on the radio: keep those of this round.
+  if (a.round > k.round) k.bids.clear();
+  k.round = a.round;
+  k.kind = a.taskType;
+  k.site.target = Eigen::Vector2d(a.targetX, a.targetY);
+  k.auctioneer = from;
+  k.auctionOpen = true;
+  k.openSince = now;
+  const bool allowed = ((self.bidKinds >> a.taskType) & 1u) != 0;
+  const bool gaveUp = std::find(gaveUp_.begin(), gaveUp_.end(), a.task) != gaveUp_.end();
+  if (!allowed || gaveUp) return;
+  const std::optional<Costs> c = bidCosts(self, a.task, k.site);
+  if (!c) return;
+  putBid(k.bids, self_, *c);
+  Bid b;
+  b.task = a.task;
+  b.round = a.round;
+  b.auctioneer = static_cast<std::uint8_t>(from);
+  b.costs = toWire(*c);
+  send(out, b, std::max(0.05, a.biddingSeconds));
+  log(now, AllocationEventKind::Bid, a.task, a.round, self_);
+}
+
+void HybridAllocator::hearBid(double now, int from, const Bid& b) {
+  Known& k = known(b.task);
+  if (k.done || b.round < k.round) return;
+  if (b.round > k.round) {
+    // A bid for a round whose announcement has not arrived (yet): the round is open.
+    k.round = b.round;
+    k.bids.clear();
     k.auctionOpen = true;
     k.openSince = now;
-    const bool allowed = ((self.bidKinds >> a->taskType) & 1u) != 0;
-    const bool gaveUp = std::find(gaveUp_.begin(), gaveUp_.end(), a->task) != gaveUp_.end();
-    if (!allowed || gaveUp) return;
-    const std::optional<Costs> c = bidCosts(self, a->task, k.site);
-    if (!c) return;
-    putBid(k.bids, self_, *c);
-    Bid b;
-    b.task = a->task;
-    b.round = a->round;
-    b.auctioneer = static_cast<std::uint8_t>(from);
-    b.costs = toWire(*c);
-    send(out, b, std::max(0.05, a->biddingSeconds));
-    log(now, AllocationEventKind::Bid, a->task, a->round, self_);
-    return;
   }
-  if (const auto* b = std::get_if<Bid>(&h.message)) {
-    Known& k = known(b->task);
-    if (k.done || b->round < k.round) return;
-    if (b->round > k.round) {
-      // A bid for a round whose announcement has not arrived (yet): the round is open.
-      k.round = b->round;
-      k.bids.clear();
-      k.auctionOpen = true;
-      k.openSince = now;
-    }
-    putBid(k.bids, from, fromWire(b->costs));
-    if (Auction* a = findAuction(b->task); a && a->open && a->round == b->round) {
-      putBid(a->bids, from, fromWire(b->costs));
-    }
-    return;
+  putBid(k.bids, from, fromWire(b.costs));
+  if (Auction* a = findAuction(b.task); a && a->open && a->round == b.round) {
+    putBid(a->bids, from, fromWire(b.costs));
   }
-  if (const auto* w = std::get_if<Award>(&h.message)) {
-    Known& k = known(w->task);
-    if (k.done && !k.completionEchoed) {
-      // Someone takes over a task this robot knows is done: it missed every completion.
-      k.completionEchoed = true;
-      Completion c;
-      c.task = w->task;
-      c.round = static_cast<std::uint8_t>(k.round & 15);
-      send(out, c, params_.ackPeriod);
-    }
-    if (k.done || w->round < k.round) return;
-    if (w->round == k.round && k.holder != 0 && k.holder != w->winner && !k.auctionOpen) {
-      // Two awards of one round (two robots took over at once): the lower player number keeps it.
-      if (w->winner > k.holder) return;
-    }
-    if (k.holder != 0 && k.holder != w->winner && w->round > k.round) {
-      log(now, AllocationEventKind::Reaward, w->task, w->round, w->winner);
-    }
-    const bool newRound = w->round > k.round;
-    k.round = w->round;
-    // The ranking is worked out when a take-over needs it (AHP over every bid of the round is not free).
-    if (!k.bids.empty() && !newRound) k.rankedBids = k.bids, k.rankingStale = true;
-    k.holder = w->winner;
-    k.auctionOpen = false;
-    k.lastHeard = now;
-    k.progress = 0;
-    k.progressAt = now;
-    k.active = false;
-    if (w->winner == self_) {
-      take(now, self, w->task, k.kind, k.site, w->round, "awarded by " + std::to_string(from));
-      lastAck_ = -1e9;  // acknowledge at once
-    } else if (const int held = planIndex(w->task); held >= 0) {
-      drop(w->task);
-      log(now, AllocationEventKind::Yield, w->task, w->round, self_,
-          "awarded to " + std::to_string(w->winner));
-    }
-    if (Auction* a = findAuction(w->task); a && w->round >= a->round && from != self_) {
-      // A teammate took the task over (or won a round this robot did not run): monitor the new holder.
-      a->round = w->round;
-      a->open = false;
-      a->winner = w->winner;
-      a->awardedAt = now;
-      a->lastAck = now;
-      a->acknowledged = true;
-    }
-    return;
+}
+
+// A teammate still works on (or takes over) a task this robot knows is done: it missed every completion,
+// so this robot says so, once.
+void HybridAllocator::echoCompletion(Known& k, const TaskId& task, std::vector<Outgoing>& out) {
+  if (!k.done || k.completionEchoed) return;
+  k.completionEchoed = true;
+  Completion c;
+  c.task = task;
+  c.round = static_cast<std::uint8_t>(k.round & 15);
+  send(out, c, params_.ackPeriod);
+}
+
+void HybridAllocator::hearAward(double now, const SelfState& self, int from, const Award& w,
+                                std::vector<Outgoing>& out) {
+  Known& k = known(w.task);
+  echoCompletion(k, w.task, out);
+  if (k.done || w.round < k.round) return;
+  if (w.round == k.round && k.holder != 0 && k.holder != w.winner && !k.auctionOpen) {
+    // Two awards of one round (two robots took over at once): the lower player number keeps it.
+    if (w.winner > k.holder) return;
   }
-  const TaskId* task = nullptr;
-  int round = 0;
-  double progress = 0;
-  bool active = false;
-  if (const auto* ack = std::get_if<Acknowledgement>(&h.message)) {
-    task = &ack->task, round = ack->round, progress = ack->progress;
-  } else if (const auto* hb = std::get_if<Heartbeat>(&h.message)) {
-    task = &hb->task, round = hb->round, progress = hb->progress, active = true;
-  } else if (const auto* c = std::get_if<Completion>(&h.message)) {
-    Known& k = known(c->task);
-    if (!k.done)
-      log(now, AllocationEventKind::Completion, c->task, c->round, from, c->success ? "" : "failed");
-    k.done = true;
-    drop(c->task);
-    if (Auction* mine = findAuction(c->task)) mine->done = true;
-    return;
+  if (k.holder != 0 && k.holder != w.winner && w.round > k.round) {
+    log(now, AllocationEventKind::Reaward, w.task, w.round, w.winner);
   }
-  if (task == nullptr) return;
-  Known& k = known(*task);
-  if (k.done && !k.completionEchoed) {
-    // A teammate still works on a task this robot knows is done (it missed every completion): say so.
-    k.completionEchoed = true;
-    Completion c;
-    c.task = *task;
-    c.round = static_cast<std::uint8_t>(k.round & 15);
-    send(out, c, params_.ackPeriod);
+  const bool newRound = w.round > k.round;
+  k.round = w.round;
+  // The ranking is worked out when a take-over needs it (AHP over every bid of the round is not free).
+  if (!k.bids.empty() && !newRound) k.rankedBids = k.bids, k.rankingStale = true;
+  k.holder = w.winner;
+  k.auctionOpen = false;
+  k.lastHeard = now;
+  k.progress = 0;
+  k.progressAt = now;
+  k.active = false;
+  if (w.winner == self_) {
+    take(now, self, w.task, k.kind, k.site, w.round, "awarded by " + std::to_string(from));
+    lastAck_ = -1e9;  // acknowledge at once
+  } else if (const int held = planIndex(w.task); held >= 0) {
+    drop(w.task);
+    log(now, AllocationEventKind::Yield, w.task, w.round, self_, "awarded to " + std::to_string(w.winner));
   }
+  if (Auction* a = findAuction(w.task); a && w.round >= a->round && from != self_) {
+    // A teammate took the task over (or won a round this robot did not run): monitor the new holder.
+    a->round = w.round;
+    a->open = false;
+    a->winner = w.winner;
+    a->awardedAt = now;
+    a->lastAck = now;
+    a->acknowledged = true;
+  }
+}
+
+void HybridAllocator::hearCompletion(double now, int from, const Completion& c) {
+  Known& k = known(c.task);
+  if (!k.done) log(now, AllocationEventKind::Completion, c.task, c.round, from, c.success ? "" : "failed");
+  k.done = true;
+  drop(c.task);
+  if (Auction* mine = findAuction(c.task)) mine->done = true;
+}
+
+// An acknowledgement or (active: true) a heartbeat: who holds the task, and how far it has got.
+void HybridAllocator::hearProgress(double now, int from, const TaskId& task, int round, double progress,
+                                   bool active, std::vector<Outgoing>& out) {
+  Known& k = known(task);
+  echoCompletion(k, task, out);
   if (k.done || round < k.round) return;
   const bool missedAward = k.auctionOpen && round == k.round && now - k.openSince > params_.biddingSeconds;
   if (round > k.round || k.holder == 0 || missedAward) {
@@ -464,22 +470,22 @@ void HybridAllocator::hear(double now, const SelfState& self, const Heard& h, st
     k.lastHeard = now;
     k.progressAt = now;
   }
-  if (Auction* a = findAuction(*task); a && !a->done && a->winner == from && round >= a->round) {
+  if (Auction* a = findAuction(task); a && !a->done && a->winner == from && round >= a->round) {
     a->acknowledged = true;
     a->lastAck = now;
   }
-  if (const int held = planIndex(*task); held >= 0) {
+  if (const int held = planIndex(task); held >= 0) {
     const PlanEntry& mine = plan_[static_cast<std::size_t>(held)];
     if (round > mine.round) {
-      drop(*task);
-      log(now, AllocationEventKind::Yield, *task, round, self_,
+      drop(task);
+      log(now, AllocationEventKind::Yield, task, round, self_,
           "round " + std::to_string(round) + " held by " + std::to_string(from));
     } else if (held == 0 && from < self_) {
       // Another robot performs this robot's active task in the same round: the behaviour layer's
       // inter_com (only a lower player number counts, so that exactly one of the two yields). A new stream
       // of such messages resets the subsumption (SPEC.md 7.4).
       otherHolderHeard_ = now;
-      if (layerTask_ == *task && layer_.taskCount() > 0) layer_.heard(0, from, now);
+      if (layerTask_ == task && layer_.taskCount() > 0) layer_.heard(0, from, now);
     }
   }
 }
@@ -695,6 +701,24 @@ void HybridAllocator::monitor(double now, const SelfState& self, std::vector<Out
 void HybridAllocator::executeActive(double now, const SelfState& self, std::vector<Outgoing>& out) {
   if (plan_.empty()) return;
   PlanEntry& e = plan_.front();
+  beginActive(now, self, e);
+  const double d = distance(self.robot.position, e.site.target);
+  if (d <= e.site.radius) {
+    completeActive(now, e, out);
+    return;
+  }
+  if (now - lastAck_ >= params_.ackPeriod) {
+    lastAck_ = now;
+    acknowledgePlan(now, self, d, out);
+  }
+  if (params_.reauctionQueued) reauctionQueued(now, self, out);
+  if (!params_.useBehaviourLayer) return;
+  applySubsumption(now, self, e, out);
+}
+
+// The first cycle of a task at the front of the plan: its progress starts here, and the behaviour layer
+// watches it from now on.
+void HybridAllocator::beginActive(double now, const SelfState& self, PlanEntry& e) {
   if (!e.started) {
     e.started = true;
     e.since = now;
@@ -707,65 +731,74 @@ void HybridAllocator::executeActive(double now, const SelfState& self, std::vect
     layer_.setActive(0, now);
     layerTask_ = e.task;
   }
-  const double d = distance(self.robot.position, e.site.target);
-  if (d <= e.site.radius) {
-    Completion c;
-    c.task = e.task;
-    c.round = static_cast<std::uint8_t>(e.round & 15);
-    send(out, c, params_.ackPeriod);
-    // The repeats go in later packets (one packet lost must not hide the completion).
-    for (int i = 1; i < params_.completionRepeats; ++i)
-      completions_.push_back({now + i * params_.ackPeriod, c});
-    log(now, AllocationEventKind::Completion, e.task, e.round, self_);
-    Known& k = known(e.task);
-    k.done = true;
-    if (Auction* a = findAuction(e.task)) a->done = true;
-    const TaskId id = e.task;
-    drop(id);
-    return;
-  }
-  if (now - lastAck_ >= params_.ackPeriod) {
-    lastAck_ = now;
-    for (std::size_t i = 0; i < plan_.size(); ++i) {
-      const PlanEntry& p = plan_[i];
-      if (i == 0) {
-        Heartbeat hb;
-        hb.task = p.task;
-        hb.round = static_cast<std::uint8_t>(p.round & 15);
-        hb.progress = activeProgress(self);
-        hb.remainingCost = static_cast<float>(d / std::max(self.robot.speed, 1e-3));
-        send(out, hb, params_.ackPeriod);
-      } else {
-        Acknowledgement a;
-        a.task = p.task;
-        a.round = static_cast<std::uint8_t>(p.round & 15);
-        a.progress = 0;
-        send(out, a, params_.ackPeriod);
-      }
-      log(now, AllocationEventKind::Ack, p.task, p.round, self_);
+}
+
+void HybridAllocator::completeActive(double now, const PlanEntry& e, std::vector<Outgoing>& out) {
+  Completion c;
+  c.task = e.task;
+  c.round = static_cast<std::uint8_t>(e.round & 15);
+  send(out, c, params_.ackPeriod);
+  // The repeats go in later packets (one packet lost must not hide the completion).
+  for (int i = 1; i < params_.completionRepeats; ++i)
+    completions_.push_back({now + i * params_.ackPeriod, c});
+  log(now, AllocationEventKind::Completion, e.task, e.round, self_);
+  Known& k = known(e.task);
+  k.done = true;
+  if (Auction* a = findAuction(e.task)) a->done = true;
+  const TaskId id = e.task;
+  drop(id);
+}
+
+// A heartbeat for the active task (distanceToGo to its target), an acknowledgement for every queued one.
+void HybridAllocator::acknowledgePlan(double now, const SelfState& self, double distanceToGo,
+                                      std::vector<Outgoing>& out) {
+  for (std::size_t i = 0; i < plan_.size(); ++i) {
+    const PlanEntry& p = plan_[i];
+    if (i == 0) {
+      Heartbeat hb;
+      hb.task = p.task;
+      hb.round = static_cast<std::uint8_t>(p.round & 15);
+      hb.progress = activeProgress(self);
+      hb.remainingCost = static_cast<float>(distanceToGo / std::max(self.robot.speed, 1e-3));
+      send(out, hb, params_.ackPeriod);
+    } else {
+      Acknowledgement a;
+      a.task = p.task;
+      a.round = static_cast<std::uint8_t>(p.round & 15);
+      a.progress = 0;
+      send(out, a, params_.ackPeriod);
     }
+    log(now, AllocationEventKind::Ack, p.task, p.round, self_);
   }
-  if (params_.reauctionQueued) {
-    for (std::size_t i = 1; i < plan_.size(); ++i) {
-      PlanEntry& q = plan_[i];
-      if (q.reauctioned || now - q.since < params_.queuedReauctionDelay) continue;
-      q.reauctioned = true;
-      Auction* a = findAuction(q.task);
-      if (a == nullptr) {
-        auctions_.push_back(Auction{});
-        a = &auctions_.back();
-        a->task = q.task;
-        a->kind = q.kind;
-        a->site = q.site;
-      }
-      a->round = std::min(q.round + 1, 15);
-      a->done = false;
-      q.round = a->round;
-      announce(now, self, *a, out);
-    }
+}
+
+HybridAllocator::Auction& HybridAllocator::auctionFor(const TaskId& id, int kind, const Task& site) {
+  if (Auction* a = findAuction(id)) return *a;
+  auctions_.push_back(Auction{});
+  Auction& a = auctions_.back();
+  a.task = id;
+  a.kind = kind;
+  a.site = site;
+  return a;
+}
+
+// Plan repair: a won task that has waited behind the active one for a while goes back to the team once.
+void HybridAllocator::reauctionQueued(double now, const SelfState& self, std::vector<Outgoing>& out) {
+  for (std::size_t i = 1; i < plan_.size(); ++i) {
+    PlanEntry& q = plan_[i];
+    if (q.reauctioned || now - q.since < params_.queuedReauctionDelay) continue;
+    q.reauctioned = true;
+    Auction& a = auctionFor(q.task, q.kind, q.site);
+    a.round = std::min(q.round + 1, 15);
+    a.done = false;
+    q.round = a.round;
+    announce(now, self, a, out);
   }
-  if (!params_.useBehaviourLayer) return;
-  // Subsumption of the active task (SPEC.md 7.4), kept by the behaviour layer.
+}
+
+// Subsumption of the active task (SPEC.md 7.4), kept by the behaviour layer.
+void HybridAllocator::applySubsumption(double now, const SelfState& self, const PlanEntry& e,
+                                       std::vector<Outgoing>& out) {
   const BehaviourUpdate u = layer_.step(now);
   if (!u.has(EventKind::KilledAtThreshold, 0)) return;
   const double activeFor = now - e.since;
@@ -782,17 +815,10 @@ void HybridAllocator::executeActive(double now, const SelfState& self, std::vect
   // Held too long: give it up and let the team have it (this robot no longer bids for it).
   log(now, AllocationEventKind::GiveUp, id, round, self_, "active for " + std::to_string(activeFor) + " s");
   gaveUp_.push_back(id);
-  Auction* a = findAuction(id);
-  if (a == nullptr) {
-    auctions_.push_back(Auction{});
-    a = &auctions_.back();
-    a->task = id;
-    a->kind = kind;
-    a->site = site;
-  }
-  a->done = false;
-  a->round = std::min(round + 1, 15);
-  announce(now, self, *a, out);
+  Auction& a = auctionFor(id, kind, site);
+  a.done = false;
+  a.round = std::min(round + 1, 15);
+  announce(now, self, a, out);
 }
 
 void HybridAllocator::step(double now, const SelfState& self, std::span<const Heard> inbox,

@@ -191,6 +191,14 @@ class HybridAllocator {
   int planIndex(const TaskId& id) const;
 
   void hear(double now, const SelfState& self, const Heard& h, std::vector<Outgoing>& out);
+  void hearAnnouncement(double now, const SelfState& self, int from, const TaskAnnouncement& a,
+                        std::vector<Outgoing>& out);
+  void hearBid(double now, int from, const Bid& b);
+  void hearAward(double now, const SelfState& self, int from, const Award& w, std::vector<Outgoing>& out);
+  void hearCompletion(double now, int from, const Completion& c);
+  void hearProgress(double now, int from, const TaskId& task, int round, double progress, bool active,
+                    std::vector<Outgoing>& out);
+  void echoCompletion(Known& k, const TaskId& task, std::vector<Outgoing>& out);
   void announce(double now, const SelfState& self, Auction& a, std::vector<Outgoing>& out);
   void closeAuction(double now, const SelfState& self, Auction& a, std::vector<Outgoing>& out);
   void take(double now, const SelfState& self, const TaskId& id, int kind, const Task& site, int round,
@@ -201,6 +209,12 @@ class HybridAllocator {
   int jointWinner(const Auction& a, const std::vector<double>& fitness) const;
   void monitor(double now, const SelfState& self, std::vector<Outgoing>& out);
   void executeActive(double now, const SelfState& self, std::vector<Outgoing>& out);
+  void beginActive(double now, const SelfState& self, PlanEntry& e);
+  void completeActive(double now, const PlanEntry& e, std::vector<Outgoing>& out);
+  void acknowledgePlan(double now, const SelfState& self, double distanceToGo, std::vector<Outgoing>& out);
+  Auction& auctionFor(const TaskId& id, int kind, const Task& site);  // found, or added for it
+  void reauctionQueued(double now, const SelfState& self, std::vector<Outgoing>& out);
+  void applySubsumption(double now, const SelfState& self, const PlanEntry& e, std::vector<Outgoing>& out);
   void send(std::vector<Outgoing>& out, TeamMessage m, double expires);
   void log(double now, AllocationEventKind kind, const TaskId& task, int round, int robot,
            std::string detail = {});
