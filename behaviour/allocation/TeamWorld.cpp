@@ -83,7 +83,17 @@ double TeamWorld::uniform() {
 }
 
 void TeamWorld::stepOnce() {
-  const std::size_t n = robots_.size();
+  applyFailures();
+  deliverDue();
+  moveRobots();
+  stepAgents();
+  measure();
+  if (now_ + 1e-12 >= nextTrace_) recordTrace();
+  now_ += config_.dt;
+}
+
+// Failures due by now: the robot goes silent or stuck, and the task it held is to be recovered.
+void TeamWorld::applyFailures() {
   while (nextFailure_ < config_.failures.size() && config_.failures[nextFailure_].at <= now_ + 1e-12) {
     const Failure& f = config_.failures[nextFailure_++];
     int robot = f.robot;
@@ -103,8 +113,10 @@ void TeamWorld::stepOnce() {
     }
     recoveries_.push_back(Recovery{task, now_, -1.0, robot, expected});
   }
+}
 
-  // Deliver what is due, in the order it was sent.
+// Deliver what is due, in the order it was sent.
+void TeamWorld::deliverDue() {
   std::stable_sort(inFlight_.begin(), inFlight_.end(), [](const InFlight& a, const InFlight& b) {
     return a.at != b.at ? a.at < b.at : a.order < b.order;
   });
@@ -116,8 +128,10 @@ void TeamWorld::stepOnce() {
     }
   }
   inFlight_.erase(inFlight_.begin(), inFlight_.begin() + static_cast<std::ptrdiff_t>(delivered));
+}
 
-  // Robots walk toward the task they chose in the last step; reaching it completes it.
+// Robots walk toward the task they chose in the last step; reaching it completes it.
+void TeamWorld::moveRobots() {
   for (std::size_t i = 0; i < agents_.size(); ++i) {
     if (silent_[i] || (stuck_[i] && config_.move)) continue;
     const int j = agents_[i]->activeTask();
@@ -134,7 +148,11 @@ void TeamWorld::stepOnce() {
       completedBy_[static_cast<std::size_t>(j)] = static_cast<int>(i);
     }
   }
+}
 
+// Every robot that still talks runs its allocator; what it sends goes on the radio to every other robot.
+void TeamWorld::stepAgents() {
+  const std::size_t n = robots_.size();
   std::vector<Payload> out;
   for (std::size_t i = 0; i < agents_.size(); ++i) {
     if (silent_[i]) continue;
@@ -157,8 +175,10 @@ void TeamWorld::stepOnce() {
       }
     }
   }
+}
 
-  // Measurements: a task performed by two robots that are still talking is a conflict.
+// Measurements: a task performed by two robots that are still talking is a conflict.
+void TeamWorld::measure() {
   ++steps_;
   std::vector<int> holders(done_.size(), 0);
   for (std::size_t i = 0; i < agents_.size(); ++i) {
@@ -184,26 +204,25 @@ void TeamWorld::stepOnce() {
       break;
     }
   }
+}
 
-  if (now_ + 1e-12 >= nextTrace_) {
-    nextTrace_ += config_.traceEvery;
-    TraceSample s;
-    s.t = now_;
-    for (std::size_t i = 0; i < agents_.size(); ++i) {
-      const int j = silent_[i] ? -1 : agents_[i]->activeTask();
-      s.active.push_back(j);
-      double togo = 0;
-      if (j >= 0 && static_cast<std::size_t>(j) < done_.size()) {
-        togo = (instance_.tasks[static_cast<std::size_t>(j)].target - robots_[i].position).norm();
-      }
-      s.distanceToGo.push_back(togo);
-      s.timeLeft.push_back(togo / std::max(robots_[i].speed, 1e-3));
-      s.energySpent.push_back(energy_[i]);
-      s.subsumption.push_back(silent_[i] ? 0.0 : agents_[i]->subsumption());
+void TeamWorld::recordTrace() {
+  nextTrace_ += config_.traceEvery;
+  TraceSample s;
+  s.t = now_;
+  for (std::size_t i = 0; i < agents_.size(); ++i) {
+    const int j = silent_[i] ? -1 : agents_[i]->activeTask();
+    s.active.push_back(j);
+    double togo = 0;
+    if (j >= 0 && static_cast<std::size_t>(j) < done_.size()) {
+      togo = (instance_.tasks[static_cast<std::size_t>(j)].target - robots_[i].position).norm();
     }
-    trace_.push_back(std::move(s));
+    s.distanceToGo.push_back(togo);
+    s.timeLeft.push_back(togo / std::max(robots_[i].speed, 1e-3));
+    s.energySpent.push_back(energy_[i]);
+    s.subsumption.push_back(silent_[i] ? 0.0 : agents_[i]->subsumption());
   }
-  now_ += config_.dt;
+  trace_.push_back(std::move(s));
 }
 
 void TeamWorld::runUntil(double t) {

@@ -151,6 +151,12 @@ class TeamWorld {
     Payload payload;
   };
   void stepOnce();
+  void applyFailures();
+  void deliverDue();
+  void moveRobots();
+  void stepAgents();
+  void measure();
+  void recordTrace();
   double uniform();
 
   Instance instance_;
