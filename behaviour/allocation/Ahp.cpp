@@ -158,7 +158,7 @@ struct CostScratch {
     std::array<Eigen::Index, 10> edge{};
   };
   std::vector<Run> runs;
-  // counts[k][j]: how many bidders' cheaper[j] edge (see columnMeanLookup) is at most k.
+  // counts[k][j]: how many bidders' cheaper[j] edge (see findRuns) is at most k.
   std::vector<std::array<Eigen::Index, 4>> counts;
   // Prefix sums of 1 / colsum in sorted order, compensated (hi, lo): a bidder's weight is a difference
   // of two of them, and plain prefix sums would lose there what they had rounded away on the way.
@@ -166,13 +166,9 @@ struct CostScratch {
   Eigen::VectorXd colsum;
 };
 
-// Column mean of the lookup-mode option matrix in O(n log n). b_ih depends only on which table cell
-// c_h / c_i falls in, so with the costs sorted every column sum is a weighted count of nine contiguous
-// ranges, and every weight sum_h b_ih / colsum_h is a weighted sum of 1 / colsum over the same ranges.
-// The cells are decided by the very comparisons fillOptionMatrix makes (fl(max / min) against
-// 3 (1 + tol) and so on), never by an algebraically equal rewrite, so a ratio on a boundary lands in the
-// same cell.
-void columnMeanLookup(const Eigen::Ref<const Eigen::VectorXd>& costs, Priorities& p, CostScratch& s) {
+// The bidders with a cost, floored and sorted by cost, into s.order, then an infinite sentinel that ends
+// the runs of equal costs without a bounds check. Returns how many bidders have a cost.
+Eigen::Index sortCosts(const Eigen::Ref<const Eigen::VectorXd>& costs, CostScratch& s) {
   const Eigen::Index n = costs.size();
   s.order.clear();
   s.order.reserve(static_cast<std::size_t>(n) + 1);
@@ -181,11 +177,13 @@ void columnMeanLookup(const Eigen::Ref<const Eigen::VectorXd>& costs, Priorities
   }
   std::sort(s.order.begin(), s.order.end());
   const auto present = static_cast<Eigen::Index>(s.order.size());
-  const Eigen::Index missing = n - present;
-  // Ends the run below without a bounds check.
   s.order.emplace_back(std::numeric_limits<double>::infinity(), -1);
-  const auto cost = [&](Eigen::Index k) { return s.order[static_cast<std::size_t>(k)].first; };
+  return present;
+}
 
+// The runs of equal costs, each with the edges of its cheaper side (edge[1..4]).
+void findRuns(Eigen::Index present, CostScratch& s) {
+  const auto cost = [&](Eigen::Index k) { return s.order[static_cast<std::size_t>(k)].first; };
   constexpr double t = 1.0 + kBoundaryTolerance;
   // Upper ends of the cells 1, 3, 5, 7, as fillOptionMatrix writes them.
   constexpr std::array<double, 4> kUpper = {t, 3.0 * t, 5.0 * t, 7.0 * t};
@@ -210,10 +208,13 @@ void columnMeanLookup(const Eigen::Ref<const Eigen::VectorXd>& costs, Priorities
       run.edge[4 - j] = cheaper[j];
     }
   }
-  // The edges on the dearer side come from the same comparisons seen from the other end: x above the run
-  // y is within kUpper[j] of it exactly when cheaper[j] of x's run is at most y's index. So the first
-  // index beyond the cell is the number of bidders whose cheaper[j] is at most that index: a counting
-  // pass, no further divisions.
+}
+
+// The edges on the dearer side come from the same comparisons seen from the other end: x above the run
+// y is within kUpper[j] of it exactly when cheaper[j] of x's run is at most y's index. So the first
+// index beyond the cell is the number of bidders whose cheaper[j] is at most that index: a counting
+// pass, no further divisions.
+void countDearerEdges(Eigen::Index present, CostScratch& s) {
   s.counts.assign(static_cast<std::size_t>(present) + 1, {});
   for (const CostScratch::Run& run : s.runs) {
     for (std::size_t j = 0; j < 4; ++j)
@@ -223,6 +224,10 @@ void columnMeanLookup(const Eigen::Ref<const Eigen::VectorXd>& costs, Priorities
     for (std::size_t j = 0; j < 4; ++j)
       s.counts[k][j] += s.counts[k - 1][j];
   }
+}
+
+// Every run's remaining edges, its column sum, and the compensated prefix sums of 1 / colsum.
+void sumColumns(Eigen::Index present, Eigen::Index missing, CostScratch& s) {
   s.prefix.resize(static_cast<std::size_t>(present) + 1);
   s.prefix[0] = {0, 0};
   for (CostScratch::Run& run : s.runs) {
@@ -247,12 +252,19 @@ void columnMeanLookup(const Eigen::Ref<const Eigen::VectorXd>& costs, Priorities
       s.prefix[k + 1] = {sum, s.prefix[k][1] + err};
     }
   }
-  const auto rangeSum = [&](Eigen::Index a, Eigen::Index b) {
-    const std::array<double, 2>& pa = s.prefix[static_cast<std::size_t>(a)];
-    const std::array<double, 2>& pb = s.prefix[static_cast<std::size_t>(b)];
-    return (pb[0] - pa[0]) + (pb[1] - pa[1]);
-  };
+}
 
+// The sum of 1 / colsum over the sorted bidders [a, b).
+inline double rangeSum(const CostScratch& s, Eigen::Index a, Eigen::Index b) {
+  const std::array<double, 2>& pa = s.prefix[static_cast<std::size_t>(a)];
+  const std::array<double, 2>& pb = s.prefix[static_cast<std::size_t>(b)];
+  return (pb[0] - pa[0]) + (pb[1] - pa[1]);
+}
+
+// Every bidder's weight and column sum from the runs' ranges (the bidders without a cost last).
+void assignWeights(const Eigen::Ref<const Eigen::VectorXd>& costs, Eigen::Index present, Eigen::Index missing,
+                   Priorities& p, CostScratch& s) {
+  const Eigen::Index n = costs.size();
   // b_hi the run gives each range back.
   constexpr std::array<double, 9> kFor = {1.0 / 9, 1.0 / 7, 1.0 / 5, 1.0 / 3, 1, 3, 5, 7, 9};
   const double nd = static_cast<double>(n);
@@ -268,9 +280,9 @@ void columnMeanLookup(const Eigen::Ref<const Eigen::VectorXd>& costs, Priorities
     // Two chains of additions rather than one long one; an empty range adds an exact 0.
     double even = againstMissing, odd = 0;
     for (std::size_t r = 0; r < 9; r += 2)
-      even += rangeSum(run.edge[r], run.edge[r + 1]) * kFor[r];
+      even += rangeSum(s, run.edge[r], run.edge[r + 1]) * kFor[r];
     for (std::size_t r = 1; r < 9; r += 2)
-      odd += rangeSum(run.edge[r], run.edge[r + 1]) * kFor[r];
+      odd += rangeSum(s, run.edge[r], run.edge[r + 1]) * kFor[r];
     const double w = (even + odd) / nd;
     for (auto k = static_cast<std::size_t>(run.lo); k < static_cast<std::size_t>(run.hi); ++k) {
       p.weights(s.order[k].second) = w;
@@ -279,7 +291,7 @@ void columnMeanLookup(const Eigen::Ref<const Eigen::VectorXd>& costs, Priorities
   }
   if (missing > 0) {
     const double w =
-        (rangeSum(0, present) / kMissingIntensity + static_cast<double>(missing) * invMissing) / nd;
+        (rangeSum(s, 0, present) / kMissingIntensity + static_cast<double>(missing) * invMissing) / nd;
     for (Eigen::Index i = 0; i < n; ++i) {
       if (std::isnan(costs(i))) {
         p.weights(i) = w;
@@ -287,6 +299,21 @@ void columnMeanLookup(const Eigen::Ref<const Eigen::VectorXd>& costs, Priorities
       }
     }
   }
+}
+
+// Column mean of the lookup-mode option matrix in O(n log n). b_ih depends only on which table cell
+// c_h / c_i falls in, so with the costs sorted every column sum is a weighted count of nine contiguous
+// ranges, and every weight sum_h b_ih / colsum_h is a weighted sum of 1 / colsum over the same ranges.
+// The cells are decided by the very comparisons fillOptionMatrix makes (fl(max / min) against
+// 3 (1 + tol) and so on), never by an algebraically equal rewrite, so a ratio on a boundary lands in the
+// same cell.
+void columnMeanLookup(const Eigen::Ref<const Eigen::VectorXd>& costs, Priorities& p, CostScratch& s) {
+  const Eigen::Index present = sortCosts(costs, s);
+  const Eigen::Index missing = costs.size() - present;
+  findRuns(present, s);
+  countDearerEdges(present, s);
+  sumColumns(present, missing, s);
+  assignWeights(costs, present, missing, p, s);
   setConsistency(p, s.colsum);
 }
 
