@@ -22,6 +22,14 @@ bool beats(double yA, int zA, double yB, int zB) {
   return zA >= 0 && zB >= 0 && zA < zB;
 }
 
+// The newest stamp the sender of `message` has of robot m (of itself: when it sent the message).
+double senderStamp(const BundleMessage& message, int from, int m) {
+  const auto mm = static_cast<std::size_t>(m);
+  double stamp = mm < message.timestamps.size() ? message.timestamps[mm] : kCbbaNever;
+  if (m == from) stamp = std::max(stamp, message.sentAt);
+  return stamp;
+}
+
 void requireCbbaPositive(double value, const char* what) {
   if (!(value > 0) || !std::isfinite(value)) {
     throw std::invalid_argument(std::string("CbbaAgent: ") + what + " must be positive and finite, got " +
@@ -112,16 +120,6 @@ void CbbaAgent::receive(int from, const BundleMessage& message, double now) {
 
   const std::size_t n = std::min(message.winningBids.size(), message.winners.size());
   ensureTasks(n);
-  auto senderStamp = [&](int m) {
-    const auto mm = static_cast<std::size_t>(m);
-    double stamp = mm < message.timestamps.size() ? message.timestamps[mm] : kCbbaNever;
-    if (m == from) stamp = std::max(stamp, message.sentAt);
-    return stamp;
-  };
-  auto mine = [&](int m) { return s_[static_cast<std::size_t>(m)]; };
-  // "k's information about m is newer than mine".
-  auto fresher = [&](int m) { return senderStamp(m) > mine(m); };
-
   const int i = index_;
   for (std::size_t j = 0; j < n; ++j) {
     if (done_[j]) continue;
@@ -129,75 +127,87 @@ void CbbaAgent::receive(int from, const BundleMessage& message, double now) {
     int zk = message.winners[j];
     if (zk < -1 || zk >= robots_ || !std::isfinite(yk)) continue;  // not a claim any robot could make
     // The staleness extension: a claim for a robot nobody has heard of for staleTimeout is no claim.
-    if (zk >= 0 && zk != i && zk != from && isStale(zk, std::max(mine(zk), senderStamp(zk)), now)) {
+    if (zk >= 0 && zk != i && zk != from &&
+        isStale(zk, std::max(s_[static_cast<std::size_t>(zk)], senderStamp(message, from, zk)), now)) {
       yk = 0;
       zk = -1;
     }
-    const double yi = y_[j];
-    const int zi = z_[j];
-    if (zi == i && zk >= 0 && zk != i) contradicted_ = true;
-    const bool higher = beats(yk, zk, yi, zi);
-    auto update = [&] {
-      y_[j] = yk;
-      z_[j] = zk;
-    };
-    auto reset = [&] {
-      y_[j] = 0;
-      z_[j] = -1;
-    };
-
-    // Choi, Brunet, How 2009, Table 1: sender k, receiver i, m and n third robots; "leave" is no action.
-    if (zk == from) {
-      if (zi == i) {
-        if (higher) update();
-      } else if (zi == from || zi == -1) {
-        update();
-      } else if (fresher(zi) || higher) {
-        update();
-      }
-    } else if (zk == i) {
-      if (zi == from) {
-        reset();
-      } else if (zi != i && zi != -1 && fresher(zi)) {
-        reset();
-      }
-    } else if (zk >= 0) {
-      const int m = zk;
-      if (zi == i) {
-        if (higher) update();
-      } else if (zi == from) {
-        if (fresher(m)) {
-          update();
-        } else {
-          reset();
-        }
-      } else if (zi == m || zi == -1) {
-        if (fresher(m)) update();
-      } else {
-        const int other = zi;
-        if (fresher(m) && fresher(other)) {
-          update();
-        } else if (fresher(m) && higher) {
-          update();
-        } else if (fresher(other) && mine(m) > senderStamp(m)) {
-          reset();
-        }
-      }
-    } else {  // k knows no winner
-      if (zi == from) {
-        update();
-      } else if (zi != i && zi != -1 && fresher(zi)) {
-        update();
-      }
-    }
+    if (z_[j] == i && zk >= 0 && zk != i) contradicted_ = true;
+    applyConsensusRules(j, yk, zk, from, message);
   }
 
   // Timestamps only after the rules: the rules compare what k knew with what i knew before this message.
   for (int m = 0; m < robots_; ++m) {
     if (m == i) continue;
-    s_[static_cast<std::size_t>(m)] = std::max(mine(m), senderStamp(m));
+    double& mine = s_[static_cast<std::size_t>(m)];
+    mine = std::max(mine, senderStamp(message, from, m));
   }
   release();
+}
+
+// Choi, Brunet, How 2009, Table 1, for task j and the claim (yk, zk) of sender k (`from`): receiver i, m
+// and n third robots; "leave" is no action.
+void CbbaAgent::applyConsensusRules(std::size_t j, double yk, int zk, int from,
+                                    const BundleMessage& message) {
+  const int i = index_;
+  const double yi = y_[j];
+  const int zi = z_[j];
+  const bool higher = beats(yk, zk, yi, zi);
+  auto mine = [&](int m) { return s_[static_cast<std::size_t>(m)]; };
+  // "k's information about m is newer than mine".
+  auto fresher = [&](int m) { return senderStamp(message, from, m) > mine(m); };
+  auto update = [&] {
+    y_[j] = yk;
+    z_[j] = zk;
+  };
+  auto reset = [&] {
+    y_[j] = 0;
+    z_[j] = -1;
+  };
+
+  if (zk == from) {
+    if (zi == i) {
+      if (higher) update();
+    } else if (zi == from || zi == -1) {
+      update();
+    } else if (fresher(zi) || higher) {
+      update();
+    }
+  } else if (zk == i) {
+    if (zi == from) {
+      reset();
+    } else if (zi != i && zi != -1 && fresher(zi)) {
+      reset();
+    }
+  } else if (zk >= 0) {
+    const int m = zk;
+    if (zi == i) {
+      if (higher) update();
+    } else if (zi == from) {
+      if (fresher(m)) {
+        update();
+      } else {
+        reset();
+      }
+    } else if (zi == m || zi == -1) {
+      if (fresher(m)) update();
+    } else {
+      const int other = zi;
+      if (fresher(m) && fresher(other)) {
+        update();
+      } else if (fresher(m) && higher) {
+        update();
+      } else if (fresher(other) && mine(m) > senderStamp(message, from, m)) {
+        reset();
+      }
+    }
+  } else {  // k knows no winner
+    if (zi == from) {
+      update();
+    } else if (zi != i && zi != -1 && fresher(zi)) {
+      update();
+    }
+  }
 }
 
 void CbbaAgent::release() {

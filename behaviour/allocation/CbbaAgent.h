@@ -106,6 +106,7 @@ class CbbaAgent : public Agent {
   void dropDone(const AgentSense& sense);
   void dropStale(double now);
   bool isStale(int robot, double stamp, double now) const;
+  void applyConsensusRules(std::size_t j, double yk, int zk, int from, const BundleMessage& message);
   void release();
   void refreshActiveBid(const Robot& robot, const std::vector<Task>& tasks);
   bool buildBundle(const AgentSense& sense);
