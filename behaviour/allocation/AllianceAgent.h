@@ -108,6 +108,13 @@ class AllianceAgent : public Agent {
  private:
   void ensureTasks(std::size_t count);
   void deactivate();
+  void hearHeartbeats(double now, std::span<const Delivery> inbox, std::vector<bool>& reset,
+                      std::vector<bool>& arrived);
+  std::vector<bool> othersPerforming(double now, std::size_t n) const;
+  void updateMotivations(const AgentSense& sense, double dt, int wasActive, const std::vector<bool>& others,
+                         const std::vector<bool>& reset);
+  bool activateBest(double now, const Robot& robot, const std::vector<Task>& tasks);
+  void broadcast(double now, const Robot& robot, const std::vector<Task>& tasks, std::vector<Payload>& out);
 
   int index_ = 0;
   int robots_ = 0;
