@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 #include <numbers>
 
 #include "teamcomm/BitStream.h"
@@ -199,108 +200,121 @@ std::size_t bytesFor(std::size_t messageBitsTotal) {
   return (kHeaderBits + messageBitsTotal + 7) / 8 + kCrcBytes;
 }
 
+// The readers of each message kind: range errors fail with a reason in `why`; a truncated message is
+// left to readMessage, which checks the reader once the whole message is read.
+bool readRobotState(BitReader& r, TeamMessage& out, std::string& why) {
+  RobotStateMessage m;
+  m.x = readX(r);
+  m.y = readY(r);
+  m.theta = dequantise(r.read(kThetaBits), -std::numbers::pi, std::numbers::pi, kThetaBits);
+  m.poseConfidence = readUnit(r, kConfidenceBits);
+  m.ballKnown = r.readBool();
+  if (m.ballKnown) {
+    m.ballX = readX(r);
+    m.ballY = readY(r);
+    m.ballAge = readStep(r, kAgeStep, kAgeBits);
+  }
+  m.fallen = r.readBool();
+  const std::uint32_t role = r.read(3);
+  if (role > static_cast<std::uint32_t>(Role::Other)) {
+    why = "robot state: role " + std::to_string(role) + " is not a role";
+    return false;
+  }
+  m.role = static_cast<Role>(role);
+  if (r.readBool()) m.task = readTask(r);
+  out = m;
+  return true;
+}
+
+bool readAnnouncement(BitReader& r, TeamMessage& out, std::string& why) {
+  TaskAnnouncement m;
+  m.task = readTask(r);
+  m.round = static_cast<std::uint8_t>(r.read(kRoundBits));
+  m.taskType = static_cast<std::uint8_t>(r.read(6));
+  m.criteria = static_cast<std::uint8_t>(r.read(3));
+  if (!r.failed() && m.criteria == 0) {
+    why = "announcement: 0 criteria";
+    return false;
+  }
+  m.hasTarget = r.readBool();
+  if (m.hasTarget) {
+    m.targetX = readX(r);
+    m.targetY = readY(r);
+  }
+  m.biddingSeconds = readStep(r, kBiddingStep, kBiddingBits);
+  out = m;
+  return true;
+}
+
+bool readBid(BitReader& r, TeamMessage& out, std::string& why) {
+  Bid m;
+  m.task = readTask(r);
+  m.round = static_cast<std::uint8_t>(r.read(kRoundBits));
+  m.auctioneer = static_cast<std::uint8_t>(r.read(kPlayerBits));
+  m.costs.count = static_cast<std::uint8_t>(r.read(3));
+  if (!r.failed() && (m.auctioneer == 0 || m.auctioneer > 20 || m.costs.count == 0)) {
+    why = "bid: auctioneer " + std::to_string(m.auctioneer) + ", " + std::to_string(m.costs.count) + " costs";
+    return false;
+  }
+  for (std::size_t i = 0; i < m.costs.count; ++i)
+    m.costs.value[i] = readHalf(r);
+  out = m;
+  return true;
+}
+
+bool readAward(BitReader& r, TeamMessage& out, std::string& why) {
+  Award m;
+  m.task = readTask(r);
+  m.round = static_cast<std::uint8_t>(r.read(kRoundBits));
+  m.winner = static_cast<std::uint8_t>(r.read(kPlayerBits));
+  if (!r.failed() && (m.winner == 0 || m.winner > 20)) {
+    why = "award: winner " + std::to_string(m.winner) + " is not a player number";
+    return false;
+  }
+  out = m;
+  return true;
+}
+
+bool readAcknowledgement(BitReader& r, TeamMessage& out, std::string& /*why*/) {
+  Acknowledgement m;
+  m.task = readTask(r);
+  m.round = static_cast<std::uint8_t>(r.read(kRoundBits));
+  m.progress = readUnit(r, kProgressBits);
+  out = m;
+  return true;
+}
+
+bool readCompletion(BitReader& r, TeamMessage& out, std::string& /*why*/) {
+  Completion m;
+  m.task = readTask(r);
+  m.round = static_cast<std::uint8_t>(r.read(kRoundBits));
+  m.success = r.readBool();
+  out = m;
+  return true;
+}
+
+bool readHeartbeat(BitReader& r, TeamMessage& out, std::string& /*why*/) {
+  Heartbeat m;
+  m.task = readTask(r);
+  m.round = static_cast<std::uint8_t>(r.read(kRoundBits));
+  m.progress = readUnit(r, kProgressBits);
+  m.remainingCost = readHalf(r);
+  out = m;
+  return true;
+}
+
 // Reads one message of the given kind; range errors fail the reader with a reason.
 bool readMessage(BitReader& r, std::uint32_t kind, TeamMessage& out, std::string& why) {
-  switch (kind) {
-    case 0: {
-      RobotStateMessage m;
-      m.x = readX(r);
-      m.y = readY(r);
-      m.theta = dequantise(r.read(kThetaBits), -std::numbers::pi, std::numbers::pi, kThetaBits);
-      m.poseConfidence = readUnit(r, kConfidenceBits);
-      m.ballKnown = r.readBool();
-      if (m.ballKnown) {
-        m.ballX = readX(r);
-        m.ballY = readY(r);
-        m.ballAge = readStep(r, kAgeStep, kAgeBits);
-      }
-      m.fallen = r.readBool();
-      const std::uint32_t role = r.read(3);
-      if (role > static_cast<std::uint32_t>(Role::Other)) {
-        why = "robot state: role " + std::to_string(role) + " is not a role";
-        return false;
-      }
-      m.role = static_cast<Role>(role);
-      if (r.readBool()) m.task = readTask(r);
-      out = m;
-      break;
-    }
-    case 1: {
-      TaskAnnouncement m;
-      m.task = readTask(r);
-      m.round = static_cast<std::uint8_t>(r.read(kRoundBits));
-      m.taskType = static_cast<std::uint8_t>(r.read(6));
-      m.criteria = static_cast<std::uint8_t>(r.read(3));
-      if (!r.failed() && m.criteria == 0) {
-        why = "announcement: 0 criteria";
-        return false;
-      }
-      m.hasTarget = r.readBool();
-      if (m.hasTarget) {
-        m.targetX = readX(r);
-        m.targetY = readY(r);
-      }
-      m.biddingSeconds = readStep(r, kBiddingStep, kBiddingBits);
-      out = m;
-      break;
-    }
-    case 2: {
-      Bid m;
-      m.task = readTask(r);
-      m.round = static_cast<std::uint8_t>(r.read(kRoundBits));
-      m.auctioneer = static_cast<std::uint8_t>(r.read(kPlayerBits));
-      m.costs.count = static_cast<std::uint8_t>(r.read(3));
-      if (!r.failed() && (m.auctioneer == 0 || m.auctioneer > 20 || m.costs.count == 0)) {
-        why = "bid: auctioneer " + std::to_string(m.auctioneer) + ", " + std::to_string(m.costs.count) +
-              " costs";
-        return false;
-      }
-      for (std::size_t i = 0; i < m.costs.count; ++i)
-        m.costs.value[i] = readHalf(r);
-      out = m;
-      break;
-    }
-    case 3: {
-      Award m;
-      m.task = readTask(r);
-      m.round = static_cast<std::uint8_t>(r.read(kRoundBits));
-      m.winner = static_cast<std::uint8_t>(r.read(kPlayerBits));
-      if (!r.failed() && (m.winner == 0 || m.winner > 20)) {
-        why = "award: winner " + std::to_string(m.winner) + " is not a player number";
-        return false;
-      }
-      out = m;
-      break;
-    }
-    case 4: {
-      Acknowledgement m;
-      m.task = readTask(r);
-      m.round = static_cast<std::uint8_t>(r.read(kRoundBits));
-      m.progress = readUnit(r, kProgressBits);
-      out = m;
-      break;
-    }
-    case 5: {
-      Completion m;
-      m.task = readTask(r);
-      m.round = static_cast<std::uint8_t>(r.read(kRoundBits));
-      m.success = r.readBool();
-      out = m;
-      break;
-    }
-    case 6: {
-      Heartbeat m;
-      m.task = readTask(r);
-      m.round = static_cast<std::uint8_t>(r.read(kRoundBits));
-      m.progress = readUnit(r, kProgressBits);
-      m.remainingCost = readHalf(r);
-      out = m;
-      break;
-    }
-    default:
-      why = "message kind " + std::to_string(kind) + " is unknown";
-      return false;
+  // Indexed by the kind on the wire, which is the message's index in TeamMessage.
+  using Reader = bool (*)(BitReader&, TeamMessage&, std::string&);
+  static constexpr Reader kReaders[] = {readRobotState,      readAnnouncement, readBid,      readAward,
+                                        readAcknowledgement, readCompletion,   readHeartbeat};
+  static_assert(std::size(kReaders) == std::variant_size_v<TeamMessage>);
+  if (kind >= std::size(kReaders)) {
+    why = "message kind " + std::to_string(kind) + " is unknown";
+    return false;
   }
+  if (!kReaders[kind](r, out, why)) return false;
   if (r.failed()) {
     why = std::string(messageKindName(out)) + ": truncated or a task from player 0 or above 20";
     return false;
