@@ -187,9 +187,43 @@ void WalkEngine::startStep(bool walk, const Eigen::Vector3d& request) {
   carry_ = walkStart_.inverse() * walkNow;
 }
 
+// Where the step has the body this cycle: the swing foot, its lift, the walk frame, the sway and the
+// torso they give.
+struct WalkEngine::StepPose {
+  bool settling = false;
+  double swingTime = 0.0;  // s into the step at which the swing foot may land
+  Pose2D swing;
+  double lift = 0.0;
+  Pose2D walk;
+  double swayY = 0.0;
+  Pose2D torso;
+};
+
 const WalkOutput& WalkEngine::cycle(const WalkInput& in) {
-  const double T = p_.stepDuration;
-  const double dt = p_.cycleTime;
+  filterSensors(in);
+  if (!advanceState(in)) return out_;
+  t_ += p_.cycleTime;
+  if (out_.state == WalkState::Starting) {
+    shiftWeight(in);
+    return out_;
+  }
+  const StepPose pose = planStep();
+  out_.reachable = solveStep(pose);
+  balance(pose);
+  out_.leftSupport = !swingLeft_;
+  out_.phase = t_ / p_.stepDuration;
+  out_.odometry = pose.walk;
+  out_.speed = speed_;
+  absorbSpin(swingLeft_ ? right_ : left_);
+  if (pose.settling) {
+    if (t_ >= p_.stepDuration / 2.0 + p_.startDuration) finishSettling();
+    return out_;
+  }
+  endStepIfLanded(in, pose);
+  return out_;
+}
+
+void WalkEngine::filterSensors(const WalkInput& in) {
   if (in.torsoAngle.allFinite()) tilt_ += p_.gyroFilter * (in.torsoAngle - tilt_);
   if (in.gyro.allFinite()) {
     gyro_ += p_.gyroFilter * (in.gyro.head<2>() - gyro_);
@@ -198,10 +232,13 @@ const WalkOutput& WalkEngine::cycle(const WalkInput& in) {
     if (out_.state != WalkState::Standing) heading_ = wrapAngle(heading_ + in.gyro.z() * p_.cycleTime);
   }
   desiredHeading_ = wrapAngle(desiredHeading_ + speed_.z() * p_.cycleTime);
+}
 
+// The state changes the request asks for; false while standing without a request to walk (nothing to do).
+bool WalkEngine::advanceState(const WalkInput& in) {
   switch (out_.state) {
     case WalkState::Standing: {
-      if (!in.walk) return out_;
+      if (!in.walk) return false;
       // Shift the weight onto the first support foot (the leading foot for the request swings first).
       const Eigen::Vector3d v = limit(in.request);
       swingLeft_ = !(v.y() < -kTiny || (std::abs(v.y()) <= kTiny && v.z() < -kTiny));
@@ -221,63 +258,78 @@ const WalkOutput& WalkEngine::cycle(const WalkInput& in) {
       if (in.walk) out_.state = WalkState::Walking;
       break;
   }
-  t_ += dt;
+  return true;
+}
+
+// In double support the centre of mass moves over to where the pendulum's periodic motion has it at
+// mid-step, at rest; the first step then begins there, half-way through.
+void WalkEngine::shiftWeight(const WalkInput& in) {
+  const double T = p_.stepDuration;
   const double supportSide = swingLeft_ ? -1.0 : 1.0;
   const double amplitude = sway(T / 2.0);
-
-  if (out_.state == WalkState::Starting) {
-    // In double support the centre of mass moves over to where the pendulum's periodic motion has it at
-    // mid-step, at rest; the first step then begins there, half-way through.
-    const double u = std::min(t_ / p_.startDuration, 1.0);
-    const double swayY = supportSide * amplitude * smoothstep5(u);
-    out_.q = base_;
-    bool reachable = true;
-    const Pose2D walk = out_.odometry;
-    solve(left_, 0.0, right_, 0.0, walk * Pose2D(torsoBackX_ + p_.comOffsetX, swayY, 0.0), out_.q, reachable);
-    out_.reachable = reachable;
-    absorbSpin(swingLeft_ ? right_ : left_);
-    out_.leftSupport = !swingLeft_;
-    out_.phase = 0.0;
-    if (u >= 1.0) {
-      out_.state = in.walk ? WalkState::Walking : WalkState::Stopping;
-      t_ = T / 2.0;
-      stepStart_ = T / 2.0;
-      swayCarry_ = 0.0;
-      startStep(false, Eigen::Vector3d::Zero());
-    }
-    return out_;
+  const double u = std::min(t_ / p_.startDuration, 1.0);
+  const double swayY = supportSide * amplitude * smoothstep5(u);
+  out_.q = base_;
+  bool reachable = true;
+  const Pose2D walk = out_.odometry;
+  solve(left_, 0.0, right_, 0.0, walk * Pose2D(torsoBackX_ + p_.comOffsetX, swayY, 0.0), out_.q, reachable);
+  out_.reachable = reachable;
+  absorbSpin(swingLeft_ ? right_ : left_);
+  out_.leftSupport = !swingLeft_;
+  out_.phase = 0.0;
+  if (u >= 1.0) {
+    out_.state = in.walk ? WalkState::Walking : WalkState::Stopping;
+    t_ = T / 2.0;
+    stepStart_ = T / 2.0;
+    swayCarry_ = 0.0;
+    startStep(false, Eigen::Vector3d::Zero());
   }
+}
 
+// Step planning and the pendulum: the swing foot and the walk frame along the step, and the sway.
+WalkEngine::StepPose WalkEngine::planStep() const {
+  const double T = p_.stepDuration;
+  StepPose pose;
   // The swing foot: lifted and carried over, landing after minStepFraction of the step (no swing while
   // settling: the last half step only brings the weight over before both feet share it again).
-  const bool settling = out_.state == WalkState::Settling;
-  const double swingTime = p_.minStepFraction * T;
+  const bool settling = pose.settling = out_.state == WalkState::Settling;
+  const double swingTime = pose.swingTime = p_.minStepFraction * T;
   const double u = std::clamp((t_ - stepStart_) / (swingTime - stepStart_), 0.0, 1.0);
-  const Pose2D swing = settling ? swingStart_ : Pose2D::lerp(swingStart_, swingTarget_, smoothstep5(u));
+  pose.swing = settling ? swingStart_ : Pose2D::lerp(swingStart_, swingTarget_, smoothstep5(u));
   const double s = std::sin(M_PI * u);
   // The first step starts half-way (see Starting): a lower lift keeps its foot as fast as any other.
-  const double lift = settling ? 0.0 : p_.stepHeight * s * s * (swingTime - stepStart_) / swingTime;
+  pose.lift = settling ? 0.0 : p_.stepHeight * s * s * (swingTime - stepStart_) / swingTime;
 
   // The walk frame and the sway; what an early or late switch left over fades out in half a step.
   const double fade = std::max(0.0, 1.0 - (t_ - stepStart_) / (0.5 * T));
   const Pose2D carried(carry_.x * fade, carry_.y * fade, carry_.theta * fade);
-  const Pose2D walk =
+  pose.walk =
       Pose2D::lerp(walkStart_, walkTarget_, std::min((t_ - stepStart_) / (T - stepStart_), 1.0)) * carried;
-  double swayY = 0.0;
+  const double supportSide = swingLeft_ ? -1.0 : 1.0;
+  const double amplitude = sway(T / 2.0);
   if (settling && t_ > T / 2.0) {
-    swayY = supportSide * amplitude * (1.0 - smoothstep5(std::min((t_ - T / 2.0) / p_.startDuration, 1.0)));
+    pose.swayY =
+        supportSide * amplitude * (1.0 - smoothstep5(std::min((t_ - T / 2.0) / p_.startDuration, 1.0)));
   } else {
-    swayY = supportSide * sway(std::min(t_, p_.maxStepFraction * T)) + swayCarry_ * fade;
+    pose.swayY = supportSide * sway(std::min(t_, p_.maxStepFraction * T)) + swayCarry_ * fade;
   }
-  const Pose2D torso = walk * Pose2D(torsoBackX_ + p_.comOffsetX, swayY, 0.0);
+  pose.torso = pose.walk * Pose2D(torsoBackX_ + p_.comOffsetX, pose.swayY, 0.0);
+  return pose;
+}
 
-  const Pose2D& leftFoot = swingLeft_ ? swing : left_;
-  const Pose2D& rightFoot = swingLeft_ ? right_ : swing;
+// The legs by IK for the step's feet under its torso; false when a foot is out of reach.
+bool WalkEngine::solveStep(const StepPose& pose) {
+  const Pose2D& leftFoot = swingLeft_ ? pose.swing : left_;
+  const Pose2D& rightFoot = swingLeft_ ? right_ : pose.swing;
   bool reachable = true;
   out_.q = base_;
-  solve(leftFoot, swingLeft_ ? lift : 0.0, rightFoot, swingLeft_ ? 0.0 : lift, torso, out_.q, reachable);
+  solve(leftFoot, swingLeft_ ? pose.lift : 0.0, rightFoot, swingLeft_ ? 0.0 : pose.lift, pose.torso, out_.q,
+        reachable);
+  return reachable;
+}
 
-  // Balance: the support ankle pushes against the torso's rotation.
+// Feedback: the support ankle pushes against the torso's rotation, and the arms swing against the legs.
+void WalkEngine::balance(const StepPose& pose) {
   const int anklePitch = swingLeft_ ? joint::RAnklePitch : joint::LAnklePitch;
   const int ankleRoll = swingLeft_ ? joint::RAnkleRoll : joint::LAnkleRoll;
   out_.q[static_cast<std::size_t>(anklePitch)] += p_.gyroPitchGain * gyro_.y();
@@ -286,60 +338,53 @@ const WalkOutput& WalkEngine::cycle(const WalkInput& in) {
     auto& a = out_.q[static_cast<std::size_t>(j)];
     a = std::clamp(a, model_.lower[static_cast<std::size_t>(j)], model_.upper[static_cast<std::size_t>(j)]);
   }
-  // Arms swing against the legs.
-  const Pose2D lRel = torso.inverse() * leftFoot, rRel = torso.inverse() * rightFoot;
+  const Pose2D& leftFoot = swingLeft_ ? pose.swing : left_;
+  const Pose2D& rightFoot = swingLeft_ ? right_ : pose.swing;
+  const Pose2D lRel = pose.torso.inverse() * leftFoot, rRel = pose.torso.inverse() * rightFoot;
   const double swingArm = p_.armSwing * (rRel.x - lRel.x) / 2.0;
   out_.q[joint::LShoulderPitch] = base_[joint::LShoulderPitch] - swingArm;
   out_.q[joint::RShoulderPitch] = base_[joint::RShoulderPitch] + swingArm;
+}
 
+// Feet side by side and the weight on both: stand where the feet are.
+void WalkEngine::finishSettling() {
+  out_.state = WalkState::Standing;
+  carry_ = Pose2D();
+  swayCarry_ = 0.0;
+  t_ = 0.0;
+  stepStart_ = 0.0;
+  walkStart_ = walkTarget_ = Pose2D::midpoint(left_, right_);
+  out_.odometry = walkStart_;
+  out_.phase = 0.0;
+  out_.q = base_;
+  bool reachable = true;
+  solve(left_, 0.0, right_, 0.0, walkStart_ * Pose2D(torsoBackX_ + p_.comOffsetX, 0.0, 0.0), out_.q,
+        reachable);
   out_.reachable = reachable;
-  out_.leftSupport = !swingLeft_;
-  out_.phase = t_ / T;
-  out_.odometry = walk;
-  out_.speed = speed_;
-  absorbSpin(swingLeft_ ? right_ : left_);
+}
 
-  if (settling) {
-    if (t_ >= T / 2.0 + p_.startDuration) {
-      // Feet side by side and the weight on both: stand where the feet are.
-      out_.state = WalkState::Standing;
-      carry_ = Pose2D();
-      swayCarry_ = 0.0;
-      t_ = 0.0;
-      stepStart_ = 0.0;
-      walkStart_ = walkTarget_ = Pose2D::midpoint(left_, right_);
-      out_.odometry = walkStart_;
-      out_.phase = 0.0;
-      out_.q = base_;
-      solve(left_, 0.0, right_, 0.0, walkStart_ * Pose2D(torsoBackX_ + p_.comOffsetX, 0.0, 0.0), out_.q,
-            reachable);
-      out_.reachable = reachable;
-    }
-    return out_;
-  }
-
-  // The end of the step: the swing foot carries the weight, or it has taken too long.
+// The end of the step: the swing foot carries the weight, or it has taken too long.
+void WalkEngine::endStepIfLanded(const WalkInput& in, const StepPose& pose) {
+  const double T = p_.stepDuration;
   const double swingLoad = swingLeft_ ? in.fsrLeft : in.fsrRight;
   const double supportLoad = swingLeft_ ? in.fsrRight : in.fsrLeft;
   const bool landed = std::isfinite(swingLoad) && std::isfinite(supportLoad) && swingLoad > kLandedLoad &&
                       swingLoad > supportLoad;
-  if ((t_ >= swingTime && landed) || t_ >= p_.maxStepFraction * T - dt / 2.0) {
-    (swingLeft_ ? left_ : right_) = swing;
-    swayCarry_ = swayY;
-    ++out_.steps;
-    if (stepStart_ == 0.0) stepTime_ += 0.5 * (t_ - stepTime_);
-    const bool stop = out_.state == WalkState::Stopping && stepEmpty_;
-    swingLeft_ = !swingLeft_;
-    t_ = 0.0;
-    stepStart_ = 0.0;
-    startStep(in.walk, in.request);
-    if (stop) {
-      out_.state = WalkState::Settling;
-      swingTarget_ = swingStart_;
-      walkTarget_ = walkStart_;
-    }
+  if (!((t_ >= pose.swingTime && landed) || t_ >= p_.maxStepFraction * T - p_.cycleTime / 2.0)) return;
+  (swingLeft_ ? left_ : right_) = pose.swing;
+  swayCarry_ = pose.swayY;
+  ++out_.steps;
+  if (stepStart_ == 0.0) stepTime_ += 0.5 * (t_ - stepTime_);
+  const bool stop = out_.state == WalkState::Stopping && stepEmpty_;
+  swingLeft_ = !swingLeft_;
+  t_ = 0.0;
+  stepStart_ = 0.0;
+  startStep(in.walk, in.request);
+  if (stop) {
+    out_.state = WalkState::Settling;
+    swingTarget_ = swingStart_;
+    walkTarget_ = walkStart_;
   }
-  return out_;
 }
 
 void WalkEngine::absorbSpin(const Pose2D& support) {

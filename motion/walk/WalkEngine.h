@@ -69,6 +69,15 @@ class WalkEngine {
   Eigen::Vector3d limit(const Eigen::Vector3d& request) const;
 
  private:
+  struct StepPose;
+  void filterSensors(const WalkInput& in);
+  bool advanceState(const WalkInput& in);
+  void shiftWeight(const WalkInput& in);
+  StepPose planStep() const;
+  bool solveStep(const StepPose& pose);
+  void balance(const StepPose& pose);
+  void finishSettling();
+  void endStepIfLanded(const WalkInput& in, const StepPose& pose);
   void startStep(bool walk, const Eigen::Vector3d& request);
   void solve(const Pose2D& leftFoot, double leftLift, const Pose2D& rightFoot, double rightLift,
              const Pose2D& torso, JointAngles& q, bool& reachable) const;
