@@ -144,6 +144,16 @@ LyingSide FallDetector::lyingSideFromGravity() const {
   return ax < 0.0 ? LyingSide::Front : LyingSide::Back;
 }
 
+// What one sample says about the torso's motion.
+struct FallDetector::Motion {
+  double tilt = 0.0;          // rad from upright
+  Eigen::Vector2d lean;       // the torso's z axis in the ground plane (forward, right)
+  Eigen::Vector2d rate;       // tilt rates (forward, right)
+  double tiltRate = 0.0;      // how fast the tilt grows
+  Eigen::Vector2d predicted;  // lean direction times tilt, predictionHorizon ahead
+  double load = 0.0;          // kg on both feet
+};
+
 const FallStatus& FallDetector::update(const FallInput& in) {
   // Non-finite samples are dropped before they touch any state (see the header).
   if (!std::isfinite(in.time) || !in.torsoAngle.allFinite() || !in.gyro.allFinite() ||
@@ -151,6 +161,31 @@ const FallStatus& FallDetector::update(const FallInput& in) {
     return status_;
   }
   if (started_ && !(in.time > lastTime_)) return status_;
+  const double t = in.time;
+  filterAccelerometer(in);
+  const Motion m = measure(in);
+  status_.tilt = m.tilt;
+  const bool rested = updateRest(in, t);
+  const bool calmLongEnough = updateCalm(m, t);
+  switch (status_.state) {
+    case FallState::Upright:
+    case FallState::Unstable:
+      fromUprightOrUnstable(m, t, calmLongEnough);
+      break;
+    case FallState::Falling:
+      fromFalling(t, rested);
+      break;
+    case FallState::Lying:
+      fromLying(m, t, rested, calmLongEnough);
+      break;
+    case FallState::Recovering:
+      fromRecovering(t, rested, calmLongEnough);
+      break;
+  }
+  return status_;
+}
+
+void FallDetector::filterAccelerometer(const FallInput& in) {
   const double t = in.time;
   const double dt = started_ ? t - lastTime_ : 0.0;
   if (!started_) {
@@ -162,21 +197,27 @@ const FallStatus& FallDetector::update(const FallInput& in) {
     accel_ += a * (in.accelerometer - accel_);
   }
   lastTime_ = t;
+}
 
+FallDetector::Motion FallDetector::measure(const FallInput& in) const {
+  Motion m;
   const double roll = in.torsoAngle.x(), pitch = in.torsoAngle.y();
   // The torso's z axis in the ground plane: how far it leans forward and to the right.
-  const Eigen::Vector2d lean(std::cos(roll) * std::sin(pitch), std::sin(roll));
-  const double tilt = std::acos(std::clamp(std::cos(roll) * std::cos(pitch), -1.0, 1.0));
-  status_.tilt = tilt;
+  m.lean = Eigen::Vector2d(std::cos(roll) * std::sin(pitch), std::sin(roll));
+  m.tilt = std::acos(std::clamp(std::cos(roll) * std::cos(pitch), -1.0, 1.0));
   // A positive pitch rate tips the torso forward, a positive roll rate to the right.
-  const Eigen::Vector2d rate(in.gyro.y(), in.gyro.x());
-  const double leanNorm = lean.norm();
+  m.rate = Eigen::Vector2d(in.gyro.y(), in.gyro.x());
+  const double leanNorm = m.lean.norm();
   const Eigen::Vector2d leanDir =
-      leanNorm > 1e-6 ? Eigen::Vector2d(lean / leanNorm) : Eigen::Vector2d::Zero();
-  const double tiltRate = leanNorm > 1e-6 ? leanDir.dot(rate) : rate.norm();
-  const Eigen::Vector2d predicted = tilt * leanDir + params_.predictionHorizon * rate;
-  const double load = in.leftFootLoad + in.rightFootLoad;
+      leanNorm > 1e-6 ? Eigen::Vector2d(m.lean / leanNorm) : Eigen::Vector2d::Zero();
+  m.tiltRate = leanNorm > 1e-6 ? leanDir.dot(m.rate) : m.rate.norm();
+  m.predicted = m.tilt * leanDir + params_.predictionHorizon * m.rate;
+  m.load = in.leftFootLoad + in.rightFootLoad;
+  return m;
+}
 
+// At rest (gyro and |accelerometer| - g small) for restTime.
+bool FallDetector::updateRest(const FallInput& in, double t) {
   const bool resting = in.gyro.norm() < params_.restGyro &&
                        std::abs(in.accelerometer.norm() - params_.gravity) < params_.restAccel;
   if (!resting) {
@@ -184,73 +225,74 @@ const FallStatus& FallDetector::update(const FallInput& in) {
   } else if (restSince_ < 0.0) {
     restSince_ = t;
   }
-  const bool rested = restSince_ >= 0.0 && t - restSince_ >= params_.restTime;
+  return restSince_ >= 0.0 && t - restSince_ >= params_.restTime;
+}
 
+// Upright and calm (and, after lying, standing on the feet) for uprightTime.
+bool FallDetector::updateCalm(const Motion& m, double t) {
   const FallState s = status_.state;
   const bool afterLying = s == FallState::Lying || s == FallState::Recovering;
-  const bool calm = tilt < params_.uprightAngle && rate.norm() < params_.uprightRate &&
-                    (!afterLying || load >= params_.minStandingLoad);
+  const bool calm = m.tilt < params_.uprightAngle && m.rate.norm() < params_.uprightRate &&
+                    (!afterLying || m.load >= params_.minStandingLoad);
   if (!calm) {
     calmSince_ = -1.0;
   } else if (calmSince_ < 0.0) {
     calmSince_ = t;
   }
-  const bool calmLongEnough = calmSince_ >= 0.0 && t - calmSince_ >= params_.uprightTime;
+  return calmSince_ >= 0.0 && t - calmSince_ >= params_.uprightTime;
+}
 
-  switch (s) {
-    case FallState::Upright:
-    case FallState::Unstable: {
-      const bool falling = (tilt > params_.fallingAngle && tiltRate > params_.minFallingRate &&
-                            predicted.norm() > params_.criticalAngle) ||
-                           tilt > params_.fallenAngle;
-      if (confirm(falling, FallState::Falling)) {
-        const Eigen::Vector2d d = predicted.norm() > 1e-9 ? predicted : lean;
-        status_.direction = std::abs(d.x()) >= std::abs(d.y())
-                                ? (d.x() > 0.0 ? FallDirection::Front : FallDirection::Back)
-                                : (d.y() > 0.0 ? FallDirection::Right : FallDirection::Left);
-        status_.detectedAt = t;
-        enter(FallState::Falling, t);
-        restSince_ = -1.0;  // the rest that ends a fall must come after it
-      } else if (s == FallState::Upright) {
-        const bool shaky = tilt > params_.unstableAngle || rate.norm() > params_.unstableRate;
-        if (!falling && confirm(shaky, FallState::Unstable)) enter(FallState::Unstable, t);
-      } else if (calmLongEnough) {
-        enter(FallState::Upright, t);
-      }
-      break;
-    }
-    case FallState::Falling:
-      if (rested) {
-        if (gravityTilt() > params_.lyingTilt) {
-          const LyingSide side = lyingSideFromGravity();
-          enter(FallState::Lying, t);
-          status_.lying = side;
-        } else {
-          enter(FallState::Unstable, t);
-        }
-      }
-      break;
-    case FallState::Lying:
-      if (calmLongEnough) {
-        enter(FallState::Upright, t);
-      } else if (confirm(tilt < params_.lyingTilt - params_.lyingHysteresis, FallState::Recovering)) {
-        const LyingSide side = status_.lying;
-        enter(FallState::Recovering, t);
-        status_.lying = side;
-      } else if (rested && gravityTilt() > params_.lyingTilt) {
-        status_.lying = lyingSideFromGravity();  // rolled over while lying
-      }
-      break;
-    case FallState::Recovering:
-      if (calmLongEnough) {
-        enter(FallState::Upright, t);
-      } else if (rested && gravityTilt() > params_.lyingTilt) {
-        enter(FallState::Lying, t);
-        status_.lying = lyingSideFromGravity();
-      }
-      break;
+void FallDetector::fromUprightOrUnstable(const Motion& m, double t, bool calmLongEnough) {
+  const FallState s = status_.state;
+  const bool falling = (m.tilt > params_.fallingAngle && m.tiltRate > params_.minFallingRate &&
+                        m.predicted.norm() > params_.criticalAngle) ||
+                       m.tilt > params_.fallenAngle;
+  if (confirm(falling, FallState::Falling)) {
+    const Eigen::Vector2d d = m.predicted.norm() > 1e-9 ? m.predicted : m.lean;
+    status_.direction = std::abs(d.x()) >= std::abs(d.y())
+                            ? (d.x() > 0.0 ? FallDirection::Front : FallDirection::Back)
+                            : (d.y() > 0.0 ? FallDirection::Right : FallDirection::Left);
+    status_.detectedAt = t;
+    enter(FallState::Falling, t);
+    restSince_ = -1.0;  // the rest that ends a fall must come after it
+  } else if (s == FallState::Upright) {
+    const bool shaky = m.tilt > params_.unstableAngle || m.rate.norm() > params_.unstableRate;
+    if (!falling && confirm(shaky, FallState::Unstable)) enter(FallState::Unstable, t);
+  } else if (calmLongEnough) {
+    enter(FallState::Upright, t);
   }
-  return status_;
+}
+
+void FallDetector::fromFalling(double t, bool rested) {
+  if (!rested) return;
+  if (gravityTilt() > params_.lyingTilt) {
+    const LyingSide side = lyingSideFromGravity();
+    enter(FallState::Lying, t);
+    status_.lying = side;
+  } else {
+    enter(FallState::Unstable, t);
+  }
+}
+
+void FallDetector::fromLying(const Motion& m, double t, bool rested, bool calmLongEnough) {
+  if (calmLongEnough) {
+    enter(FallState::Upright, t);
+  } else if (confirm(m.tilt < params_.lyingTilt - params_.lyingHysteresis, FallState::Recovering)) {
+    const LyingSide side = status_.lying;
+    enter(FallState::Recovering, t);
+    status_.lying = side;
+  } else if (rested && gravityTilt() > params_.lyingTilt) {
+    status_.lying = lyingSideFromGravity();  // rolled over while lying
+  }
+}
+
+void FallDetector::fromRecovering(double t, bool rested, bool calmLongEnough) {
+  if (calmLongEnough) {
+    enter(FallState::Upright, t);
+  } else if (rested && gravityTilt() > params_.lyingTilt) {
+    enter(FallState::Lying, t);
+    status_.lying = lyingSideFromGravity();
+  }
 }
 
 }  // namespace splkit::motion

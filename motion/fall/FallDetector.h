@@ -99,6 +99,15 @@ class FallDetector {
   int pendingCount_ = 0;                             // samples the pending transition has held
   FallState pending_ = FallState::Upright;
 
+  struct Motion;
+  void filterAccelerometer(const FallInput& in);
+  Motion measure(const FallInput& in) const;
+  bool updateRest(const FallInput& in, double t);
+  bool updateCalm(const Motion& m, double t);
+  void fromUprightOrUnstable(const Motion& m, double t, bool calmLongEnough);
+  void fromFalling(double t, bool rested);
+  void fromLying(const Motion& m, double t, bool rested, bool calmLongEnough);
+  void fromRecovering(double t, bool rested, bool calmLongEnough);
   void enter(FallState s, double t);
   bool confirm(bool condition, FallState target);
   LyingSide lyingSideFromGravity() const;
