@@ -4,7 +4,7 @@ JOBS ?= $(shell nproc)
 PRESET ?= release
 CTEST_FLAGS ?= --output-on-failure -j $(JOBS)
 
-.PHONY: setup configure build run test check asan tsan fuzz cross bench format format-check clean
+.PHONY: setup configure build run test check asan tsan fuzz cross bench lint format format-check clean
 
 setup:
 	./toolchain/setup.sh
@@ -22,10 +22,16 @@ run: build
 test: build
 	ctest --test-dir build/$(PRESET) $(CTEST_FLAGS)
 
-# Sanitizer builds running every test (but the long benchmark smoke runs), the NAO V6 build, and fuzz smoke
-# runs. The fuzz targets are built in the ASan build (clang, with libFuzzer's coverage instrumentation),
-# so `fuzz` after `asan` only runs them.
-check: asan tsan cross fuzz
+# The static checks, sanitizer builds running every test (but the long benchmark smoke runs), the NAO V6
+# build, and fuzz smoke runs. The fuzz targets are built in the ASan build (clang, with libFuzzer's
+# coverage instrumentation), so `fuzz` after `asan` only runs them.
+check: lint asan tsan cross fuzz
+
+# Formatting, the layers' include rules, and no function over 80 lines outside tests (clang-tidy over the
+# release configuration's compile commands; nothing needs to be built for it).
+lint: configure format-check
+	./toolchain/check-layers.sh
+	./toolchain/check-function-size.sh build/$(PRESET) $(JOBS)
 
 asan: setup
 	cmake --preset asan >/dev/null
@@ -41,6 +47,8 @@ tsan: setup
 	TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=$(CURDIR)/tests/tsan.supp \
 	  ctest --test-dir build/tsan $(CTEST_FLAGS) -LE 'long|single_threaded'
 
+# What the robot runs, for the NAO V6's Atom: the simulator, the program and the tests are left out
+# (SPLKIT_BUILD_SIM off), so this also shows that nothing on the robot's side needs them.
 cross: setup
 	cmake --preset nao-v6 >/dev/null
 	cmake --build --preset nao-v6 -j $(JOBS)

@@ -6,9 +6,9 @@ set -euo pipefail
 
 packages=(
   # toolchain
-  build-essential cmake ninja-build clang clang-format libclang-rt-14-dev git pkg-config
+  build-essential cmake ninja-build clang clang-format clang-tidy libclang-rt-14-dev git pkg-config
   # libraries (DESIGN.md)
-  libeigen3-dev libopencv-dev libbullet-dev libccd-dev libyaml-cpp-dev libspdlog-dev libfmt-dev
+  libeigen3-dev libopencv-dev libbullet-dev libyaml-cpp-dev libspdlog-dev libfmt-dev
   libcli11-dev libmsgpack-cxx-dev nlohmann-json3-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
