@@ -5,6 +5,8 @@
 #include <cstring>
 #include <string>
 
+#include "framework/Random.h"
+
 namespace splkit {
 
 // A streaming 64-bit hash for run digests. Not cryptographic: it only has to make two runs that wrote
@@ -41,11 +43,7 @@ class Hasher {
   }
   std::string hex() const;
 
-  static std::uint64_t mix(std::uint64_t z) {
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-    return z ^ (z >> 31);
-  }
+  static std::uint64_t mix(std::uint64_t z) { return splitmixFinalise(z); }
 
  private:
   static constexpr std::uint64_t kPrime1 = 0x9E3779B185EBCA87ULL;

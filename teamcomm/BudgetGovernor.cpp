@@ -12,7 +12,7 @@ void BudgetOptions::validate() const {
     if (!ok) throw std::invalid_argument(std::string("team budget: ") + what);
   };
   need(gameBudget >= 0 && gameBudget <= 65535, "game_budget must be 0..65535");
-  need(teamSize >= 1 && teamSize <= 20, "team_size must be 1..20");
+  need(teamSize >= 1 && teamSize <= static_cast<int>(kMaxPlayers), "team_size must be 1..20");
   need(halfSeconds > 0 && std::isfinite(halfSeconds), "half_seconds must be positive");
   need(stoppageSecondsPerHalf >= 0 && std::isfinite(stoppageSecondsPerHalf), "stoppage_seconds must be >= 0");
   need(floor >= 0, "floor must be >= 0");
@@ -48,7 +48,8 @@ void BudgetGovernor::update(double now, const GameControlData* game, int team, b
     gameBudget_ = game->teams[static_cast<std::size_t>(team)].messageBudget;
     sinceGame_ = 0;
   }
-  if (valid && game->playersPerTeam >= 1 && game->playersPerTeam <= 20) sharing_ = game->playersPerTeam;
+  if (valid && game->playersPerTeam >= 1 && game->playersPerTeam <= kMaxPlayers)
+    sharing_ = game->playersPerTeam;
   const long long left = haveGame_ ? gameBudget_ - static_cast<long long>(sinceGame_)
                                    : o_.gameBudget - static_cast<long long>(total_);
   budgetLeft_ = static_cast<int>(std::max(0LL, left));

@@ -104,13 +104,9 @@ const LinkOptions& SimNetwork::linkFor(std::uint16_t port) const {
   return it == portLinks_.end() ? link_ : it->second;
 }
 
+// Fixed by this code alone (framework/Random.h), so a seed gives the same losses on every platform.
 double SimNetwork::uniform() {
-  // splitmix64: fixed by this code alone, so a seed gives the same losses on every platform.
-  std::uint64_t z = (rng_ += 0x9E3779B97F4A7C15ULL);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  z ^= z >> 31;
-  return static_cast<double>(z >> 11) * 0x1.0p-53;
+  return rng_.uniform();
 }
 
 void SimNetwork::route(Socket& from, const Endpoint& to, std::vector<std::uint8_t> bytes,

@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "framework/Random.h"
 #include "teamcomm/Datagram.h"
 
 namespace splkit {
@@ -94,7 +95,7 @@ class SimNetwork {
   std::map<std::uint16_t, LinkOptions> portLinks_;
   std::vector<std::uint32_t> silent_;
   Tap tap_;
-  std::uint64_t rng_;
+  Random rng_;
   std::uint32_t broadcast_ = 0x0AFFFFFFu;  // 10.255.255.255
   std::vector<Socket*> sockets_;           // in opening order, for a fixed routing order
   std::vector<InFlight> inFlight_;

@@ -19,7 +19,7 @@ BudgetOptions phased(const TeamChannelOptions& o) {
 }  // namespace
 
 void TeamChannelOptions::validate() const {
-  if (playerNumber < 1 || playerNumber > 20)
+  if (playerNumber < 1 || playerNumber > kMaxPlayers)
     throw std::invalid_argument("team channel: player number " + std::to_string(playerNumber) +
                                 " is not 1..20");
   if (maxPending < 1 || maxPending > 1024)

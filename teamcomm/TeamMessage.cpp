@@ -27,8 +27,21 @@ constexpr int kConfidenceBits = 6;
 constexpr int kAgeBits = 8;  // 0.1 s, the top code for "this old or older"
 constexpr double kAgeStep = 0.1;
 constexpr int kProgressBits = 7;
-constexpr int kTaskBits = 5 + 8;
-constexpr int kPlayerBits = 5;
+constexpr int kPlayerBits = 5;  // player numbers 1..kMaxPlayers (20)
+constexpr int kSerialBits = 8;
+constexpr int kTaskBits = kPlayerBits + kSerialBits;
+constexpr int kRoleBits = 3;
+constexpr int kTaskTypeBits = 6;
+constexpr int kCriteriaBits = 3;  // 1..kMaxCosts
+constexpr int kCostCountBits = 3;
+constexpr int kHalfBits = 16;
+constexpr int kMagicBits = 12;
+constexpr int kVersionBits = 4;
+constexpr int kTeamNumberBits = 8;
+constexpr int kSequenceBits = 16;
+constexpr int kCountBits = 4;  // messages in the packet, 0..kMaxMessagesPerPacket
+static_assert((1u << kPlayerBits) > kMaxPlayers && (1u << kCriteriaBits) > kMaxCosts &&
+              (1u << kCostCountBits) > kMaxCosts && (1u << kCountBits) > kMaxMessagesPerPacket);
 constexpr int kRoundBits = 4;
 constexpr int kBiddingBits = 8;  // 20 ms
 constexpr double kBiddingStep = 0.02;
@@ -43,14 +56,14 @@ double wrapAngle(double a) {
 }
 
 void writeTask(BitWriter& w, const TaskId& t) {
-  w.write(t.origin, 5);
-  w.write(t.serial, 8);
+  w.write(t.origin, kPlayerBits);
+  w.write(t.serial, kSerialBits);
 }
 TaskId readTask(BitReader& r) {
   TaskId t;
-  t.origin = static_cast<std::uint8_t>(r.read(5));
-  t.serial = static_cast<std::uint8_t>(r.read(8));
-  if (t.origin == 0 || t.origin > 20) r.fail();
+  t.origin = static_cast<std::uint8_t>(r.read(kPlayerBits));
+  t.serial = static_cast<std::uint8_t>(r.read(kSerialBits));
+  if (t.origin == 0 || t.origin > kMaxPlayers) r.fail();
   return t;
 }
 void writeX(BitWriter& w, double x) {
@@ -80,10 +93,10 @@ double readStep(BitReader& r, double step, int bits) {
   return static_cast<double>(r.read(bits)) * step;
 }
 void writeHalf(BitWriter& w, float v) {
-  w.write(floatToHalf(v), 16);
+  w.write(floatToHalf(v), kHalfBits);
 }
 float readHalf(BitReader& r) {
-  return halfToFloat(static_cast<std::uint16_t>(r.read(16)));
+  return halfToFloat(static_cast<std::uint16_t>(r.read(kHalfBits)));
 }
 
 struct Encoder {
@@ -100,15 +113,15 @@ struct Encoder {
       writeStep(w, m.ballAge, kAgeStep, kAgeBits);
     }
     w.writeBool(m.fallen);
-    w.write(static_cast<std::uint32_t>(m.role), 3);
+    w.write(static_cast<std::uint32_t>(m.role), kRoleBits);
     w.writeBool(m.task.valid());
     if (m.task.valid()) writeTask(w, m.task);
   }
   void operator()(const TaskAnnouncement& m) {
     writeTask(w, m.task);
     w.write(m.round, kRoundBits);
-    w.write(m.taskType, 6);
-    w.write(m.criteria, 3);
+    w.write(m.taskType, kTaskTypeBits);
+    w.write(m.criteria, kCriteriaBits);
     w.writeBool(m.hasTarget);
     if (m.hasTarget) {
       writeX(w, m.targetX);
@@ -120,7 +133,7 @@ struct Encoder {
     writeTask(w, m.task);
     w.write(m.round, kRoundBits);
     w.write(m.auctioneer, kPlayerBits);
-    w.write(m.costs.count, 3);
+    w.write(m.costs.count, kCostCountBits);
     for (std::size_t i = 0; i < m.costs.count && i < kMaxCosts; ++i)
       writeHalf(w, m.costs.value[i]);
   }
@@ -150,32 +163,33 @@ struct Encoder {
 // Fields the encoder would refuse: a bad message is the sender's bug and must not go out half right.
 struct Validator {
   bool operator()(const RobotStateMessage& m) const {
-    const bool task = !m.task.valid() || m.task.origin <= 20;
+    const bool task = !m.task.valid() || m.task.origin <= kMaxPlayers;
     // A ball age of +infinity means "long ago" and encodes as the top code; NaN is nobody's answer.
     return std::isfinite(m.x) && std::isfinite(m.y) && std::isfinite(m.theta) &&
            std::isfinite(m.poseConfidence) &&
            (!m.ballKnown || (std::isfinite(m.ballX) && std::isfinite(m.ballY) && !std::isnan(m.ballAge))) &&
            m.role <= Role::Other && task;
   }
-  static bool task(const TaskId& t) { return t.origin >= 1 && t.origin <= 20; }
+  static bool task(const TaskId& t) { return t.origin >= 1 && t.origin <= kMaxPlayers; }
   bool operator()(const TaskAnnouncement& m) const {
-    return task(m.task) && m.round < 16 && m.taskType < 64 && m.criteria >= 1 && m.criteria <= kMaxCosts &&
+    return task(m.task) && m.round < (1u << kRoundBits) && m.taskType < (1u << kTaskTypeBits) &&
+           m.criteria >= 1 && m.criteria <= kMaxCosts &&
            (!m.hasTarget || (std::isfinite(m.targetX) && std::isfinite(m.targetY))) &&
            std::isfinite(m.biddingSeconds);
   }
   bool operator()(const Bid& m) const {
-    return task(m.task) && m.round < 16 && m.auctioneer >= 1 && m.auctioneer <= 20 && m.costs.count >= 1 &&
-           m.costs.count <= kMaxCosts;
+    return task(m.task) && m.round < (1u << kRoundBits) && m.auctioneer >= 1 && m.auctioneer <= kMaxPlayers &&
+           m.costs.count >= 1 && m.costs.count <= kMaxCosts;
   }
   bool operator()(const Award& m) const {
-    return task(m.task) && m.round < 16 && m.winner >= 1 && m.winner <= 20;
+    return task(m.task) && m.round < (1u << kRoundBits) && m.winner >= 1 && m.winner <= kMaxPlayers;
   }
   bool operator()(const Acknowledgement& m) const {
-    return task(m.task) && m.round < 16 && std::isfinite(m.progress);
+    return task(m.task) && m.round < (1u << kRoundBits) && std::isfinite(m.progress);
   }
-  bool operator()(const Completion& m) const { return task(m.task) && m.round < 16; }
+  bool operator()(const Completion& m) const { return task(m.task) && m.round < (1u << kRoundBits); }
   bool operator()(const Heartbeat& m) const {
-    return task(m.task) && m.round < 16 && std::isfinite(m.progress);
+    return task(m.task) && m.round < (1u << kRoundBits) && std::isfinite(m.progress);
   }
 };
 
@@ -215,7 +229,7 @@ bool readRobotState(BitReader& r, TeamMessage& out, std::string& why) {
     m.ballAge = readStep(r, kAgeStep, kAgeBits);
   }
   m.fallen = r.readBool();
-  const std::uint32_t role = r.read(3);
+  const std::uint32_t role = r.read(kRoleBits);
   if (role > static_cast<std::uint32_t>(Role::Other)) {
     why = "robot state: role " + std::to_string(role) + " is not a role";
     return false;
@@ -230,8 +244,8 @@ bool readAnnouncement(BitReader& r, TeamMessage& out, std::string& why) {
   TaskAnnouncement m;
   m.task = readTask(r);
   m.round = static_cast<std::uint8_t>(r.read(kRoundBits));
-  m.taskType = static_cast<std::uint8_t>(r.read(6));
-  m.criteria = static_cast<std::uint8_t>(r.read(3));
+  m.taskType = static_cast<std::uint8_t>(r.read(kTaskTypeBits));
+  m.criteria = static_cast<std::uint8_t>(r.read(kCriteriaBits));
   if (!r.failed() && m.criteria == 0) {
     why = "announcement: 0 criteria";
     return false;
@@ -251,8 +265,8 @@ bool readBid(BitReader& r, TeamMessage& out, std::string& why) {
   m.task = readTask(r);
   m.round = static_cast<std::uint8_t>(r.read(kRoundBits));
   m.auctioneer = static_cast<std::uint8_t>(r.read(kPlayerBits));
-  m.costs.count = static_cast<std::uint8_t>(r.read(3));
-  if (!r.failed() && (m.auctioneer == 0 || m.auctioneer > 20 || m.costs.count == 0)) {
+  m.costs.count = static_cast<std::uint8_t>(r.read(kCostCountBits));
+  if (!r.failed() && (m.auctioneer == 0 || m.auctioneer > kMaxPlayers || m.costs.count == 0)) {
     why = "bid: auctioneer " + std::to_string(m.auctioneer) + ", " + std::to_string(m.costs.count) + " costs";
     return false;
   }
@@ -267,7 +281,7 @@ bool readAward(BitReader& r, TeamMessage& out, std::string& why) {
   m.task = readTask(r);
   m.round = static_cast<std::uint8_t>(r.read(kRoundBits));
   m.winner = static_cast<std::uint8_t>(r.read(kPlayerBits));
-  if (!r.failed() && (m.winner == 0 || m.winner > 20)) {
+  if (!r.failed() && (m.winner == 0 || m.winner > kMaxPlayers)) {
     why = "award: winner " + std::to_string(m.winner) + " is not a player number";
     return false;
   }
@@ -392,17 +406,18 @@ std::size_t TeamPacket::encodedBytes() const {
 }
 
 std::size_t encodeTeamPacket(const TeamPacket& packet, std::span<std::uint8_t, kTeamPacketMaxBytes> out) {
-  if (packet.playerNumber == 0 || packet.playerNumber > 20 || packet.count > kMaxMessagesPerPacket) return 0;
+  if (packet.playerNumber == 0 || packet.playerNumber > kMaxPlayers || packet.count > kMaxMessagesPerPacket)
+    return 0;
   if (packet.encodedBytes() > kTeamPacketMaxBytes) return 0;
   for (std::size_t i = 0; i < packet.count; ++i)
     if (!std::visit(Validator{}, packet.messages[i])) return 0;
   BitWriter w(std::span<std::uint8_t>(out.data(), out.size() - kCrcBytes));
-  w.write(kMagic, 12);
-  w.write(kTeamMessageVersion, 4);
-  w.write(packet.teamNumber, 8);
+  w.write(kMagic, kMagicBits);
+  w.write(kTeamMessageVersion, kVersionBits);
+  w.write(packet.teamNumber, kTeamNumberBits);
   w.write(packet.playerNumber, kPlayerBits);
-  w.write(packet.sequence, 16);
-  w.write(packet.count, 4);
+  w.write(packet.sequence, kSequenceBits);
+  w.write(packet.count, kCountBits);
   for (std::size_t i = 0; i < packet.count; ++i) {
     w.write(static_cast<std::uint32_t>(packet.messages[i].index()), kKindBits);
     std::visit(Encoder{w}, packet.messages[i]);
@@ -459,13 +474,13 @@ TeamPacketResult decodeTeamPacket(std::span<const std::uint8_t> bytes) {
   if (bytes.size() > kTeamPacketMaxBytes)
     return fail(TeamPacketError::TooLong, "length " + std::to_string(bytes.size()) + " bytes, at most 128");
   BitReader r(bytes.first(bytes.size() - kCrcBytes));
-  const std::uint32_t magic = r.read(12);
+  const std::uint32_t magic = r.read(kMagicBits);
   if (magic != kMagic) {
     char text[64];
     std::snprintf(text, sizeof text, "magic 0x%03X, expected 0x%03X (not a splkit packet)", magic, kMagic);
     return fail(TeamPacketError::BadMagic, text);
   }
-  const std::uint32_t version = r.read(4);
+  const std::uint32_t version = r.read(kVersionBits);
   if (version != kTeamMessageVersion)
     return fail(TeamPacketError::BadVersion, "format version " + std::to_string(version) + ", expected " +
                                                  std::to_string(kTeamMessageVersion));
@@ -473,11 +488,11 @@ TeamPacketResult decodeTeamPacket(std::span<const std::uint8_t> bytes) {
   const std::uint16_t crc = static_cast<std::uint16_t>((bytes[n] << 8) | bytes[n + 1]);
   if (crc16(bytes.first(n)) != crc) return fail(TeamPacketError::BadChecksum, "checksum mismatch");
   TeamPacket& p = res.packet;
-  p.teamNumber = static_cast<std::uint8_t>(r.read(8));
+  p.teamNumber = static_cast<std::uint8_t>(r.read(kTeamNumberBits));
   p.playerNumber = static_cast<std::uint8_t>(r.read(kPlayerBits));
-  p.sequence = static_cast<std::uint16_t>(r.read(16));
-  const std::uint32_t count = r.read(4);
-  if (p.playerNumber == 0 || p.playerNumber > 20)
+  p.sequence = static_cast<std::uint16_t>(r.read(kSequenceBits));
+  const std::uint32_t count = r.read(kCountBits);
+  if (p.playerNumber == 0 || p.playerNumber > kMaxPlayers)
     return fail(TeamPacketError::Malformed, "player number " + std::to_string(p.playerNumber));
   for (std::uint32_t i = 0; i < count; ++i) {
     const std::uint32_t kind = r.read(kKindBits);

@@ -20,6 +20,8 @@
 #include <string>
 #include <variant>
 
+#include "teamcomm/GameControlData.h"
+
 namespace splkit {
 
 inline constexpr std::size_t kTeamPacketMaxBytes = 128;

@@ -14,7 +14,7 @@ std::uint64_t TeamReceiver::rejectedTotal() const {
 
 const std::optional<TeamPacket>& TeamReceiver::last(std::uint8_t player) const {
   static const std::optional<TeamPacket> none;
-  return player >= 1 && player <= 20 ? last_[player] : none;
+  return player >= 1 && player <= kMaxPlayers ? last_[player] : none;
 }
 
 TeamReceiver::Fresh TeamReceiver::fresh(Window& w, std::uint16_t sequence) {

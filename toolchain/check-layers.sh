@@ -29,6 +29,9 @@ for folder in "${!allowed[@]}"; do
     target=$(sed -E 's/.*#include "([^/"]+)\/.*/\1/' <<<"$rest")
     ok=0
     for a in ${allowed[$folder]}; do [[ $target == "$a" ]] && ok=1; done
+    # framework/Random.h (header-only, standard library only) is the one seeded generator; every layer
+    # shares it so that a seed means the same everywhere.
+    [[ $rest == *'#include "framework/Random.h"'* ]] && ok=1
     ((ok)) || breach "$file:$line: $folder/ may not include $target/ (DESIGN.md, Layers)"
   done < <(git ls-files "$folder/*.h" "$folder/*.cpp" | xargs -r grep -nE '^#include "[^/"]+/' || true)
 done

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "framework/Random.h"
+
 namespace splkit::alloc {
 namespace {
 
@@ -14,25 +16,16 @@ constexpr double kHalfWidth = 3.0;
 // A nearly flat battery would make energy explode; below this fraction it counts as this fraction.
 constexpr double kBatteryFloor = 0.05;
 
-// splitmix64 (Steele, Lea, Flood 2014): integer-only, so the same seed gives the same bits on every
-// platform and standard library, which <random>'s distributions do not promise.
-class SplitMix64 {
+// The instance generator's draws: splitmix64 (framework/Random.h), the same bits on every platform.
+class InstanceRandom {
  public:
-  explicit SplitMix64(std::uint64_t seed) : state_(seed) {}
-  std::uint64_t next() {
-    std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ULL);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-    return z ^ (z >> 31);
-  }
-  // The top 53 bits make an exact double in [0, 1).
-  double unit() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
+  explicit InstanceRandom(std::uint64_t seed) : random_(seed) {}
   // An explicit fma: compilers may or may not contract lo + (hi - lo) * u into one (clang does by default,
   // GCC in ISO mode does not), which would change the last bit between builds.
-  double uniform(double lo, double hi) { return std::fma(hi - lo, unit(), lo); }
+  double uniform(double lo, double hi) { return std::fma(hi - lo, random_.uniform(), lo); }
 
  private:
-  std::uint64_t state_;
+  Random random_;
 };
 
 void requireFinite(double value, const char* what) {
@@ -65,7 +58,7 @@ Instance randomInstance(int robots, int tasks, std::uint64_t seed) {
     throw std::invalid_argument("randomInstance: negative size (robots " + std::to_string(robots) +
                                 ", tasks " + std::to_string(tasks) + ")");
   }
-  SplitMix64 rng(seed);
+  InstanceRandom rng(seed);
   Instance instance;
   instance.robots.resize(static_cast<std::size_t>(robots));
   instance.tasks.resize(static_cast<std::size_t>(tasks));

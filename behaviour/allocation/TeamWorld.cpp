@@ -65,7 +65,7 @@ TeamWorld::TeamWorld(Instance instance, WorldConfig config)
       throw std::invalid_argument("TeamWorld: failure of robot " + std::to_string(f.robot) +
                                   ", which does not exist");
   }
-  rng_ = config_.seed * 0x9E3779B97F4A7C15ull + 0x632BE59BD9B4E019ull;
+  rng_ = Random(streamSeed(config_.seed, 0x632BE59BD9B4E019ull));
 }
 
 void TeamWorld::addAgent(std::unique_ptr<Agent> agent) {
@@ -73,13 +73,9 @@ void TeamWorld::addAgent(std::unique_ptr<Agent> agent) {
   agents_.push_back(std::move(agent));
 }
 
-// splitmix64: the same sequence on every platform.
+// The same sequence on every platform (framework/Random.h).
 double TeamWorld::uniform() {
-  std::uint64_t z = (rng_ += 0x9E3779B97F4A7C15ull);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  z ^= z >> 31;
-  return static_cast<double>(z >> 11) * 0x1.0p-53;
+  return rng_.uniform();
 }
 
 void TeamWorld::stepOnce() {

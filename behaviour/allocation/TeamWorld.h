@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "behaviour/allocation/Problem.h"
+#include "framework/Random.h"
 #include "teamcomm/TeamMessage.h"
 
 namespace splkit::alloc {
@@ -182,7 +183,7 @@ class TeamWorld {
   std::size_t nextFailure_ = 0;
   double now_ = 0;
   double nextTrace_ = 0;
-  std::uint64_t rng_ = 0;
+  Random rng_;
   std::uint64_t order_ = 0;
   std::size_t messages_ = 0;
   std::size_t steps_ = 0, conflictSteps_ = 0;

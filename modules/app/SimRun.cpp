@@ -2,6 +2,7 @@
 
 #include <thread>
 
+#include "framework/Random.h"
 #include "modules/app/ModuleRegistry.h"
 #include "modules/app/SimRunner.h"
 #include "modules/perception/PerceptionKeys.h"
@@ -86,7 +87,7 @@ SimRunner::SimRunner(const SimOptions& options)
 // The radio: one simulated network for everyone, its losses drawn from the run's seed. The
 // GameController is a host of its own (SimGameController).
 void SimRunner::setUpRadio() {
-  network_ = std::make_unique<SimNetwork>(scenario_.network, seed_ * 0x9E3779B97F4A7C15ULL + 0x7E47);
+  network_ = std::make_unique<SimNetwork>(scenario_.network, streamSeed(seed_, 0x7E47));
   network_->setLink(kGameControllerPort, scenario_.gameControllerLink);
   const std::uint32_t gcAddress = (10u << 24) | 1u;
   gcHost_ = network_->host(gcAddress);
@@ -127,7 +128,7 @@ void SimRunner::addRobot(std::size_t i, const RobotConfig& robotConfig, const st
       std::make_unique<SimBody>(*world_, *r->embodiment, robotModel_.cycleTime, scenario_.noise, robotSeed);
   const int teamNumber = scenario_.teamNumbers[static_cast<std::size_t>(r->spec.team)];
   // The first sequence number a robot would draw from its clock, drawn from the seed instead.
-  const std::uint64_t firstSequence = (robotSeed * 0x9E3779B97F4A7C15ULL) >> 48;
+  const std::uint64_t firstSequence = streamSeed(robotSeed, 0) >> 48;
   const std::string name = "identity of robot " + std::to_string(i + 1);
   Config config = robotConfig.config.overlay(identityConfig(teamNumber, r->spec.player, name))
                       .overlay(Config::fromString(

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "framework/Random.h"
 #include "perception/vision/Yuyv.h"
 
 namespace splkit {
@@ -42,16 +43,10 @@ inline int floorClamped(float x) {
   return i - (static_cast<float>(i) > x);
 }
 
-inline std::uint64_t splitmix(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
-
 // Deterministic value in [0, 1) from integer coordinates.
 inline double hash01(std::uint64_t a, std::uint64_t b, std::uint64_t c = 0) {
-  return static_cast<double>(splitmix(a * 0x1F1F1F1Full ^ splitmix(b * 0x2545F491ull ^ splitmix(c))) >> 11) *
+  return static_cast<double>(splitmix64(a * 0x1F1F1F1Full ^ splitmix64(b * 0x2545F491ull ^ splitmix64(c))) >>
+                             11) *
          (1.0 / 9007199254740992.0);
 }
 
@@ -510,8 +505,8 @@ void CameraRenderer::Impl::buildNoise() {
   for (int i = 0; i < noiseSize; i += 2) {
     // Box-Muller from a fixed-seed generator: the table is the same in every process.
     const double u1 =
-        (static_cast<double>((state = splitmix(state)) >> 11) + 0.5) * (1.0 / 9007199254740992.0);
-    const double u2 = static_cast<double>((state = splitmix(state)) >> 11) * (1.0 / 9007199254740992.0);
+        (static_cast<double>((state = splitmix64(state)) >> 11) + 0.5) * (1.0 / 9007199254740992.0);
+    const double u2 = static_cast<double>((state = splitmix64(state)) >> 11) * (1.0 / 9007199254740992.0);
     const double m = std::sqrt(-2.0 * std::log(u1));
     const double n0 = m * std::cos(2 * M_PI * u2), n1 = m * std::sin(2 * M_PI * u2);
     noise[i] = static_cast<std::int8_t>(std::clamp(std::lround(16.0 * n0), -127l, 127l));
@@ -1116,7 +1111,7 @@ void addImageNoise(std::uint8_t* bytes, int H, std::size_t rowBytes, const Imagi
     std::size_t done = 0;
     int chunk = 0;
     while (done < rowBytes) {
-      const std::uint64_t h = splitmix(imaging.seed * 0x9E3779B97F4A7C15ull + splitmix(v * 131 + chunk));
+      const std::uint64_t h = splitmix64(streamSeed(imaging.seed, splitmix64(v * 131 + chunk)));
       const std::size_t n = std::min(rowBytes - done, span / 2);
       const std::size_t off = (h % (span - n)) & ~std::size_t{1};
       addNoise(d + done, table + off, n, s);

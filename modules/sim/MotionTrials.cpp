@@ -12,7 +12,7 @@ namespace splkit {
 
 GetUpTrialResult runGetUpTrial(const FieldDescription& field, const RobotDescription& robot,
                                const GetUpTrialOptions& options) {
-  Random random(options.seed * 0x9E3779B97F4A7C15ULL + (options.front ? 1 : 2));
+  Random random(streamSeed(options.seed, options.front ? 1 : 2));
   const std::string fallPose = options.front ? "fall_front" : "fall_back";
   const bool fromFallPose = options.seed % 2 == 0 && robot.motions.count(fallPose) > 0;
 

@@ -4,18 +4,9 @@
 #include <stdexcept>
 #include <thread>
 
+#include "framework/Random.h"
+
 namespace splkit {
-
-namespace {
-
-std::uint64_t mix(std::uint64_t a, std::uint64_t b) {
-  std::uint64_t z = a ^ (b + 0x9E3779B97F4A7C15ULL + (a << 6) + (a >> 2));
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  return z ^ (z >> 31);
-}
-
-}  // namespace
 
 SimCameras::SimCameras(const FieldDescription& field, const SimCameraSettings& settings,
                        const ThreadSpec& ticks, std::uint64_t seed, int threads)
@@ -64,7 +55,7 @@ bool SimCameras::update(Time t, Time cycle, const std::vector<SimCameraRobot>& r
       r.jersey = robots[j].jersey;
       scenes[i].robots.push_back(r);
     }
-    seeds[i] = mix(mix(seed_, i + 1), captures_);
+    seeds[i] = mixSeeds(mixSeeds(seed_, i + 1), captures_);
     poses[i] = robots[i].body->cameraPoses();
   }
   const std::size_t lanes = std::min<std::size_t>(static_cast<std::size_t>(threads_), robots.size());
