@@ -213,19 +213,19 @@ GameControllerProtocol GameControllerProtocol::make(const std::string& league, i
   const std::string supported =
       "supported: league 'spl' with GameController data version 18 and return version 4";
   if (league != "spl") {
-    throw std::invalid_argument(
+    throw UnsupportedProtocol(
         "GameController protocol: league '" + league + "' is not supported; " + supported +
         " (the 2026 Humanoid Soccer League reuses header 'RGme' version 18 with other meanings, so its "
         "packets are not guessed at)");
   }
   if (version != kSupportedVersion) {
-    throw std::invalid_argument("GameController protocol: spl version " + std::to_string(version) +
-                                " is not supported; " + supported +
-                                " (older versions, 14 to 17, have other layouts)");
+    throw UnsupportedProtocol("GameController protocol: spl version " + std::to_string(version) +
+                              " is not supported; " + supported +
+                              " (older versions, 14 to 17, have other layouts)");
   }
   if (returnVersion != kSupportedReturnVersion) {
-    throw std::invalid_argument("GameController protocol: spl return version " +
-                                std::to_string(returnVersion) + " is not supported; " + supported);
+    throw UnsupportedProtocol("GameController protocol: spl return version " + std::to_string(returnVersion) +
+                              " is not supported; " + supported);
   }
   return GameControllerProtocol{league, version, returnVersion};
 }

@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <optional>
 #include <span>
+#include <stdexcept>
 #include <string>
 
 #include "teamcomm/GameControlData.h"
@@ -23,12 +24,18 @@ namespace splkit {
 // Which protocol a decoder serves. It is configuration, not something to guess from the bytes: the
 // 2026 Humanoid Soccer League reuses header "RGme" version 18 with other meanings, and older SPL
 // versions have other layouts.
+// A league or version this codec does not read; says what is supported.
+class UnsupportedProtocol : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
 struct GameControllerProtocol {
   std::string league = "spl";
   int version = 18;
   int returnVersion = 4;
 
-  // Throws std::invalid_argument naming what is supported for anything but spl / 18 / 4.
+  // Throws UnsupportedProtocol naming what is supported for anything but spl / 18 / 4.
   static GameControllerProtocol make(const std::string& league, int version, int returnVersion);
 };
 

@@ -92,8 +92,8 @@ void VisionModule::process(CameraId id, const CameraFrame& frame, const SensorFr
     percepts.height = frame.height;
     ++processed_[c];
     (id == CameraId::Top ? top_ : bottom_).set(std::move(percepts));
-  } catch (const std::invalid_argument& e) {
-    // ImageError and impossible camera poses: this frame is lost, the next one may be fine.
+  } catch (const vision::ImageError& e) {
+    // A bad frame (size, empty, format): this frame is lost, the next one may be fine.
     bad(e.what());
   }
 }

@@ -17,7 +17,7 @@ void GameController::init() {
   identity_ = readIdentity(environment().config, "GameController");
   try {
     protocol_ = GameControllerProtocol::make(league_(), version_(), returnVersion_());
-  } catch (const std::invalid_argument& e) {
+  } catch (const UnsupportedProtocol& e) {
     throw std::runtime_error(std::string("GameController: ") + e.what());
   }
   DatagramNetwork* network =

@@ -11,10 +11,11 @@
 
 namespace splkit::vision {
 
-// A bad image (wrong size, empty, wrong channel count): says what and where.
-class ImageError : public std::invalid_argument {
+// A bad image (wrong size, empty, wrong channel count): says what and where. Bad data, not a bad call:
+// the perception thread skips such a frame (it catches this type, nothing wider) and takes the next.
+class ImageError : public std::runtime_error {
  public:
-  using std::invalid_argument::invalid_argument;
+  using std::runtime_error::runtime_error;
 };
 
 struct YuyvPixel {

@@ -124,7 +124,7 @@ int runGcDecode(const std::string& file, const std::string& league, int version,
   GameControllerProtocol protocol;
   try {
     protocol = GameControllerProtocol::make(league, version, returnVersion);
-  } catch (const std::invalid_argument& e) {
+  } catch (const UnsupportedProtocol& e) {
     err << "splkit gc decode: " << e.what() << "\n";
     return 2;
   }
