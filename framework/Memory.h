@@ -23,6 +23,7 @@
 
 #include "framework/Events.h"
 #include "framework/ExecutionContext.h"
+#include "framework/KeyName.h"
 #include "framework/MemoryTypes.h"
 #include "framework/TripleBuffer.h"
 
@@ -131,6 +132,19 @@ class Memory {
     return Key<T>(findKey(name, typeid(T), typeName<T>()));
   }
   bool hasKey(std::string_view name) const;
+  // The same by a declared key (framework/KeyName.h): the type comes with the name.
+  template <class T>
+  Key<T> key(KeyName<T> name) {
+    return key<T>(std::string_view(name.name));
+  }
+  template <class T>
+  Key<T> existingKey(KeyName<T> name) const {
+    return existingKey<T>(std::string_view(name.name));
+  }
+  template <class T>
+  bool hasKey(KeyName<T> name) const {
+    return hasKey(std::string_view(name.name));
+  }
   std::vector<KeyDescription> listKeys() const;
   // name -> {type, owner, written, time, sequence, value}; values as JSON (ValueTraits).
   nlohmann::json dump() const;
@@ -161,6 +175,10 @@ class Memory {
     std::lock_guard lock(externalMutex_);
     external().acquire();
     return Sample<T>(static_cast<const Slot<T>&>(external().slot(key.id())), &key.info());
+  }
+  template <class T>
+  Sample<T> getData(KeyName<T> name) const {
+    return getData(existingKey<T>(std::string_view(name.name)));
   }
   template <class T>
   Sample<T> getData(std::string_view name) const {

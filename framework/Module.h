@@ -113,6 +113,9 @@ class TypedPort : public PortBase {
 template <class T>
 class Input final : public TypedPort<T> {
  public:
+  Input(Module* owner, KeyName<T> key, Need need = Need::Required)
+      : TypedPort<T>(owner, key.name, false, need) {}
+  // By name alone, for tests and tools; modules use their domain's declared keys.
   Input(Module* owner, std::string key, Need need = Need::Required)
       : TypedPort<T>(owner, std::move(key), false, need) {}
   Ref<T> operator()() const { return get(); }
@@ -122,6 +125,8 @@ class Input final : public TypedPort<T> {
 template <class T>
 class Output final : public TypedPort<T> {
  public:
+  Output(Module* owner, KeyName<T> key) : TypedPort<T>(owner, key.name, true, Need::Required) {}
+  // By name alone, for tests and tools; modules use their domain's declared keys.
   Output(Module* owner, std::string key) : TypedPort<T>(owner, std::move(key), true, Need::Required) {}
   void set(T value) { this->view_->write(this->memoryKey_, std::move(value)); }
   // In-place change of a large value; counts as a write.

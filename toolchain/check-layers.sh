@@ -57,5 +57,11 @@ while IFS= read -r hit; do
 done < <(git ls-files 'framework/*' 'field/*' 'motion/*' 'behaviour/*' 'teamcomm/*' |
   grep -E '\.(h|cpp)$' | xargs -r grep -nE '^#include <opencv' || true)
 
+# A module's ports name their keys through the domain's declared keys (modules/*/*Keys.h), never by a
+# string of their own (the benchmarks' synthetic modules in modules/app aside).
+while IFS= read -r hit; do
+  breach "${hit%%:*}:$(cut -d: -f2 <<<"$hit"): a port names its key by a declared key (keys::...), not a string"
+done < <(git ls-files 'modules/*.h' 'modules/*.cpp' | grep -v '^modules/app/' | xargs -r grep -nE '(Input|Output)<[^;]*\{this, "' || true)
+
 if ((status == 0)); then echo "check-layers: every include keeps to its layer"; fi
 exit $status

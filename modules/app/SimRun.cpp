@@ -6,7 +6,9 @@
 #include "modules/app/ModuleRegistry.h"
 #include "modules/app/SimRunner.h"
 #include "modules/perception/PerceptionKeys.h"
+#include "modules/sim/SimKeys.h"
 #include "modules/sim/SimRobot.h"
+#include "modules/teamcomm/TeamCommKeys.h"
 #include "modules/teamcomm/TeamCommTypes.h"
 #include "teamcomm/TeamMessage.h"
 
@@ -14,9 +16,6 @@ namespace splkit {
 
 namespace {
 
-const char* kGameKey = "gamecontroller.data";
-const char* kTruthKey = "sim.truth";
-const char* kRobotsKey = "sim.robots";
 const char* kVisionModule = "VisionModule";
 const char* kTruthModule = "TruthPerception";
 
@@ -137,17 +136,17 @@ void SimRunner::addRobot(std::size_t i, const RobotConfig& robotConfig, const st
                               ", seed: " + std::to_string(robotSeed) + "}}\n",
                           name));
   r->robot = std::make_unique<RobotController>(factory_, r->body.get(), std::move(config));
-  r->gameKey = r->memory().key<GameControlData>(kGameKey);
-  r->truthKey = r->memory().key<SimTruth>(kTruthKey);
+  r->gameKey = r->memory().key(keys::gameControllerData);
+  r->truthKey = r->memory().key(keys::simTruth);
   r->address = (10u << 24) | (static_cast<std::uint32_t>(teamNumber) << 8) |
                static_cast<std::uint32_t>(r->spec.player);
   r->network = network_->host(r->address);
   r->robot->services().provide<DatagramNetwork>(r->network.get());
   r->robot->configure(threadSpec_);
-  if (r->memory().hasKey(kRobotsKey)) r->robotsKey = r->memory().existingKey<SimRobotsTruth>(kRobotsKey);
+  if (r->memory().hasKey(keys::simRobots)) r->robotsKey = r->memory().existingKey(keys::simRobots);
   for (std::size_t c = 0; c < 2; ++c) {
-    const char* key = c == 0 ? kVisionTopKey : kVisionBottomKey;
-    if (r->memory().hasKey(key)) r->perceptKeys[c] = r->memory().existingKey<vision::CameraPercepts>(key);
+    const KeyName<vision::CameraPercepts> key = c == 0 ? keys::visionTop : keys::visionBottom;
+    if (r->memory().hasKey(key)) r->perceptKeys[c] = r->memory().existingKey(key);
   }
   r->lastPosition = r->spec.at.head<2>();
   robots_.push_back(std::move(r));

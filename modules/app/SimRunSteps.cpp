@@ -2,7 +2,9 @@
 // what the run measures of every robot against the ground truth.
 
 #include "modules/app/SimRunner.h"
+#include "modules/behaviour/BehaviourKeys.h"
 #include "modules/behaviour/TeamAllocator.h"
+#include "modules/motion/MotionKeys.h"
 #include "modules/sim/TruthPercepts.h"
 #include "motion/MotionRequest.h"
 
@@ -174,8 +176,8 @@ void SimRunner::sampleAllocation(Time t) {
   nextAllocationSample_ += kNanosPerSecond / 4;
   for (std::size_t i = 0; i < robots_.size(); ++i) {
     RobotRun& r = *robots_[i];
-    if (!r.memory().hasKey("behaviour.allocation")) continue;
-    if (auto st = r.memory().getData<AllocationStatus>("behaviour.allocation"))
+    if (!r.memory().hasKey(keys::allocationStatus)) continue;
+    if (auto st = r.memory().getData<AllocationStatus>(keys::allocationStatus))
       allocation_.sample(toSeconds(t), static_cast<int>(i), *st);
   }
 }
@@ -186,10 +188,10 @@ void SimRunner::samplePaths(Time t) {
   nextPathSample_ += kNanosPerSecond;
   for (auto& rp : robots_) {
     RobotRun& r = *rp;
-    if (!r.memory().hasKey("motion.odometry")) continue;
+    if (!r.memory().hasKey(keys::odometry)) continue;
     const Eigen::Vector3d ground = r.body->truth().groundPose;
     if (!r.odometryStarted) {
-      if (!r.memory().getData<motion::Odometry>("motion.odometry")) continue;
+      if (!r.memory().getData<motion::Odometry>(keys::odometry)) continue;
       r.odometryStarted = true;
       r.odometryStart = ground;
     } else {

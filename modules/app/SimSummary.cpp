@@ -4,6 +4,9 @@
 #include "framework/Hash.h"
 #include "modules/app/SimRunner.h"
 #include "modules/behaviour/AuctionTraffic.h"
+#include "modules/behaviour/BehaviourKeys.h"
+#include "modules/motion/MotionKeys.h"
+#include "modules/teamcomm/TeamCommKeys.h"
 #include "modules/teamcomm/TeamCommTypes.h"
 #include "motion/MotionRequest.h"
 
@@ -64,7 +67,7 @@ void addGamePacket(const RobotRun& r, Memory& memory, nlohmann::json& rs) {
 // robot stood in then.
 void addOdometry(const RobotRun& r, Memory& memory, const SimTruth& truth, nlohmann::json& rs) {
   if (!r.odometryStarted) return;
-  auto odo = memory.getData<motion::Odometry>("motion.odometry");
+  auto odo = memory.getData<motion::Odometry>(keys::odometry);
   if (!odo) return;
   const Eigen::Vector3d last = truth.groundPose;
   const Eigen::Vector2d moved =
@@ -81,14 +84,14 @@ void addOdometry(const RobotRun& r, Memory& memory, const SimTruth& truth, nlohm
 }
 
 template <class T>
-void addStatus(Memory& memory, const char* key, const char* name, nlohmann::json& rs) {
+void addStatus(Memory& memory, KeyName<T> key, const char* name, nlohmann::json& rs) {
   if (!memory.hasKey(key)) return;
-  if (auto st = memory.getData<T>(key)) rs[name] = valueToJson(*st);
+  if (auto st = memory.getData(key)) rs[name] = valueToJson(*st);
 }
 
 void addTeammates(Memory& memory, nlohmann::json& rs) {
-  if (!memory.hasKey("teamcomm.teammates")) return;
-  auto mates = memory.getData<Teammates>("teamcomm.teammates");
+  if (!memory.hasKey(keys::teammates)) return;
+  auto mates = memory.getData<Teammates>(keys::teammates);
   if (!mates) return;
   nlohmann::json heard = nlohmann::json::array();
   for (const TeammateEntry& m : mates->robots)
@@ -117,12 +120,12 @@ nlohmann::json SimRunner::robotSummary(std::size_t i, std::uint64_t& errors) con
   if (r.perceptKeys[0] || r.perceptKeys[1]) rs["vision"] = visionSummary(r);
   addGamePacket(r, memory, rs);
   addOdometry(r, memory, truth, rs);
-  addStatus<motion::MotionStatus>(memory, "motion.status", "motion", rs);
-  addStatus<TeamCommStatus>(memory, "teamcomm.status", "teamcomm", rs);
+  addStatus<motion::MotionStatus>(memory, keys::motionStatus, "motion", rs);
+  addStatus<TeamCommStatus>(memory, keys::teamCommStatus, "teamcomm", rs);
   addTeammates(memory, rs);
-  addStatus<AuctionTrafficStatus>(memory, "traffic.status", "traffic", rs);
-  addStatus<GameControllerStatus>(memory, "gamecontroller.status", "gamecontroller", rs);
-  addStatus<motion::MotionStatus>(memory, "motion.status", "final_motion", rs);
+  addStatus<AuctionTrafficStatus>(memory, keys::trafficStatus, "traffic", rs);
+  addStatus<GameControllerStatus>(memory, keys::gameControllerStatus, "gamecontroller", rs);
+  addStatus<motion::MotionStatus>(memory, keys::motionStatus, "final_motion", rs);
   return rs;
 }
 

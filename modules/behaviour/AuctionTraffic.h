@@ -13,21 +13,12 @@
 
 #include "framework/Module.h"
 #include "framework/Random.h"
+#include "modules/behaviour/BehaviourKeys.h"
 #include "modules/teamcomm/Identity.h"
+#include "modules/teamcomm/TeamCommKeys.h"
 #include "modules/teamcomm/TeamCommTypes.h"
 
 namespace splkit {
-
-struct AuctionTrafficStatus {
-  std::uint64_t announced = 0, bids = 0, awards = 0, acks = 0, completions = 0, reauctions = 0;
-  std::uint64_t awardsReceived = 0, tasksHeld = 0;
-  template <class V>
-  void visit(V&& v) const {
-    v("announced", announced), v("bids", bids), v("awards", awards), v("acks", acks);
-    v("completions", completions), v("reauctions", reauctions), v("awardsReceived", awardsReceived);
-    v("tasksHeld", tasksHeld);
-  }
-};
 
 class AuctionTraffic final : public Module {
  public:
@@ -61,11 +52,11 @@ class AuctionTraffic final : public Module {
   void runAuction(Auction& au, double t);
   void progressHeld(double t);
 
-  Input<TeamInbox> inbox_{this, "teamcomm.inbox", Need::Optional};
-  Input<RobotStateMessage> self_{this, "teamcomm.self", Need::Optional};
-  Input<GameControlData> game_{this, "gamecontroller.data", Need::Optional};
-  Output<TeamOutbox> outbox_{this, "teamcomm.outbox"};
-  Output<AuctionTrafficStatus> status_{this, "traffic.status"};
+  Input<TeamInbox> inbox_{this, keys::teamInbox, Need::Optional};
+  Input<RobotStateMessage> self_{this, keys::teamSelf, Need::Optional};
+  Input<GameControlData> game_{this, keys::gameControllerData, Need::Optional};
+  Output<TeamOutbox> outbox_{this, keys::teamOutbox};
+  Output<AuctionTrafficStatus> status_{this, keys::trafficStatus};
 
   Parameter<double> announceInterval_{this, "announce_interval",
                                       20.0, "Mean seconds between task announcements by the whole team",

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "framework/Module.h"
+#include "modules/motion/MotionKeys.h"
 #include "motion/MotionRequest.h"
 
 namespace splkit {
@@ -27,7 +28,7 @@ class MotionScript final : public Module {
   void configureExtra(const ConfigNode& section) override;
   std::size_t stepCount() const { return steps_.size(); }
 
-  Output<motion::MotionRequest> request_{this, "motion.request"};
+  Output<motion::MotionRequest> request_{this, keys::motionRequest};
   std::vector<Step> steps_;
   std::size_t next_ = 0;
 };

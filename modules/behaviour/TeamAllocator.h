@@ -22,60 +22,15 @@
 #include "behaviour/allocation/Capability.h"
 #include "behaviour/allocation/HybridAllocator.h"
 #include "framework/Module.h"
+#include "modules/behaviour/BehaviourKeys.h"
+#include "modules/motion/MotionKeys.h"
 #include "modules/teamcomm/Identity.h"
+#include "modules/teamcomm/TeamCommKeys.h"
 #include "modules/teamcomm/TeamCommTypes.h"
 #include "motion/MotionRequest.h"
 #include "teamcomm/GameControllerCodec.h"
 
 namespace splkit {
-
-struct AllocationEventRecord {
-  double time = 0;
-  std::string kind;
-  int origin = 0, serial = 0, round = 0, robot = 0;
-  std::string detail;
-  template <class V>
-  void visit(V&& v) const {
-    v("time", time), v("kind", kind), v("origin", origin), v("serial", serial), v("round", round);
-    v("robot", robot), v("detail", detail);
-  }
-};
-
-struct AllocationDecisionRecord {
-  double time = 0;
-  int origin = 0, serial = 0, round = 0, winner = 0;
-  std::vector<int> bidders;
-  std::vector<double> fitness;
-  template <class V>
-  void visit(V&& v) const {
-    v("time", time), v("origin", origin), v("serial", serial), v("round", round), v("winner", winner);
-    v("bidders", bidders), v("fitness", fitness);
-  }
-};
-
-struct AllocationStatus {
-  int player = 0;
-  bool active = false;
-  int origin = 0, serial = 0;  // the active task
-  double targetX = 0, targetY = 0;
-  double distanceToGo = 0;  // m, to the active task's target (0 when idle)
-  double timeLeft = 0;      // s, distanceToGo / speed
-  double energySpent = 0;   // energy-loss factor x metres walked / battery
-  double subsumption = 0;   // the behaviour layer's S of the active task
-  bool canBid = true;       // the capability matrix's verdict for the first nature
-  std::string cannotBidBecause;
-  std::uint64_t messagesSent = 0;
-  std::vector<AllocationEventRecord> events;        // everything so far (bounded)
-  std::vector<AllocationDecisionRecord> decisions;  // auctions this robot closed
-  template <class V>
-  void visit(V&& v) const {
-    v("player", player), v("active", active), v("origin", origin), v("serial", serial), v("targetX", targetX);
-    v("targetY", targetY), v("distanceToGo", distanceToGo), v("timeLeft", timeLeft),
-        v("energySpent", energySpent);
-    v("subsumption", subsumption), v("canBid", canBid), v("cannotBidBecause", cannotBidBecause);
-    v("messagesSent", messagesSent), v("events", events), v("decisions", decisions);
-  }
-};
 
 class TeamAllocator final : public Module {
  public:
@@ -109,12 +64,12 @@ class TeamAllocator final : public Module {
                         motion::MotionRequest& request);
   void recordAllocator(double t);
 
-  Input<TeamInbox> inbox_{this, "teamcomm.inbox", Need::Optional};
-  Input<RobotStateMessage> self_{this, "teamcomm.self", Need::Optional};
-  Input<GameControlData> game_{this, "gamecontroller.data", Need::Optional};
-  Output<TeamOutbox> outbox_{this, "teamcomm.outbox"};
-  Output<motion::MotionRequest> request_{this, "motion.request"};
-  Output<AllocationStatus> status_{this, "behaviour.allocation"};
+  Input<TeamInbox> inbox_{this, keys::teamInbox, Need::Optional};
+  Input<RobotStateMessage> self_{this, keys::teamSelf, Need::Optional};
+  Input<GameControlData> game_{this, keys::gameControllerData, Need::Optional};
+  Output<TeamOutbox> outbox_{this, keys::teamOutbox};
+  Output<motion::MotionRequest> request_{this, keys::motionRequest};
+  Output<AllocationStatus> status_{this, keys::allocationStatus};
 
   Parameter<std::string> ratioMode_{this, "ratio_mode", "lookup", "AHP option matrices: lookup | exact"};
   Parameter<std::string> weights_{this, "weights", "column-mean",

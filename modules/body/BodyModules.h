@@ -5,6 +5,8 @@
 
 #include "framework/Body.h"
 #include "framework/Module.h"
+#include "modules/body/BodyKeys.h"
+#include "modules/motion/MotionKeys.h"
 
 namespace splkit {
 
@@ -15,7 +17,7 @@ class BodySensors final : public Module {
   void cycle() override;
 
  private:
-  Output<SensorFrame> sensors_{this, "body.sensors"};
+  Output<SensorFrame> sensors_{this, keys::bodySensors};
   std::uint64_t lastSequence_ = 0;
   bool first_ = true;
   std::uint64_t stale_ = 0;
@@ -28,7 +30,7 @@ class BodyActuators final : public Module {
   void cycle() override;
 
  private:
-  Input<ActuatorFrame> command_{this, "motion.command"};
+  Input<ActuatorFrame> command_{this, keys::motionCommand};
 };
 
 }  // namespace splkit

@@ -16,6 +16,8 @@
 #include "framework/Body.h"
 #include "framework/Controller.h"
 #include "framework/Module.h"
+#include "modules/body/BodyKeys.h"
+#include "modules/motion/MotionKeys.h"
 #include "modules/robot/RobotDescription.h"
 #include "motion/MotionRequest.h"
 #include "motion/PoseInterpolator.h"
@@ -45,12 +47,12 @@ class MotionEngine final : public Module {
   void fallCycle(const SensorFrame& sensed, const JointArray<float>& from, double t);
   void writeOdometry(const motion::Pose2D& enginePose);
 
-  Input<SensorFrame> sensors_{this, "body.sensors"};
-  Input<motion::MotionRequest> request_{this, "motion.request"};
+  Input<SensorFrame> sensors_{this, keys::bodySensors};
+  Input<motion::MotionRequest> request_{this, keys::motionRequest};
   Input<WatchdogStatus> watchdog_{this, kWatchdogKey, Need::Optional};
-  Output<ActuatorFrame> command_{this, "motion.command"};
-  Output<motion::MotionStatus> status_{this, "motion.status"};
-  Output<motion::Odometry> odometry_{this, "motion.odometry"};
+  Output<ActuatorFrame> command_{this, keys::motionCommand};
+  Output<motion::MotionStatus> status_{this, keys::motionStatus};
+  Output<motion::Odometry> odometry_{this, keys::odometry};
 
   Parameter<std::string> safePose_{this, "safe_pose", "crouch", "Pose taken when the watchdog trips"};
   Parameter<double> safeDuration_{

@@ -3,9 +3,12 @@
 // The memory keys perception publishes. Vision (camera mode) and truth perception write the same keys
 // with the same types, so everything downstream is the same in both modes.
 
-namespace splkit {
+#include "framework/KeyName.h"
+#include "perception/vision/Percepts.h"
 
-inline constexpr const char* kVisionTopKey = "vision.top";        // vision::CameraPercepts
-inline constexpr const char* kVisionBottomKey = "vision.bottom";  // vision::CameraPercepts
+namespace splkit::keys {
 
-}  // namespace splkit
+inline constexpr KeyName<vision::CameraPercepts> visionTop{"vision.top"};
+inline constexpr KeyName<vision::CameraPercepts> visionBottom{"vision.bottom"};
+
+}  // namespace splkit::keys

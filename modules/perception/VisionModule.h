@@ -12,6 +12,7 @@
 
 #include "framework/Body.h"
 #include "framework/Module.h"
+#include "modules/body/BodyKeys.h"
 #include "modules/perception/PerceptionKeys.h"
 #include "modules/perception/TorsoPose.h"
 #include "perception/vision/VisionPipeline.h"
@@ -29,9 +30,9 @@ class VisionModule final : public Module {
  private:
   void process(CameraId id, const CameraFrame& frame, const SensorFrame* sensors);
 
-  Input<SensorFrame> sensors_{this, "body.sensors", Need::Optional};
-  Output<vision::CameraPercepts> top_{this, kVisionTopKey};
-  Output<vision::CameraPercepts> bottom_{this, kVisionBottomKey};
+  Input<SensorFrame> sensors_{this, keys::bodySensors, Need::Optional};
+  Output<vision::CameraPercepts> top_{this, keys::visionTop};
+  Output<vision::CameraPercepts> bottom_{this, keys::visionBottom};
 
   Parameter<std::array<int, 2>> topSize_{
       this, "top_size", {640, 480}, "expected top camera image [width, height]"};

@@ -11,6 +11,7 @@
 #include "framework/Random.h"
 #include "modules/perception/PerceptionKeys.h"
 #include "modules/sim/SimBody.h"
+#include "modules/sim/SimKeys.h"
 #include "modules/sim/TruthPercepts.h"
 
 namespace splkit {
@@ -22,10 +23,10 @@ class TruthPerception final : public Module {
   void cycle() override;
 
  private:
-  Input<SimTruth> truth_{this, "sim.truth"};
-  Input<SimRobotsTruth> others_{this, "sim.robots", Need::Optional};
-  Output<vision::CameraPercepts> top_{this, kVisionTopKey};
-  Output<vision::CameraPercepts> bottom_{this, kVisionBottomKey};
+  Input<SimTruth> truth_{this, keys::simTruth};
+  Input<SimRobotsTruth> others_{this, keys::simRobots, Need::Optional};
+  Output<vision::CameraPercepts> top_{this, keys::visionTop};
+  Output<vision::CameraPercepts> bottom_{this, keys::visionBottom};
 
   Parameter<std::array<int, 2>> topSize_{this, "top_size", {640, 480}, "top camera image [width, height]"};
   Parameter<std::array<int, 2>> bottomSize_{

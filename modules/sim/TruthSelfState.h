@@ -6,6 +6,8 @@
 
 #include "framework/Module.h"
 #include "modules/sim/SimBody.h"
+#include "modules/sim/SimKeys.h"
+#include "modules/teamcomm/TeamCommKeys.h"
 #include "teamcomm/TeamMessage.h"
 
 namespace splkit {
@@ -16,8 +18,8 @@ class TruthSelfState final : public Module {
   void cycle() override;
 
  private:
-  Input<SimTruth> truth_{this, "sim.truth"};
-  Output<RobotStateMessage> self_{this, "teamcomm.self"};
+  Input<SimTruth> truth_{this, keys::simTruth};
+  Output<RobotStateMessage> self_{this, keys::teamSelf};
 };
 
 }  // namespace splkit

@@ -10,6 +10,7 @@
 
 #include "framework/Module.h"
 #include "modules/teamcomm/Identity.h"
+#include "modules/teamcomm/TeamCommKeys.h"
 #include "modules/teamcomm/TeamCommTypes.h"
 #include "teamcomm/Datagram.h"
 #include "teamcomm/GameControllerCodec.h"
@@ -26,9 +27,9 @@ class GameController final : public Module {
  private:
   nlohmann::json statusJson() const;
 
-  Input<RobotStateMessage> self_{this, "teamcomm.self", Need::Optional};
-  Output<GameControlData> data_{this, "gamecontroller.data"};
-  Output<GameControllerStatus> status_{this, "gamecontroller.status"};
+  Input<RobotStateMessage> self_{this, keys::teamSelf, Need::Optional};
+  Output<GameControlData> data_{this, keys::gameControllerData};
+  Output<GameControllerStatus> status_{this, keys::gameControllerStatus};
   Parameter<std::string> league_{this, "league", "spl", "Which league's protocol the GameController speaks"};
   Parameter<int> version_{this, "version", 18, "RoboCupGameControlData version", 0, 255};
   Parameter<int> returnVersion_{this, "return_version", 4, "RoboCupGameControlReturnData version", 0, 255};

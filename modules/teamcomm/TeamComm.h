@@ -11,6 +11,7 @@
 
 #include "framework/Module.h"
 #include "modules/teamcomm/Identity.h"
+#include "modules/teamcomm/TeamCommKeys.h"
 #include "modules/teamcomm/TeamCommTypes.h"
 #include "teamcomm/GameControlData.h"
 #include "teamcomm/TeamChannel.h"
@@ -27,13 +28,13 @@ class TeamComm final : public Module {
  private:
   nlohmann::json statusJson() const;
 
-  Input<RobotStateMessage> self_{this, "teamcomm.self", Need::Optional};
+  Input<RobotStateMessage> self_{this, keys::teamSelf, Need::Optional};
   // Previous: the allocator runs after TeamComm (it reads this cycle's inbox); its messages go next cycle.
-  Input<TeamOutbox> outbox_{this, "teamcomm.outbox", Need::Previous};
-  Input<GameControlData> game_{this, "gamecontroller.data", Need::Optional};
-  Output<TeamInbox> inbox_{this, "teamcomm.inbox"};
-  Output<Teammates> teammates_{this, "teamcomm.teammates"};
-  Output<TeamCommStatus> status_{this, "teamcomm.status"};
+  Input<TeamOutbox> outbox_{this, keys::teamOutbox, Need::Previous};
+  Input<GameControlData> game_{this, keys::gameControllerData, Need::Optional};
+  Output<TeamInbox> inbox_{this, keys::teamInbox};
+  Output<Teammates> teammates_{this, keys::teammates};
+  Output<TeamCommStatus> status_{this, keys::teamCommStatus};
 
   Parameter<int> gameBudget_{this, "game_budget", 1200, "Packets per team per game without a GameController",
                              0,    65535};

@@ -51,6 +51,23 @@ TEST(Memory, InsertAndGetCarryValueTimeAndSequence) {
   EXPECT_EQ(s.sequence(), 2u);
 }
 
+// A declared key (framework/KeyName.h) brings its type: registering, finding and reading by it need no
+// type spelled at the call, and the name it declares is the name in memory.
+TEST(Memory, DeclaredKeysCarryTheirNameAndType) {
+  static constexpr KeyName<double> kGain{"test.gain"};
+  Memory memory;
+  EXPECT_FALSE(memory.hasKey(kGain));
+  const Key<double> key = memory.key(kGain);
+  memory.insertData(key, 2.5);
+  EXPECT_TRUE(memory.hasKey(kGain));
+  EXPECT_TRUE(memory.hasKey("test.gain"));
+  EXPECT_EQ(memory.existingKey(kGain).id(), key.id());
+  const auto sample = memory.getData(kGain);
+  ASSERT_TRUE(sample.written());
+  EXPECT_DOUBLE_EQ(*sample, 2.5);
+  EXPECT_THROW(memory.getData<int>("test.gain"), MemoryError);
+}
+
 TEST(Memory, TypeMismatchOnANameIsAnErrorAtRegistration) {
   Memory memory;
   memory.key<double>("x");

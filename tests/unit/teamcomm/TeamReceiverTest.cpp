@@ -8,11 +8,11 @@
 namespace splkit {
 namespace {
 
-constexpr std::uint8_t kTeam = 12;
+constexpr std::uint8_t kReceiverTeam = 12;
 constexpr std::uint8_t kSelf = 2;
 
-std::vector<std::uint8_t> packet(std::uint8_t player, std::uint16_t sequence, std::uint8_t team = kTeam,
-                                 double x = 0.0) {
+std::vector<std::uint8_t> packet(std::uint8_t player, std::uint16_t sequence,
+                                 std::uint8_t team = kReceiverTeam, double x = 0.0) {
   TeamPacket p;
   p.teamNumber = team;
   p.playerNumber = player;
@@ -27,9 +27,9 @@ std::vector<std::uint8_t> packet(std::uint8_t player, std::uint16_t sequence, st
 }
 
 TEST(TeamReceiver, AcceptsTeammatesAndKeepsTheirLastPacket) {
-  TeamReceiver rx(kTeam, kSelf);
+  TeamReceiver rx(kReceiverTeam, kSelf);
   EXPECT_FALSE(rx.last(5).has_value());
-  const auto p = rx.accept(packet(5, 100, kTeam, 1.5));
+  const auto p = rx.accept(packet(5, 100, kReceiverTeam, 1.5));
   ASSERT_TRUE(p.has_value());
   EXPECT_EQ(p->playerNumber, 5);
   EXPECT_EQ(p->sequence, 100);
@@ -43,13 +43,13 @@ TEST(TeamReceiver, AcceptsTeammatesAndKeepsTheirLastPacket) {
 }
 
 TEST(TeamReceiver, DropsItsOwnPacketsAndOtherTeams) {
-  TeamReceiver rx(kTeam, kSelf);
+  TeamReceiver rx(kReceiverTeam, kSelf);
   EXPECT_FALSE(rx.accept(packet(kSelf, 1)));
   EXPECT_EQ(rx.rejected(TeamPacketError::Own), 1u);
   EXPECT_NE(rx.lastRejection().find("own"), std::string::npos) << rx.lastRejection();
   EXPECT_FALSE(rx.last(kSelf).has_value());
 
-  EXPECT_FALSE(rx.accept(packet(5, 1, kTeam + 1)));
+  EXPECT_FALSE(rx.accept(packet(5, 1, kReceiverTeam + 1)));
   EXPECT_EQ(rx.rejected(TeamPacketError::ForeignTeam), 1u);
   EXPECT_NE(rx.lastRejection().find("foreign_team"), std::string::npos) << rx.lastRejection();
   EXPECT_NE(rx.lastRejection().find("13"), std::string::npos) << "names the foreign team";
@@ -61,7 +61,7 @@ TEST(TeamReceiver, DropsItsOwnPacketsAndOtherTeams) {
 }
 
 TEST(TeamReceiver, RejectsDuplicatesInTheWindowAndAcceptsOutOfOrderOnce) {
-  TeamReceiver rx(kTeam, kSelf);
+  TeamReceiver rx(kReceiverTeam, kSelf);
   ASSERT_TRUE(rx.accept(packet(5, 100)));
   EXPECT_FALSE(rx.accept(packet(5, 100)));
   EXPECT_EQ(rx.rejected(TeamPacketError::Duplicate), 1u);
@@ -90,7 +90,7 @@ TEST(TeamReceiver, RejectsDuplicatesInTheWindowAndAcceptsOutOfOrderOnce) {
 }
 
 TEST(TeamReceiver, EverySequenceOfAFullWindowIsAcceptedOnceInAnyOrder) {
-  TeamReceiver rx(kTeam, kSelf);
+  TeamReceiver rx(kReceiverTeam, kSelf);
   // 64 packets 1000..1063 arriving in a shuffled order (a fixed permutation: 37 is coprime to 64).
   ASSERT_TRUE(rx.accept(packet(9, 1063)));
   for (int k = 0; k < 64; ++k) {
@@ -105,7 +105,7 @@ TEST(TeamReceiver, EverySequenceOfAFullWindowIsAcceptedOnceInAnyOrder) {
 }
 
 TEST(TeamReceiver, SequenceWrapsFrom65535To0) {
-  TeamReceiver rx(kTeam, kSelf);
+  TeamReceiver rx(kReceiverTeam, kSelf);
   ASSERT_TRUE(rx.accept(packet(4, 65534)));
   ASSERT_TRUE(rx.accept(packet(4, 65535)));
   EXPECT_TRUE(rx.accept(packet(4, 0))) << "0 follows 65535";
@@ -118,7 +118,7 @@ TEST(TeamReceiver, SequenceWrapsFrom65535To0) {
 }
 
 TEST(TeamReceiver, AcceptsASenderThatRestarted) {
-  TeamReceiver rx(kTeam, kSelf);
+  TeamReceiver rx(kReceiverTeam, kSelf);
   for (std::uint16_t s = 5000; s < 5010; ++s)
     ASSERT_TRUE(rx.accept(packet(7, s)));
   // The robot rebooted: its sequence began again at 0, far behind the window.
@@ -128,7 +128,7 @@ TEST(TeamReceiver, AcceptsASenderThatRestarted) {
   EXPECT_TRUE(rx.accept(packet(7, 2)));
   EXPECT_EQ(rx.last(7)->sequence, 2);
   // Exactly 64 behind is outside the window (a restart); 63 behind is inside it.
-  TeamReceiver edge(kTeam, kSelf);
+  TeamReceiver edge(kReceiverTeam, kSelf);
   ASSERT_TRUE(edge.accept(packet(7, 200)));
   ASSERT_TRUE(edge.accept(packet(7, 137)));  // 63 behind: new, remembered
   EXPECT_FALSE(edge.accept(packet(7, 137)));
@@ -136,9 +136,9 @@ TEST(TeamReceiver, AcceptsASenderThatRestarted) {
 }
 
 TEST(TeamReceiver, CountsEveryRejectionByReasonAndKeepsTheLastValidPacket) {
-  TeamReceiver rx(kTeam, kSelf);
-  ASSERT_TRUE(rx.accept(packet(3, 50, kTeam, 2.25)));
-  std::vector<std::uint8_t> corrupt = packet(3, 51, kTeam, -4.0);
+  TeamReceiver rx(kReceiverTeam, kSelf);
+  ASSERT_TRUE(rx.accept(packet(3, 50, kReceiverTeam, 2.25)));
+  std::vector<std::uint8_t> corrupt = packet(3, 51, kReceiverTeam, -4.0);
   corrupt[5] ^= 0x10;
   std::vector<std::uint8_t> badMagic = packet(3, 52);
   badMagic[0] = 0;
@@ -155,9 +155,9 @@ TEST(TeamReceiver, CountsEveryRejectionByReasonAndKeepsTheLastValidPacket) {
   EXPECT_FALSE(rx.accept(shortOne));
   EXPECT_NE(rx.lastRejection().find("too_short"), std::string::npos) << rx.lastRejection();
   EXPECT_FALSE(rx.accept(longOne));
-  EXPECT_FALSE(rx.accept(packet(3, 50)));             // duplicate
-  EXPECT_FALSE(rx.accept(packet(3, 54, kTeam + 1)));  // foreign
-  EXPECT_FALSE(rx.accept(packet(kSelf, 54)));         // own
+  EXPECT_FALSE(rx.accept(packet(3, 50)));                     // duplicate
+  EXPECT_FALSE(rx.accept(packet(3, 54, kReceiverTeam + 1)));  // foreign
+  EXPECT_FALSE(rx.accept(packet(kSelf, 54)));                 // own
   EXPECT_FALSE(rx.accept({}));
 
   EXPECT_EQ(rx.rejected(TeamPacketError::BadChecksum), 1u);
@@ -182,7 +182,7 @@ TEST(TeamReceiver, CountsEveryRejectionByReasonAndKeepsTheLastValidPacket) {
 }
 
 TEST(TeamReceiver, LastIsSafeForEveryPlayerNumber) {
-  TeamReceiver rx(kTeam, kSelf);
+  TeamReceiver rx(kReceiverTeam, kSelf);
   ASSERT_TRUE(rx.accept(packet(20, 1)));
   ASSERT_TRUE(rx.accept(packet(1, 1)));
   EXPECT_FALSE(rx.last(0).has_value());

@@ -1,5 +1,5 @@
-#include "modules/field/FieldConfig.h"
 #include "modules/sim/Referee.h"
+#include "tests/unit/modules/sim/SimRig.h"
 
 #include <gtest/gtest.h>
 
@@ -7,13 +7,8 @@ using namespace splkit;
 
 namespace {
 
-FieldDescription spl2025() {
-  const Config c = Config::loadFile(std::string(SPLKIT_CONFIG_DIR) + "/fields/spl2025.yaml");
-  return fieldFromConfig(c.root()["field"]);
-}
-
 struct Game {
-  explicit Game(RefereeRules rules = {}) : referee(spl2025(), rules, {5, 12}) {}
+  explicit Game(RefereeRules rules = {}) : referee(test::spl2025Field(), rules, {5, 12}) {}
   Referee referee;
   RefereeInput input;
   Time now = 0;
@@ -185,9 +180,9 @@ TEST(Referee, LyingFallenOrStandingStillTooLongIsInactivity) {
 }
 
 TEST(Referee, BadArgumentsAreErrors) {
-  EXPECT_THROW(Referee(spl2025(), {}, {7, 7}), std::invalid_argument);
-  EXPECT_THROW(Referee(spl2025(), {}, {7, 8}, 2), std::invalid_argument);
-  Referee r(spl2025(), {}, {7, 8});
+  EXPECT_THROW(Referee(test::spl2025Field(), {}, {7, 7}), std::invalid_argument);
+  EXPECT_THROW(Referee(test::spl2025Field(), {}, {7, 8}, 2), std::invalid_argument);
+  Referee r(test::spl2025Field(), {}, {7, 8});
   EXPECT_THROW(r.penalize(0, 2, 1, Penalty::Manual), std::invalid_argument);
   EXPECT_THROW(r.penalize(0, 0, 21, Penalty::Manual), std::invalid_argument);
 }

@@ -12,12 +12,17 @@
 
 namespace splkit::test {
 
+// The SPL 2025 field as config/fields/spl2025.yaml describes it.
+inline FieldDescription spl2025Field() {
+  return fieldFromConfig(
+      Config::loadFile(std::string(SPLKIT_CONFIG_DIR) + "/fields/spl2025.yaml").root()["field"]);
+}
+
 struct SimRig {
   FieldDescription field;
   RobotDescription robot;
   SimRig() {
-    field = fieldFromConfig(
-        Config::loadFile(std::string(SPLKIT_CONFIG_DIR) + "/fields/spl2025.yaml").root()["field"]);
+    field = spl2025Field();
     robot = RobotDescription::fromConfig(
         Config::loadFile(std::string(SPLKIT_CONFIG_DIR) + "/robots/nao_v6.yaml").root()["robot"]);
   }

@@ -1,16 +1,11 @@
-#include "modules/field/FieldConfig.h"
 #include "modules/sim/SimWorld.h"
+#include "tests/unit/modules/sim/SimRig.h"
 
 #include <gtest/gtest.h>
 
 using namespace splkit;
 
 namespace {
-
-FieldDescription spl2025() {
-  const Config c = Config::loadFile(std::string(SPLKIT_CONFIG_DIR) + "/fields/spl2025.yaml");
-  return fieldFromConfig(c.root()["field"]);
-}
 
 // Rolls the ball from the centre along +x and returns the distance it covered until it stopped.
 double rollDistance(SimWorld& world, double speed) {
@@ -26,7 +21,7 @@ double rollDistance(SimWorld& world, double speed) {
 }  // namespace
 
 TEST(FieldDescription, Spl2025MatchesTheRuleBook) {
-  const auto f = spl2025();
+  const auto f = test::spl2025Field();
   EXPECT_DOUBLE_EQ(f.carpetLength(), 10.4);
   EXPECT_DOUBLE_EQ(f.carpetWidth(), 7.4);
   EXPECT_DOUBLE_EQ(f.ball.mass, 0.044);
@@ -34,7 +29,7 @@ TEST(FieldDescription, Spl2025MatchesTheRuleBook) {
 }
 
 TEST(FieldDescription, LinesAreTheRuleBookMarkingsByTheirCentres) {
-  const auto f = spl2025();
+  const auto f = test::spl2025Field();
   const auto lines = f.lines();
   // 2 touch lines, 2 goal lines, the halfway line, 3 per goal and penalty area on each side, 2 bars
   // per penalty mark, the centre mark.
@@ -71,7 +66,7 @@ TEST(FieldDescription, BadValuesAreRejectedWithLines) {
 }
 
 TEST(SimWorld, BallRollsTheDistanceItsDecelerationPredicts) {
-  const auto field = spl2025();
+  const auto field = test::spl2025Field();
   SimWorld world(field);
   for (double v : {0.5, 1.0, 1.5, 2.0, 2.5}) {
     const double expected = v * v / (2.0 * field.ball.rollingDeceleration);
@@ -82,7 +77,7 @@ TEST(SimWorld, BallRollsTheDistanceItsDecelerationPredicts) {
 }
 
 TEST(SimWorld, ADroppedBallComesToRestOnTheCarpet) {
-  SimWorld world(spl2025());
+  SimWorld world(test::spl2025Field());
   world.placeBall({1.0, 1.0, 0.5});
   for (int i = 0; i < 5 * 500; ++i)
     world.step();
@@ -93,7 +88,7 @@ TEST(SimWorld, ADroppedBallComesToRestOnTheCarpet) {
 }
 
 TEST(SimWorld, TheNetStopsABallShotIntoTheGoal) {
-  const auto field = spl2025();
+  const auto field = test::spl2025Field();
   SimWorld world(field);
   world.rollBall({3.5, 0.0}, {3.0, 0.0});
   for (int i = 0; i < 10 * 500; ++i)
@@ -105,7 +100,7 @@ TEST(SimWorld, TheNetStopsABallShotIntoTheGoal) {
 }
 
 TEST(SimWorld, APostDeflectsTheBall) {
-  const auto field = spl2025();
+  const auto field = test::spl2025Field();
   SimWorld world(field);
   const double postY = field.goal.innerWidth / 2 + field.goal.postDiameter / 2;
   world.rollBall({3.0, postY}, {2.0, 0.0});
@@ -115,7 +110,7 @@ TEST(SimWorld, APostDeflectsTheBall) {
 }
 
 TEST(SimWorld, SameInputsGiveBitIdenticalStates) {
-  const auto field = spl2025();
+  const auto field = test::spl2025Field();
   auto run = [&] {
     SimWorld world(field);
     world.rollBall({0.0, 0.0}, {1.7, 0.4});
@@ -128,7 +123,7 @@ TEST(SimWorld, SameInputsGiveBitIdenticalStates) {
 }
 
 TEST(SimWorld, BallOdometerAndTimeAdvance) {
-  SimWorld world(spl2025());
+  SimWorld world(test::spl2025Field());
   world.rollBall({0.0, 0.0}, {1.0, 0.0});
   world.advanceTo(fromSeconds(1.0));
   EXPECT_EQ(world.time(), fromSeconds(1.0));

@@ -1,0 +1,17 @@
+#pragma once
+
+// The memory keys of motion, with their types: what is asked of it, what it commands the body, and what it
+// reports.
+
+#include "framework/Body.h"
+#include "framework/KeyName.h"
+#include "motion/MotionRequest.h"
+
+namespace splkit::keys {
+
+inline constexpr KeyName<motion::MotionRequest> motionRequest{"motion.request"};
+inline constexpr KeyName<ActuatorFrame> motionCommand{"motion.command"};  // to the body
+inline constexpr KeyName<motion::MotionStatus> motionStatus{"motion.status"};
+inline constexpr KeyName<motion::Odometry> odometry{"motion.odometry"};
+
+}  // namespace splkit::keys
