@@ -60,23 +60,24 @@ namespace {
 bool postToThread(const std::shared_ptr<Module>& target, const std::string& method, nlohmann::json arguments,
                   const std::shared_ptr<std::promise<nlohmann::json>>& promise) {
   Mailbox* replyTo = currentContext().mailbox;
-  return target->placement()->mailbox->post([target, method, args = std::move(arguments), promise, replyTo] {
-    std::exception_ptr error;
-    nlohmann::json result;
-    try {
-      result = target->callMethod(method, args);
-    } catch (...) {
-      error = std::current_exception();
-    }
-    auto deliver = [promise, result, error] {
-      if (error) {
-        promise->set_exception(error);
-      } else {
-        promise->set_value(result);
-      }
-    };
-    if (replyTo == nullptr || !replyTo->post(deliver)) deliver();
-  });
+  return detail::ModuleControl::placement(*target)->mailbox->post(
+      [target, method, args = std::move(arguments), promise, replyTo] {
+        std::exception_ptr error;
+        nlohmann::json result;
+        try {
+          result = target->callMethod(method, args);
+        } catch (...) {
+          error = std::current_exception();
+        }
+        auto deliver = [promise, result, error] {
+          if (error) {
+            promise->set_exception(error);
+          } else {
+            promise->set_value(result);
+          }
+        };
+        if (replyTo == nullptr || !replyTo->post(deliver)) deliver();
+      });
 }
 bool runningIn(const Placement* p) {
   return p != nullptr && p->running.load(std::memory_order_acquire);
@@ -86,7 +87,7 @@ bool runningIn(const Placement* p) {
 nlohmann::json Broker::call(std::string_view module, std::string_view method,
                             const nlohmann::json& arguments) {
   Module& target = this->module(module);
-  const Placement* p = target.placement();
+  const Placement* p = detail::ModuleControl::placement(target);
   const ExecutionContext& ctx = currentContext();
   if (!runningIn(p) || (ctx.memory == p->memory && ctx.threadIndex == p->threadIndex)) {
     return target.callMethod(method, arguments);
@@ -118,7 +119,8 @@ std::future<nlohmann::json> Broker::post(std::string_view module, std::string_vi
     }
     return future;
   }
-  if (runningIn(target->placement()) && postToThread(target, std::string(method), arguments, promise))
+  if (runningIn(detail::ModuleControl::placement(*target)) &&
+      postToThread(target, std::string(method), arguments, promise))
     return future;
   auto job = [target, m = std::string(method), args = std::move(arguments), promise] {
     try {

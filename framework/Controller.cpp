@@ -180,9 +180,9 @@ Controller::~Controller() {
   for (auto& rt : threads_) {
     if (rt->triggerSubscription != 0) memory_.events().unsubscribe(rt->triggerSubscription);
     for (auto& m : rt->modules) {
-      for (SubscriptionId id : m->takeSubscriptions())
+      for (SubscriptionId id : detail::ModuleControl::takeSubscriptions(*m))
         memory_.events().unsubscribe(id);
-      m->setPlacement(nullptr);
+      detail::ModuleControl::setPlacement(*m, nullptr);
     }
   }
 }
@@ -240,7 +240,7 @@ void Controller::createModules(const ConfigNode& parameters) {
       }
       placed[name] = ts.name;
       auto module = entry->make();
-      module->setEnvironment(environment_);
+      detail::ModuleControl::setEnvironment(*module, environment_);
       module->configure(parameters.isDefined() ? parameters[name] : ConfigNode());
       rt->modules.push_back(std::move(module));
     }
@@ -370,7 +370,7 @@ void Controller::attachAndInit() {
     for (auto& m : rt->modules) {
       for (auto* port : m->ports())
         port->attach(*rt->view);
-      m->setPlacement(&rt->placement);
+      detail::ModuleControl::setPlacement(*m, &rt->placement);
       broker_.registerModule(m);
     }
   }

@@ -69,7 +69,7 @@ void Module::addMethod(MethodInfo info) {
   methods_.push_back(std::move(info));
 }
 
-void Module::checkArity(const std::string& qualified, const std::vector<ArgumentDoc>& docs,
+void detail::checkArity(const std::string& qualified, const std::vector<ArgumentDoc>& docs,
                         const nlohmann::json& args, std::size_t expected) {
   if (!args.is_array())
     throw CallError(qualified + ": arguments must be a JSON array, got " + describeJson(args));
@@ -123,5 +123,22 @@ nlohmann::json Module::describe() const {
   }
   return out;
 }
+
+namespace detail {
+
+void ModuleControl::setEnvironment(Module& m, const ModuleEnvironment& env) {
+  m.env_ = env;
+}
+void ModuleControl::setPlacement(Module& m, const Placement* placement) {
+  m.placement_ = placement;
+}
+const Placement* ModuleControl::placement(const Module& m) {
+  return m.placement_;
+}
+std::vector<SubscriptionId> ModuleControl::takeSubscriptions(Module& m) {
+  return std::exchange(m.subscriptions_, {});
+}
+
+}  // namespace detail
 
 }  // namespace splkit

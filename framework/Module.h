@@ -6,15 +6,20 @@
 //
 //   class BallFilter : public Module {
 //   public:
-//     BallFilter() : Module("BallFilter", "Tracks the ball on the field") {
+//     static constexpr const char* kName = "BallFilter";          // ModuleFactory::add<BallFilter>()
+//     static constexpr const char* kDescription = "Tracks the ball on the field";
+//     BallFilter() : Module(kName, kDescription) {
 //       bindMethod("reset", "Forgets the ball", {}, &BallFilter::reset);
 //     }
 //     void cycle() override { if (auto p = percept()) ball.set(filter(*p)); }
 //   private:
-//     Input<BallPercept> percept{this, "vision.ball"};
-//     Output<BallState> ball{this, "world.ball"};
+//     Input<BallPercept> percept{this, keys::ballPercept};   // declared keys (framework/KeyName.h)
+//     Output<BallState> ball{this, keys::worldBall};
 //     Parameter<double> gain{this, "gain", 0.5, "Measurement weight", 0.0, 1.0};
 //   };
+//
+// How bound methods are called by name, and the controller's hold on a module, are in
+// framework/detail/ModuleMethods.h.
 
 #include <atomic>
 #include <functional>
@@ -31,18 +36,13 @@
 #include "framework/JsonConvert.h"
 #include "framework/Memory.h"
 #include "framework/Services.h"
+#include "framework/detail/ModuleMethods.h"
 
 namespace splkit {
 
 class Module;
 class Broker;
 class Body;
-
-// Wrong method name, argument count or argument type in a call by name.
-class CallError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 // What a module may reach besides its ports, set by the controller before init().
 struct ModuleEnvironment {
@@ -59,17 +59,6 @@ struct ModuleEnvironment {
 // one thread talk both ways without a dependency cycle (the allocator reads TeamComm's inbox, so it
 // runs after TeamComm, which sends what the allocator queued in the cycle before).
 enum class Need : std::uint8_t { Required, Optional, Previous };
-
-// Where a module runs, as the broker needs to know it to route calls: set by the controller, which owns
-// it (one per thread) and flips its flags at start and stop.
-struct Placement {
-  Mailbox* mailbox = nullptr;
-  int threadIndex = 0;
-  const Memory* memory = nullptr;
-  std::string threadName;
-  std::atomic<bool> running{false};
-  std::atomic<bool> lockstep{true};
-};
 
 class PortBase {
  public:
@@ -192,21 +181,6 @@ class Parameter final : public ParameterBase {
   std::optional<std::pair<T, T>> range_;
 };
 
-struct ArgumentDoc {
-  std::string name;
-  std::string description;
-};
-
-struct MethodInfo {
-  std::string name;
-  std::string description;
-  std::vector<ArgumentDoc> arguments;
-  std::vector<std::string> argumentTypes;
-  std::string returnType;
-  std::function<nlohmann::json(const nlohmann::json&)> invoke;
-  std::string signature() const;  // "setGain(gain: double) -> void"
-};
-
 class Module {
  public:
   Module(std::string name, std::string description);
@@ -239,11 +213,6 @@ class Module {
   nlohmann::json callMethod(std::string_view method, const nlohmann::json& arguments);
   std::recursive_mutex& lock() { return lock_; }
 
-  void setEnvironment(const ModuleEnvironment& env) { env_ = env; }
-  void setPlacement(const Placement* placement) { placement_ = placement; }
-  const Placement* placement() const { return placement_; }
-  // Subscriptions made through subscribe(), which the controller drops before its threads go away.
-  std::vector<SubscriptionId> takeSubscriptions() { return std::exchange(subscriptions_, {}); }
   const ModuleEnvironment& environment() const { return env_; }
 
  protected:
@@ -272,75 +241,30 @@ class Module {
   virtual std::vector<std::string> extraConfigKeys() const { return {}; }
   virtual void configureExtra(const ConfigNode& /*section*/) {}
 
+  // Makes `method` callable by name (Broker, Proxy): its arguments, documented one by one, and its result
+  // travel as JSON; a call with the wrong count or types is a CallError naming the argument.
   template <class C, class R, class... A>
   void bindMethod(std::string name, std::string description, std::vector<ArgumentDoc> arguments,
                   R (C::*method)(A...)) {
-    bindImpl<R, A...>(
-        std::move(name), std::move(description), std::move(arguments),
-        [self = static_cast<C*>(this), method](A... a) -> R { return (self->*method)(std::move(a)...); });
+    addMethod(detail::methodInfo<R, A...>(
+        name_, std::move(name), std::move(description), std::move(arguments),
+        [self = static_cast<C*>(this), method](A... a) -> R { return (self->*method)(std::move(a)...); }));
   }
   template <class C, class R, class... A>
   void bindMethod(std::string name, std::string description, std::vector<ArgumentDoc> arguments,
                   R (C::*method)(A...) const) {
-    bindImpl<R, A...>(std::move(name), std::move(description), std::move(arguments),
-                      [self = static_cast<const C*>(this), method](A... a) -> R {
-                        return (self->*method)(std::move(a)...);
-                      });
+    addMethod(detail::methodInfo<R, A...>(name_, std::move(name), std::move(description),
+                                          std::move(arguments),
+                                          [self = static_cast<const C*>(this), method](A... a) -> R {
+                                            return (self->*method)(std::move(a)...);
+                                          }));
   }
 
  private:
   friend class PortBase;
   friend class ParameterBase;
+  friend class detail::ModuleControl;
 
-  template <class R, class... A, class F>
-  void bindImpl(std::string name, std::string description, std::vector<ArgumentDoc> arguments, F fn) {
-    if (arguments.size() != sizeof...(A)) {
-      throw std::logic_error("method " + name_ + "." + name + " documents " +
-                             std::to_string(arguments.size()) + " arguments but takes " +
-                             std::to_string(sizeof...(A)));
-    }
-    MethodInfo info;
-    info.name = std::move(name);
-    info.description = std::move(description);
-    info.arguments = std::move(arguments);
-    info.argumentTypes = {jsonTypeName<A>()...};
-    if constexpr (std::is_void_v<R>) {
-      info.returnType = "void";
-    } else {
-      info.returnType = typeName<std::remove_cvref_t<R>>();
-    }
-    const std::string qualified = name_ + "." + info.name;
-    const auto docs = info.arguments;
-    info.invoke = [fn, qualified, docs](const nlohmann::json& args) -> nlohmann::json {
-      return invokeWith<R, A...>(fn, qualified, docs, args, std::index_sequence_for<A...>{});
-    };
-    addMethod(std::move(info));
-  }
-
-  template <class R, class... A, class F, std::size_t... I>
-  static nlohmann::json invokeWith(const F& fn, const std::string& qualified,
-                                   const std::vector<ArgumentDoc>& docs, const nlohmann::json& args,
-                                   std::index_sequence<I...>) {
-    checkArity(qualified, docs, args, sizeof...(A));
-    if constexpr (std::is_void_v<R>) {
-      fn(convertArgument<std::remove_cvref_t<A>>(qualified, docs, args, I)...);
-      return nullptr;
-    } else {
-      return resultToJson(fn(convertArgument<std::remove_cvref_t<A>>(qualified, docs, args, I)...));
-    }
-  }
-  template <class T>
-  static T convertArgument(const std::string& qualified, const std::vector<ArgumentDoc>& docs,
-                           const nlohmann::json& args, std::size_t i) {
-    try {
-      return fromJson<T>(args[i]);
-    } catch (const ConversionError& e) {
-      throw CallError(qualified + ": argument " + std::to_string(i + 1) + " '" + docs[i].name +
-                      "': " + e.what());
-    }
-  }
-  static void checkArity(const std::string& qualified, const std::vector<ArgumentDoc>& docs,
-                         const nlohmann::json& args, std::size_t expected);
   void addMethod(MethodInfo info);
 
   std::string name_;

@@ -25,6 +25,12 @@ class ModuleFactory {
   void add(std::string name, std::string description) {
     add(std::move(name), std::move(description), [] { return std::make_shared<M>(); });
   }
+  // By the name and description the module declares (M::kName, M::kDescription, which its constructor
+  // passes to Module too), so they are written once.
+  template <class M>
+  void add() {
+    add<M>(M::kName, M::kDescription);
+  }
   const Entry* find(const std::string& name) const;
   const std::vector<Entry>& entries() const { return entries_; }
 

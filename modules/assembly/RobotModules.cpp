@@ -12,18 +12,15 @@
 namespace splkit {
 
 void registerRobotModules(ModuleFactory& factory) {
-  factory.add<BodySensors>("BodySensors", "Publishes the body's sensor frame (action thread)");
-  factory.add<BodyActuators>("BodyActuators", "Sends motion's command to the body (action thread)");
-  factory.add<MotionEngine>("MotionEngine",
-                            "Key poses, the walk, fall protection and get-ups; safe stance on watchdog");
-  factory.add<MotionScript>("MotionScript", "Scripted pose requests (scenarios and tests)");
-  factory.add<GameController>("GameController",
-                              "GameController packets in (3838), return packets out (3939)");
-  factory.add<TeamComm>("TeamComm", "Budgeted team messages on UDP 10000 + team number");
-  factory.add<AuctionTraffic>("AuctionTraffic", "Scripted auction traffic over TeamComm (benchmarks)");
-  factory.add<TeamAllocator>("TeamAllocator",
-                             "Hybrid task allocation (AHP auctions, behaviour layer) over TeamComm");
-  factory.add<VisionModule>("VisionModule", "Camera frames to percepts (vision.top, vision.bottom)");
+  factory.add<BodySensors>();
+  factory.add<BodyActuators>();
+  factory.add<MotionEngine>();
+  factory.add<MotionScript>();
+  factory.add<GameController>();
+  factory.add<TeamComm>();
+  factory.add<AuctionTraffic>();
+  factory.add<TeamAllocator>();
+  factory.add<VisionModule>();
 }
 
 }  // namespace splkit

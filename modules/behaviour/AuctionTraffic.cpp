@@ -5,9 +5,7 @@
 
 namespace splkit {
 
-AuctionTraffic::AuctionTraffic()
-    : Module("AuctionTraffic",
-             "Scripted auction traffic (announce, bid, award, ack, complete) for benchmarks") {}
+AuctionTraffic::AuctionTraffic() : Module(kName, kDescription) {}
 
 void AuctionTraffic::init() {
   identity_ = readIdentity(environment().config, "AuctionTraffic");

@@ -22,6 +22,10 @@ namespace splkit {
 
 class AuctionTraffic final : public Module {
  public:
+  static constexpr const char* kName = "AuctionTraffic";
+  static constexpr const char* kDescription =
+      "Scripted auction traffic (announce, bid, award, ack, complete) over TeamComm, for benchmarks";
+
   AuctionTraffic();
   void init() override;
   void cycle() override;

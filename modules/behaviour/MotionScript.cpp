@@ -2,7 +2,7 @@
 
 namespace splkit {
 
-MotionScript::MotionScript() : Module("MotionScript", "Requests key poses at scripted times") {
+MotionScript::MotionScript() : Module(kName, kDescription) {
   bindMethod("stepCount", "Number of scripted steps", {}, &MotionScript::stepCount);
 }
 

@@ -14,6 +14,10 @@ namespace splkit {
 
 class MotionScript final : public Module {
  public:
+  static constexpr const char* kName = "MotionScript";
+  static constexpr const char* kDescription =
+      "Requests key poses and walks at scripted times (scenarios and tests)";
+
   MotionScript();
   void cycle() override;
 

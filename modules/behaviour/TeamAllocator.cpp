@@ -12,9 +12,7 @@ namespace {
 constexpr std::size_t kMaxEvents = 2000;
 }
 
-TeamAllocator::TeamAllocator()
-    : Module("TeamAllocator",
-             "Hybrid task allocation: AHP auctions, capability filter, behaviour layer (SPEC.md 7)") {}
+TeamAllocator::TeamAllocator() : Module(kName, kDescription) {}
 
 void TeamAllocator::configureExtra(const ConfigNode& section) {
   natureNames_.clear(), kinds_.clear(), needs_.clear(), tasks_.clear(), robots_.clear();

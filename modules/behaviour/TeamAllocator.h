@@ -34,6 +34,10 @@ namespace splkit {
 
 class TeamAllocator final : public Module {
  public:
+  static constexpr const char* kName = "TeamAllocator";
+  static constexpr const char* kDescription =
+      "Hybrid task allocation over TeamComm: AHP auctions, capability filter, behaviour layer (SPEC.md 7)";
+
   TeamAllocator();
   void init() override;
   void cycle() override;

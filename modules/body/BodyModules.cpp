@@ -13,8 +13,7 @@ Body& requireBody(const Module& m) {
 }
 }  // namespace
 
-BodySensors::BodySensors()
-    : Module("BodySensors", "Publishes the body's newest sensor frame as body.sensors") {}
+BodySensors::BodySensors() : Module(kName, kDescription) {}
 
 void BodySensors::init() {
   requireBody(*this);
@@ -32,7 +31,7 @@ void BodySensors::cycle() {
   sensors_.set(std::move(frame));
 }
 
-BodyActuators::BodyActuators() : Module("BodyActuators", "Sends motion.command to the body") {}
+BodyActuators::BodyActuators() : Module(kName, kDescription) {}
 
 void BodyActuators::init() {
   requireBody(*this);

@@ -12,6 +12,10 @@ namespace splkit {
 
 class BodySensors final : public Module {
  public:
+  static constexpr const char* kName = "BodySensors";
+  static constexpr const char* kDescription =
+      "Publishes the body's newest sensor frame as body.sensors (action thread)";
+
   BodySensors();
   void init() override;
   void cycle() override;
@@ -25,6 +29,9 @@ class BodySensors final : public Module {
 
 class BodyActuators final : public Module {
  public:
+  static constexpr const char* kName = "BodyActuators";
+  static constexpr const char* kDescription = "Sends motion.command to the body (action thread)";
+
   BodyActuators();
   void init() override;
   void cycle() override;

@@ -52,8 +52,7 @@ const char* MotionEngine::modeName(Mode m) {
   return "?";
 }
 
-MotionEngine::MotionEngine()
-    : Module("MotionEngine", "Key poses, the walk, fall protection and get-ups; safe stance on watchdog") {}
+MotionEngine::MotionEngine() : Module(kName, kDescription) {}
 
 void MotionEngine::init() {
   const Config* config = environment().config;

@@ -30,6 +30,10 @@ namespace splkit {
 
 class MotionEngine final : public Module {
  public:
+  static constexpr const char* kName = "MotionEngine";
+  static constexpr const char* kDescription =
+      "Key poses, the walk, fall protection and get-ups; safe stance on watchdog";
+
   MotionEngine();
   void init() override;
   void cycle() override;

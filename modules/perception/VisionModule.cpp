@@ -17,9 +17,7 @@ const char* cameraName(CameraId id) {
 }
 }  // namespace
 
-VisionModule::VisionModule()
-    : Module("VisionModule",
-             "Camera frames to percepts (vision.top, vision.bottom) with the vision pipeline") {}
+VisionModule::VisionModule() : Module(kName, kDescription) {}
 
 void VisionModule::init() {
   std::optional<motion::BodyModel> model;

@@ -21,6 +21,10 @@ namespace splkit {
 
 class VisionModule final : public Module {
  public:
+  static constexpr const char* kName = "VisionModule";
+  static constexpr const char* kDescription =
+      "Camera frames to percepts (vision.top, vision.bottom) with the vision pipeline";
+
   VisionModule();
   void init() override;
   void cycle() override;

@@ -6,9 +6,8 @@
 namespace splkit {
 
 void registerSimModules(ModuleFactory& factory) {
-  factory.add<TruthPerception>("TruthPerception",
-                               "Camera percepts from the simulator's truth, with noise and dropout");
-  factory.add<TruthSelfState>("TruthSelfState", "Pose and ball from the simulator's truth (teamcomm.self)");
+  factory.add<TruthPerception>();
+  factory.add<TruthSelfState>();
 }
 
 }  // namespace splkit

@@ -5,9 +5,7 @@
 
 namespace splkit {
 
-TruthPerception::TruthPerception()
-    : Module("TruthPerception", "Camera percepts from the simulator's ground truth, with noise and dropout") {
-}
+TruthPerception::TruthPerception() : Module(kName, kDescription) {}
 
 void TruthPerception::init() {
   const Config* config = environment().config;

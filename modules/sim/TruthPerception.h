@@ -18,6 +18,10 @@ namespace splkit {
 
 class TruthPerception final : public Module {
  public:
+  static constexpr const char* kName = "TruthPerception";
+  static constexpr const char* kDescription =
+      "Camera percepts from the simulator's ground truth, with noise and dropout";
+
   TruthPerception();
   void init() override;
   void cycle() override;

@@ -2,8 +2,7 @@
 
 namespace splkit {
 
-TruthSelfState::TruthSelfState()
-    : Module("TruthSelfState", "The robot's pose and the ball from the simulator's ground truth") {}
+TruthSelfState::TruthSelfState() : Module(kName, kDescription) {}
 
 void TruthSelfState::cycle() {
   const SimTruth* t = truth_().get();

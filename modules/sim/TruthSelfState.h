@@ -14,6 +14,10 @@ namespace splkit {
 
 class TruthSelfState final : public Module {
  public:
+  static constexpr const char* kName = "TruthSelfState";
+  static constexpr const char* kDescription =
+      "The robot's pose and the ball from the simulator's ground truth (teamcomm.self)";
+
   TruthSelfState();
   void cycle() override;
 

@@ -6,8 +6,7 @@
 
 namespace splkit {
 
-GameController::GameController()
-    : Module("GameController", "GameController packets in, return packets out (UDP 3838 / 3939)") {
+GameController::GameController() : Module(kName, kDescription) {
   bindMethod("status", "Counters as JSON", {}, &GameController::statusJson);
 }
 

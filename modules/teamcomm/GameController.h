@@ -19,6 +19,10 @@ namespace splkit {
 
 class GameController final : public Module {
  public:
+  static constexpr const char* kName = "GameController";
+  static constexpr const char* kDescription =
+      "GameController packets in (UDP 3838), return packets out (3939)";
+
   GameController();
   ~GameController() override;
   void init() override;

@@ -6,7 +6,7 @@
 
 namespace splkit {
 
-TeamComm::TeamComm() : Module("TeamComm", "Team messages within the budget, over the run's network") {
+TeamComm::TeamComm() : Module(kName, kDescription) {
   bindMethod("status", "Counters and budget as JSON", {}, &TeamComm::statusJson);
 }
 

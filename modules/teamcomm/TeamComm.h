@@ -20,6 +20,10 @@ namespace splkit {
 
 class TeamComm final : public Module {
  public:
+  static constexpr const char* kName = "TeamComm";
+  static constexpr const char* kDescription =
+      "Team messages within the budget on UDP 10000 + team number, over the run's network";
+
   TeamComm();
   ~TeamComm() override;
   void init() override;
