@@ -137,36 +137,39 @@ std::vector<RefereeEvent> Referee::update(Time now, const RefereeInput& in) {
     }
   }
 
-  if (data_.state == GameState::Playing) {
-    const double played = playedBefore_ + toSeconds(now - playingSince_);
-    data_.secsRemaining = wholeSeconds(rules_.halfSeconds - played);
-    if (data_.setPlay != SetPlay::None) {
-      const double since = toSeconds(now - setPlaySince_);
-      data_.secondaryTime = wholeSeconds(rules_.setPlaySeconds - since);
-      // Over when its time is up, or when the placed ball has been played.
-      const bool ballPlayed = !ballPlacementPending_ && (in.ball.head<2>() - setPlayBall_).norm() > 0.2;
-      if (since >= rules_.setPlaySeconds || ballPlayed) {
-        data_.setPlay = SetPlay::None;
-        data_.secondaryTime = 0;
-        events.push_back({RefereeEvent::Kind::SetPlayOver, now});
-      }
-    } else {
-      data_.secondaryTime = wholeSeconds(std::max(0.0, rules_.kickOffFreeSeconds - stateSeconds(now)));
-    }
-    if (played >= rules_.halfSeconds - 1e-9) {
-      data_.secsRemaining = 0;
-      data_.setPlay = SetPlay::None;
-      enter(GameState::Finished, now, events);
-    } else {
-      checkBall(now, in, events);
-    }
-  }
+  if (data_.state == GameState::Playing) playingClock(now, in, events);
   if (data_.state != GameState::Initial && data_.state != GameState::Finished) {
     // Penalties given in this update start counting from the next one.
     tickPenalties(now, dt, events);
     checkRobots(now, dt, in, events);
   }
   return events;
+}
+
+// While playing: the half's clock, the set play's time, the end of the half, and the ball.
+void Referee::playingClock(Time now, const RefereeInput& in, std::vector<RefereeEvent>& events) {
+  const double played = playedBefore_ + toSeconds(now - playingSince_);
+  data_.secsRemaining = wholeSeconds(rules_.halfSeconds - played);
+  if (data_.setPlay != SetPlay::None) {
+    const double since = toSeconds(now - setPlaySince_);
+    data_.secondaryTime = wholeSeconds(rules_.setPlaySeconds - since);
+    // Over when its time is up, or when the placed ball has been played.
+    const bool ballPlayed = !ballPlacementPending_ && (in.ball.head<2>() - setPlayBall_).norm() > 0.2;
+    if (since >= rules_.setPlaySeconds || ballPlayed) {
+      data_.setPlay = SetPlay::None;
+      data_.secondaryTime = 0;
+      events.push_back({RefereeEvent::Kind::SetPlayOver, now});
+    }
+  } else {
+    data_.secondaryTime = wholeSeconds(std::max(0.0, rules_.kickOffFreeSeconds - stateSeconds(now)));
+  }
+  if (played >= rules_.halfSeconds - 1e-9) {
+    data_.secsRemaining = 0;
+    data_.setPlay = SetPlay::None;
+    enter(GameState::Finished, now, events);
+  } else {
+    checkBall(now, in, events);
+  }
 }
 
 void Referee::checkBall(Time now, const RefereeInput& in, std::vector<RefereeEvent>& events) {

@@ -93,6 +93,7 @@ class Referee {
   int attackSign(int team) const;
 
  private:
+  void playingClock(Time now, const RefereeInput& in, std::vector<RefereeEvent>& events);
   void enter(GameState s, Time now, std::vector<RefereeEvent>& events);
   void checkBall(Time now, const RefereeInput& in, std::vector<RefereeEvent>& events);
   void startSetPlay(const RefereeEvent& ballOut, std::vector<RefereeEvent>& events);
