@@ -10,6 +10,7 @@
 //     template <class V> void visit(V&& v) const { v("x", x); v("y", y); v("theta", theta); }
 //   };
 //
+// Parameter structs (framework/Fields.h) pass a third argument, the field's spec, which is ignored here.
 // Anything else is a compile error at the memory key that uses it, rather than a digest that silently
 // skips bytes or hashes struct padding (which would break bit-identical determinism).
 
@@ -41,8 +42,8 @@ concept HasValueTraits = requires(Hasher& h, const T& v) {
 
 namespace detail {
 struct FieldProbe {
-  template <class F>
-  void operator()(const char*, const F&) const {}
+  template <class F, class... Spec>
+  void operator()(const char*, const F&, const Spec&...) const {}
 };
 template <class E>
 struct IsEigenMatrix : std::false_type {};
@@ -200,11 +201,11 @@ template <class T>
 requires Visitable<T> &&(!std::is_arithmetic_v<T>)&&(!std::is_enum_v<T>)&&(
     !detail::IsEigenMatrix<T>::value) struct ValueTraits<T> {
   static void hash(Hasher& h, const T& v) {
-    v.visit([&h](const char*, const auto& field) { hashValue(h, field); });
+    v.visit([&h](const char*, const auto& field, const auto&...) { hashValue(h, field); });
   }
   static nlohmann::json json(const T& v) {
     auto out = nlohmann::json::object();
-    v.visit([&out](const char* name, const auto& field) { out[name] = valueToJson(field); });
+    v.visit([&out](const char* name, const auto& field, const auto&...) { out[name] = valueToJson(field); });
     return out;
   }
 };

@@ -29,9 +29,9 @@ for folder in "${!allowed[@]}"; do
     target=$(sed -E 's/.*#include "([^/"]+)\/.*/\1/' <<<"$rest")
     ok=0
     for a in ${allowed[$folder]}; do [[ $target == "$a" ]] && ok=1; done
-    # framework/Random.h (header-only, standard library only) is the one seeded generator; every layer
-    # shares it so that a seed means the same everywhere.
-    [[ $rest == *'#include "framework/Random.h"'* ]] && ok=1
+    # framework/Random.h and framework/Fields.h are header-only, standard library only: the one seeded
+    # generator (a seed means the same everywhere) and the one way a parameter struct declares its fields.
+    [[ $rest == *'#include "framework/Random.h"'* || $rest == *'#include "framework/Fields.h"'* ]] && ok=1
     ((ok)) || breach "$file:$line: $folder/ may not include $target/ (DESIGN.md, Layers)"
   done < <(git ls-files "$folder/*.h" "$folder/*.cpp" | xargs -r grep -nE '^#include "[^/"]+/' || true)
 done
