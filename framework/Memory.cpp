@@ -6,6 +6,14 @@
 
 namespace splkit {
 
+namespace {
+std::uint64_t memoryKeyNameHash(const std::string& name) {
+  Hasher h;
+  h.bytes(name.data(), name.size());
+  return h.digest();
+}
+}  // namespace
+
 std::string demangle(const char* mangled) {
   int status = 0;
   char* out = abi::__cxa_demangle(mangled, nullptr, nullptr, &status);
@@ -80,7 +88,7 @@ void MemoryView::publish() {
     const SlotBase& mine = *local_.slots[i];
     if (hashedSequence_[i] == mine.sequence) continue;
     hashedSequence_[i] = mine.sequence;
-    digest_.u64(ownKeys_[i]);
+    digest_.u64(ownKeyNames_[i]);
     digest_.u64(mine.sequence);
     digest_.u64(static_cast<std::uint64_t>(mine.writeTime));
     mine.hashValue(digest_);
@@ -138,6 +146,7 @@ const KeyInfo* Memory::registerKey(std::string_view name, std::type_index type, 
   routes_.push_back({0, static_cast<std::uint32_t>(e.local_.slots.size())});
   e.local_.slots.push_back(raw->prototype->makeEmpty());
   e.ownKeys_.push_back(id);
+  e.ownKeyNames_.push_back(memoryKeyNameHash(raw->name));
   e.hashedSequence_.push_back(0);
   e.routes_ = routes_.data();
   e.slots_.push_back(e.local_.slots.back().get());
@@ -193,6 +202,7 @@ void Memory::freeze(const std::vector<std::string>& threadNames,
     if (old.written()) slot->assignFrom(old);
     v.local_.slots.push_back(std::move(slot));
     v.ownKeys_.push_back(info->id);
+    v.ownKeyNames_.push_back(memoryKeyNameHash(info->name));
     v.hashedSequence_.push_back(0);
   }
   exchange_.clear();

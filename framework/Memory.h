@@ -101,6 +101,9 @@ class MemoryView {
   const Route* routes_ = nullptr;
   Frame local_;
   std::vector<KeyId> ownKeys_;  // local_.slots[i] holds ownKeys_[i]
+  // The digest names a key by a hash of its name, not by its id (the order of registration), so that a
+  // key added to the run changes the digest only where it is written.
+  std::vector<std::uint64_t> ownKeyNames_;
   std::vector<const Frame*> frames_;
   // By key id: where this view reads each key now. One load per read instead of a route, a frame and a
   // slot table; refreshed for a producer whenever a newer snapshot of it is acquired.

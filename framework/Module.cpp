@@ -96,6 +96,14 @@ nlohmann::json Module::callMethod(std::string_view method, const nlohmann::json&
   return m->invoke(arguments);
 }
 
+void ParameterBase::describeInto(nlohmann::json& rows) const {
+  rows.push_back({{"name", name()},
+                  {"type", typeName()},
+                  {"value", valueJson()},
+                  {"range", rangeText()},
+                  {"description", description()}});
+}
+
 nlohmann::json Module::describe() const {
   nlohmann::json out = {{"name", name_}, {"description", description_}};
   auto& inputs = out["inputs"] = nlohmann::json::array();
@@ -110,13 +118,8 @@ nlohmann::json Module::describe() const {
     }
   }
   auto& params = out["parameters"] = nlohmann::json::array();
-  for (const auto* p : parameters_) {
-    params.push_back({{"name", p->name()},
-                      {"type", p->typeName()},
-                      {"value", p->valueJson()},
-                      {"range", p->rangeText()},
-                      {"description", p->description()}});
-  }
+  for (const auto* p : parameters_)
+    p->describeInto(params);
   auto& methods = out["methods"] = nlohmann::json::array();
   for (const auto& m : methods_) {
     methods.push_back({{"signature", m.signature()}, {"description", m.description}});

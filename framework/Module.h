@@ -37,6 +37,7 @@
 #include "framework/Memory.h"
 #include "framework/Services.h"
 #include "framework/detail/ModuleMethods.h"
+#include "framework/detail/ParameterFields.h"
 
 namespace splkit {
 
@@ -136,6 +137,8 @@ class ParameterBase {
   virtual nlohmann::json valueJson() const = 0;
   virtual std::string typeName() const = 0;
   virtual std::string rangeText() const = 0;
+  // Module::describe's rows for this parameter: one, or one per field of a parameter struct.
+  virtual void describeInto(nlohmann::json& rows) const;
 
  private:
   std::string name_;
@@ -143,12 +146,19 @@ class ParameterBase {
 };
 
 // A configured value. Set from configuration before the module's thread starts; read-only afterwards,
-// so reading it needs no synchronisation.
+// so reading it needs no synchronisation. A parameter struct (framework/Fields.h) is a section of its own,
+// read field by field with the ranges its visit() declares:
+//   Parameter<motion::WalkParameters> walk{this, "walk", {}, "The walk"};   // walk: {step_height: 0.02}
 template <class T>
 class Parameter final : public ParameterBase {
  public:
   Parameter(Module* owner, std::string name, T defaultValue, std::string description)
-      : ParameterBase(owner, std::move(name), std::move(description)), value_(std::move(defaultValue)) {}
+      : ParameterBase(owner, std::move(name), std::move(description)), value_(std::move(defaultValue)) {
+    if constexpr (ParameterStruct<T>) {
+      const std::string problem = outOfRange(value_);
+      if (!problem.empty()) throw std::logic_error("default of parameter '" + this->name() + "': " + problem);
+    }
+  }
   Parameter(Module* owner, std::string name, T defaultValue, std::string description, T lo, T hi)
       : ParameterBase(owner, std::move(name), std::move(description)),
         value_(std::move(defaultValue)),
@@ -161,7 +171,9 @@ class Parameter final : public ParameterBase {
   const T& operator()() const { return value_; }
   const T& value() const { return value_; }
   void configure(const ConfigNode& node) override {
-    if constexpr (std::is_arithmetic_v<T>) {
+    if constexpr (ParameterStruct<T>) {
+      detail::configureFields(node, value_);
+    } else if constexpr (std::is_arithmetic_v<T>) {
       value_ = range_ ? node.asInRange<T>(range_->first, range_->second) : node.as<T>();
     } else {
       T v = node.as<T>();
@@ -174,6 +186,12 @@ class Parameter final : public ParameterBase {
   std::string rangeText() const override {
     if (!range_) return "";
     return "[" + valueToJson(range_->first).dump() + ", " + valueToJson(range_->second).dump() + "]";
+  }
+  void describeInto(nlohmann::json& rows) const override {
+    if constexpr (ParameterStruct<T>)
+      detail::describeFields(value_, name(), rows);
+    else
+      ParameterBase::describeInto(rows);
   }
 
  private:

@@ -40,6 +40,12 @@ void BodyActuators::init() {
 void BodyActuators::cycle() {
   // Until motion has commanded anything the body keeps its own state (LoLA: the previous command).
   if (const ActuatorFrame* cmd = command_().get()) requireBody(*this).actuate(*cmd);
+  // Each velocity motion writes reaches the body once (bodies that walk by velocity keep the last).
+  const Ref<Eigen::Vector3f> walk = walkVelocity_();
+  if (walk && walk.sequence() != walkSequence_) {
+    walkSequence_ = walk.sequence();
+    requireBody(*this).walkVelocity(*walk);
+  }
 }
 
 }  // namespace splkit

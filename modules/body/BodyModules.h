@@ -1,7 +1,8 @@
 #pragma once
 
 // The two ends of the action thread: BodySensors publishes the body's newest sensor frame at the start of
-// the cycle, BodyActuators sends motion's command at the end. Any body behind framework's Body interface.
+// the cycle, BodyActuators sends motion's command (and the walk velocity, to a body that walks by velocity)
+// at the end. Any body behind framework's Body interface.
 
 #include "framework/Body.h"
 #include "framework/Module.h"
@@ -38,6 +39,8 @@ class BodyActuators final : public Module {
 
  private:
   Input<ActuatorFrame> command_{this, keys::motionCommand};
+  Input<Eigen::Vector3f> walkVelocity_{this, keys::walkVelocity, Need::Optional};
+  std::uint64_t walkSequence_ = 0;
 };
 
 }  // namespace splkit

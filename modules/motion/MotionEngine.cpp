@@ -4,31 +4,13 @@
 #include <cmath>
 
 #include "framework/Logging.h"
+#include "modules/motion/JointVectors.h"
 #include "modules/motion/SensorInputs.h"
 #include "modules/robot/KinematicModel.h"
 
 namespace splkit {
 
 namespace {
-Eigen::VectorXf toVector(const JointArray<float>& a) {
-  return Eigen::Map<const Eigen::VectorXf>(a.data(), static_cast<Eigen::Index>(a.size()));
-}
-Eigen::VectorXf toVector(const motion::JointAngles& a) {
-  Eigen::VectorXf v(static_cast<Eigen::Index>(a.size()));
-  for (std::size_t i = 0; i < a.size(); ++i)
-    v(static_cast<Eigen::Index>(i)) = static_cast<float>(a[i]);
-  return v;
-}
-motion::JointAngles toAngles(const JointArray<float>& a) {
-  motion::JointAngles q{};
-  for (std::size_t i = 0; i < a.size(); ++i)
-    q[i] = a[i];
-  return q;
-}
-bool isLegJoint(std::size_t j) {
-  return j >= static_cast<std::size_t>(Joint::LHipYawPitch) &&
-         j <= static_cast<std::size_t>(Joint::RAnkleRoll);
-}
 constexpr const char* kWalkStand = "walk_stand";
 }  // namespace
 
@@ -60,163 +42,155 @@ void MotionEngine::init() {
     throw std::runtime_error("MotionEngine needs the robot description in the run's configuration");
   robot_ = RobotDescription::fromConfig(config->root()["robot"]);
   robot_.pose(safePose_());  // fails now, with the known poses, if the safe pose does not exist
-  maxSpeed_.resize(static_cast<Eigen::Index>(kJointCount));
-  for (std::size_t i = 0; i < kJointCount; ++i) {
-    maxSpeed_(static_cast<Eigen::Index>(i)) = robot_.joints[i].maxSpeed;
-    maxSpeedArray_[i] = robot_.joints[i].maxSpeed;
-  }
+  const Body* body = environment().body;
+  bodyWalksByVelocity_ = body != nullptr && body->walksByVelocity();
+  Eigen::VectorXf maxSpeed(static_cast<Eigen::Index>(kJointCount));
+  for (std::size_t i = 0; i < kJointCount; ++i)
+    maxSpeed(static_cast<Eigen::Index>(i)) = robot_.joints[i].maxSpeed;
+  pose_.setSpeedLimits(std::move(maxSpeed));
   if (!robot_.links.empty()) {
-    model_ = kinematicModel(robot_);
-    motion::WalkParameters p;
+    motion::WalkParameters p = walkParameters_();
     p.cycleTime = toSeconds(robot_.cycleTime);
-    p.stepDuration = stepDuration_();
-    p.stepHeight = stepHeight_();
-    p.maxForward = maxForward_();
-    p.maxBackward = maxBackward_();
-    p.maxSideways = maxSideways_();
-    p.maxTurn = maxTurn_();
-    p.maxAcceleration = maxAcceleration_();
-    p.zmpFraction = zmpFraction_();
-    p.comOffsetX = comOffsetX_();
-    p.torsoPitch = torsoPitch_();
-    p.gyroPitchGain = gyroPitchGain_();
-    p.gyroRollGain = gyroRollGain_();
-    p.footSeparation = footSeparation_();
     p.minFootSeparation = std::min(p.minFootSeparation, p.footSeparation);
-    walk_.emplace(model_, p, toAngles(robot_.pose("stand")));
+    walk_.emplace(kinematicModel(robot_), p, joints::toAngles(robot_.pose("stand")));
   }
-  for (const char* name : {"fall_front", "fall_back", "getup_front", "getup_back"})
-    if (fallProtection_() && robot_.motions.count(name) == 0)
-      throw std::runtime_error(std::string("MotionEngine: fall_protection needs the motion '") + name +
-                               "' in the robot description");
+  fall_.emplace(robot_, fallSettings_());
 }
 
 void MotionEngine::play(const std::string& pose, double duration, const JointArray<float>& from) {
-  move_.plan(toVector(from), toVector(robot_.pose(pose)), duration, maxSpeed_);
-  pose_ = pose;
-  moveStart_ = now();
+  pose_.start(from, joints::toVector(robot_.pose(pose)), duration, now());
+  playing_ = pose;
 }
 
 void MotionEngine::playTo(const motion::JointAngles& target, const std::string& name, double duration,
                           const JointArray<float>& from) {
-  move_.plan(toVector(from), toVector(target), duration, maxSpeed_);
-  pose_ = name;
-  moveStart_ = now();
-}
-
-bool MotionEngine::playSequence(const std::string& name, const JointArray<float>& from, double t) {
-  const auto it = robot_.motions.find(name);
-  if (it == robot_.motions.end()) return false;
-  sequence_.start(it->second, from, maxSpeedArray_, t);
-  pose_ = name;
-  return true;
+  pose_.start(from, joints::toVector(target), duration, now());
+  playing_ = name;
 }
 
 void MotionEngine::stopBodyWalking() {
   if (!bodyWalking_) return;
-  if (Body* body = environment().body) body->walkVelocity(Eigen::Vector3f::Zero());
+  bodyWalk_.set(Eigen::Vector3f::Zero());
   bodyWalking_ = false;
-  bodyWalk_.setZero();
+  bodyWalkVelocity_.setZero();
 }
 
-void MotionEngine::writeOdometry(const motion::Pose2D& enginePose) {
-  // The engine restarts its frame when it is reset; the module keeps the sum.
-  odometryPose_ = odometryPose_ * (lastEnginePose_.inverse() * enginePose);
-  lastEnginePose_ = enginePose;
-  odometry_.set({Eigen::Vector3f(static_cast<float>(odometryPose_.x), static_cast<float>(odometryPose_.y),
-                                 static_cast<float>(odometryPose_.theta)),
-                 steps_});
-}
-
-void MotionEngine::fallCycle(const SensorFrame& sensed, const JointArray<float>& from, double t) {
-  const motion::FallStatus& fall = fall_.update(fallInput(sensed, t));
-  if (!fallProtection_()) return;
-
-  const bool busy = mode_ == Mode::Fall || mode_ == Mode::Lying || mode_ == Mode::GetUp;
-  if (!busy && fall.state == motion::FallState::Falling) {
-    ++falls_;
-    const bool back = fall.direction == motion::FallDirection::Back;
-    log().warn("falling ({}): protective fall", motion::fallDirectionName(fall.direction));
-    mode_ = Mode::Fall;
-    stopBodyWalking();
-    if (walk_) walk_->reset(toAngles(from));
-    lastEnginePose_ = walk_ ? walk_->output().odometry : motion::Pose2D();
-    playSequence(back ? "fall_back" : "fall_front", from, t);
-    attempts_ = 0;
-    return;
-  }
-  if (mode_ == Mode::Fall) {
-    if (fall.state == motion::FallState::Lying) {
-      mode_ = Mode::Lying;
-      lyingSince_ = t;
-    } else if (fall.state == motion::FallState::Upright && sequence_.done(t)) {
-      mode_ = Mode::Pose;  // caught itself: back to standing
-      play("stand", 1.0, from);
-    }
-  } else if (mode_ == Mode::Lying) {
-    if (t - lyingSince_ >= getUpDelay_() && attempts_ < getUpAttempts_()) {
-      const bool back = fall.lying == motion::LyingSide::Back;
-      ++attempts_;
-      log().info("lying on the {}: get-up attempt {}", back ? "back" : "front", attempts_);
-      mode_ = Mode::GetUp;
-      playSequence(back ? "getup_back" : "getup_front", from, t);
-    }
-  } else if (mode_ == Mode::GetUp && sequence_.done(t)) {
-    if (fall.state == motion::FallState::Lying) {
-      mode_ = Mode::Lying;  // it did not work: lie still, then try again
-      lyingSince_ = t;
-    } else {
-      mode_ = Mode::Pose;
-      play("stand", 0.3, from);  // the get-up ends in the stand pose
-    }
-  }
-}
-
-void MotionEngine::walkCycle(const SensorFrame& sensed, const motion::MotionRequest* req,
-                             const JointArray<float>& from) {
-  Body* body = environment().body;
-  const bool wantWalk = req != nullptr && req->walk;
-  if (body != nullptr && body->walksByVelocity()) {
-    if (wantWalk) {
-      body->walkVelocity(req->walkVelocity);
-      bodyWalk_ = req->walkVelocity;
-      bodyWalking_ = true;
-    } else {
+void MotionEngine::fallCycle(const Cycle& c) {
+  switch (fall_->update(c.sensed, c.from, c.t)) {
+    case FallMotion::Event::Falling:
+      log().warn("falling ({}): protective fall", motion::fallDirectionName(fall_->status().direction));
       stopBodyWalking();
-    }
-    return;
+      if (walk_) walk_->reset(c.from);
+      playing_ = fall_->playing();
+      break;
+    case FallMotion::Event::GettingUp:
+      log().info("lying on the {}: get-up attempt {}",
+                 fall_->status().lying == motion::LyingSide::Back ? "back" : "front", fall_->attempts());
+      playing_ = fall_->playing();
+      break;
+    case FallMotion::Event::CaughtItself:
+      mode_ = Mode::Pose;  // back to standing
+      play("stand", 1.0, c.from);
+      break;
+    case FallMotion::Event::GotUp:
+      mode_ = Mode::Pose;
+      play("stand", 0.3, c.from);  // the get-up ends in the stand pose
+      break;
+    case FallMotion::Event::None:
+      break;
   }
+  switch (fall_->phase()) {
+    case FallMotion::Phase::Fall:
+      mode_ = Mode::Fall;
+      break;
+    case FallMotion::Phase::Lying:
+      mode_ = Mode::Lying;
+      break;
+    case FallMotion::Phase::GetUp:
+      mode_ = Mode::GetUp;
+      break;
+    case FallMotion::Phase::None:
+      break;
+  }
+}
+
+void MotionEngine::learnGyroBias(const SensorFrame& sensed) {
+  // The gyro's bias, learnt while the robot stands still (the walk integrates the rate of turn).
+  const Eigen::Vector3d gyro = sensed.gyroscope.cast<double>();
+  if (mode_ == Mode::Pose && gyro.allFinite() && gyro.norm() < 0.05 &&
+      fall_->status().state == motion::FallState::Upright && pose_.progress(now()) >= 1.0) {
+    const double dt = lastCycle_ > 0 ? std::min(toSeconds(now() - lastCycle_), 0.1) : 0.0;
+    gyroBias_ += (dt / 2.0) * (gyro - gyroBias_);
+  }
+  lastCycle_ = now();
+}
+
+void MotionEngine::safeCycle(const Cycle& c) {
+  stopBodyWalking();
+  if (mode_ == Mode::Safe) return;
+  log().warn("watchdog tripped: taking the safe pose '{}'", safePose_());
+  if (mode_ == Mode::Walk && walk_) walk_->reset(c.from);
+  mode_ = Mode::Safe;
+  play(safePose_(), safeDuration_(), c.from);
+}
+
+void MotionEngine::requestCycle(const Cycle& c, const motion::MotionRequest* req) {
+  if (mode_ == Mode::Safe) mode_ = Mode::Pose;
+  walkCycle(c, req);
+  // While the walk engine walks it holds its own stand; a body that walks by velocity takes the pose.
+  if (mode_ != Mode::Pose || req == nullptr || req->pose == playing_) return;
+  if (robot_.poses.count(req->pose) == 0) {
+    if (rejected_ != req->pose) log().error("unknown pose '{}' requested; keeping '{}'", req->pose, playing_);
+    rejected_ = req->pose;
+  } else {
+    play(req->pose, req->duration, c.from);
+  }
+}
+
+void MotionEngine::bodyWalkCycle(const motion::MotionRequest* req) {
+  if (req != nullptr && req->walk) {
+    bodyWalk_.set(req->walkVelocity);
+    bodyWalkVelocity_ = req->walkVelocity;
+    bodyWalking_ = true;
+  } else {
+    stopBodyWalking();
+  }
+}
+
+void MotionEngine::walkCycle(const Cycle& c, const motion::MotionRequest* req) {
+  if (bodyWalksByVelocity_) return bodyWalkCycle(req);
   if (!walk_) return;
+  const bool wantWalk = req != nullptr && req->walk;
   if (mode_ == Mode::Pose && wantWalk) {
     mode_ = Mode::ToWalk;
-    playTo(walk_->standAngles(), kWalkStand, toWalkDuration_(), from);
+    playTo(walk_->standAngles(), kWalkStand, toWalkDuration_(), c.from);
   }
   if (mode_ == Mode::ToWalk) {
     if (!wantWalk) {
       mode_ = Mode::Pose;
       return;
     }
-    if (move_.progress(toSeconds(now() - moveStart_)) < 1.0) return;
+    if (!pose_.done(now())) return;
     mode_ = Mode::Walk;
-    walk_->reset(toAngles(from));
-    lastEnginePose_ = walk_->output().odometry;
+    walk_->reset(c.from);
   }
-  if (mode_ != Mode::Walk) return;
+  if (mode_ == Mode::Walk) walkStep(c, wantWalk, req);
+}
+
+void MotionEngine::walkStep(const Cycle& c, bool wantWalk, const motion::MotionRequest* req) {
   motion::WalkInput in;
   in.walk = wantWalk;
   if (wantWalk) in.request = req->walkVelocity.cast<double>();
-  in.gyro = sensed.gyroscope.cast<double>() - gyroBias_;
-  in.torsoAngle = sensed.torsoAngle.cast<double>();
-  in.fsrLeft = footLoad(sensed.fsrLeft);
-  in.fsrRight = footLoad(sensed.fsrRight);
-  const int before = walk_->output().steps;
+  in.gyro = c.sensed.gyroscope.cast<double>() - gyroBias_;
+  in.torsoAngle = c.sensed.torsoAngle.cast<double>();
+  in.fsrLeft = footLoad(c.sensed.fsrLeft);
+  in.fsrRight = footLoad(c.sensed.fsrRight);
   const motion::WalkOutput& out = walk_->cycle(in);
-  steps_ += static_cast<std::uint64_t>(std::max(0, out.steps - before));
-  writeOdometry(out.odometry);
+  odometry_.set(walk_->odometry());
   ActuatorFrame& cmd = command_.edit();
   for (std::size_t i = 0; i < kJointCount; ++i) {
     cmd.position[i] = static_cast<float>(out.q[i]);
-    cmd.stiffness[i] = isLegJoint(i) ? walkStiffness_() : armStiffness_();
+    cmd.stiffness[i] = joints::isLegJoint(i) ? walkStiffness_() : armStiffness_();
   }
   cmd.stiffness[static_cast<std::size_t>(Joint::HeadYaw)] = stiffness_();
   cmd.stiffness[static_cast<std::size_t>(Joint::HeadPitch)] = stiffness_();
@@ -227,85 +201,59 @@ void MotionEngine::walkCycle(const SensorFrame& sensed, const motion::MotionRequ
   }
 }
 
-void MotionEngine::cycle() {
-  const SensorFrame* sensed = sensors_().get();
-  if (sensed == nullptr) return;
-  // Continue from what was last commanded, so a new request never makes the joints jump.
-  const ActuatorFrame* last = command_.get().get();
-  const JointArray<float> from = last != nullptr ? last->position : sensed->position;
-  const double t = toSeconds(now());
+void MotionEngine::writePose() {
+  if (!(mode_ == Mode::Pose || mode_ == Mode::ToWalk || mode_ == Mode::Safe) || !pose_.planned()) return;
+  ActuatorFrame& cmd = command_.edit();
+  const Eigen::VectorXf q = pose_.at(now());
+  for (std::size_t i = 0; i < kJointCount; ++i) {
+    cmd.position[i] = q(static_cast<Eigen::Index>(i));
+    cmd.stiffness[i] = mode_ == Mode::ToWalk && joints::isLegJoint(i) ? walkStiffness_() : stiffness_();
+  }
+}
 
-  fallCycle(*sensed, from, t);
-  // The gyro's bias, learnt while the robot stands still (the walk integrates the rate of turn).
-  const Eigen::Vector3d gyro = sensed->gyroscope.cast<double>();
-  if (mode_ == Mode::Pose && gyro.allFinite() && gyro.norm() < 0.05 &&
-      fall_.state() == motion::FallState::Upright && move_.progress(toSeconds(now() - moveStart_)) >= 1.0) {
-    const double dt = lastCycle_ > 0 ? std::min(toSeconds(now() - lastCycle_), 0.1) : 0.0;
-    gyroBias_ += (dt / 2.0) * (gyro - gyroBias_);
-  }
-  lastCycle_ = now();
-  const bool fallen = mode_ == Mode::Fall || mode_ == Mode::Lying || mode_ == Mode::GetUp;
-  const WatchdogStatus* dog = watchdog_().get();
-  const motion::MotionRequest* req = request_().get();
-  if (fallen) {
-    // The fall motions own the joints (Lying holds the last protective command).
-    if (sequence_.started()) {
-      const motion::JointCommand c = sequence_.at(t);
-      ActuatorFrame& cmd = command_.edit();
-      cmd.position = c.position;
-      cmd.stiffness = c.stiffness;
-    }
-  } else if (dog != nullptr && dog->stalled) {
-    stopBodyWalking();
-    if (mode_ != Mode::Safe) {
-      log().warn("watchdog tripped: taking the safe pose '{}'", safePose_());
-      if (mode_ == Mode::Walk && walk_) walk_->reset(toAngles(from));
-      mode_ = Mode::Safe;
-      play(safePose_(), safeDuration_(), from);
-    }
-  } else {
-    if (mode_ == Mode::Safe) mode_ = Mode::Pose;
-    walkCycle(*sensed, req, from);
-    if (mode_ == Mode::Pose && req != nullptr && req->pose != pose_ &&
-        !(req->walk && environment().body != nullptr && !environment().body->walksByVelocity())) {
-      if (robot_.poses.count(req->pose) == 0) {
-        if (rejected_ != req->pose)
-          log().error("unknown pose '{}' requested; keeping '{}'", req->pose, pose_);
-        rejected_ = req->pose;
-      } else {
-        play(req->pose, req->duration, from);
-      }
-    }
-  }
-  if ((mode_ == Mode::Pose || mode_ == Mode::ToWalk || mode_ == Mode::Safe) && move_.planned()) {
-    const double elapsed = toSeconds(now() - moveStart_);
-    ActuatorFrame& cmd = command_.edit();
-    const Eigen::VectorXf q = move_.at(elapsed);
-    for (std::size_t i = 0; i < kJointCount; ++i) {
-      cmd.position[i] = q(static_cast<Eigen::Index>(i));
-      cmd.stiffness[i] = mode_ == Mode::ToWalk && isLegJoint(i) ? walkStiffness_() : stiffness_();
-    }
-  }
+void MotionEngine::writeStatus(double t) {
   motion::MotionStatus status;
   status.mode = modeName(mode_);
-  status.pose = pose_;
+  status.pose = playing_;
   if (mode_ == Mode::Fall || mode_ == Mode::GetUp)
-    status.progress = static_cast<float>(sequence_.progress(t));
+    status.progress = static_cast<float>(fall_->progress(t));
   else if (mode_ == Mode::Walk)
     status.progress = static_cast<float>(walk_->output().phase);
-  else if (move_.planned())
-    status.progress = static_cast<float>(move_.progress(toSeconds(now() - moveStart_)));
+  else if (pose_.planned())
+    status.progress = static_cast<float>(pose_.progress(now()));
   status.safeStance = mode_ == Mode::Safe;
   status.walking = mode_ == Mode::Walk || bodyWalking_;
   if (mode_ == Mode::Walk) {
     status.walkVelocity = walk_->output().speed.cast<float>();
     status.leftSupport = walk_->output().leftSupport;
   } else {
-    status.walkVelocity = bodyWalk_;
+    status.walkVelocity = bodyWalkVelocity_;
   }
-  status.falls = falls_;
-  status.fallState = motion::fallStateName(fall_.state());
+  status.falls = fall_->falls();
+  status.fallState = motion::fallStateName(fall_->status().state);
   status_.set(status);
+}
+
+void MotionEngine::cycle() {
+  const SensorFrame* sensed = sensors_().get();
+  if (sensed == nullptr) return;
+  // Continue from what was last commanded, so a new request never makes the joints jump.
+  const ActuatorFrame* last = command_.get().get();
+  const Cycle c{*sensed, last != nullptr ? last->position : sensed->position, toSeconds(now())};
+
+  fallCycle(c);
+  learnGyroBias(*sensed);
+  const WatchdogStatus* dog = watchdog_().get();
+  if (fall_->busy()) {
+    // The fall engine owns the joints (lying holds the last protective command).
+    if (fall_->started()) fall_->command(c.t, command_.edit());
+  } else if (dog != nullptr && dog->stalled) {
+    safeCycle(c);
+  } else {
+    requestCycle(c, request_().get());
+  }
+  writePose();
+  writeStatus(c.t);
 }
 
 }  // namespace splkit

@@ -9,6 +9,7 @@
 #include <optional>
 #include <vector>
 
+#include "framework/Fields.h"
 #include "perception/vision/CameraModel.h"
 #include "perception/vision/FieldColour.h"
 #include "perception/vision/Percepts.h"
@@ -24,6 +25,18 @@ struct BallParameters {
   double minSimilarity = 0.6;  // histogram correlation a tracked patch must keep
   double pixelSigma = 1.5;     // for covariances
   double tiltSigma = 0.01;
+
+  // The tunables (framework/Fields.h); the radius is the field's ball, not a tunable.
+  template <class V>
+  void visit(V&& v) const {
+    v("max_distance", maxDistance, within(0.5, 50.0, "m; farther ball candidates are not considered"));
+    v("min_confidence", minConfidence, within(0.0, 1.0, "percepts below it are dropped"));
+    v("redetect_interval", redetectInterval,
+      within(1, 1000, "frames between full detections while tracking"));
+    v("min_similarity", minSimilarity, within(0.0, 1.0, "histogram correlation a tracked patch must keep"));
+    v("pixel_sigma", pixelSigma, within(0.0, 50.0, "px; pixel noise for covariances"));
+    v("tilt_sigma", tiltSigma, within(0.0, 0.5, "rad; camera tilt uncertainty for covariances"));
+  }
 };
 
 // A stand-in for the field boundary when none is given (an empty FieldBoundaryPercept): the top of the

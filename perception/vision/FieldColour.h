@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <optional>
 
+#include "framework/Fields.h"
 #include "perception/vision/CameraModel.h"
 #include "perception/vision/Yuyv.h"
 
@@ -27,6 +28,27 @@ struct FieldColourParameters {
   int minGreenChroma = 10;       // the peak's (128-U) + (128-V) at least: grey is not a field
   double minPeakFraction = 0.1;  // the green peak holds at least this share of the samples
   int yMargin = 6;               // added below and above the green samples' Y range
+
+  // The tunables once, with their ranges (framework/Fields.h).
+  template <class V>
+  void visit(V&& v) const {
+    v("sample_step", sampleStep, within(1, 64, "px; every n-th pixel both ways enters the histogram"));
+    v("min_chroma_radius", minChromaRadius,
+      within(0, 255, "green accepts chroma at least this near the peak"));
+    v("max_chroma_radius", maxChromaRadius, within(0, 255, "... and at most this far from it"));
+    v("smoothing", smoothing, within(0.01, 1.0, "weight of this frame's estimate against the previous"));
+    v("white_margin", whiteMargin, within(0, 255, "white is at most this much brighter than the field"));
+    v("white_max_chroma", whiteMaxChroma, within(0, 255, "|U-uWhite| + |V-vWhite| of white at most"));
+    v("min_white_margin", minWhiteMargin,
+      within(0, 255, "white is at least this much brighter than the field"));
+    v("white_fraction", whiteFraction, within(0.0, 1.0, "... or this share of the field's Y when less"));
+    v("min_white_samples", minWhiteSamples, within(1, 100000, "bright neutral samples to measure white"));
+    v("max_white_cast", maxWhiteCast, within(0, 255, "|U-128| + |V-128| of a plausible white at most"));
+    v("black_margin", blackMargin, within(0, 255, "black is this much darker than the field (or half)"));
+    v("min_green_chroma", minGreenChroma, within(0, 255, "the peak's (128-U) + (128-V) at least"));
+    v("min_peak_fraction", minPeakFraction, within(0.0, 1.0, "share of the samples the green peak holds"));
+    v("y_margin", yMargin, within(0, 255, "added below and above the green samples' Y range"));
+  }
 };
 
 struct FieldColour {

@@ -8,6 +8,7 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
+#include "framework/Fields.h"
 #include "perception/vision/CameraModel.h"
 #include "perception/vision/FieldColour.h"
 #include "perception/vision/Percepts.h"
@@ -37,6 +38,21 @@ struct FieldFeatureParameters {
   // both sides, and ends there when it stops within endTolerance of it.
   double passTolerance = 0.12;
   double endTolerance = 0.08;
+
+  // The tunables (framework/Fields.h); the markings' sizes are the field's (field knowledge above), set
+  // from the field model, not tuned.
+  template <class V>
+  void visit(V&& v) const {
+    v("birds_eye_cell", birdsEyeCell, within(0.005, 0.2, "m per cell of the bird's-eye view"));
+    v("birds_eye_range", birdsEyeRange, within(1.0, 20.0, "m, farthest ground distance mapped"));
+    v("pixel_sigma", pixelSigma, within(0.0, 50.0, "px; pixel noise for covariances"));
+    v("tilt_sigma", tiltSigma, within(0.0, 0.5, "rad; camera tilt uncertainty for covariances"));
+    v("boundary_columns", boundaryColumns, within(4, 640, "columns sampled for the field boundary"));
+    v("min_line_length", minLineLength, within(0.05, 5.0, "m, shortest line reported"));
+    v("max_merge_gap", maxMergeGap, within(0.0, 5.0, "m, widest gap between two pieces of one line"));
+    v("pass_tolerance", passTolerance, within(0.0, 1.0, "m a line extends beyond a point it passes"));
+    v("end_tolerance", endTolerance, within(0.0, 1.0, "m from a point within which a line ends there"));
+  }
 };
 
 // The bird's-eye view of the field area, kept for annotation and tests.

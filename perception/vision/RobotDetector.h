@@ -6,6 +6,7 @@
 
 #include <vector>
 
+#include "framework/Fields.h"
 #include "perception/vision/CameraModel.h"
 #include "perception/vision/FieldColour.h"
 #include "perception/vision/Percepts.h"
@@ -19,6 +20,16 @@ struct RobotParameters {
   double maxDistance = 6.0;
   double pixelSigma = 2.0;
   double tiltSigma = 0.01;
+
+  // The tunables once, with their ranges (framework/Fields.h).
+  template <class V>
+  void visit(V&& v) const {
+    v("robot_height", robotHeight, within(0.2, 1.5, "m, a standing robot"));
+    v("robot_width", robotWidth, within(0.1, 1.0, "m, shoulder to shoulder"));
+    v("max_distance", maxDistance, within(0.5, 50.0, "m; farther robots are not reported"));
+    v("pixel_sigma", pixelSigma, within(0.0, 50.0, "px; pixel noise for covariances"));
+    v("tilt_sigma", tiltSigma, within(0.0, 0.5, "rad; camera tilt uncertainty for covariances"));
+  }
 };
 
 class RobotDetector {

@@ -1,11 +1,20 @@
 #include "perception/vision/VisionPipeline.h"
 
+#include <stdexcept>
 #include <string>
 
 namespace splkit::vision {
 
+namespace {
+const VisionParameters& checkedVisionParameters(const VisionParameters& params) {
+  if (const std::string problem = outOfRange(params); !problem.empty())
+    throw std::invalid_argument("VisionParameters: " + problem);
+  return params;
+}
+}  // namespace
+
 VisionPipeline::VisionPipeline(const VisionParameters& params)
-    : params_(params),
+    : params_(checkedVisionParameters(params)),
       features_(params.features),
       ballDetector_(params.ball),
       ballTracker_(params.ball),

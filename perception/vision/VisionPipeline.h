@@ -7,6 +7,7 @@
 
 #include <optional>
 
+#include "framework/Fields.h"
 #include "perception/vision/BallDetector.h"
 #include "perception/vision/CameraModel.h"
 #include "perception/vision/FieldColour.h"
@@ -25,6 +26,18 @@ struct VisionParameters {
   bool detectLines = true;  // lines, intersections, circle, marks and posts
   bool detectRobots = true;
   bool trackBall = true;  // false: a full ball detection in every frame
+
+  // Every tunable of the pipeline, once (framework/Fields.h): a module reads them as one parameter.
+  template <class V>
+  void visit(V&& v) const {
+    v("colour", colour, described("the field's green and the white and black classes"));
+    v("features", features, described("boundary, lines, intersections, circle, marks, posts"));
+    v("ball", ball, described("ball detection and tracking"));
+    v("robots", robots, described("robot detection"));
+    v("detect_lines", detectLines, described("lines, intersections, circle, marks and posts"));
+    v("detect_robots", detectRobots, described("robots"));
+    v("track_ball", trackBall, described("track the ball between full detections"));
+  }
 };
 
 // Optional by-products of a frame, for annotation and tests.

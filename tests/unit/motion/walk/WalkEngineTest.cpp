@@ -59,14 +59,18 @@ struct Rig {
 TEST(WalkEngine, ParametersAreValidatedByName) {
   WalkParameters p;
   EXPECT_EQ(p.validate(), "");
+  // By the names configuration uses (the fields' visit()).
   p.stepDuration = -1.0;
-  EXPECT_NE(p.validate().find("stepDuration"), std::string::npos);
+  EXPECT_EQ(p.validate(), "step_duration = -1 is outside [0.1, 1]");
   p = WalkParameters();
   p.maxForward = std::nan("");
-  EXPECT_NE(p.validate().find("maxForward"), std::string::npos);
+  EXPECT_NE(p.validate().find("max_forward"), std::string::npos);
+  p = WalkParameters();
+  p.cycleTime = 0.0;
+  EXPECT_NE(p.validate().find("cycle_time"), std::string::npos);
   p = WalkParameters();
   p.minFootSeparation = 0.2;
-  EXPECT_NE(p.validate().find("minFootSeparation"), std::string::npos);
+  EXPECT_NE(p.validate().find("min_foot_separation"), std::string::npos);
   EXPECT_THROW(WalkEngine(test::naoModel(), p, standPose()), std::invalid_argument);
 }
 

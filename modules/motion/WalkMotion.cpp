@@ -1,0 +1,33 @@
+#include "modules/motion/WalkMotion.h"
+
+#include <algorithm>
+
+#include "modules/motion/JointVectors.h"
+
+namespace splkit {
+
+WalkMotion::WalkMotion(const motion::BodyModel& model, const motion::WalkParameters& params,
+                       const motion::JointAngles& stand)
+    : walk_(model, params, stand) {}
+
+void WalkMotion::reset(const JointArray<float>& from) {
+  walk_.reset(joints::toAngles(from));
+  lastEnginePose_ = walk_.output().odometry;
+}
+
+const motion::WalkOutput& WalkMotion::cycle(const motion::WalkInput& in) {
+  const int before = walk_.output().steps;
+  const motion::WalkOutput& out = walk_.cycle(in);
+  steps_ += static_cast<std::uint64_t>(std::max(0, out.steps - before));
+  odometryPose_ = odometryPose_ * (lastEnginePose_.inverse() * out.odometry);
+  lastEnginePose_ = out.odometry;
+  return out;
+}
+
+motion::Odometry WalkMotion::odometry() const {
+  return {Eigen::Vector3f(static_cast<float>(odometryPose_.x), static_cast<float>(odometryPose_.y),
+                          static_cast<float>(odometryPose_.theta)),
+          steps_};
+}
+
+}  // namespace splkit
