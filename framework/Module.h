@@ -185,6 +185,9 @@ class Parameter final : public ParameterBase {
   std::string typeName() const override { return splkit::typeName<T>(); }
   std::string rangeText() const override {
     if (!range_) return "";
+    if constexpr (std::is_arithmetic_v<T>)  // as the struct parameters' ranges: %g, so 0.1f reads 0.1
+      return "[" + fields::number(static_cast<double>(range_->first)) + ", " +
+             fields::number(static_cast<double>(range_->second)) + "]";
     return "[" + valueToJson(range_->first).dump() + ", " + valueToJson(range_->second).dump() + "]";
   }
   void describeInto(nlohmann::json& rows) const override {

@@ -27,6 +27,7 @@ class Command {
 
 std::unique_ptr<Command> simCommand();
 std::unique_ptr<Command> scenariosCommand();
+std::unique_ptr<Command> modulesCommand();
 std::unique_ptr<Command> benchCommand();
 std::unique_ptr<Command> visionCommand();
 std::unique_ptr<Command> renderCommand();

@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   std::vector<std::unique_ptr<Command>> commands;
   commands.push_back(simCommand());
   commands.push_back(scenariosCommand());
+  commands.push_back(modulesCommand());
   commands.push_back(benchCommand());
   commands.push_back(visionCommand());
   commands.push_back(renderCommand());

@@ -79,7 +79,7 @@ TEST(Module, DescribeListsMethodsSignaturesAndParameters) {
                 "scale(values: array of double, factor: double) -> std::vector<double", 0),
             0u);
   EXPECT_EQ(d["parameters"][0]["name"], "weight");
-  EXPECT_EQ(d["parameters"][0]["range"], "[0.0, 1.0]");
+  EXPECT_EQ(d["parameters"][0]["range"], "[0, 1]");
 }
 
 TEST(Module, ParametersComeFromConfigurationAndAreValidated) {
