@@ -35,9 +35,13 @@ list(JOIN SPLKIT_SINGLE_THREADED_FILTER ":" SPLKIT_SINGLE_THREADED_FILTER)
 
 # One test binary per library, from the folder that mirrors it, linking only that library (and what it
 # links): a motion test links neither Bullet nor OpenCV, and a change to one library rebuilds its tests
-# and those of the libraries above it, no others.
-function(splkit_test_binary name folder)
-  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*Test.cpp)
+# and those of the libraries above it, no others. `folders` may list several (a CMake list).
+function(splkit_test_binary name folders)
+  set(sources)
+  foreach(folder IN LISTS folders)
+    file(GLOB_RECURSE found CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*Test.cpp)
+    list(APPEND sources ${found})
+  endforeach()
   add_executable(${name} ${sources})
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE SPLKIT_CONFIG_DIR="${SPLKIT_ROOT}/config")
@@ -53,7 +57,8 @@ splkit_test_binary(splkit_teamcomm_tests unit/teamcomm splkit_teamcomm)
 splkit_test_binary(splkit_behaviour_tests unit/behaviour splkit_behaviour)
 # Vision's tests render their scenes (the renderer needs no physics: splkit_sim_render has no Bullet).
 splkit_test_binary(splkit_perception_tests unit/perception splkit_perception splkit_sim_render)
-splkit_test_binary(splkit_modules_tests unit/modules/robot splkit_modules)
+splkit_test_binary(splkit_modules_tests
+  "unit/modules/assembly;unit/modules/body;unit/modules/perception;unit/modules/robot" splkit_modules)
 splkit_test_binary(splkit_sim_tests unit/modules/sim splkit_sim)
 splkit_test_binary(splkit_app_tests unit/modules/app splkit_app)
 splkit_test_binary(splkit_integration_tests integration splkit_app)

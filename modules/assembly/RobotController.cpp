@@ -5,7 +5,9 @@
 namespace splkit {
 
 RobotController::RobotController(const ModuleFactory& factory, Body* body, Config config)
-    : config_(std::move(config)), factory_(factory), body_(body) {}
+    : config_(std::move(config)), factory_(factory), body_(body) {
+  provideModels(config_, body_, services_, models_);
+}
 
 void RobotController::configure(const ControllerSpec& threads) {
   controller_ = std::make_unique<Controller>(

@@ -4,7 +4,7 @@
 
 #include "field/FieldDescription.h"
 #include "framework/Logging.h"
-#include "modules/field/FieldConfig.h"
+#include "framework/Services.h"
 #include "modules/robot/KinematicModel.h"
 #include "modules/robot/RobotDescription.h"
 #include "perception/vision/CameraMounts.h"
@@ -21,21 +21,19 @@ VisionModule::VisionModule() : Module(kName, kDescription) {}
 
 void VisionModule::init() {
   std::optional<motion::BodyModel> model;
-  const Config* config = environment().config;
+  const Services* services = environment().services;
   vision::VisionParameters p;
-  if (config != nullptr && config->root().has("robot")) {
-    const RobotDescription robot = RobotDescription::fromConfig(config->root()["robot"]);
-    if (!robot.links.empty()) model = kinematicModel(robot);
-  }
-  if (config != nullptr && config->root().has("field")) {
+  // Without the robot or field model (a run that provides neither) the defaults stand.
+  if (const auto* robot = services ? services->find<const RobotDescription>() : nullptr)
+    if (!robot->links.empty()) model = kinematicModel(*robot);
+  if (const auto* field = services ? services->find<const FieldDescription>() : nullptr) {
     // The markings' sizes from the field the run plays on, rather than the defaults.
-    const FieldDescription field = fieldFromConfig(config->root()["field"]);
-    p.features.lineWidth = field.lineWidth;
-    p.features.centreCircleRadius = field.centreCircleRadius();
-    p.features.penaltyMarkSize = field.penaltyMarkSize;
-    p.features.goalPostDiameter = field.goal.postDiameter;
-    p.features.goalHeight = field.goal.height;
-    p.ball.radius = field.ball.radius;
+    p.features.lineWidth = field->lineWidth;
+    p.features.centreCircleRadius = field->centreCircleRadius();
+    p.features.penaltyMarkSize = field->penaltyMarkSize;
+    p.features.goalPostDiameter = field->goal.postDiameter;
+    p.features.goalHeight = field->goal.height;
+    p.ball.radius = field->ball.radius;
   }
   torso_.emplace(std::move(model), standingHeight_());
   p.features.tiltSigma = p.ball.tiltSigma = p.robots.tiltSigma = tiltSigma_();

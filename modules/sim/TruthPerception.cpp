@@ -1,17 +1,21 @@
 #include "modules/sim/TruthPerception.h"
-#include "modules/field/FieldConfig.h"
 
 #include <stdexcept>
+
+#include "field/FieldDescription.h"
+#include "framework/Services.h"
 
 namespace splkit {
 
 TruthPerception::TruthPerception() : Module(kName, kDescription) {}
 
 void TruthPerception::init() {
-  const Config* config = environment().config;
-  if (config == nullptr || !config->root().has("field"))
+  const Services* services = environment().services;
+  const FieldDescription* field = services ? services->find<const FieldDescription>() : nullptr;
+  if (field == nullptr)
     throw std::runtime_error(
-        "TruthPerception needs the field (a 'field' section in the run's configuration)");
+        "TruthPerception needs the field model (a FieldDescription service, which RobotController and "
+        "provideModels read from the 'field' section of the run's configuration)");
   TruthPerceptionParameters p;
   p.width = {topSize_()[0], bottomSize_()[0]};
   p.height = {topSize_()[1], bottomSize_()[1]};
@@ -20,7 +24,7 @@ void TruthPerception::init() {
   p.sigmaPerMetre = sigmaPerMetre_();
   p.dropout = dropout_();
   p.minLineLength = minLineLength_();
-  perceiver_.emplace(fieldFromConfig(config->root()["field"]), p);
+  perceiver_.emplace(*field, p);
   random_ = Random(seed_() * 0x2545F4914F6CDD1DULL + 0x7275746850ULL);
 }
 

@@ -3,7 +3,7 @@
 // Truth perception: the simulator's ground truth (sim.truth, and the other robots in sim.robots) turned
 // into the percepts the cameras would give (TruthPercepts), with seeded noise and dropout, written to
 // vision.top and vision.bottom once a cycle of the perception thread. For fast experiments: no camera
-// is rendered in this mode. The field comes from the run's configuration (its `field` section).
+// is rendered in this mode. The field model comes from the run's services (RobotModels).
 
 #include <optional>
 

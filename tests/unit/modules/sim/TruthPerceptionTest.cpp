@@ -1,9 +1,14 @@
+#include "framework/Broker.h"
+#include "framework/Controller.h"
+#include "modules/assembly/RobotModels.h"
 #include "modules/field/FieldConfig.h"
+#include "modules/sim/TruthPerception.h"
 #include "modules/sim/TruthPercepts.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 namespace splkit {
@@ -162,6 +167,38 @@ TEST(TruthPerception, BadParametersAreRefused) {
   p = {};
   p.width[0] = 641;
   EXPECT_THROW(TruthPerceiver(field(), p), std::invalid_argument);
+}
+
+// The module takes the field model from the run's services (provideModels), never from the
+// configuration root, and says what is missing when nobody lent it.
+TEST(TruthPerceptionModule, TakesTheFieldFromTheServicesAndNamesItWhenMissing) {
+  ModuleFactory factory;
+  factory.add<TruthPerception>();
+  const Config threads = Config::fromString(
+      "threads:\n  - {name: perception, rate_hz: 30, modules: [TruthPerception]}\nexternal_keys: "
+      "[sim.truth]\n",
+      "threads.yaml");
+  {
+    Memory memory;
+    Broker broker;
+    Controller controller(memory, broker, factory);
+    try {
+      controller.configure(threads.root());
+      FAIL() << "configured without a field model";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find("TruthPerception needs the field model"), std::string::npos)
+          << e.what();
+    }
+  }
+  Services services;
+  RobotModels models;
+  provideModels(Config::loadFile(std::string(SPLKIT_CONFIG_DIR) + "/fields/spl2025.yaml"), nullptr, services,
+                models);
+  Memory memory;
+  Broker broker;
+  Controller controller(memory, broker, factory,
+                        ModuleEnvironment{nullptr, nullptr, nullptr, nullptr, &services});
+  EXPECT_NO_THROW(controller.configure(threads.root()));
 }
 
 }  // namespace

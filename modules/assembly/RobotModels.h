@@ -1,0 +1,32 @@
+#pragma once
+
+// The models a robot's modules share, read once from the robot's configuration and lent to the modules
+// as const services (framework/Services.h), so that no module parses the configuration root for them:
+// the robot model (`robot` section, RobotDescription), the field model (`field` section,
+// FieldDescription) and the body's traits (BodyTraits). A module that needs one finds it with
+// `environment().services->find<const RobotDescription>()`. RobotController does this for every robot;
+// tests and tools that build a Controller themselves call provideModels.
+
+#include <optional>
+
+#include "field/FieldDescription.h"
+#include "framework/Body.h"
+#include "framework/Config.h"
+#include "framework/Services.h"
+#include "modules/body/BodyTraits.h"
+#include "modules/robot/RobotDescription.h"
+
+namespace splkit {
+
+struct RobotModels {
+  std::optional<RobotDescription> robot;  // when the configuration has a `robot` section
+  std::optional<FieldDescription> field;  // when it has a `field` section
+  BodyTraits body;                        // of the robot's body (all false without one)
+};
+
+// Reads the models `config` holds into `models` and provides each as a const service; a section the
+// configuration lacks is not provided. `models` must outlive every module that uses the services, and
+// must not move. Throws ConfigError (file:line) when a model is malformed or out of range.
+void provideModels(const Config& config, const Body* body, Services& services, RobotModels& models);
+
+}  // namespace splkit

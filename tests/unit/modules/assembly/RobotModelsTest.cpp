@@ -1,0 +1,85 @@
+#include "modules/assembly/RobotModels.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "modules/assembly/RobotConfig.h"
+#include "modules/assembly/RobotController.h"
+#include "modules/assembly/RobotModules.h"
+
+namespace splkit {
+namespace {
+
+RobotConfigSources modelsSources() {
+  RobotConfigSources sources;
+  sources.configDir = SPLKIT_CONFIG_DIR;
+  return sources;
+}
+
+// A body that walks by velocity and has nothing else.
+class VelocityBody final : public Body {
+ public:
+  std::string description() const override { return "test body: walks by velocity"; }
+  Time cycleTime() const override { return fromMilliseconds(12); }
+  SensorFrame sensors() override { return {}; }
+  void actuate(const ActuatorFrame& /*command*/) override {}
+  bool walksByVelocity() const override { return true; }
+};
+
+Config robotAndField() {
+  return loadRobotConfig(modelsSources()).config;
+}
+
+TEST(RobotModels, TheRobotAndFieldSectionsAreReadOnceAndLentAsConstServices) {
+  const Config config = robotAndField();
+  Services services;
+  RobotModels models;
+  VelocityBody body;
+  provideModels(config, &body, services, models);
+  const RobotDescription* robot = services.find<const RobotDescription>();
+  const FieldDescription* field = services.find<const FieldDescription>();
+  ASSERT_NE(robot, nullptr);
+  ASSERT_NE(field, nullptr);
+  EXPECT_EQ(robot, &*models.robot);
+  EXPECT_EQ(robot->name, "NAO V6");
+  EXPECT_EQ(field->lineWidth, loadRobotConfig(modelsSources()).field.lineWidth);
+  ASSERT_NE(services.find<const BodyTraits>(), nullptr);
+  EXPECT_TRUE(services.find<const BodyTraits>()->walksByVelocity);
+  EXPECT_THROW(services.find<RobotDescription>(), std::logic_error);  // lent read-only
+}
+
+TEST(RobotModels, AConfigurationWithoutModelsProvidesNoneAndNoBodyWalksByJoints) {
+  Services services;
+  RobotModels models;
+  provideModels(Config::fromString("modules: {}\n", "empty.yaml"), nullptr, services, models);
+  EXPECT_EQ(services.find<const RobotDescription>(), nullptr);
+  EXPECT_EQ(services.find<const FieldDescription>(), nullptr);
+  ASSERT_NE(services.find<const BodyTraits>(), nullptr);
+  EXPECT_FALSE(services.find<const BodyTraits>()->walksByVelocity);
+}
+
+TEST(RobotModels, AMalformedModelIsAConfigErrorWithItsLine) {
+  Services services;
+  RobotModels models;
+  const Config bad = Config::fromString("robot:\n  name: x\n  joints:\n    Elbow: {lower: 0}\n", "r.yaml");
+  try {
+    provideModels(bad, nullptr, services, models);
+    FAIL() << "a malformed robot model was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("r.yaml:"), std::string::npos) << e.what();
+  }
+}
+
+TEST(RobotModels, RobotControllerProvidesThemBeforeItsModulesAreConfigured) {
+  ModuleFactory factory;
+  registerRobotModules(factory);
+  VelocityBody body;
+  RobotController robot(factory, &body, robotAndField());
+  EXPECT_EQ(robot.services().find<const RobotDescription>(), &*robot.models().robot);
+  EXPECT_EQ(robot.services().find<const FieldDescription>(), &*robot.models().field);
+  EXPECT_TRUE(robot.services().find<const BodyTraits>()->walksByVelocity);
+}
+
+}  // namespace
+}  // namespace splkit
