@@ -1,8 +1,9 @@
 # Which modules run in which thread, and how each thread is paced. The order inside a thread follows from
 # the modules' declared inputs and outputs; the list order only breaks ties.
-# Perception runs at the cameras' 30 Hz. Its module is the camera pipeline (VisionModule); a simulated run
-# in truth perception (the simulator's default) puts TruthPerception in its place, which writes the same
-# keys from the ground truth, so the rest of the program is the same in both modes.
+# Perception runs at the cameras' 30 Hz. Its modules are the cameras (BodyCameras: the body's new frames
+# into memory) and the camera pipeline (VisionModule); a simulated run in truth perception (the
+# simulator's default) puts TruthPerception in their place, which writes the same percepts from the
+# ground truth, so the rest of the program is the same in both modes.
 threads:
   - name: action
     period_ms: 12          # the NAO V6 body cycle (LoLA)
@@ -14,7 +15,7 @@ threads:
     modules: [GameController, TruthSelfState, TeamComm, MotionScript]
   - name: perception
     rate_hz: 30
-    modules: [VisionModule]
+    modules: [BodyCameras, VisionModule]
 # Written by the simulator's side of the run (ground truth), for modules that read it. GameController
 # packets arrive as bytes over the run's network (UDP, or the simulated radio) and the GameController
 # module writes gamecontroller.data.

@@ -1,5 +1,6 @@
 #include "modules/app/SimRun.h"
 
+#include <algorithm>
 #include <thread>
 
 #include "framework/Random.h"
@@ -18,19 +19,29 @@ namespace {
 
 const char* kVisionModule = "VisionModule";
 const char* kTruthModule = "TruthPerception";
+const char* kCamerasModule = "BodyCameras";
 
-// The perception mode picks the module of the perception thread: the threads file names one of the two,
-// and the run puts the mode's in its place. Returns the thread that holds it (it paces the cameras).
+// The perception mode picks the modules of the perception thread: the threads file names VisionModule
+// (after BodyCameras, which brings it the frames) or TruthPerception, and the run puts the mode's in
+// their place: BodyCameras then VisionModule for camera, TruthPerception alone for truth (no camera is
+// rendered). Returns the thread that holds them (it paces the cameras).
 std::optional<ThreadSpec> selectPerception(ControllerSpec& spec, const std::string& mode) {
-  const std::string want = mode == "camera" ? kVisionModule : kTruthModule;
+  auto isPerception = [](const std::string& m) { return m == kVisionModule || m == kTruthModule; };
   std::optional<ThreadSpec> holder;
   for (ThreadSpec& t : spec.threads) {
-    for (std::string& m : t.modules) {
-      if (m == kVisionModule || m == kTruthModule) {
-        m = want;
-        holder = t;
-      }
+    if (std::none_of(t.modules.begin(), t.modules.end(), isPerception)) continue;
+    std::vector<std::string> modules;
+    for (const std::string& m : t.modules) {
+      if (m == kCamerasModule) continue;  // put back before VisionModule in camera mode
+      if (!isPerception(m))
+        modules.push_back(m);
+      else if (mode == "camera")
+        modules.insert(modules.end(), {kCamerasModule, kVisionModule});
+      else
+        modules.push_back(kTruthModule);
     }
+    t.modules = std::move(modules);
+    holder = t;
   }
   return holder;
 }

@@ -3,6 +3,7 @@
 #include "modules/behaviour/AuctionTraffic.h"
 #include "modules/behaviour/MotionScript.h"
 #include "modules/behaviour/TeamAllocator.h"
+#include "modules/body/BodyCameras.h"
 #include "modules/body/BodyModules.h"
 #include "modules/motion/MotionEngine.h"
 #include "modules/perception/VisionModule.h"
@@ -14,6 +15,7 @@ namespace splkit {
 void registerRobotModules(ModuleFactory& factory) {
   factory.add<BodySensors>();
   factory.add<BodyActuators>();
+  factory.add<BodyCameras>();
   factory.add<MotionEngine>();
   factory.add<MotionScript>();
   factory.add<GameController>();

@@ -51,13 +51,12 @@ void VisionModule::init() {
 }
 
 void VisionModule::cycle() {
-  Body* body = environment().body;
-  if (body == nullptr) return;  // a run without a body has no cameras
   const SensorFrame* sensors = sensors_().get();
   for (CameraId id : {CameraId::Top, CameraId::Bottom}) {
-    const std::optional<CameraFrame> frame = body->camera(id);
+    // Nothing until BodyCameras wrote a frame (and never in a run without a body, which has none).
+    const CameraFrame* frame = (id == CameraId::Top ? topCamera_ : bottomCamera_)().get();
     const auto c = static_cast<std::size_t>(id);
-    if (!frame || frame->sequence == lastSequence_[c]) continue;
+    if (frame == nullptr || frame->sequence == lastSequence_[c]) continue;
     lastSequence_[c] = frame->sequence;
     process(id, *frame, sensors);
   }

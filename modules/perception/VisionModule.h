@@ -1,7 +1,8 @@
 #pragma once
 
-// Vision in the perception thread: the newest frame of each camera from the body, each processed once
-// by its own VisionPipeline (the colour estimate and the ball track carry over between a camera's
+// Vision in the perception thread: the newest frame of each camera (body.camera_top and
+// body.camera_bottom, which BodyCameras writes from the body), each processed once by its own
+// VisionPipeline (the colour estimate and the ball track carry over between a camera's
 // frames), the percepts written to vision.top and vision.bottom. The camera's pose in the robot frame
 // comes from the frame's camera-to-torso pose (the body's head kinematics at capture) and the torso's
 // height and attitude (TorsoPose: leg kinematics of the measured joints, IMU torso angle). A bad frame
@@ -35,6 +36,9 @@ class VisionModule final : public Module {
   void process(CameraId id, const CameraFrame& frame, const SensorFrame* sensors);
 
   Input<SensorFrame> sensors_{this, keys::bodySensors, Need::Optional};
+  // Optional: a run without a body (or without BodyCameras) has no frames, and vision writes nothing.
+  Input<CameraFrame> topCamera_{this, keys::cameraTop, Need::Optional};
+  Input<CameraFrame> bottomCamera_{this, keys::cameraBottom, Need::Optional};
   Output<vision::CameraPercepts> top_{this, keys::visionTop};
   Output<vision::CameraPercepts> bottom_{this, keys::visionBottom};
 

@@ -18,12 +18,21 @@ SimOptions visionRun(const std::string& perception, double seconds) {
   return o;
 }
 
+// The perception thread's modules in run order, from the run summary.
+nlohmann::json perceptionModules(const nlohmann::json& summary) {
+  for (const auto& t : summary["robots"][0]["threads"])
+    if (t["name"] == "perception") return t["modules"];
+  return nullptr;
+}
+
 }  // namespace
 
 TEST(VisionRun, CameraModeRendersAt30HzAndSeesTheBallNearTheTruth) {
   const auto s = runSimulation(visionRun("camera", 2.0));
   EXPECT_EQ(s["perception"], "camera");
   EXPECT_EQ(s["module_errors"], 0);
+  // The frames reach vision as memory keys (BodyCameras), not through the body.
+  EXPECT_EQ(perceptionModules(s), nlohmann::json({"BodyCameras", "VisionModule"}));
   const auto& v = s["robots"][0]["vision"];
   for (const char* camera : {"top", "bottom"}) {
     // 30 Hz over 2 s: frames for the perception ticks at 0, 1/30, ..., 2 s (the last one taken at the
@@ -42,6 +51,7 @@ TEST(VisionRun, CameraModeRendersAt30HzAndSeesTheBallNearTheTruth) {
 TEST(VisionRun, TruthModeRendersNoFrameAndStillWritesPercepts) {
   const auto s = runSimulation(visionRun("truth", 1.0));
   EXPECT_EQ(s["perception"], "truth");
+  EXPECT_EQ(perceptionModules(s), nlohmann::json({"TruthPerception"}));  // no camera in this mode
   const auto& v = s["robots"][0]["vision"];
   for (const char* camera : {"top", "bottom"}) {
     EXPECT_EQ(v[camera]["frames_rendered"], 0) << camera;
