@@ -143,8 +143,8 @@ void SimRunner::addRobot(std::size_t i, const RobotConfig& robotConfig, const st
   Config config = robotConfig.config.overlay(identityConfig(teamNumber, r->spec.player, name))
                       .overlay(Config::fromString(
                           "modules: {TeamComm: {first_sequence: " + std::to_string(firstSequence) +
-                              "}, VisionModule: {" + cameraSizes + "}, TruthPerception: {" + cameraSizes +
-                              ", seed: " + std::to_string(robotSeed) + "}}\n",
+                              "}, VisionModule: {" + cameraSizes + "}, TruthPerception: {percepts: {" +
+                              cameraSizes + "}, seed: " + std::to_string(robotSeed) + "}}\n",
                           name));
   r->robot = std::make_unique<RobotController>(factory_, r->body.get(), std::move(config));
   r->gameKey = r->memory().key(keys::gameControllerData);

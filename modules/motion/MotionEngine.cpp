@@ -4,6 +4,8 @@
 #include <cmath>
 
 #include "framework/Logging.h"
+#include "framework/Services.h"
+#include "modules/body/BodyTraits.h"
 #include "modules/motion/JointVectors.h"
 #include "modules/motion/SensorInputs.h"
 #include "modules/robot/KinematicModel.h"
@@ -37,28 +39,31 @@ const char* MotionEngine::modeName(Mode m) {
 MotionEngine::MotionEngine() : Module(kName, kDescription) {}
 
 void MotionEngine::init() {
-  const Config* config = environment().config;
-  if (config == nullptr)
-    throw std::runtime_error("MotionEngine needs the robot description in the run's configuration");
-  robot_ = RobotDescription::fromConfig(config->root()["robot"]);
-  robot_.pose(safePose_());  // fails now, with the known poses, if the safe pose does not exist
-  const Body* body = environment().body;
-  bodyWalksByVelocity_ = body != nullptr && body->walksByVelocity();
+  const Services* services = environment().services;
+  robot_ = services != nullptr ? services->find<const RobotDescription>() : nullptr;
+  if (robot_ == nullptr)
+    throw std::runtime_error(
+        "MotionEngine needs the robot model (a RobotDescription service, which RobotController and "
+        "provideModels read from the 'robot' section of the run's configuration)");
+  const RobotDescription& robot = *robot_;
+  robot.pose(safePose_());  // fails now, with the known poses, if the safe pose does not exist
+  const BodyTraits* body = services->find<const BodyTraits>();
+  bodyWalksByVelocity_ = body != nullptr && body->walksByVelocity;
   Eigen::VectorXf maxSpeed(static_cast<Eigen::Index>(kJointCount));
   for (std::size_t i = 0; i < kJointCount; ++i)
-    maxSpeed(static_cast<Eigen::Index>(i)) = robot_.joints[i].maxSpeed;
+    maxSpeed(static_cast<Eigen::Index>(i)) = robot.joints[i].maxSpeed;
   pose_.setSpeedLimits(std::move(maxSpeed));
-  if (!robot_.links.empty()) {
+  if (!robot.links.empty()) {
     motion::WalkParameters p = walkParameters_();
-    p.cycleTime = toSeconds(robot_.cycleTime);
+    p.cycleTime = toSeconds(robot.cycleTime);
     p.minFootSeparation = std::min(p.minFootSeparation, p.footSeparation);
-    walk_.emplace(kinematicModel(robot_), p, joints::toAngles(robot_.pose("stand")));
+    walk_.emplace(kinematicModel(robot), p, joints::toAngles(robot.pose("stand")));
   }
-  fall_.emplace(robot_, fallSettings_());
+  fall_.emplace(robot, fallSettings_());
 }
 
 void MotionEngine::play(const std::string& pose, double duration, const JointArray<float>& from) {
-  pose_.start(from, joints::toVector(robot_.pose(pose)), duration, now());
+  pose_.start(from, joints::toVector(robot_->pose(pose)), duration, now());
   playing_ = pose;
 }
 
@@ -139,7 +144,7 @@ void MotionEngine::requestCycle(const Cycle& c, const motion::MotionRequest* req
   walkCycle(c, req);
   // While the walk engine walks it holds its own stand; a body that walks by velocity takes the pose.
   if (mode_ != Mode::Pose || req == nullptr || req->pose == playing_) return;
-  if (robot_.poses.count(req->pose) == 0) {
+  if (robot_->poses.count(req->pose) == 0) {
     if (rejected_ != req->pose) log().error("unknown pose '{}' requested; keeping '{}'", req->pose, playing_);
     rejected_ = req->pose;
   } else {

@@ -83,7 +83,7 @@ class MotionEngine final : public Module {
   Parameter<motion::WalkParameters> walkParameters_{
       this, "walk", {}, "The walk (motion/walk/WalkParameters.h); its cycle is the robot's"};
 
-  RobotDescription robot_;
+  const RobotDescription* robot_ = nullptr;  // the robot model service (modules/assembly/RobotModels)
   bool bodyWalksByVelocity_ = false;
   std::optional<WalkMotion> walk_;
   std::optional<FallMotion> fall_;

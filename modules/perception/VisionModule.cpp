@@ -22,7 +22,7 @@ VisionModule::VisionModule() : Module(kName, kDescription) {}
 void VisionModule::init() {
   std::optional<motion::BodyModel> model;
   const Services* services = environment().services;
-  vision::VisionParameters p;
+  vision::VisionParameters p = pipeline_();
   // Without the robot or field model (a run that provides neither) the defaults stand.
   if (const auto* robot = services ? services->find<const RobotDescription>() : nullptr)
     if (!robot->links.empty()) model = kinematicModel(*robot);
@@ -36,12 +36,6 @@ void VisionModule::init() {
     p.ball.radius = field->ball.radius;
   }
   torso_.emplace(std::move(model), standingHeight_());
-  p.features.tiltSigma = p.ball.tiltSigma = p.robots.tiltSigma = tiltSigma_();
-  p.features.pixelSigma = p.ball.pixelSigma = pixelSigma_();
-  p.ball.maxDistance = ballMaxDistance_();
-  p.detectLines = detectLines_();
-  p.detectRobots = detectRobots_();
-  p.trackBall = trackBall_();
   for (const auto& size : {topSize_(), bottomSize_()})
     if (size[0] <= 0 || size[1] <= 0 || size[0] % 2 != 0)
       throw std::invalid_argument("VisionModule: image size " + std::to_string(size[0]) + "x" +

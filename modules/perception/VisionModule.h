@@ -46,14 +46,8 @@ class VisionModule final : public Module {
       this, "top_size", {640, 480}, "expected top camera image [width, height]"};
   Parameter<std::array<int, 2>> bottomSize_{
       this, "bottom_size", {320, 240}, "expected bottom camera image [width, height]"};
-  Parameter<double> tiltSigma_{this, "tilt_sigma", 0.01, "rad; camera tilt uncertainty for covariances",
-                               0.0,  0.5};
-  Parameter<double> pixelSigma_{this, "pixel_sigma", 1.5, "px; pixel noise for covariances", 0.0, 50.0};
-  Parameter<bool> detectLines_{this, "detect_lines", true, "lines, intersections, circle, marks and posts"};
-  Parameter<bool> detectRobots_{this, "detect_robots", true, "robots"};
-  Parameter<bool> trackBall_{this, "track_ball", true, "track the ball between full detections"};
-  Parameter<double> ballMaxDistance_{
-      this, "ball_max_distance", 8.0, "m; farther ball candidates are ignored", 0.5, 50.0};
+  Parameter<vision::VisionParameters> pipeline_{
+      this, "pipeline", {}, "The vision pipeline's tunables (perception/vision/*Parameters)"};
   Parameter<double> standingHeight_{
       this, "standing_height", 0.32, "m; torso height used while no joint angles are known", 0.1, 1.0};
 

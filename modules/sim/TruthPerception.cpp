@@ -16,15 +16,7 @@ void TruthPerception::init() {
     throw std::runtime_error(
         "TruthPerception needs the field model (a FieldDescription service, which RobotController and "
         "provideModels read from the 'field' section of the run's configuration)");
-  TruthPerceptionParameters p;
-  p.width = {topSize_()[0], bottomSize_()[0]};
-  p.height = {topSize_()[1], bottomSize_()[1]};
-  p.maxDistance = maxDistance_();
-  p.sigma = sigma_();
-  p.sigmaPerMetre = sigmaPerMetre_();
-  p.dropout = dropout_();
-  p.minLineLength = minLineLength_();
-  perceiver_.emplace(*field, p);
+  perceiver_.emplace(*field, percepts_());
   random_ = Random(seed_() * 0x2545F4914F6CDD1DULL + 0x7275746850ULL);
 }
 

@@ -66,9 +66,9 @@ Eigen::Isometry3d robotToField(const Eigen::Isometry3d& torsoToField) {
 TruthPerceiver::TruthPerceiver(const FieldDescription& field, const TruthPerceptionParameters& params)
     : field_(field), params_(params) {
   for (std::size_t c = 0; c < 2; ++c) {
-    if (params_.width[c] <= 0 || params_.height[c] <= 0 || params_.width[c] % 2 != 0)
-      throw std::invalid_argument("truth perception: image size " + std::to_string(params_.width[c]) + "x" +
-                                  std::to_string(params_.height[c]) + " is not a camera size");
+    if (params_.size(c)[0] <= 0 || params_.size(c)[1] <= 0 || params_.size(c)[0] % 2 != 0)
+      throw std::invalid_argument("truth perception: image size " + std::to_string(params_.size(c)[0]) + "x" +
+                                  std::to_string(params_.size(c)[1]) + " is not a camera size");
   }
   if (!(params_.sigma >= 0 && params_.sigmaPerMetre >= 0))
     throw std::invalid_argument("truth perception: noise sigmas are >= 0");
@@ -90,7 +90,7 @@ TruthPerceiver::TruthPerceiver(const FieldDescription& field, const TruthPercept
 vision::CameraModel TruthPerceiver::cameraModel(vision::Camera camera, const TruthView& view) const {
   const auto c = static_cast<std::size_t>(camera);
   const Eigen::Isometry3d fieldToRobot = robotToField(view.torsoToField).inverse();
-  return vision::CameraModel(vision::cameraIntrinsics(params_.width[c], params_.height[c]),
+  return vision::CameraModel(vision::cameraIntrinsics(params_.size(c)[0], params_.size(c)[1]),
                              fieldToRobot * view.cameraToField[c]);
 }
 

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "field/FieldDescription.h"
+#include "framework/Fields.h"
 #include "framework/Random.h"
 #include "perception/vision/CameraModel.h"
 #include "perception/vision/CameraMounts.h"
@@ -21,13 +22,27 @@
 namespace splkit {
 
 struct TruthPerceptionParameters {
-  std::array<int, 2> width{640, 320};  // top, bottom: the image sizes the pixels refer to
-  std::array<int, 2> height{480, 240};
-  double maxDistance = 6.0;     // m from the camera, on the ground
-  double sigma = 0.01;          // m, position noise (each axis) next to the robot
-  double sigmaPerMetre = 0.02;  // m of noise added per metre of distance
-  double dropout = 0.0;         // probability that a percept is missing
-  double minLineLength = 0.2;   // m of a line that must be in view for it to count
+  std::array<int, 2> topSize{640, 480};  // [width, height] of the images the pixels refer to
+  std::array<int, 2> bottomSize{320, 240};
+  double maxDistance = 6.0;
+  double sigma = 0.01;
+  double sigmaPerMetre = 0.02;
+  double dropout = 0.0;
+  double minLineLength = 0.2;
+
+  const std::array<int, 2>& size(std::size_t camera) const { return camera == 0 ? topSize : bottomSize; }
+
+  // The parameters once, with their ranges (framework/Fields.h); the sizes are checked by TruthPerceiver.
+  template <class V>
+  void visit(V&& v) const {
+    v("top_size", topSize, described("top camera image [width, height] the pixels refer to"));
+    v("bottom_size", bottomSize, described("bottom camera image [width, height]"));
+    v("max_distance", maxDistance, within(0.1, 50.0, "m from the camera, on the ground; nothing farther"));
+    v("sigma", sigma, within(0.0, 5.0, "m, position noise (each axis) next to the robot"));
+    v("sigma_per_metre", sigmaPerMetre, within(0.0, 5.0, "m of noise added per metre of distance"));
+    v("dropout", dropout, within(0.0, 1.0, "probability that a percept is missing"));
+    v("min_line_length", minLineLength, within(0.0, 10.0, "m of a line in view for it to count"));
+  }
 };
 
 struct TruthRobot {

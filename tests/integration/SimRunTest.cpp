@@ -181,6 +181,35 @@ TEST(SimRun, BadParameterInScenarioNamesFileLineAndKey) {
   }
 }
 
+// The walk's parameters are one section (MotionEngine walk:, every WalkParameters field): a scenario's value
+// reaches the walk engine, and one outside its range names its line.
+TEST(SimRun, WalkParametersInAScenarioReachTheWalkAndBadOnesNameTheirLine) {
+  auto scenario = [](const std::string& walk) {
+    return "name: walkparam\nduration: 5\nseed: 4\nfidelity: dynamic\ngame: {referee: false}\n"
+           "teams:\n  - number: 5\n    robots: [{player: 1, at: [-3.0, 0.0, 0.0], pose: stand}]\n"
+           "modules:\n  MotionEngine:\n    walk: {" +
+           walk +
+           "}\n  MotionScript:\n    steps:\n      - {at: 0.5, pose: stand, duration: 0.5}\n"
+           "      - {at: 1.5, walk: [0.2, 0.0, 0.0]}\n";
+  };
+  auto forward = [](const nlohmann::json& s) { return s["robots"][0]["final_pose"][0].get<double>() + 3.0; };
+  const double normal =
+      forward(runSimulation(simOptions(writeTemp("walknormal.yaml", scenario("")).string())));
+  const double slow =
+      forward(runSimulation(simOptions(writeTemp("walkslow.yaml", scenario("max_forward: 0.05")).string())));
+  EXPECT_GT(normal, 0.3);  // 3.5 s at up to 0.2 m/s
+  EXPECT_LT(slow, 0.5 * normal);
+  const auto bad = writeTemp("walkbad.yaml", scenario("step_height: 0.5"));
+  try {
+    runSimulation(simOptions(bad.string()));
+    FAIL() << "expected an error";
+  } catch (const ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(bad.string() + ":11:"), std::string::npos) << what;
+    EXPECT_NE(what.find("step_height = 0.5 is outside [0, 0.08]"), std::string::npos) << what;
+  }
+}
+
 TEST(SimRun, UnknownScenarioKeyIsRejectedWithASuggestion) {
   const auto file = writeTemp("typo.yaml", "name: typo\nduraton: 1\n");
   try {

@@ -165,7 +165,7 @@ TEST(TruthPerception, BadParametersAreRefused) {
   p.dropout = 1.5;
   EXPECT_THROW(TruthPerceiver(field(), p), std::invalid_argument);
   p = {};
-  p.width[0] = 641;
+  p.topSize[0] = 641;
   EXPECT_THROW(TruthPerceiver(field(), p), std::invalid_argument);
 }
 
