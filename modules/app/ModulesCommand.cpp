@@ -33,8 +33,9 @@ void printModule(const nlohmann::json& d) {
                 p["type"].get<std::string>().c_str());
   for (const auto& p : d["parameters"]) {
     const std::string range = p["range"].get<std::string>();
-    std::printf("  par  %-28s %s%s%s: %s\n", p["name"].get<std::string>().c_str(), valueText(p["value"]).c_str(),
-                range.empty() ? "" : " in ", range.c_str(), p["description"].get<std::string>().c_str());
+    std::printf("  par  %-28s %s%s%s: %s\n", p["name"].get<std::string>().c_str(),
+                valueText(p["value"]).c_str(), range.empty() ? "" : " in ", range.c_str(),
+                p["description"].get<std::string>().c_str());
   }
   for (const auto& m : d["methods"])
     std::printf("  call %s: %s\n", m["signature"].get<std::string>().c_str(),

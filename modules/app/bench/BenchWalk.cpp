@@ -42,8 +42,8 @@ std::filesystem::path writeScenario(const std::filesystem::path& dir, const std:
   std::ofstream out(file);
   out << "name: " << name << "\nduration: " << duration << "\nseed: " << seed
       << "\nfidelity: dynamic\ngame: {referee: false}\nteams:\n  - number: 5\n    robots: [" << robot
-      << "]\nmodules:\n  MotionEngine: {walk: {max_forward: 0.6, max_sideways: 0.4, max_turn: 3.0}" << moduleExtra
-      << "}\n  MotionScript:\n    steps:\n"
+      << "]\nmodules:\n  MotionEngine: {walk: {max_forward: 0.6, max_sideways: 0.4, max_turn: 3.0}"
+      << moduleExtra << "}\n  MotionScript:\n    steps:\n"
       << steps;
   return file;
 }
