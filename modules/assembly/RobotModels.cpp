@@ -14,6 +14,10 @@ void provideModels(const Config& config, const Body* body, Services& services, R
     models.field = fieldFromConfig(root["field"]);
     services.provide<const FieldDescription>(&*models.field);
   }
+  if (root.has("identity")) {
+    models.identity = identityFromConfig(root["identity"]);
+    services.provide<const RobotIdentity>(&*models.identity);
+  }
   models.body = BodyTraits::of(body);
   services.provide<const BodyTraits>(&models.body);
 }

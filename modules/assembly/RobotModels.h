@@ -3,7 +3,8 @@
 // The models a robot's modules share, read once from the robot's configuration and lent to the modules
 // as const services (framework/Services.h), so that no module parses the configuration root for them:
 // the robot model (`robot` section, RobotDescription), the field model (`field` section,
-// FieldDescription) and the body's traits (BodyTraits). A module that needs one finds it with
+// FieldDescription), the identity (`identity` section, RobotIdentity) and the body's traits (BodyTraits).
+// A module that needs one finds it with
 // `environment().services->find<const RobotDescription>()`. RobotController does this for every robot;
 // tests and tools that build a Controller themselves call provideModels.
 
@@ -15,12 +16,14 @@
 #include "framework/Services.h"
 #include "modules/body/BodyTraits.h"
 #include "modules/robot/RobotDescription.h"
+#include "modules/teamcomm/Identity.h"
 
 namespace splkit {
 
 struct RobotModels {
   std::optional<RobotDescription> robot;  // when the configuration has a `robot` section
   std::optional<FieldDescription> field;  // when it has a `field` section
+  std::optional<RobotIdentity> identity;  // when it has an `identity` section (team and player number)
   BodyTraits body;                        // of the robot's body (all false without one)
 };
 

@@ -8,7 +8,7 @@ namespace splkit {
 AuctionTraffic::AuctionTraffic() : Module(kName, kDescription) {}
 
 void AuctionTraffic::init() {
-  identity_ = readIdentity(environment().config, "AuctionTraffic");
+  identity_ = requireIdentity(environment().services, "AuctionTraffic");
   if (taskMax_() < taskMin_())
     throw std::runtime_error("AuctionTraffic: task_max_seconds < task_min_seconds");
   random_ = Random(static_cast<std::uint64_t>(seed_()) * 1000003ULL + identity_.teamNumber * 101ULL +

@@ -104,7 +104,7 @@ void TeamAllocator::readRobots(const ConfigNode& robots) {
 }
 
 void TeamAllocator::init() {
-  identity_ = readIdentity(environment().config, "TeamAllocator");
+  identity_ = requireIdentity(environment().services, "TeamAllocator");
   if (kinds_.empty()) throw std::runtime_error("TeamAllocator: no task natures configured (natures: {...})");
   alloc::HybridParams p;
   const auto ratio = ahp::parseRatioMode(ratioMode_());

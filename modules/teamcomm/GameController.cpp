@@ -13,7 +13,7 @@ GameController::GameController() : Module(kName, kDescription) {
 GameController::~GameController() = default;
 
 void GameController::init() {
-  identity_ = readIdentity(environment().config, "GameController");
+  identity_ = requireIdentity(environment().services, "GameController");
   try {
     protocol_ = GameControllerProtocol::make(league_(), version_(), returnVersion_());
   } catch (const UnsupportedProtocol& e) {

@@ -13,7 +13,7 @@ TeamComm::TeamComm() : Module(kName, kDescription) {
 TeamComm::~TeamComm() = default;
 
 void TeamComm::init() {
-  identity_ = readIdentity(environment().config, "TeamComm");
+  identity_ = requireIdentity(environment().services, "TeamComm");
   DatagramNetwork* network =
       environment().services ? environment().services->find<DatagramNetwork>() : nullptr;
   if (network == nullptr)

@@ -71,6 +71,28 @@ TEST(RobotModels, AMalformedModelIsAConfigErrorWithItsLine) {
   }
 }
 
+TEST(RobotModels, TheIdentityIsLentOnceAndABadOneNamesItsLine) {
+  Services services;
+  RobotModels models;
+  provideModels(Config::fromString("identity: {team_number: 5, player_number: 3}\n", "id.yaml"), nullptr,
+                services, models);
+  const RobotIdentity* id = services.find<const RobotIdentity>();
+  ASSERT_NE(id, nullptr);
+  EXPECT_EQ(id->teamNumber, 5);
+  EXPECT_EQ(id->playerNumber, 3);
+  EXPECT_EQ(requireIdentity(&services, "TeamComm").playerNumber, 3);
+  Services none;
+  EXPECT_THROW(requireIdentity(&none, "TeamComm"), std::runtime_error);
+  RobotModels again;
+  try {
+    provideModels(Config::fromString("identity:\n  team_number: 5\n  player_number: 21\n", "id.yaml"),
+                  nullptr, none, again);
+    FAIL() << "player 21 was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("id.yaml:3:"), std::string::npos) << e.what();
+  }
+}
+
 TEST(RobotModels, RobotControllerProvidesThemBeforeItsModulesAreConfigured) {
   ModuleFactory factory;
   registerRobotModules(factory);
