@@ -26,7 +26,9 @@
 
 namespace splkit {
 
-namespace {
+// A named namespace rather than an anonymous one: its using-directive must not reach the files a unity
+// build puts after this one (alloc::EventKind and splkit::EventKind would clash there).
+namespace allocation_bench {
 
 using namespace alloc;
 
@@ -422,9 +424,10 @@ void printTable(const std::vector<Allocator>& list, PerAllocator& perAllocator) 
   }
 }
 
-}  // namespace
+}  // namespace allocation_bench
 
 nlohmann::json benchAllocation(const BenchOptions& options) {
+  using namespace allocation_bench;
   nlohmann::json out;
   const int seeds = options.quick ? 6 : 40;
   const int dynSeeds = options.quick ? 4 : 20;

@@ -10,8 +10,7 @@
 #include "framework/ModuleFactory.h"
 #include "modules/app/ModuleRegistry.h"
 
-using namespace splkit;
-
+namespace splkit {
 namespace {
 
 // The paths of a parameter section's leaves ("safe_pose", "walk.step_height").
@@ -81,3 +80,5 @@ TEST(ModuleDefaults, ModulesYamlSetsNoParameterToTheDefaultItsCodeDeclares) {
     }
   }
 }
+
+}  // namespace splkit
