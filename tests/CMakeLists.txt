@@ -58,7 +58,8 @@ splkit_test_binary(splkit_behaviour_tests unit/behaviour splkit_behaviour)
 # Vision's tests render their scenes (the renderer needs no physics: splkit_sim_render has no Bullet).
 splkit_test_binary(splkit_perception_tests unit/perception splkit_perception splkit_sim_render)
 splkit_test_binary(splkit_modules_tests
-  "unit/modules/assembly;unit/modules/body;unit/modules/perception;unit/modules/robot" splkit_modules)
+  "unit/modules/assembly;unit/modules/body;unit/modules/motion;unit/modules/perception;unit/modules/robot"
+  splkit_modules)
 splkit_test_binary(splkit_sim_tests unit/modules/sim splkit_sim)
 splkit_test_binary(splkit_app_tests unit/modules/app splkit_app)
 splkit_test_binary(splkit_integration_tests integration splkit_app)
