@@ -13,13 +13,13 @@
 namespace splkit {
 namespace {
 
-RobotDescription naoV6() {
+RobotDescription fallTestRobot() {
   RobotConfigSources sources;
   sources.configDir = SPLKIT_CONFIG_DIR;
   return RobotDescription::fromConfig(loadRobotConfig(sources).config.root()["robot"]);
 }
 
-SensorFrame upright() {
+SensorFrame uprightFrame() {
   SensorFrame s;
   s.accelerometer = Eigen::Vector3f(0.0f, 0.0f, 9.81f);
   s.fsrLeft.fill(0.7f);  // 2.8 kg a foot
@@ -27,8 +27,8 @@ SensorFrame upright() {
   return s;
 }
 
-SensorFrame tipping(float pitch, float rate) {
-  SensorFrame s = upright();
+SensorFrame tippingFrame(float pitch, float rate) {
+  SensorFrame s = uprightFrame();
   s.torsoAngle = Eigen::Vector2f(0.0f, pitch);
   s.gyroscope = Eigen::Vector3f(0.0f, rate, 0.0f);
   s.fsrLeft.fill(0.0f);
@@ -36,15 +36,15 @@ SensorFrame tipping(float pitch, float rate) {
   return s;
 }
 
-SensorFrame onTheBelly() {
-  SensorFrame s = tipping(static_cast<float>(M_PI / 2), 0.0f);
+SensorFrame bellyFrame() {
+  SensorFrame s = tippingFrame(static_cast<float>(M_PI / 2), 0.0f);
   s.accelerometer = Eigen::Vector3f(-9.81f, 0.0f, 0.0f);  // "up" is the torso's -x
   return s;
 }
 
 // Runs the engine a 12 ms cycle at a time, keeping every event it reports.
-struct Rig {
-  explicit Rig(FallSettings settings) : robot(naoV6()), fall(robot, settings) {}
+struct FallRig {
+  explicit FallRig(FallSettings settings) : robot(fallTestRobot()), fall(robot, settings) {}
   void run(const SensorFrame& frame, double seconds) {
     for (const double end = t + seconds; t < end; t += 0.012) {
       const FallMotion::Event e = fall.update(frame, frame.position, t);
@@ -63,7 +63,7 @@ struct Rig {
   }
   void fallForward() {
     for (float pitch = 0.0f; pitch < 1.5f; pitch += 0.036f)
-      run(tipping(pitch, 3.0f), 0.012);
+      run(tippingFrame(pitch, 3.0f), 0.012);
   }
   RobotDescription robot;
   FallMotion fall;
@@ -71,43 +71,43 @@ struct Rig {
   std::vector<FallMotion::Event> events;
 };
 
-using Event = FallMotion::Event;
-using Phase = FallMotion::Phase;
+using FallEvent = FallMotion::Event;
+using FallPhase = FallMotion::Phase;
 
 TEST(FallMotion, AForwardFallIsCaughtOnceThenTheRobotLiesGetsUpAndTriesAgain) {
   FallSettings settings;
   settings.getUpAttempts = 2;
-  Rig rig(settings);
-  rig.run(upright(), 0.5);
+  FallRig rig(settings);
+  rig.run(uprightFrame(), 0.5);
   EXPECT_FALSE(rig.fall.busy());
   rig.fallForward();
-  ASSERT_EQ(rig.events, std::vector<Event>{Event::Falling});
-  EXPECT_EQ(rig.fall.phase(), Phase::Fall);
+  ASSERT_EQ(rig.events, std::vector<FallEvent>{FallEvent::Falling});
+  EXPECT_EQ(rig.fall.phase(), FallPhase::Fall);
   EXPECT_EQ(rig.fall.playing(), "fall_front");
   EXPECT_EQ(rig.fall.falls(), 1);
   EXPECT_TRUE(rig.fall.started());
 
-  ASSERT_TRUE(rig.runUntil(onTheBelly(), Event::GettingUp, 3.0));
-  EXPECT_EQ(rig.fall.phase(), Phase::GetUp);
+  ASSERT_TRUE(rig.runUntil(bellyFrame(), FallEvent::GettingUp, 3.0));
+  EXPECT_EQ(rig.fall.phase(), FallPhase::GetUp);
   EXPECT_EQ(rig.fall.playing(), "getup_front");
   EXPECT_EQ(rig.fall.attempts(), 1);
   // Still lying when the get-up is over: lie still again, then the second attempt.
-  ASSERT_TRUE(rig.runUntil(onTheBelly(), Event::GettingUp, 30.0));
+  ASSERT_TRUE(rig.runUntil(bellyFrame(), FallEvent::GettingUp, 30.0));
   EXPECT_EQ(rig.fall.attempts(), 2);
-  rig.run(onTheBelly(), 30.0);  // the second fails too, and no third is tried
-  EXPECT_EQ(rig.fall.phase(), Phase::Lying);
+  rig.run(bellyFrame(), 30.0);  // the second fails too, and no third is tried
+  EXPECT_EQ(rig.fall.phase(), FallPhase::Lying);
   EXPECT_EQ(rig.fall.attempts(), 2);
   EXPECT_TRUE(rig.fall.busy());
   EXPECT_EQ(rig.fall.falls(), 1);
 }
 
 TEST(FallMotion, AGetUpThatWorksHandsTheJointsBack) {
-  Rig rig(FallSettings{});
-  rig.run(upright(), 0.5);
+  FallRig rig(FallSettings{});
+  rig.run(uprightFrame(), 0.5);
   rig.fallForward();
-  ASSERT_TRUE(rig.runUntil(onTheBelly(), Event::GettingUp, 3.0));
-  ASSERT_TRUE(rig.runUntil(upright(), Event::GotUp, 30.0));
-  EXPECT_EQ(rig.fall.phase(), Phase::None);
+  ASSERT_TRUE(rig.runUntil(bellyFrame(), FallEvent::GettingUp, 3.0));
+  ASSERT_TRUE(rig.runUntil(uprightFrame(), FallEvent::GotUp, 30.0));
+  EXPECT_EQ(rig.fall.phase(), FallPhase::None);
   EXPECT_FALSE(rig.fall.busy());
   ActuatorFrame cmd;
   rig.fall.command(rig.t, cmd);  // the get-up's last frame: what the stand pose starts from
@@ -117,10 +117,10 @@ TEST(FallMotion, AGetUpThatWorksHandsTheJointsBack) {
 TEST(FallMotion, WithoutProtectionItWatchesButNeverTakesTheJoints) {
   FallSettings off;
   off.protection = false;
-  Rig rig(off);
-  rig.run(upright(), 0.5);
+  FallRig rig(off);
+  rig.run(uprightFrame(), 0.5);
   rig.fallForward();
-  rig.run(onTheBelly(), 5.0);
+  rig.run(bellyFrame(), 5.0);
   EXPECT_TRUE(rig.events.empty());
   EXPECT_FALSE(rig.fall.busy());
   EXPECT_FALSE(rig.fall.started());
@@ -128,7 +128,7 @@ TEST(FallMotion, WithoutProtectionItWatchesButNeverTakesTheJoints) {
 }
 
 TEST(FallMotion, ProtectionNeedsTheFourMotionsInTheRobotDescription) {
-  RobotDescription robot = naoV6();
+  RobotDescription robot = fallTestRobot();
   robot.motions.erase("getup_back");
   EXPECT_THROW(FallMotion(robot, FallSettings{}), std::runtime_error);
   FallSettings off;
