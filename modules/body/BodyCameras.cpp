@@ -1,18 +1,17 @@
 #include "modules/body/BodyCameras.h"
 
-#include <stdexcept>
+#include "modules/body/BodyModules.h"
 
 namespace splkit {
 
 BodyCameras::BodyCameras() : Module(kName, kDescription) {}
 
 void BodyCameras::init() {
-  if (environment().body == nullptr)
-    throw std::runtime_error("module '" + name() + "' needs a body, and this run has none");
+  requireBody(*this);
 }
 
 void BodyCameras::cycle() {
-  Body& body = *environment().body;
+  Body& body = requireBody(*this);
   for (CameraId id : {CameraId::Top, CameraId::Bottom}) {
     std::optional<CameraFrame> frame = body.camera(id);
     const auto c = static_cast<std::size_t>(id);

@@ -4,14 +4,12 @@
 
 namespace splkit {
 
-namespace {
 Body& requireBody(const Module& m) {
   if (m.environment().body == nullptr) {
     throw std::runtime_error("module '" + m.name() + "' needs a body, and this run has none");
   }
   return *m.environment().body;
 }
-}  // namespace
 
 BodySensors::BodySensors() : Module(kName, kDescription) {}
 

@@ -11,6 +11,10 @@
 
 namespace splkit {
 
+// The body of the run `m` is in; throws runtime_error naming the module when the run has none. For the
+// body modules (here and BodyCameras), the only modules that reach the body.
+Body& requireBody(const Module& m);
+
 class BodySensors final : public Module {
  public:
   static constexpr const char* kName = "BodySensors";

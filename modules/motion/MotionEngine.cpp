@@ -1,7 +1,6 @@
 #include "modules/motion/MotionEngine.h"
 
 #include <algorithm>
-#include <cmath>
 
 #include "framework/Logging.h"
 #include "framework/Services.h"
