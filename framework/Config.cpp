@@ -1,5 +1,8 @@
 #include "framework/Config.h"
 
+#include "framework/BoundedFile.h"
+#include "framework/InputLimits.h"
+
 #include <algorithm>
 #include <cctype>
 #include <charconv>
@@ -14,6 +17,7 @@
 #include <utility>
 
 #include <fmt/format.h>
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
@@ -58,9 +62,9 @@ const std::string& emptyString() {
 }
 
 // Alias expansion can turn a few lines into billions of nodes ("billion laughs"), and yaml-cpp even
-// builds cyclic graphs for "&a [*a]". Both limits are far beyond any sensible config file.
-constexpr std::size_t kMaxNodes = 200'000;
-constexpr int kMaxDepth = 256;
+// builds cyclic graphs for "&a [*a]". Both limits (InputLimits.h) are far beyond any sensible config file.
+constexpr std::size_t kMaxNodes = limits::kYamlNodes;
+constexpr int kMaxDepth = limits::kYamlDepth;
 
 // Error messages quote user text; keep a single line and a bounded length.
 std::string quoteForMessage(std::string_view text) {
@@ -202,7 +206,9 @@ F parseFloating(const ConfigNode& node, const char* typeName) {
 // Builds the ConfigNode tree from a yaml-cpp document.
 class YamlConverter {
  public:
-  explicit YamlConverter(const std::string& file) : file_(file) {}
+  // `mayHaveAliases`: the text has a '*', so a node limit may come from alias expansion (the message says
+  // so only then).
+  YamlConverter(const std::string& file, bool mayHaveAliases) : file_(file), sawAlias_(mayHaveAliases) {}
 
   SourceLocation location(const YAML::Mark& mark) const {
     if (mark.is_null() || mark.line < 0) return SourceLocation{file_};
@@ -218,10 +224,12 @@ class YamlConverter {
   ConfigNode convert(const YAML::Node& node, const std::string& path, SourceLocation where,
                      const SourceLocation& keyLocation, int depth) {
     if (++nodeCount_ > kMaxNodes) {
-      throw ConfigError(where, fmt::format("more than {} nodes (runaway alias expansion?)", kMaxNodes));
+      throw ConfigError(where, fmt::format("more than {} nodes, the limit for a YAML file{} (docs/limits.md)",
+                                           kMaxNodes, sawAlias_ ? ", counting each alias expansion" : ""));
     }
     if (depth > kMaxDepth) {
-      throw ConfigError(where, fmt::format("nested deeper than {} levels (recursive alias?)", kMaxDepth));
+      throw ConfigError(where, fmt::format("nested deeper than {} levels, the limit for a YAML file{}",
+                                           kMaxDepth, sawAlias_ ? " (a recursive alias?)" : ""));
     }
     auto data = std::make_shared<Data>();
     data->location = std::move(where);
@@ -355,6 +363,7 @@ class YamlConverter {
 
   const std::string& file_;
   std::size_t nodeCount_ = 0;
+  bool sawAlias_ = false;
 };
 
 // Where a second document starts, if there is one. YAML::LoadAll() is avoided on purpose: for some
@@ -654,13 +663,14 @@ std::string formatNumber(float value) {
 Config::Config() : root_(makeEmptyMap(SourceLocation{})) {}
 
 Config Config::loadFile(const std::string& path) {
-  // A directory opens fine as an ifstream on Linux and then reads as empty; it must not pass as a layer.
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw ConfigError(SourceLocation{path}, "cannot read file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(SourceLocation{path}, "cannot read file");
-  std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  if (in.bad()) throw ConfigError(SourceLocation{path}, "cannot read file");
+  // A folder or a device must not pass as an empty layer, nor /dev/zero grow without bound.
+  std::string text;
+  try {
+    text = readBoundedFile(path, limits::kYamlFileBytes, "a YAML file");
+  } catch (const InputFileError& e) {
+    const std::string what = e.what();
+    throw ConfigError(SourceLocation{path}, what.substr(std::min(what.size(), path.size() + 2)));
+  }
   return fromString(text, path);
 }
 
@@ -668,7 +678,7 @@ Config Config::fromString(const std::string& text, const std::string& name) {
   Config config;
   config.sources_ = {name};
   try {
-    YamlConverter converter(name);
+    YamlConverter converter(name, text.find('*') != std::string::npos);
     if (const std::optional<YAML::Mark> second = secondDocument(text)) {
       throw ConfigError(converter.location(*second),
                         "content after the first YAML document (one document per file is supported)");
@@ -681,6 +691,10 @@ Config Config::fromString(const std::string& text, const std::string& name) {
       config.root_ = converter.convert(document, "", converter.locationOr(document, SourceLocation{name}),
                                        SourceLocation{}, 0);
     }
+  } catch (const YAML::DeepRecursion& e) {
+    // yaml-cpp's own text for this is "bad file".
+    throw ConfigError(SourceLocation{name, e.mark.line + 1, e.mark.column + 1},
+                      fmt::format("nested deeper than {} levels, the limit of the YAML parser", e.depth()));
   } catch (const YAML::Exception& e) {
     const SourceLocation where =
         e.mark.is_null() ? SourceLocation{name} : SourceLocation{name, e.mark.line + 1, e.mark.column + 1};

@@ -9,6 +9,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "modules/app/OutputFile.h"
+
 namespace splkit {
 
 // Flags every subcommand shares.
@@ -33,8 +35,5 @@ std::unique_ptr<Command> visionCommand();
 std::unique_ptr<Command> renderCommand();
 std::unique_ptr<Command> gcCommand();
 std::unique_ptr<Command> ahpCommand();
-
-// Writes `j` as indented JSON; throws std::runtime_error naming the file when it cannot.
-void writeJsonFile(const std::string& file, const nlohmann::json& j);
 
 }  // namespace splkit

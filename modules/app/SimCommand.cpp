@@ -4,7 +4,6 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 
 #include "modules/app/Command.h"
 #include "modules/app/Paths.h"
@@ -14,13 +13,6 @@
 namespace splkit {
 
 namespace fs = std::filesystem;
-
-void writeJsonFile(const std::string& file, const nlohmann::json& j) {
-  std::ofstream out(file);
-  if (!out) throw std::runtime_error(file + ": cannot write");
-  out << j.dump(2) << "\n";
-  if (!out) throw std::runtime_error(file + ": write failed");
-}
 
 namespace {
 

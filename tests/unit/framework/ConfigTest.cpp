@@ -1,4 +1,5 @@
 #include "framework/Config.h"
+#include "framework/InputLimits.h"
 
 #include <gtest/gtest.h>
 
@@ -585,9 +586,38 @@ TEST(ConfigFileTest, MissingFileOrDirectory) {
   const std::string missing = dir.path("does-not-exist.yaml");
   const std::optional<ConfigError> error = errorOf([&] { Config::loadFile(missing); });
   ASSERT_TRUE(error.has_value());
-  EXPECT_EQ(std::string(error->what()), missing + ": cannot read file");
+  EXPECT_EQ(std::string(error->what()), missing + ": no such file");
   EXPECT_EQ(error->where(), (SourceLocation{missing, 0, 0}));
-  EXPECT_EQ(whatOf([&] { Config::loadFile(dir.path("")); }), dir.path("") + ": cannot read file");
+  EXPECT_EQ(whatOf([&] { Config::loadFile(dir.path("")); }), dir.path("") + ": is a folder, not a file");
+}
+
+TEST(ConfigFileTest, DevicesAndOversizedFilesAreRefusedBeforeReading) {
+  EXPECT_EQ(whatOf([] { Config::loadFile("/dev/zero"); }),
+            "/dev/zero: is a character device, not a regular file");
+  const ScratchDir dir;
+  const std::string big = dir.write("big.yaml", "x: [" + std::string(limits::kYamlFileBytes, ' ') + "1]\n");
+  EXPECT_EQ(whatOf([&] { Config::loadFile(big); }),
+            big + ": 262151 bytes is over the 262144-byte limit for a YAML file (docs/limits.md)");
+}
+
+TEST(ConfigFileTest, ANodeLimitBlamesAliasesOnlyWhenThereAreSome) {
+  std::string flat = "x: [";
+  for (std::size_t i = 0; i <= limits::kYamlNodes; ++i)
+    flat += "1,";
+  const std::string plain = whatOf([&] { Config::fromString(flat + "1]", "flat.yaml"); });
+  EXPECT_NE(plain.find("the limit for a YAML file"), std::string::npos) << plain;
+  EXPECT_EQ(plain.find("alias"), std::string::npos) << plain;
+  const std::string laughs =
+      "a: &a [1, 1, 1, 1, 1, 1, 1, 1]\nb: &b [*a, *a, *a, *a, *a, *a, *a, *a]\n"
+      "c: &c [*b, *b, *b, *b, *b, *b, *b, *b]\nd: &d [*c, *c, *c, *c, *c, *c, *c, *c]\n"
+      "e: [*d, *d, *d, *d, *d, *d, *d, *d, *d, *d, *d, *d, *d, *d]\n";
+  EXPECT_NE(whatOf([&] { Config::fromString(laughs, "laughs.yaml"); }).find("alias expansion"),
+            std::string::npos);
+}
+
+TEST(ConfigFileTest, DeepNestingIsAnErrorWithItsPlace) {
+  const std::string deep(5000, '[');
+  EXPECT_NE(whatOf([&] { Config::fromString(deep, "deep.yaml"); }).find("deep.yaml:"), std::string::npos);
 }
 
 TEST(ConfigFileTest, MalformedFileNamesTheFile) {
