@@ -1,5 +1,7 @@
 #include "modules/app/plot/Plot.h"
 
+#include "modules/app/OutputFile.h"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -867,14 +869,7 @@ void writePng(const std::filesystem::path& path, const cv::Mat& image) {
   // Fixed settings: the bytes must not depend on OpenCV's defaults if a later version changes them.
   const std::vector<int> params{cv::IMWRITE_PNG_COMPRESSION, 6, cv::IMWRITE_PNG_STRATEGY,
                                 cv::IMWRITE_PNG_STRATEGY_DEFAULT};
-  bool written = false;
-  try {
-    written = cv::imwrite(path.string(), image, params);
-  } catch (const cv::Exception& e) {
-    throw std::runtime_error(path.string() + ": cannot write PNG: " + e.what());
-  }
-  if (!written)
-    throw std::runtime_error(path.string() + ": cannot write PNG (missing folder or no permission?)");
+  writeImageFile(path.string(), image, params);
 }
 
 void writeChart(const std::filesystem::path& path, const Chart& chart, int width, int height) {
