@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "framework/InputLimits.h"
+#include "modules/app/CliChecks.h"
 #include "modules/app/Command.h"
 #include "modules/app/Paths.h"
 #include "modules/app/Scenario.h"
@@ -39,8 +41,8 @@ class SimCommand : public Command {
     auto* sim = app.add_subcommand("sim", "Run a simulated scenario in lockstep and write a summary");
     sim->add_option("--scenario", scenario_, "Built-in scenario name or a YAML file")->capture_default_str();
     sim->add_option("--duration", options_.duration, "Simulated seconds (default: the scenario's)")
-        ->check(CLI::PositiveNumber);
-    sim->add_option("--seed", options_.seed, "Random seed (default: the scenario's)");
+        ->check(finiteWithin(0.001, limits::kSimSeconds, "s"));
+    sim->add_option("--seed", options_.seed, "Random seed (default: the scenario's)")->check(unsignedWhole());
     sim->add_option("--out", outDir_, "Folder for summary.json");
     sim->add_option("--fidelity", options_.fidelity, "dynamic|kinematic (default: the scenario's)")
         ->check(CLI::IsMember({"dynamic", "kinematic"}));
