@@ -64,6 +64,20 @@ splkit_test_binary(splkit_sim_tests unit/modules/sim splkit_sim)
 splkit_test_binary(splkit_app_tests unit/modules/app splkit_app)
 splkit_test_binary(splkit_integration_tests integration splkit_app)
 
+# tests/bad_input: generated bad inputs of every class replayed against the program (bad_input/README.md).
+# Labelled bad_input: `make check` runs them under ASan+UBSan (a sample) but not under TSan.
+file(GLOB SPLKIT_BAD_INPUT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/cases/*.cpp)
+find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
+add_executable(splkit_bad_input_tests ${SPLKIT_BAD_INPUT_SOURCES})
+target_include_directories(splkit_bad_input_tests PRIVATE ${SPLKIT_ROOT})
+target_link_libraries(splkit_bad_input_tests PRIVATE GTest::gtest GTest::gtest_main ${OpenCV_LIBS})
+target_compile_definitions(splkit_bad_input_tests PRIVATE SPLKIT_EXE="$<TARGET_FILE:splkit>"
+  SPLKIT_CONFIG_DIR="${SPLKIT_ROOT}/config" SPLKIT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+add_dependencies(splkit_bad_input_tests splkit)
+gtest_discover_tests(splkit_bad_input_tests DISCOVERY_TIMEOUT 60
+  PROPERTIES ENVIRONMENT "${SPLKIT_TEST_ENV}" LABELS bad_input)
+
 # The program itself: errors at the command line are part of its contract.
 add_test(NAME cli.help COMMAND splkit --help)
 add_test(NAME cli.version COMMAND splkit --version)
