@@ -249,7 +249,9 @@ void Controller::createModules(const ConfigNode& parameters) {
 }
 
 void Controller::checkParameterNames(const ConfigNode& parameters) const {
-  if (!parameters.isDefined() || !parameters.isMap()) return;
+  if (!parameters.isDefined() || parameters.isNull()) return;
+  // A list or a scalar here would leave every module at its defaults without a word.
+  if (!parameters.isMap()) parameters.failExpected("a map of module names to maps of their parameters");
   for (const auto& name : parameters.keys()) {
     // Defaults may cover modules this run does not place; a name no factory knows is a typo.
     if (factory_.find(name) == nullptr) parameters[name].fail("parameters for unknown module '" + name + "'");

@@ -1,9 +1,16 @@
 #include "modules/app/Scenario.h"
 
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <map>
 #include <sstream>
 #include <system_error>
+
+#include "modules/app/ModuleRegistry.h"
+#include "modules/app/ScenarioChecks.h"
+#include "modules/assembly/RobotConfig.h"
+#include "modules/teamcomm/TeamNumber.h"
 
 namespace splkit {
 
@@ -96,12 +103,10 @@ void parseGame(const ConfigNode& g, Scenario& s) {
   s.referee = g.get<bool>("referee", true);
   if (g.has("kick_off")) s.kickOffTeam = g["kick_off"].asInRange<int>(0, 1);
   if (g.has("team_numbers")) {
-    const auto t = numbers<2>(g["team_numbers"], "[team number, team number]");
-    for (int i = 0; i < 2; ++i) {
-      if (t[i] < 1 || t[i] > 254 || t[i] != static_cast<int>(t[i]))
-        g["team_numbers"].fail("team numbers are whole numbers 1..254 (255 means no team)");
-      s.teamNumbers[static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(t[i]);
-    }
+    const ConfigNode t = g["team_numbers"];
+    if (!t.isSequence() || t.size() != 2) t.fail("expected [team number, team number]");
+    for (std::size_t i = 0; i < 2; ++i)
+      s.teamNumbers[i] = teamNumberFrom(t[i]);
     if (s.teamNumbers[0] == s.teamNumbers[1]) g["team_numbers"].fail("the two teams need different numbers");
   }
   RefereeRules& r = s.rules;
@@ -133,6 +138,7 @@ ScenarioEvent parseEvent(const ConfigNode& e, std::size_t robotCount) {
   e.checkKeys(
       {"at", "robot", "pause", "resume", "silent", "fall", "kidnap", "touch", "seconds", "penalize", "ball"});
   ScenarioEvent ev;
+  ev.node = e;
   ev.at = e.required<double>("at");
   if (!(ev.at >= 0.0 && ev.at <= 86400.0)) e["at"].fail("an event's time is within 0..86400 s");
   int kinds = 0;
@@ -186,6 +192,7 @@ ScenarioEvent parseEvent(const ConfigNode& e, std::size_t robotCount) {
   } else {
     ev.kind = ScenarioEvent::Kind::Ball;
     ev.values = numbers<4>(e["ball"], "[x, y, vx, vy]");
+    checkBallSpeed(e["ball"], ev.values[2], ev.values[3]);
   }
   if (e.has("seconds") && ev.kind != ScenarioEvent::Kind::Touch) e["seconds"].fail("only a touch lasts");
   return ev;
@@ -194,7 +201,10 @@ ScenarioEvent parseEvent(const ConfigNode& e, std::size_t robotCount) {
 void parseBall(const ConfigNode& b, Scenario& s) {
   b.checkKeys({"at", "velocity"});
   if (b.has("at")) s.ball = numbers<2>(b["at"], "[x, y]");
-  if (b.has("velocity")) s.ballVelocity = numbers<2>(b["velocity"], "[vx, vy]");
+  if (b.has("velocity")) {
+    s.ballVelocity = numbers<2>(b["velocity"], "[vx, vy]");
+    checkBallSpeed(b["velocity"], s.ballVelocity.x(), s.ballVelocity.y());
+  }
 }
 
 void parseSensors(const ConfigNode& n, SensorNoise& noise) {
@@ -259,6 +269,7 @@ void parseNetwork(const ConfigNode& n, Scenario& s) {
 ScenarioRobot parseRobot(const ConfigNode& r, int team, const std::vector<ScenarioRobot>& earlier) {
   r.checkKeys({"player", "at", "pose", "lying"});
   ScenarioRobot robot;
+  robot.node = r;
   robot.team = team;
   robot.player = r.required<int>("player");
   if (robot.player < 1 || robot.player > static_cast<int>(kMaxPlayers))
@@ -271,7 +282,7 @@ ScenarioRobot parseRobot(const ConfigNode& r, int team, const std::vector<Scenar
   robot.at = numbers<3>(r["at"], "[x, y, yaw]");
   for (std::size_t k = 0; k < earlier.size(); ++k) {
     // Two NAOs placed inside each other would be blown apart by the physics.
-    if ((earlier[k].at.head<2>() - robot.at.head<2>()).norm() < 0.3)
+    if ((earlier[k].at.head<2>() - robot.at.head<2>()).norm() < kMinRobotDistance)
       r["at"].fail("closer than 0.3 m to robot " + std::to_string(k + 1) + " of the list");
   }
   robot.pose = r.get<std::string>("pose", robot.pose);
@@ -295,10 +306,7 @@ void parseTeams(const ConfigNode& teams, Scenario& s) {
   for (const auto& team : teams.elements()) {
     team.checkKeys({"number", "robots", "jersey"});
     if (team.has("jersey")) s.jerseys[static_cast<std::size_t>(t)] = parseJersey(team["jersey"]);
-    if (team.has("number")) {
-      s.teamNumbers[static_cast<std::size_t>(t)] =
-          static_cast<std::uint8_t>(team["number"].asInRange<int>(1, 255));
-    }
+    if (team.has("number")) s.teamNumbers[static_cast<std::size_t>(t)] = teamNumberFrom(team["number"]);
     if (!team.has("robots")) team.fail("missing required key 'robots'");
     const ConfigNode robots = team["robots"];
     if (!robots.isSequence() || robots.elements().size() > 7)
@@ -318,12 +326,31 @@ void parseEvents(const ConfigNode& events, Scenario& s) {
                    [](const auto& a, const auto& b) { return a.at < b.at; });
 }
 
+const std::vector<std::string>& knownModules() {
+  static const std::vector<std::string> names = [] {
+    ModuleFactory factory;
+    registerModules(factory);
+    std::vector<std::string> out;
+    for (const auto& e : factory.entries())
+      out.push_back(e.name);
+    return out;
+  }();
+  return names;
+}
+
 Scenario parse(const Config& config, const fs::path& file) {
   const ConfigNode root = config.root();
   if (!root.isMap()) root.fail("a scenario file is a map (name, duration, seed, ...)");
+  if (root.size() == 0) {
+    throw ConfigError({file.string(), 0, 0},
+                      "an empty scenario (it needs at least one robot: teams: [{number: 5, robots: "
+                      "[{player: 1, at: [-1, 0, 0]}]}])");
+  }
+  checkUtf8(root);
   root.checkKeys({"name", "description", "duration", "seed", "robot_model", "robot", "threads", "fidelity",
                   "physics_hz", "game", "ball", "sensors", "kinematic", "network", "teams", "events",
                   "modules", "cameras"});
+  checkModulesSection(root["modules"], knownModules());
   Scenario s;
   s.file = file;
   s.config = config;
@@ -344,8 +371,27 @@ Scenario parse(const Config& config, const fs::path& file) {
   if (root.has("network")) parseNetwork(root["network"], s);
   if (root.has("cameras")) parseCameras(root["cameras"], s.cameras);
   if (root.has("teams")) parseTeams(root["teams"], s);
-  if (s.robots.empty()) s.robots.push_back(ScenarioRobot{});  // one robot of team 0 at (-1, 0)
+  if (s.robots.empty()) {
+    // Kept for the short scenarios the tests write; every shipped scenario names its teams.
+    spdlog::warn("{}: no teams: one robot, player 1 of team {} at (-1, 0)", file.string(), s.teamNumbers[0]);
+    s.robots.push_back(ScenarioRobot{});
+  }
   if (root.has("events")) parseEvents(root["events"], s);
+  return s;
+}
+
+// The file parsed, then checked against the robot and field models it runs with (the same layers the
+// run loads: the scenario over the robot model, so a scenario's own `robot:` section counts).
+Scenario parseChecked(const fs::path& configDir, const fs::path& file) {
+  Scenario s = parse(Config::loadFile(file.string()), file);
+  std::error_code ec;
+  if (!fs::is_regular_file(configDir / "robots" / (s.robot + ".yaml"), ec)) {
+    const ConfigNode where = s.config.root()["robot_model"];
+    where.fail("no robot model '" + s.robot + "' (" + (configDir / "robots").string() + " has no " + s.robot +
+               ".yaml)");
+  }
+  const RobotConfig models = loadRobotConfig({configDir, s.robot, "spl2025", s.config, ""});
+  checkScenarioAgainstModels(s, models.robot, models.field);
   return s;
 }
 
@@ -380,7 +426,7 @@ Scenario loadScenario(const fs::path& configDir, const std::string& nameOrFile) 
                         "no scenario named '" + nameOrFile + "' (built-in: " + known + ")");
     }
   }
-  return parse(Config::loadFile(file.string()), file);
+  return parseChecked(configDir, file);
 }
 
 std::vector<ScenarioListing> listScenarios(const fs::path& configDir) {
@@ -391,7 +437,7 @@ std::vector<ScenarioListing> listScenarios(const fs::path& configDir) {
     ScenarioListing l;
     l.name = entry.path().stem().string();
     try {
-      const Scenario s = parse(Config::loadFile(entry.path().string()), entry.path());
+      const Scenario s = parseChecked(configDir, entry.path());
       l.description = s.description;
     } catch (const ConfigError& e) {
       l.error = e.what();

@@ -59,6 +59,7 @@ struct ScenarioRobot {
   Eigen::Vector3d at = Eigen::Vector3d(-1.0, 0.0, 0.0);  // x, y, yaw
   std::string pose = "stand";
   SimLying lying = SimLying::None;  // dynamic fidelity only; the kinematic stand-in starts standing
+  ConfigNode node;                  // where it was written (absent for the default robot), for the checks
 };
 
 struct ScenarioEvent {
@@ -71,6 +72,7 @@ struct ScenarioEvent {
   Touch touch = Touch::ChestButton;
   double seconds = 0.5;
   Penalty penalty = Penalty::None;
+  ConfigNode node;  // where it was written, for the checks against the models
   std::string describe() const;
 };
 
@@ -101,9 +103,11 @@ struct Scenario {
   Config config;                      // the whole file, for its modules section
 };
 
-// A scenario from an already loaded file (file names it in the result).
+// A scenario from an already loaded file (file names it in the result): its own keys, text and modules
+// section checked, not yet against the robot and field models (loadScenario does that).
 Scenario parseScenario(const Config& config, const std::filesystem::path& file);
-// NAME (a file in <config>/scenarios) or a path to a YAML file. Errors name the file and line.
+// NAME (a file in <config>/scenarios) or a path to a YAML file, checked against the robot and field
+// models it runs with (ScenarioChecks.h). Errors name the file and line.
 Scenario loadScenario(const std::filesystem::path& configDir, const std::string& nameOrFile);
 // The built-in scenarios, sorted by name; broken files are listed with their error.
 struct ScenarioListing {

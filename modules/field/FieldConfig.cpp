@@ -24,9 +24,10 @@ FieldDescription fieldFromConfig(const ConfigNode& f) {
   areaInto(f["penalty_area"], d.penaltyAreaLength, d.penaltyAreaWidth);
   const ConfigNode mark = f["penalty_mark"];
   mark.checkKeys({"distance", "size"});
-  d.penaltyMarkDistance = mark["distance"].asInRange<double>(0.0, 50.0);
-  d.penaltyMarkSize = mark["size"].asInRange<double>(0.0, 1.0);
-  d.centreCircleDiameter = f["centre_circle_diameter"].asInRange<double>(0.0, 50.0);
+  // Every size is positive: a mark, a circle or an area of size 0 would be a marking nothing can see.
+  d.penaltyMarkDistance = mark["distance"].asInRange<double>(0.1, 50.0);
+  d.penaltyMarkSize = mark["size"].asInRange<double>(0.01, 1.0);
+  d.centreCircleDiameter = f["centre_circle_diameter"].asInRange<double>(0.1, 50.0);
   const ConfigNode goal = f["goal"];
   goal.checkKeys({"inner_width", "depth", "height", "post_diameter"});
   d.goal.innerWidth = goal["inner_width"].asInRange<double>(0.1, 20.0);
@@ -47,6 +48,12 @@ FieldDescription fieldFromConfig(const ConfigNode& f) {
   }
   if (d.penaltyAreaWidth >= d.width || d.goal.innerWidth >= d.width)
     f.fail("areas and goal must fit the field's width");
+  if (d.goalAreaLength > d.penaltyAreaLength || d.goalAreaWidth > d.penaltyAreaWidth)
+    f["goal_area"].fail("the goal area lies inside the penalty area");
+  if (d.penaltyAreaLength >= d.length / 2 || d.penaltyMarkDistance >= d.length / 2)
+    f["penalty_area"].fail("the penalty area and mark lie in their own half");
+  if (d.centreCircleDiameter >= d.width)
+    f["centre_circle_diameter"].fail("the centre circle must fit the field");
   return d;
 }
 

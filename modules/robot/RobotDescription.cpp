@@ -43,9 +43,9 @@ ShapeDescription parseShape(const ConfigNode& n) {
     ++kinds;
   }
   if (kinds != 1) n.fail("a shape is exactly one of box, sphere, capsule_x, capsule_z");
-  if ((s.size.head<2>().array() <= 0.0).any() && s.kind != ShapeDescription::Kind::Sphere) {
-    n.fail("shape sizes must be positive");
-  }
+  const bool flat = s.kind == ShapeDescription::Kind::Box ? (s.size.array() <= 0.0).any()
+                                                          : (s.size.head<2>().array() <= 0.0).any();
+  if (flat && s.kind != ShapeDescription::Kind::Sphere) n.fail("shape sizes must be positive");
   if (n.has("at")) s.at = vec3(n["at"]);
   return s;
 }
@@ -139,7 +139,9 @@ static void parseLinks(const ConfigNode& links, RobotDescription& d) {
     LinkDescription l;
     l.name = name;
     if (d.linkIndex(name) >= 0) n.fail("link '" + name + "' is described twice");
-    l.mass = n["mass"].asInRange<double>(0.0, 1000.0);
+    // A link of mass 0 would be a static body to the physics (and has no inertia); a NAO's lightest
+    // link weighs 65 g, the whole robot 5.3 kg.
+    l.mass = n["mass"].asInRange<double>(0.001, 100.0);
     l.com = vec3(n["com"]);
     if (n.has("shape")) l.shape = parseShape(n["shape"]);
     if (d.links.empty()) {
@@ -151,6 +153,10 @@ static void parseLinks(const ConfigNode& links, RobotDescription& d) {
       l.origin = vec3(n["origin"]);
       l.axis = vec3(n["axis"]);
       if (std::abs(l.axis.norm() - 1.0) > 1e-6) n["axis"].fail("the joint axis must be a unit vector");
+      // The thigh and the shin: the leg's inverse kinematics solves a triangle of these two lengths.
+      if ((name.ends_with("KneePitch") || name.ends_with("AnklePitch")) && l.origin.norm() < 0.01)
+        n["origin"].fail("the " + std::string(name.ends_with("KneePitch") ? "thigh" : "shin") + " (" + name +
+                         "'s origin) is shorter than 1 cm");
       if (n.has("geared_to")) {
         const auto geared = n["geared_to"].as<std::string>();
         l.gearedTo = d.linkIndex(geared);

@@ -2,12 +2,14 @@
 
 #include <stdexcept>
 
+#include "modules/teamcomm/TeamNumber.h"
+
 namespace splkit {
 
 RobotIdentity identityFromConfig(const ConfigNode& id) {
   id.checkKeys({"team_number", "player_number"});
   RobotIdentity r;
-  r.teamNumber = static_cast<std::uint8_t>(id["team_number"].asInRange<int>(1, 254));
+  r.teamNumber = teamNumberFrom(id["team_number"]);
   r.playerNumber = static_cast<std::uint8_t>(id["player_number"].asInRange<int>(1, 20));
   return r;
 }
