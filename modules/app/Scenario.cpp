@@ -9,6 +9,7 @@
 
 #include "modules/app/ModuleRegistry.h"
 #include "modules/app/ScenarioChecks.h"
+#include "modules/app/ScenarioSections.h"
 #include "modules/assembly/RobotConfig.h"
 #include "modules/teamcomm/TeamNumber.h"
 
@@ -17,15 +18,6 @@ namespace splkit {
 namespace fs = std::filesystem;
 
 namespace {
-
-template <std::size_t N>
-Eigen::Matrix<double, static_cast<int>(N), 1> numbers(const ConfigNode& n, const char* what) {
-  if (!n.isSequence() || n.elements().size() != N) n.fail(std::string("expected ") + what);
-  Eigen::Matrix<double, static_cast<int>(N), 1> v;
-  for (std::size_t i = 0; i < N; ++i)
-    v[static_cast<Eigen::Index>(i)] = n.elements()[i].asInRange<double>(-100.0, 100.0);
-  return v;
-}
 
 // A name from a fixed list; anything else is "unknown <what> 'x' (the names)".
 template <class T>
@@ -72,28 +64,6 @@ vision::JerseyColour parseJersey(const ConfigNode& n) {
       {"white", J::White}, {"green", J::Green}, {"orange", J::Orange}, {"purple", J::Purple},
       {"brown", J::Brown}, {"gray", J::Gray}};
   return byName(n, names, "jersey colour");
-}
-
-void parseCameras(const ConfigNode& c, SimCameraSettings& cameras) {
-  c.checkKeys({"top", "bottom", "exposure", "colour_temperature", "noise", "blur"});
-  for (std::size_t i = 0; i < 2; ++i) {
-    const char* key = i == 0 ? "top" : "bottom";
-    if (!c.has(key)) continue;
-    if (!c[key].isSequence() || c[key].elements().size() != 2) c[key].fail("expected [width, height]");
-    const int w = c[key].elements()[0].asInRange<int>(1, 4096),
-              h = c[key].elements()[1].asInRange<int>(1, 4096);
-    // The NAO's camera modes (4:3, so the lens's field of view maps onto the image unchanged).
-    const bool known =
-        (w == 160 && h == 120) || (w == 320 && h == 240) || (w == 640 && h == 480) || (w == 1280 && h == 960);
-    if (!known) c[key].fail("a camera image is 160x120, 320x240, 640x480 or 1280x960");
-    cameras.width[i] = w;
-    cameras.height[i] = h;
-  }
-  if (c.has("exposure")) cameras.imaging.exposure = c["exposure"].asInRange<double>(0.05, 10.0);
-  if (c.has("colour_temperature"))
-    cameras.imaging.colourTemperature = c["colour_temperature"].asInRange<double>(1500.0, 15000.0);
-  if (c.has("noise")) cameras.imaging.noiseSigma = c["noise"].asInRange<double>(0.0, 100.0);
-  if (c.has("blur")) cameras.imaging.blur = c["blur"].asInRange<double>(0.0, 1.0);
 }
 
 void parseGame(const ConfigNode& g, Scenario& s) {
@@ -177,7 +147,7 @@ ScenarioEvent parseEvent(const ConfigNode& e, std::size_t robotCount) {
       e["fall"].fail("a fall is front, back, left or right, not '" + dir + "'");
   } else if (e.has("kidnap")) {
     ev.kind = ScenarioEvent::Kind::Kidnap;
-    ev.values.head<3>() = numbers<3>(e["kidnap"], "[x, y, yaw]");
+    ev.values.head<3>() = scenarioNumbers<3>(e["kidnap"], "[x, y, yaw]");
   } else if (e.has("touch")) {
     ev.kind = ScenarioEvent::Kind::Touch;
     static const std::map<std::string, Touch> names = {{"chest", Touch::ChestButton},
@@ -191,7 +161,7 @@ ScenarioEvent parseEvent(const ConfigNode& e, std::size_t robotCount) {
     ev.penalty = parsePenalty(e["penalize"]);
   } else {
     ev.kind = ScenarioEvent::Kind::Ball;
-    ev.values = numbers<4>(e["ball"], "[x, y, vx, vy]");
+    ev.values = scenarioNumbers<4>(e["ball"], "[x, y, vx, vy]");
     checkBallSpeed(e["ball"], ev.values[2], ev.values[3]);
   }
   if (e.has("seconds") && ev.kind != ScenarioEvent::Kind::Touch) e["seconds"].fail("only a touch lasts");
@@ -200,69 +170,10 @@ ScenarioEvent parseEvent(const ConfigNode& e, std::size_t robotCount) {
 
 void parseBall(const ConfigNode& b, Scenario& s) {
   b.checkKeys({"at", "velocity"});
-  if (b.has("at")) s.ball = numbers<2>(b["at"], "[x, y]");
+  if (b.has("at")) s.ball = scenarioNumbers<2>(b["at"], "[x, y]");
   if (b.has("velocity")) {
-    s.ballVelocity = numbers<2>(b["velocity"], "[vx, vy]");
+    s.ballVelocity = scenarioNumbers<2>(b["velocity"], "[vx, vy]");
     checkBallSpeed(b["velocity"], s.ballVelocity.x(), s.ballVelocity.y());
-  }
-}
-
-void parseSensors(const ConfigNode& n, SensorNoise& noise) {
-  n.checkKeys({"joint_rad", "gyro_rad_per_s", "gyro_bias_rad_per_s", "accel_m_per_s2", "accel_bias_m_per_s2",
-               "torso_angle_rad", "fsr_kg", "sonar_m"});
-  auto sigma = [&](const char* key, double& value) {
-    if (n.has(key)) value = n[key].asInRange<double>(0.0, 10.0);
-  };
-  sigma("joint_rad", noise.jointRad);
-  sigma("gyro_rad_per_s", noise.gyroRadPerS);
-  sigma("gyro_bias_rad_per_s", noise.gyroBiasRadPerS);
-  sigma("accel_m_per_s2", noise.accelMPerS2);
-  sigma("accel_bias_m_per_s2", noise.accelBiasMPerS2);
-  sigma("torso_angle_rad", noise.torsoAngleRad);
-  sigma("fsr_kg", noise.fsrKg);
-  sigma("sonar_m", noise.sonarM);
-}
-
-void parseKinematic(const ConfigNode& k, KinematicOptions& o) {
-  k.checkKeys({"velocity_noise", "slip", "max_velocity", "get_up_seconds"});
-  if (k.has("velocity_noise")) o.velocityNoise = k["velocity_noise"].asInRange<double>(0.0, 1.0);
-  if (k.has("slip")) o.slip = k["slip"].asInRange<double>(0.0, 0.9);
-  if (k.has("max_velocity")) {
-    o.maxVelocity = numbers<3>(k["max_velocity"], "[vx, vy, vtheta]");
-    if (!(o.maxVelocity.array() > 0.0).all()) k["max_velocity"].fail("speeds are > 0");
-  }
-  if (k.has("get_up_seconds")) o.getUpSeconds = k["get_up_seconds"].asInRange<double>(0.0, 60.0);
-}
-
-void parseLink(const ConfigNode& node, LinkOptions& l) {
-  auto p = [&](const char* key, double& v) {
-    if (node.has(key)) v = node[key].asInRange<double>(0.0, 1.0);
-  };
-  auto sec = [&](const char* key, double& v) {
-    if (node.has(key)) v = node[key].asInRange<double>(0.0, 60.0);
-  };
-  p("loss", l.loss);
-  p("duplicate", l.duplicate);
-  p("reorder", l.reorder);
-  p("corrupt", l.corrupt);
-  sec("delay", l.delay);
-  sec("jitter", l.jitter);
-  sec("reorder_delay", l.reorderDelay);
-}
-
-void parseNetwork(const ConfigNode& n, Scenario& s) {
-  n.checkKeys(
-      {"loss", "delay", "jitter", "duplicate", "reorder", "reorder_delay", "corrupt", "gamecontroller"});
-  parseLink(n, s.network);
-  // The GameController's broadcast travels the same air unless the scenario says otherwise, but is not
-  // corrupted by default: it carries no checksum of its own, and on a real link UDP's checksum and the
-  // radio's drop damaged frames (team packets keep the corruption to test their CRC).
-  s.gameControllerLink = s.network;
-  s.gameControllerLink.corrupt = 0.0;
-  if (n.has("gamecontroller")) {
-    const ConfigNode g = n["gamecontroller"];
-    g.checkKeys({"loss", "delay", "jitter", "duplicate", "reorder", "reorder_delay", "corrupt"});
-    parseLink(g, s.gameControllerLink);
   }
 }
 
@@ -279,7 +190,7 @@ ScenarioRobot parseRobot(const ConfigNode& r, int team, const std::vector<Scenar
       r["player"].fail("player " + std::to_string(robot.player) + " is listed twice in this team");
   }
   if (!r.has("at")) r.fail("missing required key 'at' ([x, y, yaw])");
-  robot.at = numbers<3>(r["at"], "[x, y, yaw]");
+  robot.at = scenarioNumbers<3>(r["at"], "[x, y, yaw]");
   for (std::size_t k = 0; k < earlier.size(); ++k) {
     // Two NAOs placed inside each other would be blown apart by the physics.
     if ((earlier[k].at.head<2>() - robot.at.head<2>()).norm() < kMinRobotDistance)
@@ -326,12 +237,19 @@ void parseEvents(const ConfigNode& events, Scenario& s) {
                    [](const auto& a, const auto& b) { return a.at < b.at; });
 }
 
+const ModuleFactory& moduleFactory() {
+  static const ModuleFactory factory = [] {
+    ModuleFactory f;
+    registerModules(f);
+    return f;
+  }();
+  return factory;
+}
+
 const std::vector<std::string>& knownModules() {
   static const std::vector<std::string> names = [] {
-    ModuleFactory factory;
-    registerModules(factory);
     std::vector<std::string> out;
-    for (const auto& e : factory.entries())
+    for (const auto& e : moduleFactory().entries())
       out.push_back(e.name);
     return out;
   }();
@@ -366,10 +284,10 @@ Scenario parse(const Config& config, const fs::path& file) {
   if (root.has("physics_hz")) s.physicsHz = root["physics_hz"].asInRange<double>(100.0, 10000.0);
   if (root.has("game")) parseGame(root["game"], s);
   if (root.has("ball")) parseBall(root["ball"], s);
-  if (root.has("sensors")) parseSensors(root["sensors"], s.noise);
-  if (root.has("kinematic")) parseKinematic(root["kinematic"], s.kinematic);
-  if (root.has("network")) parseNetwork(root["network"], s);
-  if (root.has("cameras")) parseCameras(root["cameras"], s.cameras);
+  if (root.has("sensors")) parseSensorsSection(root["sensors"], s.noise);
+  if (root.has("kinematic")) parseKinematicSection(root["kinematic"], s.kinematic);
+  if (root.has("network")) parseNetworkSection(root["network"], s.network, s.gameControllerLink);
+  if (root.has("cameras")) parseCamerasSection(root["cameras"], s.cameras);
   if (root.has("teams")) parseTeams(root["teams"], s);
   if (s.robots.empty()) {
     // Kept for the short scenarios the tests write; every shipped scenario names its teams.
@@ -392,6 +310,8 @@ Scenario parseChecked(const fs::path& configDir, const fs::path& file) {
   }
   const RobotConfig models = loadRobotConfig({configDir, s.robot, "spl2025", s.config, ""});
   checkScenarioAgainstModels(s, models.robot, models.field);
+  checkModuleParameters(models.config.root()["modules"], moduleFactory());
+  checkScriptedPoses(models.config.root()["modules"], models.robot);
   return s;
 }
 
@@ -441,6 +361,8 @@ std::vector<ScenarioListing> listScenarios(const fs::path& configDir) {
       l.description = s.description;
     } catch (const ConfigError& e) {
       l.error = e.what();
+    } catch (const std::exception& e) {  // a module's own check of its section, without a place
+      l.error = entry.path().string() + ": " + e.what();
     }
     out.push_back(l);
   }

@@ -50,14 +50,14 @@ std::string utf8Error(std::size_t at) {
   return "not valid UTF-8 (byte " + std::to_string(at + 1) + "; a scenario's text is UTF-8)";
 }
 
-std::string number(double v) {
+std::string readableNumber(double v) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%g", v);
   return buffer;
 }
 
-std::string point(const Eigen::Vector2d& p) {
-  return "(" + number(p.x()) + ", " + number(p.y()) + ")";
+std::string readablePoint(const Eigen::Vector2d& p) {
+  return "(" + readableNumber(p.x()) + ", " + readableNumber(p.y()) + ")";
 }
 
 // A place written at `where` must be on the carpet: the field and its border.
@@ -65,9 +65,9 @@ void checkOnCarpet(const ConfigNode& where, const Eigen::Vector2d& p, const Fiel
                    const char* what) {
   const double halfX = field.length / 2 + field.border, halfY = field.width / 2 + field.border;
   if (std::abs(p.x()) <= halfX && std::abs(p.y()) <= halfY) return;
-  where.fail(std::string(what) + " " + point(p) + " is off the carpet (x within ±" + number(halfX) +
-             ", y within ±" + number(halfY) + ": the " + field.name + " field and its " +
-             number(field.border) + " m border)");
+  where.fail(std::string(what) + " " + readablePoint(p) + " is off the carpet (x within ±" +
+             readableNumber(halfX) + ", y within ±" + readableNumber(halfY) + ": the " + field.name +
+             " field and its " + readableNumber(field.border) + " m border)");
 }
 
 void checkClearOfPosts(const ConfigNode& where, const Eigen::Vector2d& p, const FieldDescription& field,
@@ -75,19 +75,20 @@ void checkClearOfPosts(const ConfigNode& where, const Eigen::Vector2d& p, const 
   const double clearance = kRobotRadius + field.goal.postDiameter / 2;
   for (const Eigen::Vector2d& post : field.goalPosts()) {
     if ((p - post).norm() < clearance)
-      where.fail(std::string(what) + " " + point(p) + " overlaps the goal post at " + point(post) +
-                 " (a robot's centre stays " + number(clearance) + " m from a post's centre)");
+      where.fail(std::string(what) + " " + readablePoint(p) + " overlaps the goal post at " +
+                 readablePoint(post) + " (a robot's centre stays " + readableNumber(clearance) +
+                 " m from a post's centre)");
   }
 }
 
-void checkPose(const ScenarioRobot& r, std::size_t index, const RobotDescription& robot) {
-  if (robot.poses.count(r.pose)) return;
+// `pose` (written at `where`) is one of the robot model's: the poses MotionEngine can take.
+void checkKnownPose(const ConfigNode& where, const std::string& pose, const std::string& who,
+                    const RobotDescription& robot) {
+  if (robot.poses.count(pose)) return;
   std::string known;
   for (const auto& [name, angles] : robot.poses)
     known += (known.empty() ? "" : ", ") + name;
-  const ConfigNode where = r.node.has("pose") ? r.node["pose"] : r.node;
-  where.fail("robot " + std::to_string(index + 1) + ": unknown pose '" + r.pose + "' (" + robot.name +
-             " knows: " + known + ")");
+  where.fail(who + "unknown pose '" + pose + "' (" + robot.name + " knows: " + known + ")");
 }
 
 // A kidnap target closer than kMinRobotDistance to another robot's start. This compares with where the
@@ -98,9 +99,9 @@ void checkKidnap(const Scenario& s, const ScenarioEvent& e, const ConfigNode& wh
   for (std::size_t k = 0; k < s.robots.size(); ++k) {
     if (static_cast<int>(k) == e.robot) continue;
     if ((s.robots[k].at.head<2>() - target).norm() < kMinRobotDistance)
-      where.fail("kidnap target " + point(target) + " is closer than " + number(kMinRobotDistance) +
-                 " m to robot " + std::to_string(k + 1) + "'s starting position " +
-                 point(s.robots[k].at.head<2>()));
+      where.fail("kidnap target " + readablePoint(target) + " is closer than " +
+                 readableNumber(kMinRobotDistance) + " m to robot " + std::to_string(k + 1) +
+                 "'s starting position " + readablePoint(s.robots[k].at.head<2>()));
   }
 }
 
@@ -139,18 +140,19 @@ void checkModulesSection(const ConfigNode& modules, const std::vector<std::strin
 void checkBallSpeed(const ConfigNode& where, double vx, double vy) {
   const double speed = std::hypot(vx, vy);
   if (speed > kMaxBallSpeed)
-    where.fail("a ball at " + number(speed) + " m/s is faster than any kick (at most " +
-               number(kMaxBallSpeed) + " m/s; a NAO kicks a few m/s)");
+    where.fail("a ball at " + readableNumber(speed) + " m/s is faster than any kick (at most " +
+               readableNumber(kMaxBallSpeed) + " m/s; a NAO kicks a few m/s)");
   if (speed > kUnusualBallSpeed)
     spdlog::warn("{}: a ball at {} m/s is faster than a NAO kicks (usually under {} m/s)",
-                 where.location().str(), number(speed), number(kUnusualBallSpeed));
+                 where.location().str(), readableNumber(speed), readableNumber(kUnusualBallSpeed));
 }
 
 void checkScenarioAgainstModels(const Scenario& s, const RobotDescription& robot,
                                 const FieldDescription& field) {
   for (std::size_t i = 0; i < s.robots.size(); ++i) {
     const ScenarioRobot& r = s.robots[i];
-    checkPose(r, i, robot);
+    checkKnownPose(r.node.has("pose") ? r.node["pose"] : r.node, r.pose,
+                   "robot " + std::to_string(i + 1) + ": ", robot);
     if (!r.node.has("at")) continue;  // the default robot of a scenario without teams
     checkOnCarpet(r.node["at"], r.at.head<2>(), field, "a robot at");
     checkClearOfPosts(r.node["at"], r.at.head<2>(), field, "a robot at");
@@ -166,6 +168,24 @@ void checkScenarioAgainstModels(const Scenario& s, const RobotDescription& robot
     } else if (e.kind == ScenarioEvent::Kind::Ball) {
       checkOnCarpet(e.node["ball"], e.values.head<2>(), field, "the ball at");
     }
+  }
+}
+
+void checkModuleParameters(const ConfigNode& modules, const ModuleFactory& factory) {
+  if (!modules.isMap()) return;
+  for (const auto& name : modules.keys()) {
+    // A module made only to read its section: configure() reads parameters, it needs no memory or body.
+    if (const ModuleFactory::Entry* entry = factory.find(name)) entry->make()->configure(modules[name]);
+  }
+}
+
+void checkScriptedPoses(const ConfigNode& modules, const RobotDescription& robot) {
+  const ConfigNode steps = modules["MotionScript"]["steps"];
+  if (!steps.isSequence()) return;  // MotionScript itself says what a script is
+  for (const auto& step : steps.elements()) {
+    // MotionEngine would log the unknown pose and keep the last one: the run would go on without it.
+    if (step["pose"].isScalar())
+      checkKnownPose(step["pose"], step["pose"].scalar(), "MotionScript step: ", robot);
   }
 }
 

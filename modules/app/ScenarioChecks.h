@@ -11,6 +11,7 @@
 
 #include "field/FieldDescription.h"
 #include "framework/Config.h"
+#include "framework/ModuleFactory.h"
 #include "modules/robot/RobotDescription.h"
 
 namespace splkit {
@@ -32,6 +33,11 @@ void checkUtf8(const ConfigNode& node);
 void checkModulesSection(const ConfigNode& modules, const std::vector<std::string>& known);
 // A ball velocity [vx, vy] written at `where`.
 void checkBallSpeed(const ConfigNode& where, double vx, double vy);
+// Each module's section of the run's combined `modules:` configures that module (names, types, ranges):
+// what the run's controller would refuse, refused at load (and by `splkit scenarios`).
+void checkModuleParameters(const ConfigNode& modules, const ModuleFactory& factory);
+// The poses MotionScript's steps ask for (in the run's combined `modules:`) are the robot model's.
+void checkScriptedPoses(const ConfigNode& modules, const RobotDescription& robot);
 // Poses, positions and kidnaps of `s` against the models it runs with.
 void checkScenarioAgainstModels(const Scenario& s, const RobotDescription& robot,
                                 const FieldDescription& field);

@@ -300,6 +300,22 @@ TEST(Controller, PortTypeMismatchBetweenModulesIsAnError) {
   EXPECT_NE(e.find("module 'WrongType' port 'count'"), std::string::npos) << e;
 }
 
+TEST(Controller, ModuleParametersThatAreNotAMapAreAnErrorWithFileAndLine) {
+  for (const std::string modules : {"modules: [1, 2]\n", "modules: 3\n"}) {
+    Rig rig;
+    const Config threads =
+        Config::fromString("threads:\n  - {name: t, period_ms: 10, modules: [Counter]}\n", "threads.yaml");
+    const Config parameters = Config::fromString(modules, "scenario.yaml");
+    try {
+      rig.controller.configure(threads.root(), parameters.root()["modules"]);
+      ADD_FAILURE() << modules << " accepted";
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("scenario.yaml:1:"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("expected a map of module names"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(Controller, UnknownModuleIsAnErrorWithFileAndLine) {
   const std::string e =
       configureError("threads:\n  - name: t\n    period_ms: 10\n    modules: [Counter, Countr]\n");

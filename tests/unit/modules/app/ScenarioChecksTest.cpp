@@ -193,3 +193,32 @@ TEST(FieldModelChecks, SizesArePositiveAndNest) {
 
 }  // namespace
 }  // namespace splkit
+
+namespace splkit {
+namespace {
+
+TEST(ScenarioChecks, ScriptedPosesAreTheRobotModels) {
+  expectRefused(
+      "scriptpose", kTeam + "modules:\n  MotionScript:\n    steps:\n      - {at: 0.1, pose: moonwalk}\n",
+      ":5:", "MotionScript step: unknown pose 'moonwalk' (NAO V6 knows: crouch, reach, sit, stand)");
+  EXPECT_EQ(loadError("scriptok", kTeam + "modules: {MotionScript: {steps: [{at: 0.1, pose: reach}]}}\n"),
+            "");
+}
+
+}  // namespace
+}  // namespace splkit
+
+namespace splkit {
+namespace {
+
+TEST(ScenarioChecks, ModuleParametersAreCheckedAtLoad) {
+  expectRefused("paramrange", kTeam + "modules: {MotionEngine: {walk: {max_forward: -3}}}\n",
+                ":2:", "max_forward = -3 is outside [0, 1]");
+  expectRefused("paramunknown", kTeam + "modules: {MotionEngine: {bogus: 1}}\n",
+                ":2:", "unknown key 'bogus' in 'modules.MotionEngine'");
+  expectRefused("paramtype", kTeam + "modules: {MotionEngine: {safe_duration: soon}}\n", ":2:", "soon");
+  EXPECT_EQ(loadError("paramok", kTeam + "modules: {MotionEngine: {walk: {max_forward: 0.2}}}\n"), "");
+}
+
+}  // namespace
+}  // namespace splkit

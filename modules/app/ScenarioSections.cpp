@@ -1,0 +1,90 @@
+#include "modules/app/ScenarioSections.h"
+
+namespace splkit {
+
+namespace {
+
+void parseLink(const ConfigNode& node, LinkOptions& l) {
+  auto p = [&](const char* key, double& v) {
+    if (node.has(key)) v = node[key].asInRange<double>(0.0, 1.0);
+  };
+  auto sec = [&](const char* key, double& v) {
+    if (node.has(key)) v = node[key].asInRange<double>(0.0, 60.0);
+  };
+  p("loss", l.loss);
+  p("duplicate", l.duplicate);
+  p("reorder", l.reorder);
+  p("corrupt", l.corrupt);
+  sec("delay", l.delay);
+  sec("jitter", l.jitter);
+  sec("reorder_delay", l.reorderDelay);
+}
+
+}  // namespace
+
+void parseSensorsSection(const ConfigNode& n, SensorNoise& noise) {
+  n.checkKeys({"joint_rad", "gyro_rad_per_s", "gyro_bias_rad_per_s", "accel_m_per_s2", "accel_bias_m_per_s2",
+               "torso_angle_rad", "fsr_kg", "sonar_m"});
+  auto sigma = [&](const char* key, double& value) {
+    if (n.has(key)) value = n[key].asInRange<double>(0.0, 10.0);
+  };
+  sigma("joint_rad", noise.jointRad);
+  sigma("gyro_rad_per_s", noise.gyroRadPerS);
+  sigma("gyro_bias_rad_per_s", noise.gyroBiasRadPerS);
+  sigma("accel_m_per_s2", noise.accelMPerS2);
+  sigma("accel_bias_m_per_s2", noise.accelBiasMPerS2);
+  sigma("torso_angle_rad", noise.torsoAngleRad);
+  sigma("fsr_kg", noise.fsrKg);
+  sigma("sonar_m", noise.sonarM);
+}
+
+void parseKinematicSection(const ConfigNode& k, KinematicOptions& o) {
+  k.checkKeys({"velocity_noise", "slip", "max_velocity", "get_up_seconds"});
+  if (k.has("velocity_noise")) o.velocityNoise = k["velocity_noise"].asInRange<double>(0.0, 1.0);
+  if (k.has("slip")) o.slip = k["slip"].asInRange<double>(0.0, 0.9);
+  if (k.has("max_velocity")) {
+    o.maxVelocity = scenarioNumbers<3>(k["max_velocity"], "[vx, vy, vtheta]");
+    if (!(o.maxVelocity.array() > 0.0).all()) k["max_velocity"].fail("speeds are > 0");
+  }
+  if (k.has("get_up_seconds")) o.getUpSeconds = k["get_up_seconds"].asInRange<double>(0.0, 60.0);
+}
+
+void parseNetworkSection(const ConfigNode& n, LinkOptions& network, LinkOptions& gameController) {
+  n.checkKeys(
+      {"loss", "delay", "jitter", "duplicate", "reorder", "reorder_delay", "corrupt", "gamecontroller"});
+  parseLink(n, network);
+  // The GameController's broadcast travels the same air unless the scenario says otherwise, but is not
+  // corrupted by default: it carries no checksum of its own, and on a real link UDP's checksum and the
+  // radio's drop damaged frames (team packets keep the corruption to test their CRC).
+  gameController = network;
+  gameController.corrupt = 0.0;
+  if (n.has("gamecontroller")) {
+    const ConfigNode g = n["gamecontroller"];
+    g.checkKeys({"loss", "delay", "jitter", "duplicate", "reorder", "reorder_delay", "corrupt"});
+    parseLink(g, gameController);
+  }
+}
+
+void parseCamerasSection(const ConfigNode& c, SimCameraSettings& cameras) {
+  c.checkKeys({"top", "bottom", "exposure", "colour_temperature", "noise", "blur"});
+  for (std::size_t i = 0; i < 2; ++i) {
+    const char* key = i == 0 ? "top" : "bottom";
+    if (!c.has(key)) continue;
+    if (!c[key].isSequence() || c[key].elements().size() != 2) c[key].fail("expected [width, height]");
+    const int w = c[key].elements()[0].asInRange<int>(1, 4096),
+              h = c[key].elements()[1].asInRange<int>(1, 4096);
+    // The NAO's camera modes (4:3, so the lens's field of view maps onto the image unchanged).
+    const bool known =
+        (w == 160 && h == 120) || (w == 320 && h == 240) || (w == 640 && h == 480) || (w == 1280 && h == 960);
+    if (!known) c[key].fail("a camera image is 160x120, 320x240, 640x480 or 1280x960");
+    cameras.width[i] = w;
+    cameras.height[i] = h;
+  }
+  if (c.has("exposure")) cameras.imaging.exposure = c["exposure"].asInRange<double>(0.05, 10.0);
+  if (c.has("colour_temperature"))
+    cameras.imaging.colourTemperature = c["colour_temperature"].asInRange<double>(1500.0, 15000.0);
+  if (c.has("noise")) cameras.imaging.noiseSigma = c["noise"].asInRange<double>(0.0, 100.0);
+  if (c.has("blur")) cameras.imaging.blur = c["blur"].asInRange<double>(0.0, 1.0);
+}
+
+}  // namespace splkit
