@@ -1,24 +1,23 @@
 #include "modules/app/Scenario.h"
 
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <map>
 #include <sstream>
 #include <system_error>
+
+#include "modules/app/ModuleRegistry.h"
+#include "modules/app/ScenarioChecks.h"
+#include "modules/app/ScenarioSections.h"
+#include "modules/assembly/RobotConfig.h"
+#include "modules/teamcomm/TeamNumber.h"
 
 namespace splkit {
 
 namespace fs = std::filesystem;
 
 namespace {
-
-template <std::size_t N>
-Eigen::Matrix<double, static_cast<int>(N), 1> numbers(const ConfigNode& n, const char* what) {
-  if (!n.isSequence() || n.elements().size() != N) n.fail(std::string("expected ") + what);
-  Eigen::Matrix<double, static_cast<int>(N), 1> v;
-  for (std::size_t i = 0; i < N; ++i)
-    v[static_cast<Eigen::Index>(i)] = n.elements()[i].asInRange<double>(-100.0, 100.0);
-  return v;
-}
 
 // A name from a fixed list; anything else is "unknown <what> 'x' (the names)".
 template <class T>
@@ -67,28 +66,6 @@ vision::JerseyColour parseJersey(const ConfigNode& n) {
   return byName(n, names, "jersey colour");
 }
 
-void parseCameras(const ConfigNode& c, SimCameraSettings& cameras) {
-  c.checkKeys({"top", "bottom", "exposure", "colour_temperature", "noise", "blur"});
-  for (std::size_t i = 0; i < 2; ++i) {
-    const char* key = i == 0 ? "top" : "bottom";
-    if (!c.has(key)) continue;
-    if (!c[key].isSequence() || c[key].elements().size() != 2) c[key].fail("expected [width, height]");
-    const int w = c[key].elements()[0].asInRange<int>(1, 4096),
-              h = c[key].elements()[1].asInRange<int>(1, 4096);
-    // The NAO's camera modes (4:3, so the lens's field of view maps onto the image unchanged).
-    const bool known =
-        (w == 160 && h == 120) || (w == 320 && h == 240) || (w == 640 && h == 480) || (w == 1280 && h == 960);
-    if (!known) c[key].fail("a camera image is 160x120, 320x240, 640x480 or 1280x960");
-    cameras.width[i] = w;
-    cameras.height[i] = h;
-  }
-  if (c.has("exposure")) cameras.imaging.exposure = c["exposure"].asInRange<double>(0.05, 10.0);
-  if (c.has("colour_temperature"))
-    cameras.imaging.colourTemperature = c["colour_temperature"].asInRange<double>(1500.0, 15000.0);
-  if (c.has("noise")) cameras.imaging.noiseSigma = c["noise"].asInRange<double>(0.0, 100.0);
-  if (c.has("blur")) cameras.imaging.blur = c["blur"].asInRange<double>(0.0, 1.0);
-}
-
 void parseGame(const ConfigNode& g, Scenario& s) {
   g.checkKeys({"state", "kick_off", "team_numbers", "referee", "initial_seconds", "standby_seconds",
                "ready_seconds", "set_seconds", "half_seconds", "penalty_seconds", "second_half",
@@ -96,12 +73,10 @@ void parseGame(const ConfigNode& g, Scenario& s) {
   s.referee = g.get<bool>("referee", true);
   if (g.has("kick_off")) s.kickOffTeam = g["kick_off"].asInRange<int>(0, 1);
   if (g.has("team_numbers")) {
-    const auto t = numbers<2>(g["team_numbers"], "[team number, team number]");
-    for (int i = 0; i < 2; ++i) {
-      if (t[i] < 1 || t[i] > 254 || t[i] != static_cast<int>(t[i]))
-        g["team_numbers"].fail("team numbers are whole numbers 1..254 (255 means no team)");
-      s.teamNumbers[static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(t[i]);
-    }
+    const ConfigNode t = g["team_numbers"];
+    if (!t.isSequence() || t.size() != 2) t.fail("expected [team number, team number]");
+    for (std::size_t i = 0; i < 2; ++i)
+      s.teamNumbers[i] = teamNumberFrom(t[i]);
     if (s.teamNumbers[0] == s.teamNumbers[1]) g["team_numbers"].fail("the two teams need different numbers");
   }
   RefereeRules& r = s.rules;
@@ -133,6 +108,7 @@ ScenarioEvent parseEvent(const ConfigNode& e, std::size_t robotCount) {
   e.checkKeys(
       {"at", "robot", "pause", "resume", "silent", "fall", "kidnap", "touch", "seconds", "penalize", "ball"});
   ScenarioEvent ev;
+  ev.node = e;
   ev.at = e.required<double>("at");
   if (!(ev.at >= 0.0 && ev.at <= 86400.0)) e["at"].fail("an event's time is within 0..86400 s");
   int kinds = 0;
@@ -171,7 +147,7 @@ ScenarioEvent parseEvent(const ConfigNode& e, std::size_t robotCount) {
       e["fall"].fail("a fall is front, back, left or right, not '" + dir + "'");
   } else if (e.has("kidnap")) {
     ev.kind = ScenarioEvent::Kind::Kidnap;
-    ev.values.head<3>() = numbers<3>(e["kidnap"], "[x, y, yaw]");
+    ev.values.head<3>() = scenarioNumbers<3>(e["kidnap"], "[x, y, yaw]");
   } else if (e.has("touch")) {
     ev.kind = ScenarioEvent::Kind::Touch;
     static const std::map<std::string, Touch> names = {{"chest", Touch::ChestButton},
@@ -185,7 +161,8 @@ ScenarioEvent parseEvent(const ConfigNode& e, std::size_t robotCount) {
     ev.penalty = parsePenalty(e["penalize"]);
   } else {
     ev.kind = ScenarioEvent::Kind::Ball;
-    ev.values = numbers<4>(e["ball"], "[x, y, vx, vy]");
+    ev.values = scenarioNumbers<4>(e["ball"], "[x, y, vx, vy]");
+    checkBallSpeed(e["ball"], ev.values[2], ev.values[3]);
   }
   if (e.has("seconds") && ev.kind != ScenarioEvent::Kind::Touch) e["seconds"].fail("only a touch lasts");
   return ev;
@@ -193,72 +170,17 @@ ScenarioEvent parseEvent(const ConfigNode& e, std::size_t robotCount) {
 
 void parseBall(const ConfigNode& b, Scenario& s) {
   b.checkKeys({"at", "velocity"});
-  if (b.has("at")) s.ball = numbers<2>(b["at"], "[x, y]");
-  if (b.has("velocity")) s.ballVelocity = numbers<2>(b["velocity"], "[vx, vy]");
-}
-
-void parseSensors(const ConfigNode& n, SensorNoise& noise) {
-  n.checkKeys({"joint_rad", "gyro_rad_per_s", "gyro_bias_rad_per_s", "accel_m_per_s2", "accel_bias_m_per_s2",
-               "torso_angle_rad", "fsr_kg", "sonar_m"});
-  auto sigma = [&](const char* key, double& value) {
-    if (n.has(key)) value = n[key].asInRange<double>(0.0, 10.0);
-  };
-  sigma("joint_rad", noise.jointRad);
-  sigma("gyro_rad_per_s", noise.gyroRadPerS);
-  sigma("gyro_bias_rad_per_s", noise.gyroBiasRadPerS);
-  sigma("accel_m_per_s2", noise.accelMPerS2);
-  sigma("accel_bias_m_per_s2", noise.accelBiasMPerS2);
-  sigma("torso_angle_rad", noise.torsoAngleRad);
-  sigma("fsr_kg", noise.fsrKg);
-  sigma("sonar_m", noise.sonarM);
-}
-
-void parseKinematic(const ConfigNode& k, KinematicOptions& o) {
-  k.checkKeys({"velocity_noise", "slip", "max_velocity", "get_up_seconds"});
-  if (k.has("velocity_noise")) o.velocityNoise = k["velocity_noise"].asInRange<double>(0.0, 1.0);
-  if (k.has("slip")) o.slip = k["slip"].asInRange<double>(0.0, 0.9);
-  if (k.has("max_velocity")) {
-    o.maxVelocity = numbers<3>(k["max_velocity"], "[vx, vy, vtheta]");
-    if (!(o.maxVelocity.array() > 0.0).all()) k["max_velocity"].fail("speeds are > 0");
-  }
-  if (k.has("get_up_seconds")) o.getUpSeconds = k["get_up_seconds"].asInRange<double>(0.0, 60.0);
-}
-
-void parseLink(const ConfigNode& node, LinkOptions& l) {
-  auto p = [&](const char* key, double& v) {
-    if (node.has(key)) v = node[key].asInRange<double>(0.0, 1.0);
-  };
-  auto sec = [&](const char* key, double& v) {
-    if (node.has(key)) v = node[key].asInRange<double>(0.0, 60.0);
-  };
-  p("loss", l.loss);
-  p("duplicate", l.duplicate);
-  p("reorder", l.reorder);
-  p("corrupt", l.corrupt);
-  sec("delay", l.delay);
-  sec("jitter", l.jitter);
-  sec("reorder_delay", l.reorderDelay);
-}
-
-void parseNetwork(const ConfigNode& n, Scenario& s) {
-  n.checkKeys(
-      {"loss", "delay", "jitter", "duplicate", "reorder", "reorder_delay", "corrupt", "gamecontroller"});
-  parseLink(n, s.network);
-  // The GameController's broadcast travels the same air unless the scenario says otherwise, but is not
-  // corrupted by default: it carries no checksum of its own, and on a real link UDP's checksum and the
-  // radio's drop damaged frames (team packets keep the corruption to test their CRC).
-  s.gameControllerLink = s.network;
-  s.gameControllerLink.corrupt = 0.0;
-  if (n.has("gamecontroller")) {
-    const ConfigNode g = n["gamecontroller"];
-    g.checkKeys({"loss", "delay", "jitter", "duplicate", "reorder", "reorder_delay", "corrupt"});
-    parseLink(g, s.gameControllerLink);
+  if (b.has("at")) s.ball = scenarioNumbers<2>(b["at"], "[x, y]");
+  if (b.has("velocity")) {
+    s.ballVelocity = scenarioNumbers<2>(b["velocity"], "[vx, vy]");
+    checkBallSpeed(b["velocity"], s.ballVelocity.x(), s.ballVelocity.y());
   }
 }
 
 ScenarioRobot parseRobot(const ConfigNode& r, int team, const std::vector<ScenarioRobot>& earlier) {
   r.checkKeys({"player", "at", "pose", "lying"});
   ScenarioRobot robot;
+  robot.node = r;
   robot.team = team;
   robot.player = r.required<int>("player");
   if (robot.player < 1 || robot.player > static_cast<int>(kMaxPlayers))
@@ -268,10 +190,10 @@ ScenarioRobot parseRobot(const ConfigNode& r, int team, const std::vector<Scenar
       r["player"].fail("player " + std::to_string(robot.player) + " is listed twice in this team");
   }
   if (!r.has("at")) r.fail("missing required key 'at' ([x, y, yaw])");
-  robot.at = numbers<3>(r["at"], "[x, y, yaw]");
+  robot.at = scenarioNumbers<3>(r["at"], "[x, y, yaw]");
   for (std::size_t k = 0; k < earlier.size(); ++k) {
     // Two NAOs placed inside each other would be blown apart by the physics.
-    if ((earlier[k].at.head<2>() - robot.at.head<2>()).norm() < 0.3)
+    if ((earlier[k].at.head<2>() - robot.at.head<2>()).norm() < kMinRobotDistance)
       r["at"].fail("closer than 0.3 m to robot " + std::to_string(k + 1) + " of the list");
   }
   robot.pose = r.get<std::string>("pose", robot.pose);
@@ -295,10 +217,7 @@ void parseTeams(const ConfigNode& teams, Scenario& s) {
   for (const auto& team : teams.elements()) {
     team.checkKeys({"number", "robots", "jersey"});
     if (team.has("jersey")) s.jerseys[static_cast<std::size_t>(t)] = parseJersey(team["jersey"]);
-    if (team.has("number")) {
-      s.teamNumbers[static_cast<std::size_t>(t)] =
-          static_cast<std::uint8_t>(team["number"].asInRange<int>(1, 255));
-    }
+    if (team.has("number")) s.teamNumbers[static_cast<std::size_t>(t)] = teamNumberFrom(team["number"]);
     if (!team.has("robots")) team.fail("missing required key 'robots'");
     const ConfigNode robots = team["robots"];
     if (!robots.isSequence() || robots.elements().size() > 7)
@@ -318,12 +237,38 @@ void parseEvents(const ConfigNode& events, Scenario& s) {
                    [](const auto& a, const auto& b) { return a.at < b.at; });
 }
 
+const ModuleFactory& moduleFactory() {
+  static const ModuleFactory factory = [] {
+    ModuleFactory f;
+    registerModules(f);
+    return f;
+  }();
+  return factory;
+}
+
+const std::vector<std::string>& knownModules() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const auto& e : moduleFactory().entries())
+      out.push_back(e.name);
+    return out;
+  }();
+  return names;
+}
+
 Scenario parse(const Config& config, const fs::path& file) {
   const ConfigNode root = config.root();
   if (!root.isMap()) root.fail("a scenario file is a map (name, duration, seed, ...)");
+  if (root.size() == 0) {
+    throw ConfigError({file.string(), 0, 0},
+                      "an empty scenario (it needs at least one robot: teams: [{number: 5, robots: "
+                      "[{player: 1, at: [-1, 0, 0]}]}])");
+  }
+  checkUtf8(root);
   root.checkKeys({"name", "description", "duration", "seed", "robot_model", "robot", "threads", "fidelity",
                   "physics_hz", "game", "ball", "sensors", "kinematic", "network", "teams", "events",
                   "modules", "cameras"});
+  checkModulesSection(root["modules"], knownModules());
   Scenario s;
   s.file = file;
   s.config = config;
@@ -339,13 +284,34 @@ Scenario parse(const Config& config, const fs::path& file) {
   if (root.has("physics_hz")) s.physicsHz = root["physics_hz"].asInRange<double>(100.0, 10000.0);
   if (root.has("game")) parseGame(root["game"], s);
   if (root.has("ball")) parseBall(root["ball"], s);
-  if (root.has("sensors")) parseSensors(root["sensors"], s.noise);
-  if (root.has("kinematic")) parseKinematic(root["kinematic"], s.kinematic);
-  if (root.has("network")) parseNetwork(root["network"], s);
-  if (root.has("cameras")) parseCameras(root["cameras"], s.cameras);
+  if (root.has("sensors")) parseSensorsSection(root["sensors"], s.noise);
+  if (root.has("kinematic")) parseKinematicSection(root["kinematic"], s.kinematic);
+  if (root.has("network")) parseNetworkSection(root["network"], s.network, s.gameControllerLink);
+  if (root.has("cameras")) parseCamerasSection(root["cameras"], s.cameras);
   if (root.has("teams")) parseTeams(root["teams"], s);
-  if (s.robots.empty()) s.robots.push_back(ScenarioRobot{});  // one robot of team 0 at (-1, 0)
+  if (s.robots.empty()) {
+    // Kept for the short scenarios the tests write; every shipped scenario names its teams.
+    spdlog::warn("{}: no teams: one robot, player 1 of team {} at (-1, 0)", file.string(), s.teamNumbers[0]);
+    s.robots.push_back(ScenarioRobot{});
+  }
   if (root.has("events")) parseEvents(root["events"], s);
+  return s;
+}
+
+// The file parsed, then checked against the robot and field models it runs with (the same layers the
+// run loads: the scenario over the robot model, so a scenario's own `robot:` section counts).
+Scenario parseChecked(const fs::path& configDir, const fs::path& file) {
+  Scenario s = parse(Config::loadFile(file.string()), file);
+  std::error_code ec;
+  if (!fs::is_regular_file(configDir / "robots" / (s.robot + ".yaml"), ec)) {
+    const ConfigNode where = s.config.root()["robot_model"];
+    where.fail("no robot model '" + s.robot + "' (" + (configDir / "robots").string() + " has no " + s.robot +
+               ".yaml)");
+  }
+  const RobotConfig models = loadRobotConfig({configDir, s.robot, "spl2025", s.config, ""});
+  checkScenarioAgainstModels(s, models.robot, models.field);
+  checkModuleParameters(models.config.root()["modules"], moduleFactory());
+  checkScriptedPoses(models.config.root()["modules"], models.robot);
   return s;
 }
 
@@ -380,7 +346,7 @@ Scenario loadScenario(const fs::path& configDir, const std::string& nameOrFile) 
                         "no scenario named '" + nameOrFile + "' (built-in: " + known + ")");
     }
   }
-  return parse(Config::loadFile(file.string()), file);
+  return parseChecked(configDir, file);
 }
 
 std::vector<ScenarioListing> listScenarios(const fs::path& configDir) {
@@ -391,10 +357,12 @@ std::vector<ScenarioListing> listScenarios(const fs::path& configDir) {
     ScenarioListing l;
     l.name = entry.path().stem().string();
     try {
-      const Scenario s = parse(Config::loadFile(entry.path().string()), entry.path());
+      const Scenario s = parseChecked(configDir, entry.path());
       l.description = s.description;
     } catch (const ConfigError& e) {
       l.error = e.what();
+    } catch (const std::exception& e) {  // a module's own check of its section, without a place
+      l.error = entry.path().string() + ": " + e.what();
     }
     out.push_back(l);
   }
