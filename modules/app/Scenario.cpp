@@ -1,6 +1,6 @@
 #include "modules/app/Scenario.h"
 
-#include <spdlog/spdlog.h>
+#include "framework/Logging.h"
 
 #include <algorithm>
 #include <map>
@@ -291,7 +291,7 @@ Scenario parse(const Config& config, const fs::path& file) {
   if (root.has("teams")) parseTeams(root["teams"], s);
   if (s.robots.empty()) {
     // Kept for the short scenarios the tests write; every shipped scenario names its teams.
-    spdlog::warn("{}: no teams: one robot, player 1 of team {} at (-1, 0)", file.string(), s.teamNumbers[0]);
+    log().warn("{}: no teams: one robot, player 1 of team {} at (-1, 0)", file.string(), s.teamNumbers[0]);
     s.robots.push_back(ScenarioRobot{});
   }
   if (root.has("events")) parseEvents(root["events"], s);
@@ -307,6 +307,10 @@ Scenario parseChecked(const fs::path& configDir, const fs::path& file) {
     const ConfigNode where = s.config.root()["robot_model"];
     where.fail("no robot model '" + s.robot + "' (" + (configDir / "robots").string() + " has no " + s.robot +
                ".yaml)");
+  }
+  if (!fs::is_regular_file(configDir / s.threads, ec)) {
+    s.config.root()["threads"].fail("no threads file '" + s.threads + "' (" + configDir.string() +
+                                    " has none)");
   }
   const RobotConfig models = loadRobotConfig({configDir, s.robot, "spl2025", s.config, ""});
   checkScenarioAgainstModels(s, models.robot, models.field);

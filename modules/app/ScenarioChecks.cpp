@@ -1,6 +1,6 @@
 #include "modules/app/ScenarioChecks.h"
 
-#include <spdlog/spdlog.h>
+#include "framework/Logging.h"
 
 #include <cmath>
 #include <cstdio>
@@ -143,8 +143,8 @@ void checkBallSpeed(const ConfigNode& where, double vx, double vy) {
     where.fail("a ball at " + readableNumber(speed) + " m/s is faster than any kick (at most " +
                readableNumber(kMaxBallSpeed) + " m/s; a NAO kicks a few m/s)");
   if (speed > kUnusualBallSpeed)
-    spdlog::warn("{}: a ball at {} m/s is faster than a NAO kicks (usually under {} m/s)",
-                 where.location().str(), readableNumber(speed), readableNumber(kUnusualBallSpeed));
+    log().warn("{}: a ball at {} m/s is faster than a NAO kicks (usually under {} m/s)",
+               where.location().str(), readableNumber(speed), readableNumber(kUnusualBallSpeed));
 }
 
 void checkScenarioAgainstModels(const Scenario& s, const RobotDescription& robot,

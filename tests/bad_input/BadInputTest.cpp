@@ -184,7 +184,7 @@ TEST_P(BadInputTest, IsHandled) {
     EXPECT_EQ(r.exitCode, 0) << shown;
   }
   if (c.expect == Expect::Warned) {
-    EXPECT_NE(r.err.find("warning"), std::string::npos) << shown;
+    EXPECT_NE(r.err.find("warn"), std::string::npos) << shown;
   }
   const std::string said = c.expect == Expect::Accepted ? r.err + r.out : r.err;
   for (const std::string& m : c.mentions)

@@ -88,8 +88,14 @@ BadInput scenarioCase(std::string name, const std::string& text, std::vector<std
 
 std::string scenarioText(const std::string& extra, const std::string& teams) {
   const std::string defaultTeams = "teams:\n  - number: 5\n    robots: [{player: 1, at: [-1.0, 0.0, 0.0]}]\n";
-  return "name: bad\nduration: 1\nseed: 1\nfidelity: kinematic\ngame: {referee: false}\n" +
-         (teams.empty() ? defaultTeams : teams) + extra;
+  // A key `extra` sets replaces the plain scenario's (a YAML map may not hold a key twice).
+  std::string text;
+  for (const std::string line :
+       {"name: bad", "duration: 1", "seed: 1", "fidelity: kinematic", "game: {referee: false}"}) {
+    const std::string key = line.substr(0, line.find(':') + 1);
+    if (extra.rfind(key, 0) != 0 && extra.find("\n" + key) == std::string::npos) text += line + "\n";
+  }
+  return text + (teams.empty() ? defaultTeams : teams) + extra;
 }
 
 }  // namespace splkit::badinput

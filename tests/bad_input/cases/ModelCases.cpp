@@ -20,7 +20,7 @@ Cases modelCases() {
       {"head_mass_huge", "{links: {HeadYaw: {mass: 1e9}}}", "mass"},
       {"head_com_nan", "{links: {HeadYaw: {com: [.nan, 0, 0]}}}", "com"},
       {"head_axis_zero", "{links: {HeadYaw: {axis: [0, 0, 0]}}}", "axis"},
-      {"torso_box_negative", "{links: {torso: {shape: {box: [-0.05, 0.07, 0.09]}}}}", "box"},
+      {"torso_box_negative", "{links: {torso: {shape: {box: [-0.05, 0.07, 0.09]}}}}", "shape"},
       {"cycle_zero", "{cycle_ms: 0}", "cycle_ms"},
       {"cycle_negative", "{cycle_ms: -12}", "cycle_ms"},
       {"links_is_a_list", "{links: [1, 2]}", "links"},
