@@ -130,7 +130,7 @@ Cases scenarioCases() {
   // Legal but unusual: a ball faster than any NAO kick sends it (a few m/s), slower than impossible.
   BadInput fast =
       scenarioCase("ball_fast_but_possible", scenarioText("ball: {at: [0, 0], velocity: [8, 0]}\n"),
-                   {"s.yaml:", "velocity"});
+                   {"s.yaml:", "8 m/s"});
   fast.expect = Expect::Warned;
   out.push_back(fast);
   return out;
