@@ -58,4 +58,29 @@ CLI::Validator unsignedWhole() {
       "0..2^64-1");
 }
 
+std::string listOf(const std::vector<std::string>& names, const std::string& lastSeparator) {
+  std::string text;
+  for (std::size_t i = 0; i < names.size(); ++i)
+    text += (i == 0 ? "" : i + 1 == names.size() ? lastSeparator : ", ") + names[i];
+  return text;
+}
+
+CLI::Validator oneOf(std::vector<std::string> names) {
+  const std::string legal = listOf(names);
+  return CLI::Validator(
+      [names = std::move(names), legal](std::string& text) -> std::string {
+        for (const std::string& n : names)
+          if (text == n) return "";
+        return flagText(text) + " is not one of " + legal;
+      },
+      legal);
+}
+
+std::string threadsWarning(const std::string& flag, int threads, unsigned cores) {
+  if (cores == 0 || threads <= static_cast<int>(cores)) return "";
+  return fmt::format(
+      "{} {} on a {}-core machine: more threads than cores only slows the step (the results do not change)",
+      flag, threads, cores);
+}
+
 }  // namespace splkit

@@ -7,9 +7,18 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdint>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace splkit {
+
+// A flag's value found wrong after parsing (a --config folder that is not one, an --out that is a file):
+// reported like CLI11's errors, "splkit <command>: <flag> <value>: <reason>", with exit status 2.
+class CommandLineError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 // A finite decimal number within [lo, hi]; `unit` is printed after the bounds ("s", "rad").
 CLI::Validator finiteWithin(double lo, double hi, const std::string& unit = "");
@@ -19,5 +28,15 @@ CLI::Validator wholeWithin(std::int64_t lo, std::int64_t hi);
 
 // A whole decimal number 0..2^64-1 (seeds): no sign, no exponent, no wrap-around.
 CLI::Validator unsignedWhole();
+
+// One of `names` (exactly); the message lists them: "'fast' is not one of dynamic, kinematic".
+CLI::Validator oneOf(std::vector<std::string> names);
+
+// "a, b or c": the legal values in a message.
+std::string listOf(const std::vector<std::string>& names, const std::string& lastSeparator = ", ");
+
+// The warning for more worker threads than the machine has cores (legal: the results do not change, but
+// the step only gets slower), or "" when `threads` fit in `cores` or the core count is unknown (0).
+std::string threadsWarning(const std::string& flag, int threads, unsigned cores);
 
 }  // namespace splkit
