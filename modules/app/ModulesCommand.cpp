@@ -5,9 +5,11 @@
 #include <cstdio>
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include "framework/Module.h"
 #include "framework/ModuleFactory.h"
+#include "modules/app/CliChecks.h"
 #include "modules/app/Command.h"
 #include "modules/app/ModuleRegistry.h"
 
@@ -57,8 +59,10 @@ class ModulesCommand : public Command {
     for (const auto& entry : factory.entries())
       if (name_.empty() || entry.name == name_) all.push_back(entry.make()->describe());
     if (all.empty()) {
-      std::cerr << "splkit modules: no module '" << name_ << "' (`splkit modules` lists them)\n";
-      return 2;
+      std::vector<std::string> known;
+      for (const auto& entry : factory.entries())
+        known.push_back(entry.name);
+      throw CommandLineError("unknown module '" + name_ + "' (modules: " + listOf(known) + ")");
     }
     if (json_) {
       std::cout << all.dump(2) << "\n";

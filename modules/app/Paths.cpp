@@ -1,5 +1,7 @@
 #include "modules/app/Paths.h"
 
+#include "modules/app/CliChecks.h"
+
 #include <cstdlib>
 #include <stdexcept>
 #include <system_error>
@@ -9,21 +11,41 @@ namespace splkit {
 namespace fs = std::filesystem;
 
 namespace {
+
+// What a configuration folder must hold for every subcommand: the threads and the modules' parameters
+// (every run loads both), and the folders the robot models and the scenarios are found in.
+constexpr const char* kConfigFiles[] = {"threads.yaml", "modules.yaml"};
+constexpr const char* kConfigFolders[] = {"robots", "scenarios"};
+
 bool isConfigDir(const fs::path& p) {
-  std::error_code ec;
-  return fs::is_regular_file(p / "threads.yaml", ec);
+  return configDirProblem(p).empty();
 }
+
 }  // namespace
+
+std::string configDirProblem(const fs::path& dir) {
+  std::error_code ec;
+  const fs::file_status st = fs::status(dir, ec);
+  if (!fs::exists(st)) return "no such folder";
+  if (!fs::is_directory(st)) return "not a folder";
+  std::string missing;
+  for (const char* f : kConfigFiles)
+    if (!fs::is_regular_file(dir / f, ec)) missing += (missing.empty() ? "" : ", ") + std::string(f);
+  for (const char* f : kConfigFolders)
+    if (!fs::is_directory(dir / f, ec)) missing += (missing.empty() ? "" : ", ") + std::string(f) + "/";
+  if (missing.empty()) return "";
+  return "not a configuration folder (no " + missing + ")";
+}
 
 fs::path findConfigDir(const std::string& explicitDir) {
   if (!explicitDir.empty()) {
-    if (!isConfigDir(explicitDir))
-      throw std::runtime_error(explicitDir + ": not a configuration folder (no threads.yaml)");
+    if (const std::string problem = configDirProblem(explicitDir); !problem.empty())
+      throw CommandLineError("--config " + explicitDir + ": " + problem);
     return explicitDir;
   }
   if (const char* env = std::getenv("SPLKIT_CONFIG_DIR"); env != nullptr && env[0] != '\0') {
-    if (!isConfigDir(env))
-      throw std::runtime_error(std::string("SPLKIT_CONFIG_DIR=") + env + ": no threads.yaml there");
+    if (const std::string problem = configDirProblem(env); !problem.empty())
+      throw std::runtime_error(std::string("SPLKIT_CONFIG_DIR=") + env + ": " + problem);
     return env;
   }
   std::error_code ec;
