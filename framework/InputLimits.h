@@ -37,4 +37,8 @@ inline constexpr std::size_t kGcPacketFileBytes = 64 * 1024;
 // One simulated run: a week of simulated time is far beyond any match (2 x 10 min halves).
 inline constexpr double kSimSeconds = 7.0 * 24.0 * 3600.0;
 
+// An earlier run's summary.json, read by `splkit sim --out DIR` to find the files that run wrote. The
+// shipped scenarios' summaries are 10-200 KB; a whole game's event log stays under a few MB.
+inline constexpr std::size_t kRunSummaryBytes = 64 * 1024 * 1024;
+
 }  // namespace splkit::limits

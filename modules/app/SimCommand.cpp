@@ -4,10 +4,13 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <optional>
+#include <thread>
 
 #include "framework/InputLimits.h"
 #include "modules/app/CliChecks.h"
 #include "modules/app/Command.h"
+#include "modules/app/OutputFolder.h"
 #include "modules/app/Paths.h"
 #include "modules/app/Scenario.h"
 #include "modules/app/SimRun.h"
@@ -45,10 +48,10 @@ class SimCommand : public Command {
     sim->add_option("--seed", options_.seed, "Random seed (default: the scenario's)")->check(unsignedWhole());
     sim->add_option("--out", outDir_, "Folder for summary.json");
     sim->add_option("--fidelity", options_.fidelity, "dynamic|kinematic (default: the scenario's)")
-        ->check(CLI::IsMember({"dynamic", "kinematic"}));
+        ->check(oneOf({"dynamic", "kinematic"}));
     sim->add_option("--perception", options_.perception,
                     "camera (render the cameras, run vision) | truth (percepts from the ground truth)")
-        ->check(CLI::IsMember({"camera", "truth"}));
+        ->check(oneOf({"camera", "truth"}));
     sim->add_flag("--realtime", options_.realtime,
                   "Pace the lockstep run on the wall clock (to watch it; the results do not change)");
     sim->add_flag("--sequential", sequential_, "Run lockstep threads one after another on one OS thread");
@@ -57,7 +60,7 @@ class SimCommand : public Command {
     sim->add_option("--physics-threads", options_.physicsThreads,
                     "Threads for the physics step's per-robot work (default: 2 on a machine with two or "
                     "more cores; the results do not change)")
-        ->check(CLI::Range(1, 64));
+        ->check(wholeWithin(1, 64));
     return sim;
   }
 
@@ -65,19 +68,29 @@ class SimCommand : public Command {
     options_.configDir = findConfigDir(globals.configDir);
     options_.scenario = scenario_;
     options_.parallel = !sequential_;
-    options_.pictures = outDir_;
+    if (const std::string w =
+            threadsWarning("--physics-threads", options_.physicsThreads, std::thread::hardware_concurrency());
+        !w.empty())
+      std::fprintf(stderr, "splkit sim: warning: %s\n", w.c_str());
+    // The output folder is checked (and made) before the run; the files reach it only if the run succeeds.
+    std::optional<OutputFolder> out;
+    if (!outDir_.empty()) {
+      out.emplace(outDir_);
+      if (!out->warning().empty()) std::fprintf(stderr, "splkit sim: warning: %s\n", out->warning().c_str());
+      options_.pictures = out->staging();
+    }
     const bool tty = isatty(fileno(stderr)) != 0;
     if (!quiet_) options_.progress = progress(tty);
-    const nlohmann::json summary = runSimulation(options_);
+    nlohmann::json summary = runSimulation(options_);
     if (!quiet_ && tty) std::fprintf(stderr, "\n");
-    if (!outDir_.empty()) {
-      std::error_code ec;
-      fs::create_directories(outDir_, ec);
-      if (ec) throw std::runtime_error(outDir_ + ": cannot create folder: " + ec.message());
-      writeJsonFile((fs::path(outDir_) / "summary.json").string(), summary);
+    if (out) {
+      const std::size_t replaced = out->commit(summary);
+      if (replaced > 0)
+        std::fprintf(stderr, "splkit sim: --out %s: replaced an earlier run (%zu files)\n", outDir_.c_str(),
+                     replaced);
     }
     printSummary(summary);
-    if (!outDir_.empty()) std::printf("wrote %s\n", (fs::path(outDir_) / "summary.json").string().c_str());
+    if (out) std::printf("wrote %s\n", (fs::path(outDir_) / "summary.json").string().c_str());
     return 0;
   }
 

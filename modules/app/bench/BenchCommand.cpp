@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "modules/app/CliChecks.h"
 #include "modules/app/Command.h"
 #include "modules/app/Paths.h"
 #include "modules/app/bench/Benchmarks.h"
@@ -17,19 +18,21 @@ class BenchCommand : public Command {
         "bench", "Run a benchmark (memory, controller, sim, teamcomm, allocation, walk, vision)");
     c->add_option("name", name_, "memory | controller | sim | teamcomm | allocation | walk | vision")
         ->required()
-        ->check(CLI::IsMember({"memory", "controller", "sim", "teamcomm", "allocation", "walk", "vision"}));
+        ->check(oneOf({"memory", "controller", "sim", "teamcomm", "allocation", "walk", "vision"}));
     c->add_option("--json", json_, "Write the figures as JSON to this file");
-    c->add_option("--seconds", options_.seconds, "Seconds per timed phase (controller)")
-        ->check(CLI::Range(0.5, 3600.0));
+    seconds_ = c->add_option("--seconds", options_.seconds, "Seconds per timed phase (controller)")
+                   ->check(finiteWithin(0.5, 3600.0, "s"));
     c->add_flag("--quick", options_.quick, "Short run (smoke test)");
     c->add_option("--settings", options_.settings,
                   "vision: only these imaging settings (nominal, noisiest, darkest, bright, warm_3000K, "
                   "cool_8000K, blurred)")
-        ->delimiter(',');
+        ->delimiter(',')
+        ->check(oneOf({"nominal", "noisiest", "darkest", "bright", "warm_3000K", "cool_8000K", "blurred"}));
     return c;
   }
 
   int run(const GlobalOptions& globals) override {
+    warnUnused();
     nlohmann::json result = measure(globals);
     result["benchmark"] = name_;
     if (!json_.empty()) {
@@ -40,6 +43,16 @@ class BenchCommand : public Command {
   }
 
  private:
+  // Flags the chosen benchmark does not read are legal (scripts pass one set to all) but worth a word.
+  void warnUnused() const {
+    if (seconds_->count() > 0 && name_ != "controller")
+      std::fprintf(stderr, "splkit bench: warning: --seconds is only read by bench controller\n");
+    else if (seconds_->count() > 0 && options_.quick)
+      std::fprintf(stderr, "splkit bench: warning: --quick times 1 s phases; --seconds is not read\n");
+    if (!options_.settings.empty() && name_ != "vision")
+      std::fprintf(stderr, "splkit bench: warning: --settings is only read by bench vision\n");
+  }
+
   nlohmann::json measure(const GlobalOptions& globals) const {
     if (name_ == "memory") return benchMemory(options_);
     if (name_ == "controller") return benchController(options_);
@@ -53,6 +66,7 @@ class BenchCommand : public Command {
 
   std::string name_, json_;
   BenchOptions options_;
+  CLI::Option* seconds_ = nullptr;
 };
 
 }  // namespace
