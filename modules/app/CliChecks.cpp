@@ -58,6 +58,11 @@ CLI::Validator unsignedWhole() {
       "0..2^64-1");
 }
 
+CLI::Validator nonEmptyPath() {
+  return CLI::Validator([](std::string& text) -> std::string { return text.empty() ? "an empty path" : ""; },
+                        "");
+}
+
 std::string listOf(const std::vector<std::string>& names, const std::string& lastSeparator) {
   std::string text;
   for (std::size_t i = 0; i < names.size(); ++i)
@@ -73,7 +78,7 @@ CLI::Validator oneOf(std::vector<std::string> names) {
           if (text == n) return "";
         return flagText(text) + " is not one of " + legal;
       },
-      legal);
+      "{" + legal + "}");
 }
 
 std::string threadsWarning(const std::string& flag, int threads, unsigned cores) {

@@ -32,6 +32,9 @@ CLI::Validator unsignedWhole();
 // One of `names` (exactly); the message lists them: "'fast' is not one of dynamic, kinematic".
 CLI::Validator oneOf(std::vector<std::string> names);
 
+// A file or folder name that is not empty (`--out ""` would otherwise mean "no output" without a word).
+CLI::Validator nonEmptyPath();
+
 // "a, b or c": the legal values in a message.
 std::string listOf(const std::vector<std::string>& names, const std::string& lastSeparator = ", ");
 

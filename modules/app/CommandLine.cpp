@@ -223,6 +223,8 @@ int runCommandLine(int argc, const char* const* argv, std::ostream& out, std::os
     if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return p.app.exit(e, out, err);
     err << prefix(reached(p.app).path) << parseErrorText(p.app, e) << "\n";
     return kBadCommandLine;
+  } catch (...) {  // a check that ran out of memory, say
+    return reportRunFailure(reached(p.app).path, std::current_exception(), err);
   }
   const std::string command = reached(p.app).path;
   if (!p.logLevel.empty()) {

@@ -59,6 +59,18 @@ bool isPlainFileName(const std::string& name) {
          name.find('\0') == std::string::npos;
 }
 
+std::string outputFileProblem(const fs::path& path) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) return "is a folder; cannot write a file there";
+  const fs::path parent = path.parent_path().empty() ? fs::path(".") : path.parent_path();
+  const fs::file_status st = fs::status(parent, ec);
+  if (!fs::exists(st)) return "no folder " + parent.string() + " to write it in";
+  if (!fs::is_directory(st)) return parent.string() + " is not a folder";
+  if (::access(parent.c_str(), W_OK | X_OK) != 0)
+    return "cannot write in " + parent.string() + ": " + std::strerror(errno);
+  return "";
+}
+
 std::vector<std::string> earlierRunFiles(const nlohmann::json& earlier) {
   std::vector<std::string> names;
   if (earlier.is_object() && earlier.contains("files") && earlier["files"].is_array()) {

@@ -43,6 +43,11 @@ class OutputFolder {
   bool committed_ = false;
 };
 
+// Why a file cannot be written at `path` (checked before a long run that ends in writing it: `bench
+// --json`): it is a folder, or the folder it goes in is missing, not a folder or not writable; "" when
+// it looks writable.
+std::string outputFileProblem(const std::filesystem::path& path);
+
 // A name that stays inside the folder it is joined to: not empty, no '/', not "." or "..".
 bool isPlainFileName(const std::string& name);
 

@@ -46,7 +46,8 @@ class SimCommand : public Command {
     sim->add_option("--duration", options_.duration, "Simulated seconds (default: the scenario's)")
         ->check(finiteWithin(0.001, limits::kSimSeconds, "s"));
     sim->add_option("--seed", options_.seed, "Random seed (default: the scenario's)")->check(unsignedWhole());
-    sim->add_option("--out", outDir_, "Folder for summary.json");
+    sim->add_option("--out", outDir_, "Folder for summary.json and the pictures (all or nothing)")
+        ->check(nonEmptyPath());
     sim->add_option("--fidelity", options_.fidelity, "dynamic|kinematic (default: the scenario's)")
         ->check(oneOf({"dynamic", "kinematic"}));
     sim->add_option("--perception", options_.perception,

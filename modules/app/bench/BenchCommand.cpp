@@ -4,6 +4,7 @@
 
 #include "modules/app/CliChecks.h"
 #include "modules/app/Command.h"
+#include "modules/app/OutputFolder.h"
 #include "modules/app/Paths.h"
 #include "modules/app/bench/Benchmarks.h"
 
@@ -19,7 +20,7 @@ class BenchCommand : public Command {
     c->add_option("name", name_, "memory | controller | sim | teamcomm | allocation | walk | vision")
         ->required()
         ->check(oneOf({"memory", "controller", "sim", "teamcomm", "allocation", "walk", "vision"}));
-    c->add_option("--json", json_, "Write the figures as JSON to this file");
+    c->add_option("--json", json_, "Write the figures as JSON to this file")->check(nonEmptyPath());
     seconds_ = c->add_option("--seconds", options_.seconds, "Seconds per timed phase (controller)")
                    ->check(finiteWithin(0.5, 3600.0, "s"));
     c->add_flag("--quick", options_.quick, "Short run (smoke test)");
@@ -33,6 +34,10 @@ class BenchCommand : public Command {
 
   int run(const GlobalOptions& globals) override {
     warnUnused();
+    // A benchmark runs for minutes: a --json it cannot write is said before, not after.
+    if (!json_.empty())
+      if (const std::string problem = outputFileProblem(json_); !problem.empty())
+        throw CommandLineError("--json " + json_ + ": " + problem);
     nlohmann::json result = measure(globals);
     result["benchmark"] = name_;
     if (!json_.empty()) {

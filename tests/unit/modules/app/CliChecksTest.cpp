@@ -59,6 +59,11 @@ TEST(CliChecks, OneOfListsTheLegalValues) {
   EXPECT_EQ(checkText(v, ""), "'' is not one of dynamic, kinematic");
 }
 
+TEST(CliChecks, NonEmptyPath) {
+  EXPECT_EQ(checkText(nonEmptyPath(), "out"), "");
+  EXPECT_EQ(checkText(nonEmptyPath(), ""), "an empty path");
+}
+
 TEST(CliChecks, ListOf) {
   EXPECT_EQ(listOf({}), "");
   EXPECT_EQ(listOf({"a"}), "a");

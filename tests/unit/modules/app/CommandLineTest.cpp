@@ -66,6 +66,10 @@ TEST(CommandLine, BadValuesNameTheFlagAndTheBound) {
                  "splkit sim: --physics-threads: 65 is out of range 1..64");
   expectCliError({"sim", "--fidelity", "fast"},
                  "splkit sim: --fidelity: 'fast' is not one of dynamic, kinematic");
+  expectCliError({"sim", "--out", ""}, "splkit sim: --out: an empty path");
+  expectCliError(
+      {"bench", "memory", "--json", "/nonexistent/splkit/b.json"},
+      "splkit bench: --json /nonexistent/splkit/b.json: no folder /nonexistent/splkit to write it in");
   expectCliError({"bench", "sim", "--seconds", "nan"},
                  "splkit bench: --seconds: 'nan' is not a finite number");
   expectCliError(

@@ -143,6 +143,15 @@ TEST_F(OutputFolderTest, AFileOrAFileAboveIsRefusedBeforeTheRun) {
   EXPECT_THROW(OutputFolder(root_ / "out"), std::runtime_error);
 }
 
+TEST_F(OutputFolderTest, OutputFileProblemIsSaidBeforeALongRun) {
+  EXPECT_EQ(outputFileProblem(root_ / "x.json"), "");
+  EXPECT_EQ(outputFileProblem(root_), "is a folder; cannot write a file there");
+  EXPECT_EQ(outputFileProblem(root_ / "missing" / "x.json"),
+            "no folder " + (root_ / "missing").string() + " to write it in");
+  put(root_ / "file", "x");
+  EXPECT_EQ(outputFileProblem(root_ / "file" / "x.json"), (root_ / "file").string() + " is not a folder");
+}
+
 TEST(OutputFolderNames, PlainNamesOnly) {
   EXPECT_TRUE(isPlainFileName("summary.json"));
   EXPECT_TRUE(isPlainFileName(".hidden"));
