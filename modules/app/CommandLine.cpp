@@ -5,11 +5,13 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdlib>
+#include <filesystem>
 #include <memory>
 #include <new>
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 #include <ostream>
+#include <system_error>
 #include <typeinfo>
 #include <vector>
 
@@ -163,6 +165,13 @@ int reportRunFailure(const std::string& command, const std::exception_ptr& failu
   } catch (const std::bad_alloc&) {
     err << head << "out of memory while running splkit " << command
         << " (an input too large for this machine? docs/limits.md lists what splkit reads)\n";
+  } catch (const std::filesystem::filesystem_error& e) {
+    err << head << e.what() << "\n";  // names the operation and the paths
+  } catch (const std::system_error& e) {
+    // A thread or a lock the system would not give (out of threads or memory): the bare "Resource
+    // temporarily unavailable" would not say what was refused.
+    err << head << "the system refused a thread or a resource while running splkit " << command << ": "
+        << e.code().message() << "\n";
   } catch (const cv::Exception& e) {
     err << internal << "OpenCV failed in " << (e.func.empty() ? "a function" : e.func) << "\n";
   } catch (const YAML::Exception& e) {

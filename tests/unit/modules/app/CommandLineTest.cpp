@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include "modules/app/CliChecks.h"
@@ -184,6 +185,14 @@ TEST(CommandLine, RunFailuresKeepSplkitTextAndHideLibraryText) {
 
   const CliResult yaml = failureOf(std::make_exception_ptr(YAML::BadFile("x")));
   EXPECT_EQ(yaml.err.rfind("splkit sim: internal error (please report it): yaml-cpp: ", 0), 0u) << yaml.err;
+
+  const CliResult thread = failureOf(std::make_exception_ptr(
+      std::system_error(std::make_error_code(std::errc::resource_unavailable_try_again))));
+  EXPECT_EQ(thread.code, 1);
+  EXPECT_EQ(
+      thread.err.rfind("splkit sim: the system refused a thread or a resource while running splkit sim: ", 0),
+      0u)
+      << thread.err;
 
   const CliResult unknown = failureOf(std::make_exception_ptr(42));
   EXPECT_EQ(unknown.err, "splkit sim: internal error (please report it): an exception of unknown type\n");
