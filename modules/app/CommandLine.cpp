@@ -236,7 +236,7 @@ int runCommandLine(int argc, const char* const* argv, std::ostream& out, std::os
     return reportRunFailure(reached(p.app).path, std::current_exception(), err);
   }
   const std::string command = reached(p.app).path;
-  if (!p.logLevel.empty()) {
+  if (p.app.count("--log-level") > 0) {  // an empty level given on purpose is an error too
     spdlog::level::level_enum level;
     if (!parseLogLevel(p.logLevel, level)) {
       err << prefix(command) << "--log-level: " << argText(p.logLevel)

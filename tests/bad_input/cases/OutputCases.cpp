@@ -62,10 +62,11 @@ Cases outputCases() {
   BadInput again = outputCase("sim_out_replaces_earlier_run", sim({"--out", "{dir}/run"}), {"replaced"},
                               {"run/old_plot.png"});
   again.expect = Expect::Accepted;
-  again.files = {
-      {"run/summary.json", "{\"scenario\": \"stand\", \"files\": [\"summary.json\", \"old_plot.png\"]}\n"},
-      {"run/old_plot.png", "old"},
-      {"run/notes.txt", "mine"}};
+  again.files = {{"run/summary.json",
+                  "{\"scenario\": \"stand\", \"log_digest\": \"0123456789abcdef\", \"files\": "
+                  "[\"summary.json\", \"old_plot.png\"]}\n"},
+                 {"run/old_plot.png", "old"},
+                 {"run/notes.txt", "mine"}};
   again.present = {"run/notes.txt", "run/summary.json"};
   out.push_back(again);
   return out;

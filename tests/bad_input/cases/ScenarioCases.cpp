@@ -128,9 +128,8 @@ Cases scenarioCases() {
   out.push_back(scenarioCase("tab_indented", "name: x\nteams:\n\t- number: 5\n", {"s.yaml:"}));
   out.push_back(scenarioCase("unclosed_bracket", "name: [x\n", {"s.yaml:"}));
   // Legal but unusual: a ball faster than any NAO kick sends it (a few m/s), slower than impossible.
-  BadInput fast =
-      scenarioCase("ball_fast_but_possible", scenarioText("ball: {at: [0, 0], velocity: [8, 0]}\n"),
-                   {"s.yaml:", "8 m/s"});
+  BadInput fast = scenarioCase("ball_fast_but_possible",
+                               scenarioText("ball: {at: [0, 0], velocity: [8, 0]}\n"), {"s.yaml:", "8 m/s"});
   fast.expect = Expect::Warned;
   out.push_back(fast);
   return out;
