@@ -173,6 +173,14 @@ std::string lengthHint(std::span<const std::uint8_t> bytes) {
 void checkTeam(FieldChecker& check, const LeReader& in, int t) {
   const std::size_t base = kTeamsOffset + static_cast<std::size_t>(t) * kTeamInfoSize;
   const std::string name = "teams[" + std::to_string(t) + "].";
+  // 255 means "no team" in kickingTeam, so no team can carry it; and a game is between two teams, so
+  // a packet whose teams share a number is not a real game (the receiver could not tell which is ours).
+  const std::uint8_t number = in.u8(base);
+  if (number == kNoKickingTeam)
+    check.bad(name + "teamNumber", number, base, "is not a team number (0..254; 255 means no team)");
+  else if (t == 1 && number == in.u8(kTeamsOffset))
+    check.bad(name + "teamNumber", number, base,
+              "is also teams[0].teamNumber; the two teams need different numbers");
   check.range(name + "fieldPlayerColour", in.u8(base + 1), base + 1, 0, 9, "a colour");
   check.range(name + "goalkeeperColour", in.u8(base + 2), base + 2, 0, 9, "a colour");
   // GameController3 sends 0 when no goalkeeper is chosen (and no substitute to name), so 0 is valid.
@@ -430,7 +438,7 @@ bool GameControllerReceiver::accept(std::span<const std::uint8_t> bytes) {
   }
   int index = -1;
   if (ownTeamNumber_ != 0) {
-    // Both teams carrying our number is not a real game; the first is taken so the state stays usable.
+    // The decoder refuses a packet whose two teams share a number, so at most one is ours.
     if (r.data.teams[0].teamNumber == ownTeamNumber_) {
       index = 0;
     } else if (r.data.teams[1].teamNumber == ownTeamNumber_) {

@@ -70,7 +70,8 @@ struct GcDecodeResult {
 // (so a test or the simulator can also produce packets a robot must reject).
 std::array<std::uint8_t, kGameControlDataSize> encodeGameControlData(const GameControlData& data);
 
-// Checks, in this order: length, header "RGme", version, then every enumerated or ranged field. The
+// Checks, in this order: length, header "RGme", version, then every enumerated or ranged field (team
+// numbers 0..254 and different from each other: 255 is kickingTeam's "no team"). The
 // first bad field is named in detail (with how many more are bad). Own-team checks belong to
 // GameControllerReceiver, so this never returns ForeignTeam.
 GcDecodeResult decodeGameControlData(std::span<const std::uint8_t> bytes,

@@ -128,8 +128,10 @@ GameControlData randomValid(std::mt19937& rng) {
   d.firstHalf = static_cast<std::uint8_t>(pick(0, 1));
   d.secsRemaining = static_cast<std::int16_t>(pick(-32768, 32767));
   d.secondaryTime = static_cast<std::int16_t>(pick(-32768, 32767));
+  // Two different team numbers; 255 is kickingTeam's "no team", never a team's.
+  d.teams[0].teamNumber = static_cast<std::uint8_t>(pick(0, 254));
+  d.teams[1].teamNumber = static_cast<std::uint8_t>((d.teams[0].teamNumber + pick(1, 254)) % 255);
   for (TeamInfo& t : d.teams) {
-    t.teamNumber = static_cast<std::uint8_t>(pick(0, 255));
     t.fieldPlayerColour = static_cast<std::uint8_t>(pick(0, 9));
     t.goalkeeperColour = static_cast<std::uint8_t>(pick(0, 9));
     t.goalkeeper = static_cast<std::uint8_t>(pick(0, 20));
@@ -235,7 +237,13 @@ TEST(GameControllerCodec, EncoderWritesDefaultsAsVersion18) {
   EXPECT_EQ(bytes[13], 255);   // no kicking team
   EXPECT_EQ(bytes[14], 0x58);  // 600 s
   EXPECT_EQ(bytes[15], 0x02);
-  EXPECT_TRUE(decodeGameControlData(bytes, kSpl).ok());
+  // The defaults leave both team numbers 0, which is no game; with two teams the defaults decode.
+  const GcDecodeResult unnamed = decodeGameControlData(bytes, kSpl);
+  EXPECT_EQ(unnamed.error, GcError::BadValue);
+  GameControlData d;
+  d.teams[0].teamNumber = 5;
+  d.teams[1].teamNumber = 12;
+  EXPECT_TRUE(decodeGameControlData(encodeGameControlData(d), kSpl).ok());
 }
 
 TEST(GameControllerCodec, RoundTripsRandomValidPackets) {
@@ -329,6 +337,7 @@ TEST(GameControllerCodec, RejectsEveryKindOfBadValue) {
       {11, 6, "setPlay = 6 is not a set play (0..5), byte 11"},
       {12, 2, "firstHalf = 2 is not a flag (0..1), byte 12"},
       {13, 9, "kickingTeam = 9 is neither team (5, 12) nor 255, byte 13"},
+      {kTeam0, 255, "teams[0].teamNumber = 255 is not a team number (0..254; 255 means no team), byte 18"},
       {kTeam0 + 1, 10, "teams[0].fieldPlayerColour = 10 is not a colour (0..9), byte 19"},
       {kTeam0 + 2, 200, "teams[0].goalkeeperColour = 200 is not a colour (0..9), byte 20"},
       {kTeam1 + 1, 10, "teams[1].fieldPlayerColour = 10 is not a colour (0..9), byte 69"},
@@ -352,6 +361,28 @@ TEST(GameControllerCodec, RejectsEveryKindOfBadValue) {
     // A rejected packet yields no values: nothing of the bad packet leaks out.
     expectSameContent(r.data, GameControlData{});
   }
+}
+
+// Two teams with one number are not a game, and a robot of that team could not tell which side is its
+// own; the packet is malformed whichever team kicks.
+TEST(GameControllerCodec, RejectsTwoTeamsWithTheSameNumber) {
+  for (const std::uint8_t kicking : {std::uint8_t{255}, std::uint8_t{5}}) {
+    Bytes p = playingPacket();
+    p.u8(13, kicking);
+    p.u8(kTeam1, 5);
+    const GcDecodeResult r = decodeGameControlData(p.span(), kSpl);
+    EXPECT_EQ(r.error, GcError::BadValue);
+    EXPECT_EQ(r.detail,
+              "teams[1].teamNumber = 5 is also teams[0].teamNumber; the two teams need different numbers, "
+              "byte 68");
+  }
+  Bytes zero = playingPacket();  // 0 is a team number (GameController3's test team), but once only
+  zero.u8(13, 255);
+  zero.u8(kTeam0, 0);
+  zero.u8(kTeam1, 0);
+  EXPECT_EQ(decodeGameControlData(zero.span(), kSpl).error, GcError::BadValue);
+  zero.u8(kTeam1, 254);
+  EXPECT_TRUE(decodeGameControlData(zero.span(), kSpl).ok());
 }
 
 TEST(GameControllerCodec, AcceptsTheEdgesOfEveryRange) {
@@ -582,6 +613,22 @@ TEST(GameControllerReceiver, KeepsTheLastValidPacketAndCountsReasons) {
   EXPECT_EQ(rx.last()->packetNumber, 44);
   EXPECT_EQ(rx.ownTeamIndex(), 0);
   EXPECT_EQ(rx.accepted(), 2u);
+}
+
+TEST(GameControllerReceiver, DropsAndCountsAPacketWhoseTeamsShareOurNumber) {
+  GameControllerReceiver rx(5, kSpl);
+  ASSERT_TRUE(rx.accept(playingPacket().span()));
+  Bytes same = playingPacket();
+  same.u8(5, 43);
+  same.u8(13, 255);
+  same.u8(kTeam1, 5);
+  EXPECT_FALSE(rx.accept(same.span()));
+  EXPECT_EQ(rx.rejected(GcError::BadValue), 1u);
+  EXPECT_EQ(rx.lastRejection(),
+            "bad_value: teams[1].teamNumber = 5 is also teams[0].teamNumber; the two teams need different "
+            "numbers, byte 68");
+  EXPECT_EQ(rx.last()->packetNumber, 42);
+  EXPECT_EQ(rx.ownTeamIndex(), 0);
 }
 
 TEST(GameControllerReceiver, TeamZeroAcceptsAnyTeams) {
