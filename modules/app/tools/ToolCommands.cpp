@@ -2,15 +2,24 @@
 
 #include <iostream>
 
+#include <numbers>
+
+#include "modules/app/CliChecks.h"
 #include "modules/app/Command.h"
 #include "modules/app/Paths.h"
 #include "modules/app/tools/AhpTool.h"
 #include "modules/app/tools/GcTool.h"
+#include "modules/app/tools/ToolChecks.h"
 #include "modules/app/tools/VisionTool.h"
 
 namespace splkit {
 
 namespace {
+
+// The NAO's head joint limits (the pitch range narrows further with yaw: checked in the tools) and the
+// torso tilt beyond which the robot is lying, not looking.
+constexpr double kHeadYaw = 2.0857, kHeadPitchMin = -0.672, kHeadPitchMax = 0.5149;
+constexpr double kTilt = std::numbers::pi / 2;
 
 class VisionCommand : public Command {
  public:
@@ -23,14 +32,25 @@ class VisionCommand : public Command {
     c->add_option("--json", o_.json, "Write the percepts as JSON to this file");
     c->add_option("--annotate", o_.annotate, "Write the image with the percepts drawn (PNG)");
     c->add_option("--size", o_.size, "WxH of a raw YUYV image (e.g. 640x480)");
-    c->add_option("--head-yaw", o_.headYaw, "rad")->capture_default_str();
-    c->add_option("--head-pitch", o_.headPitch, "rad, positive looks down")->capture_default_str();
-    c->add_option("--torso-height", o_.torsoHeight, "m above the ground")->capture_default_str();
-    c->add_option("--torso-roll", o_.torsoRoll, "rad")->capture_default_str();
-    c->add_option("--torso-pitch", o_.torsoPitch, "rad")->capture_default_str();
+    c->add_option("--head-yaw", o_.headYaw, "rad")
+        ->capture_default_str()
+        ->check(finiteWithin(-kHeadYaw, kHeadYaw, "rad"));
+    c->add_option("--head-pitch", o_.headPitch, "rad, positive looks down")
+        ->capture_default_str()
+        ->check(finiteWithin(kHeadPitchMin, kHeadPitchMax, "rad"));
+    c->add_option("--torso-height", o_.torsoHeight, "m above the ground")
+        ->capture_default_str()
+        ->check(finiteWithin(0.05, 1.0, "m"));
+    c->add_option("--torso-roll", o_.torsoRoll, "rad")
+        ->capture_default_str()
+        ->check(finiteWithin(-kTilt, kTilt, "rad"));
+    c->add_option("--torso-pitch", o_.torsoPitch, "rad")
+        ->capture_default_str()
+        ->check(finiteWithin(-kTilt, kTilt, "rad"));
     c->add_option("--fov", o_.fov, "Horizontal,vertical field of view in degrees (default 60.9,47.6)")
         ->delimiter(',')
-        ->expected(2);
+        ->expected(2)
+        ->check(finiteWithin(10, 170, "degrees"));
     return c;
   }
   int run(const GlobalOptions&) override { return runVision(o_, std::cout, std::cerr); }
@@ -49,17 +69,32 @@ class RenderCommand : public Command {
     c->add_option("--size", o_.size, "WxH")->capture_default_str();
     c->add_option("--robot", o_.robot, "x,y,heading of the robot whose camera it is")
         ->delimiter(',')
-        ->expected(3);
-    c->add_option("--ball", o_.ball, "x,y of the ball on the field")->delimiter(',')->expected(2);
+        ->expected(3)
+        ->check(
+            finiteWithin(-kFieldReach, kFieldReach));  // x and y in m; the heading is checked in runRender
+    c->add_option("--ball", o_.ball, "x,y of the ball on the field")
+        ->delimiter(',')
+        ->expected(2)
+        ->check(finiteWithin(-kFieldReach, kFieldReach, "m"));
     c->add_flag("--no-ball", noBall_, "No ball in the scene");
     c->add_option("--other", o_.others, "Another robot: x,y,heading,jersey colour (repeatable)");
-    c->add_option("--head-yaw", o_.headYaw, "rad")->capture_default_str();
-    c->add_option("--head-pitch", o_.headPitch, "rad")->capture_default_str();
-    c->add_option("--exposure", o_.exposure, "Gain on the light")->capture_default_str();
-    c->add_option("--colour-temperature", o_.colourTemperature, "K")->capture_default_str();
-    c->add_option("--noise", o_.noise, "Sensor noise sigma on Y")->capture_default_str();
-    c->add_option("--blur", o_.blur, "0..1")->capture_default_str();
-    c->add_option("--seed", o_.seed, "Noise seed")->capture_default_str();
+    c->add_option("--head-yaw", o_.headYaw, "rad")
+        ->capture_default_str()
+        ->check(finiteWithin(-kHeadYaw, kHeadYaw, "rad"));
+    c->add_option("--head-pitch", o_.headPitch, "rad")
+        ->capture_default_str()
+        ->check(finiteWithin(kHeadPitchMin, kHeadPitchMax, "rad"));
+    c->add_option("--exposure", o_.exposure, "Gain on the light")
+        ->capture_default_str()
+        ->check(finiteWithin(0, 4));
+    c->add_option("--colour-temperature", o_.colourTemperature, "K")
+        ->capture_default_str()
+        ->check(finiteWithin(2000, 12000, "K"));
+    c->add_option("--noise", o_.noise, "Sensor noise sigma on Y")
+        ->capture_default_str()
+        ->check(finiteWithin(0, 64));
+    c->add_option("--blur", o_.blur, "0..1")->capture_default_str()->check(finiteWithin(0, 1));
+    c->add_option("--seed", o_.seed, "Noise seed")->capture_default_str()->check(unsignedWhole());
     return c;
   }
   int run(const GlobalOptions& globals) override {
