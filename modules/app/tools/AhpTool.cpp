@@ -7,8 +7,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <limits>
+#include <new>
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <set>
@@ -17,6 +17,8 @@
 
 #include "behaviour/allocation/Ahp.h"
 #include "framework/Config.h"
+#include "framework/InputLimits.h"
+#include "modules/app/OutputFile.h"
 
 namespace splkit {
 
@@ -34,8 +36,14 @@ struct AhpFile {
   ahp::Settings settings;
 };
 
-std::vector<std::string> names(const ConfigNode& node, const char* what) {
+// `limit` is checked before anything is read from the list: the work grows with options^2 per criterion,
+// so a list far beyond any team is refused at once rather than worked through for minutes.
+std::vector<std::string> names(const ConfigNode& node, const char* what, std::size_t limit) {
   if (!node.isSequence() || node.size() == 0) node.failExpected(std::string("a non-empty list of ") + what);
+  if (node.size() > limit) {
+    node.fail(std::to_string(node.size()) + " " + what + " is over the limit of " + std::to_string(limit) +
+              " (docs/limits.md)");
+  }
   std::vector<std::string> result;
   std::set<std::string> seen;
   for (std::size_t i = 0; i < node.size(); ++i) {
@@ -94,8 +102,8 @@ AhpFile load(const std::string& file) {
                   "weights", "max_cr"});
   AhpFile f;
   f.task = root.get("task", std::filesystem::path(file).stem().string().c_str());
-  f.criteria = names(root["criteria"], "criteria");
-  f.options = names(root["options"], "options");
+  f.criteria = names(root["criteria"], "criteria", limits::kAhpCriteria);
+  f.options = names(root["options"], "options", limits::kAhpOptions);
   f.settings.ratios =
       choice(root["ratio_mode"], ahp::RatioMode::Lookup, &ahp::parseRatioMode, "lookup or exact");
   f.settings.weights = choice(root["weights"], ahp::WeightMethod::ColumnMean, &ahp::parseWeightMethod,
@@ -290,17 +298,23 @@ int runAhp(const std::string& file, const std::string& jsonOut, std::ostream& ou
                     : ahp::evaluateMatrices(nature.priorities.weights, f.optionMatrices, f.settings.weights);
     report(out, file, f, nature, e);
     if (!jsonOut.empty()) {
-      std::ofstream json(jsonOut);
-      if (json) json << toJson(f, nature, e).dump(2) << "\n";
-      if (!json) {
-        err << "splkit ahp: " << jsonOut << ": cannot write\n";
-        return 1;
+      std::string text;
+      try {
+        text = toJson(f, nature, e).dump(2) + "\n";
+      } catch (const nlohmann::json::exception&) {
+        throw OutputFileError(jsonOut + ": not written: the output holds text that is not valid UTF-8");
       }
+      // Ordered keys, so not writeJsonFile (which takes a plain, sorted json); all or nothing all the same.
+      writeFileAtomically(jsonOut, text);
       out << "wrote " << jsonOut << "\n";
     }
     return 0;
   } catch (const ConfigError& e) {
     err << "splkit ahp: " << e.what() << "\n";
+  } catch (const OutputFileError& e) {
+    err << "splkit ahp: " << e.what() << "\n";
+  } catch (const std::bad_alloc&) {
+    err << "splkit ahp " << file << ": out of memory\n";
   } catch (const std::exception& e) {
     err << "splkit ahp " << file << ": " << e.what() << "\n";
   }

@@ -1,22 +1,19 @@
 #include "modules/app/tools/GcTool.h"
 
-#include <cerrno>
+#include <algorithm>
 #include <charconv>
 #include <cstdint>
 #include <cstdlib>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <stdexcept>
 #include <vector>
 
+#include "framework/BoundedFile.h"
+#include "framework/InputLimits.h"
+
 namespace splkit {
 
 namespace {
-
-// Far more than either packet: enough to say "too long" truthfully without reading a huge file whole.
-constexpr std::size_t kReadLimit = 64 * 1024;
 
 // A float as the shortest decimal that reads back to the same float, so 0.1f prints as 0.1 rather
 // than as the double 0.10000000149011612.
@@ -33,28 +30,36 @@ struct ReadResult {
   std::string error;
 };
 
-ReadResult readAll(std::istream& in) {
+// Standard input cannot be sized before reading: read at most one byte past the limit, then stop.
+ReadResult readStandardInput(std::istream& in) {
   ReadResult r;
   char chunk[4096];
-  while (in && r.bytes.size() <= kReadLimit) {
-    in.read(chunk, sizeof(chunk));
+  while (in && r.bytes.size() <= limits::kGcPacketFileBytes) {
+    const std::size_t room = limits::kGcPacketFileBytes + 1 - r.bytes.size();
+    in.read(chunk, static_cast<std::streamsize>(std::min(room, sizeof(chunk))));
     const auto n = static_cast<std::size_t>(in.gcount());
     r.bytes.insert(r.bytes.end(), reinterpret_cast<const std::uint8_t*>(chunk),
                    reinterpret_cast<const std::uint8_t*>(chunk) + n);
   }
   if (in.bad()) r.error = "read failed";
-  if (r.bytes.size() > kReadLimit)
-    r.error = "more than " + std::to_string(kReadLimit) + " bytes, not a GameController packet";
+  if (r.bytes.size() > limits::kGcPacketFileBytes) {
+    r.error = "more than " + formatBytes(limits::kGcPacketFileBytes) +
+              ", the limit for a GameController packet (docs/limits.md)";
+  }
   return r;
 }
 
 ReadResult readInput(const std::string& file) {
-  if (file == "-") return readAll(std::cin);
-  std::error_code ec;
-  if (std::filesystem::is_directory(file, ec)) return {{}, "is a folder, not a packet file"};
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return {{}, std::string("cannot open: ") + std::strerror(errno)};
-  return readAll(in);
+  if (file == "-") return readStandardInput(std::cin);
+  try {
+    const std::string bytes = readBoundedFile(file, limits::kGcPacketFileBytes, "a GameController packet");
+    return {std::vector<std::uint8_t>(bytes.begin(), bytes.end()), ""};
+  } catch (const InputFileError& e) {
+    // what() starts with the path, which the caller's prefix already names.
+    const std::string what = e.what();
+    const std::string prefix = file + ": ";
+    return {{}, what.compare(0, prefix.size(), prefix) == 0 ? what.substr(prefix.size()) : what};
+  }
 }
 
 }  // namespace

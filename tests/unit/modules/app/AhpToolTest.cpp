@@ -249,5 +249,47 @@ TEST_F(AhpTool, UnreadableFileAndUnwritableJson) {
   EXPECT_NE(r.err.find("out.json: cannot write"), std::string::npos) << r.err;
 }
 
+// The work grows with options^2 per criterion: a list beyond the limit is refused where it is written,
+// before any matrix is built.
+TEST_F(AhpTool, TooManyOptionsOrCriteriaAreRefusedAtOnce) {
+  std::string options = "options: [";
+  std::string costs = "costs:\n";
+  for (int i = 0; i < 257; ++i) {
+    options += (i ? ", o" : "o") + std::to_string(i);
+    costs += "  o" + std::to_string(i) + ": [1, 2, 3]\n";
+  }
+  const std::string criteria =
+      "criteria: [time, energy, distance]\ncriteria_matrix:\n  - [1, 5, 9]\n  - [1/5, 1, 3]\n"
+      "  - [1/9, 1/3, 1]\n";
+  std::string path;
+  std::string err = errorOf(criteria + options + "]\n" + costs, &path);
+  EXPECT_EQ(
+      err, "splkit ahp: " + path + ":6:10: options: 257 options is over the limit of 256 (docs/limits.md)\n");
+
+  std::string names = "criteria: [";
+  for (int i = 0; i < 17; ++i)
+    names += (i ? ", c" : "c") + std::to_string(i);
+  err = errorOf(names + "]\ncriteria_matrix: []\noptions: [A]\ncosts: {}\n", &path);
+  EXPECT_EQ(
+      err, "splkit ahp: " + path + ":1:11: criteria: 17 criteria is over the limit of 16 (docs/limits.md)\n");
+}
+
+TEST_F(AhpTool, NonFiniteCostsAndJudgementsAreRefused) {
+  std::string err = errorOf(kHeader + "costs:\n  A: [.inf, 3, 1]\n  B: [6, 2, 4]\n  C: [1, 12, 8]\n");
+  EXPECT_NE(err.find(":8:7: costs.A[0]: expected a finite number, got '.inf'"), std::string::npos) << err;
+  err = errorOf(kHeader + "costs:\n  A: [12, 3, 1]\n  B: [6, .nan, 4]\n  C: [1, 12, 8]\n");
+  EXPECT_NE(err.find(":9:10: "), std::string::npos) << err;
+  err = errorOf(
+      "criteria: [time, energy]\ncriteria_matrix:\n  - [1, 1e400]\n  - [1, 1]\noptions: [A]\ncosts: {A: [1, "
+      "1]}\n");
+  EXPECT_NE(err.find(":3:9: criteria_matrix[0][1]: expected a number"), std::string::npos) << err;
+}
+
+TEST_F(AhpTool, AFullDiskIsAnError) {
+  const RunResult r = run(write(kHeader + kCosts), "/dev/full");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.err, "splkit ahp: /dev/full: write failed: No space left on device\n");
+}
+
 }  // namespace
 }  // namespace splkit
