@@ -123,7 +123,7 @@ add_test(NAME cli.gc_decode_missing_file COMMAND splkit gc decode /nonexistent/g
 set_tests_properties(cli.gc_decode_missing_file PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli.gc_decode_missing_file_message COMMAND splkit gc decode /nonexistent/gc.bin)
 set_tests_properties(cli.gc_decode_missing_file_message PROPERTIES
-  PASS_REGULAR_EXPRESSION "/nonexistent/gc.bin: cannot open")
+  PASS_REGULAR_EXPRESSION "/nonexistent/gc.bin: no such file")
 add_test(NAME cli.gc_decode_other_version COMMAND splkit gc decode --version 17 ${SPLKIT_GC_DATA}/gc_v18_playing.bin)
 set_tests_properties(cli.gc_decode_other_version PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli.gc_decode_other_league_message
@@ -195,14 +195,14 @@ set_tests_properties(cli.vision_odd_size PROPERTIES PASS_REGULAR_EXPRESSION "wid
 add_test(NAME cli.vision_not_4_3 COMMAND splkit vision ${SPLKIT_GC_DATA}/wide_640x360.png)
 set_tests_properties(cli.vision_not_4_3 PROPERTIES PASS_REGULAR_EXPRESSION "640x360 is not 4:3")
 add_test(NAME cli.vision_not_an_image COMMAND splkit vision ${SPLKIT_GC_DATA}/not_an_image.png)
-set_tests_properties(cli.vision_not_an_image PROPERTIES PASS_REGULAR_EXPRESSION "not_an_image.png: not an image")
+set_tests_properties(cli.vision_not_an_image PROPERTIES PASS_REGULAR_EXPRESSION "not_an_image.png: not a PNG or JPEG file")
 add_test(NAME cli.vision_missing COMMAND splkit vision /nonexistent/frame.png)
 set_tests_properties(cli.vision_missing PROPERTIES PASS_REGULAR_EXPRESSION "/nonexistent/frame.png: no such file")
 add_test(NAME cli.vision_bad_pose COMMAND splkit vision ${SPLKIT_VISION_DIR}/frame.png --head-pitch 1.2)
 set_tests_properties(cli.vision_bad_pose PROPERTIES FIXTURES_REQUIRED vision_frames
-  PASS_REGULAR_EXPRESSION "--head-pitch 1.2[0-9]*: outside the NAO's range")
+  PASS_REGULAR_EXPRESSION "--head-pitch: 1.2 is out of range -0.672..0.5149 rad")
 add_test(NAME cli.vision_bad_height COMMAND splkit vision ${SPLKIT_VISION_DIR}/frame.png --torso-height 3)
-set_tests_properties(cli.vision_bad_height PROPERTIES FIXTURES_REQUIRED vision_frames PASS_REGULAR_EXPRESSION "--torso-height 3")
+set_tests_properties(cli.vision_bad_height PROPERTIES FIXTURES_REQUIRED vision_frames PASS_REGULAR_EXPRESSION "--torso-height: 3 is out of range 0.05..1 m")
 set_tests_properties(cli.render_frame cli.render_frame_yuyv cli.vision_png cli.vision_yuyv cli.vision_writes_files
   cli.vision_yuyv_wrong_size cli.vision_grey cli.vision_odd_size cli.vision_not_4_3 cli.vision_not_an_image
   cli.vision_missing cli.vision_bad_pose cli.vision_bad_height PROPERTIES ENVIRONMENT "${SPLKIT_TEST_ENV}")
