@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <array>
 #include <cstdint>
+#include <optional>
 
 #include "framework/InputLimits.h"
 
@@ -60,8 +61,9 @@ bool hasNoLength(std::uint32_t marker) {
   return marker == 0x01 || (marker >= 0xD0 && marker <= 0xD8);
 }
 
-// Entropy-coded data never holds 0xFF 0xD9 (a 0xFF there is followed by 0x00), so the end-of-image
-// marker after the frame header is the image's own, and a file without one was cut short.
+// Entropy-coded data never holds 0xFF 0xD9 (a 0xFF there is followed by 0x00 or a restart marker), so
+// an end-of-image marker after the first scan's header is the image's own, and a file without one was
+// cut short.
 bool hasEndOfImage(std::string_view b, std::size_t from) {
   for (std::size_t i = from; i + 1 < b.size(); ++i) {
     if (byteAt(b, i) == 0xFF && byteAt(b, i + 1) == 0xD9) return true;
@@ -69,8 +71,14 @@ bool hasEndOfImage(std::string_view b, std::size_t from) {
   return false;
 }
 
+// Segments are skipped by their lengths to the frame header (SOF) and on to the scan (SOS); the scan's
+// data must end in EOI.
 ImageHeader readJpegHeader(std::string_view b) {
-  const auto cutShort = [] { return corrupt(ImageFormat::Jpeg, "cut short before the frame header"); };
+  std::optional<ImageHeader> frame;
+  const auto cutShort = [&frame] {
+    return corrupt(ImageFormat::Jpeg,
+                   frame ? "cut short before the scan" : "cut short before the frame header");
+  };
   std::size_t at = 2;
   for (;;) {
     if (at >= b.size()) throw cutShort();
@@ -81,18 +89,21 @@ ImageHeader readJpegHeader(std::string_view b) {
     const std::uint32_t marker = byteAt(b, at++);
     if (hasNoLength(marker)) continue;
     if (marker == 0xD9) throw corrupt(ImageFormat::Jpeg, "the image ends before its frame header");
-    if (marker == 0xDA) throw corrupt(ImageFormat::Jpeg, "scan data before the frame header");
+    if (marker == 0xDA && !frame) throw corrupt(ImageFormat::Jpeg, "scan data before the frame header");
     if (at + 2 > b.size()) throw cutShort();
     const std::uint32_t length = bigEndian16(b, at);  // counts its own two bytes
     if (length < 2) throw corrupt(ImageFormat::Jpeg, fmt::format("a segment length of {}", length));
     if (at + length > b.size()) throw cutShort();
-    if (isFrameHeader(marker)) {
+    if (marker == 0xDA) {
+      if (!hasEndOfImage(b, at + length))
+        throw corrupt(ImageFormat::Jpeg, "cut short: no end-of-image marker");
+      return *frame;
+    }
+    if (isFrameHeader(marker) && !frame) {
       if (length < 8) throw corrupt(ImageFormat::Jpeg, "the frame header is cut short");
       const std::uint32_t h = bigEndian16(b, at + 3), w = bigEndian16(b, at + 5);
       if (w == 0 || h == 0) throw corrupt(ImageFormat::Jpeg, fmt::format("a size of {}x{}", w, h));
-      if (!hasEndOfImage(b, at + length))
-        throw corrupt(ImageFormat::Jpeg, "cut short: no end-of-image marker");
-      return {ImageFormat::Jpeg, w, h};
+      frame = ImageHeader{ImageFormat::Jpeg, w, h};
     }
     at += length;
   }

@@ -28,8 +28,9 @@ class ImageHeaderError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// PNG: the signature and the IHDR chunk. JPEG: SOI, then segments skipped by their lengths up to the
-// first frame header (SOF0..SOF15), and an end-of-image marker after it (a file cut short has none).
+// PNG: the signature and the IHDR chunk. JPEG: SOI, then segments skipped by their lengths past the
+// first frame header (SOF0..SOF15) to the first scan, and an end-of-image marker after it (a file cut
+// short has none).
 // Throws ImageHeaderError for anything else; never reads outside `bytes`.
 ImageHeader readImageHeader(std::string_view bytes);
 

@@ -209,6 +209,10 @@ int runVision(const VisionToolOptions& o, std::ostream& out, std::ostream& err) 
   } catch (const ToolUsageError& e) {
     err << "splkit vision: " << e.what() << "\n";
     return 2;
+  } catch (const cv::Exception&) {
+    // OpenCV's text names its own source files; the pipeline's own errors are ImageError, with ours.
+    err << "splkit vision: " << o.image << ": the vision pipeline could not process this image\n";
+    return 1;
   } catch (const std::bad_alloc&) {
     err << "splkit vision: " << o.image << ": out of memory while processing the image\n";
     return 1;

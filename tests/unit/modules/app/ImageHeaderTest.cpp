@@ -109,6 +109,7 @@ TEST(ImageHeader, RefusesCutShortHeaders) {
   EXPECT_EQ(errorOf(jpeg.substr(0, 2)), "corrupt JPEG data (cut short before the frame header)");
   EXPECT_EQ(errorOf(jpeg.substr(0, 10)), "corrupt JPEG data (cut short before the frame header)");
   EXPECT_EQ(errorOf(jpegOf(0xC0, 640, 480, false)), "corrupt JPEG data (cut short: no end-of-image marker)");
+  EXPECT_EQ(errorOf(jpeg.substr(0, jpeg.find("\xFF\xDA"))), "corrupt JPEG data (cut short before the scan)");
   const std::string real = encoded(".jpg", 320, 240);
   EXPECT_EQ(errorOf(real.substr(0, real.size() / 2)),
             "corrupt JPEG data (cut short: no end-of-image marker)");
