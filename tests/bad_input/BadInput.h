@@ -53,6 +53,7 @@ Cases ahpCases();
 Cases gcCases();
 Cases imageCases();
 Cases outputCases();
+Cases controlCases();
 
 // Every case, in a fixed order.
 const Cases& allCases();

@@ -132,6 +132,7 @@ class FiguresReport : public ::testing::Environment {
 const auto* const kReport = ::testing::AddGlobalTestEnvironment(new FiguresReport);
 
 void setUp(const BadInput& c, const std::string& dir) {
+  writeBytes(dir + "/" + kCameraImage, cameraPng());
   for (const auto& [name, bytes] : c.files) {
     const std::filesystem::path file = std::filesystem::path(dir) / name;
     std::filesystem::create_directories(file.parent_path());
@@ -216,7 +217,7 @@ const Cases& allCases() {
   static const Cases cases = [] {
     Cases all;
     for (Cases (*generate)() : {fileCases, flagCases, commandLineCases, scenarioCases, modelCases, ahpCases,
-                                gcCases, imageCases, outputCases}) {
+                                gcCases, imageCases, outputCases, controlCases}) {
       Cases more = generate();
       all.insert(all.end(), more.begin(), more.end());
     }

@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <random>
 #include <stdexcept>
 
@@ -40,6 +42,22 @@ std::string nameSafe(const std::string& text) {
     }
   }
   return out.empty() ? "empty" : out;
+}
+
+std::string cameraPng() {
+  static const std::string png = [] {
+    // A smooth gradient with a bright blob: a plain colour image (what it shows does not matter).
+    cv::Mat image(480, 640, CV_8UC3);
+    for (int y = 0; y < image.rows; ++y)
+      for (int x = 0; x < image.cols; ++x)
+        image.at<cv::Vec3b>(y, x) =
+            cv::Vec3b(static_cast<unsigned char>(x / 3), static_cast<unsigned char>(y / 2),
+                      static_cast<unsigned char>((x + y) % 256));
+    std::vector<unsigned char> bytes;
+    cv::imencode(".png", image, bytes);
+    return std::string(bytes.begin(), bytes.end());
+  }();
+  return png;
 }
 
 std::string dataDir() {

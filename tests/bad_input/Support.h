@@ -16,6 +16,11 @@ BadInput refused(std::string name, std::string klass, std::vector<std::string> a
 // A letters-digits-underscore version of `text` for a test name ("1e308" -> "1e308", "-1" -> "minus1").
 std::string nameSafe(const std::string& text);
 
+// Every case's scratch folder holds this valid camera image (640x480 colour PNG), for cases whose bad
+// input is something else (a flag, an output path).
+inline constexpr const char* kCameraImage = "camera.png";
+std::string cameraPng();
+
 // The source tree's tests/data/ (fixtures: GameController packets, images).
 std::string dataDir();
 

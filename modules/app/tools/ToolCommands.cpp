@@ -117,9 +117,13 @@ class GcCommand : public Command {
         "Decode a GameController packet (118 bytes; a 32-byte return packet with --return) to JSON");
     d->add_option("file", file_, "Packet file, or - for standard input")->required();
     d->add_option("--league", league_, "League whose protocol the packet follows")->capture_default_str();
-    d->add_option("--version", version_, "RoboCupGameControlData version")->capture_default_str();
+    // A version is one byte of the packet; decimal only (CLI11 alone would read "0x12" as 18).
+    d->add_option("--version", version_, "RoboCupGameControlData version")
+        ->capture_default_str()
+        ->check(wholeWithin(0, 255));
     d->add_option("--return-version", returnVersion_, "RoboCupGameControlReturnData version")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(wholeWithin(0, 255));
     d->add_flag("--return", isReturn_, "The file is a robot's return packet (RGrt)");
     return gc;
   }

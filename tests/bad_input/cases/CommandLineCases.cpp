@@ -22,7 +22,7 @@ BadInput ownConfig(std::string name, std::vector<std::string> args, std::vector<
 }  // namespace
 
 Cases commandLineCases() {
-  const std::string image = dataDir() + "/wide_640x360.png";
+  const std::string image = "{dir}/" + std::string(kCameraImage);
   const std::string packet = dataDir() + "/gc_v18_playing.bin";
   Cases out = {
       cli("unknown_subcommand", {"frob"}, {"frob"}),
@@ -44,11 +44,11 @@ Cases commandLineCases() {
       cli("bench_unknown_benchmark", {"bench", "frob"}, {"frob"}),
       cli("bench_missing_name", {"bench"}, {"NAME"}),
       cli("bench_unknown_flag", {"bench", "memory", "--frob"}, {"--frob"}),
-      cli("vision_missing_image", {"vision"}, {"image"}),
+      cli("vision_missing_image", {"vision"}, {"IMAGE"}),
       cli("vision_unknown_flag", {"vision", image, "--frob"}, {"--frob"}),
       cli("vision_bad_camera", {"vision", image, "--camera", "middle"}, {"--camera", "middle"}),
       cli("vision_extra_argument", {"vision", image, image}, {image}),
-      cli("render_missing_output", {"render"}, {"out"}),
+      cli("render_missing_output", {"render"}, {"OUT"}),
       cli("render_bad_camera", {"render", "{dir}/r.png", "--camera", "middle"}, {"--camera", "middle"}),
       cli("render_unknown_flag", {"render", "{dir}/r.png", "--frob"}, {"--frob"}),
       cli("gc_missing_subcommand", {"gc"}, {"decode"}),

@@ -89,7 +89,9 @@ Cases fileCases() {
       args.insert(args.end(), reader.after.begin(), reader.after.end());
       std::vector<std::string> mentions;
       if (kind.name != "name_too_long") mentions.push_back(path);
-      if (!kind.reason.empty()) mentions.push_back(kind.reason);
+      // A raw image has an exact size rather than a limit: the message gives both sizes.
+      if (!kind.reason.empty())
+        mentions.push_back(reader.name == "vision_raw" && kind.name == "oversized" ? "614400" : kind.reason);
       BadInput c = refused(reader.name + "_" + kind.name, "files", args, mentions);
       if (!kind.pathIsFixed) {
         c.prepare = [make = kind.make, ext = reader.extension](const std::string& dir) {

@@ -24,7 +24,7 @@ const std::vector<std::string>& genericBad() {
 }
 
 std::vector<Flag> flags() {
-  const std::string image = dataDir() + "/wide_640x360.png";
+  const std::string image = "{dir}/" + std::string(kCameraImage);
   const std::vector<std::string> sim = {"sim", "--quiet"};
   const std::vector<std::string> vision = {"vision", image};
   const std::vector<std::string> render = {"render", "{dir}/r.png"};

@@ -19,7 +19,7 @@ BadInput outputCase(std::string name, std::vector<std::string> args, std::vector
 }  // namespace
 
 Cases outputCases() {
-  const std::string image = dataDir() + "/wide_640x360.png";
+  const std::string image = "{dir}/" + std::string(kCameraImage);
   const std::string ahp = "{config}/ahp/worked_example.yaml";
   const std::vector<std::string> shortRun = {"sim", "--quiet", "--duration", "0.1"};
   auto sim = [&](std::vector<std::string> more) {
