@@ -84,6 +84,10 @@ std::string requiredText(const Reached& at, const std::string& what, const std::
 
 // "--duration: 1 required FLOAT missing" and the other counts.
 std::string mismatchText(const std::string& what, const std::string& help) {
+  // CLI11's "quiet was given a disallowed flag override" (disable_flag_override: "--quiet=7").
+  const std::size_t override = what.find(" was given a disallowed flag override");
+  if (override != std::string::npos)
+    return "--" + what.substr(0, override) + ": a flag takes no value " + help;
   const std::size_t colon = what.find(": ");
   if (colon == std::string::npos) return what + " " + help;
   const std::string name = what.substr(0, colon);
@@ -202,6 +206,8 @@ struct Program {
   std::vector<CLI::App*> chosen;
 
   explicit Program(const std::string& version) {
+    // "--quiet=7" is no way to say yes: a flag takes no value but "true" (subcommands inherit this).
+    app.option_defaults()->disable_flag_override();
     app.set_version_flag("--version", "splkit " + version);
     app.require_subcommand(1);
     app.add_option("--config", globals.configDir,

@@ -34,6 +34,8 @@ Cases commandLineCases() {
       cli("sim_unknown_flag_value", {"sim", "--frob=1"}, {"--frob"}),
       cli("sim_extra_argument", {"sim", "extra"}, {"extra"}),
       cli("sim_missing_value", {"sim", "--duration"}, {"--duration"}),
+      cli("sim_flag_with_a_value", {"sim", "--quiet=7"}, {"--quiet"}),
+      cli("sim_flag_with_no", {"sim", "--realtime=no"}, {"--realtime"}),
       cli("sim_bad_fidelity", {"sim", "--fidelity", "fast"}, {"--fidelity", "fast"}),
       cli("sim_bad_perception", {"sim", "--perception", "eyes"}, {"--perception", "eyes"}),
       cli("sim_unknown_scenario", {"sim", "--scenario", "nosuch"}, {"nosuch"}),

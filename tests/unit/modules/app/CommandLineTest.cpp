@@ -82,7 +82,7 @@ TEST(CommandLine, BadValuesNameTheFlagAndTheBound) {
       "splkit bench: NAME: 'frob' is not one of memory, controller, sim, teamcomm, allocation, walk, "
       "vision");
   expectCliError({"gc", "decode", "--version", "abc", "x"},
-                 "splkit gc decode: --version: 'abc' is not a whole number (see splkit gc decode --help)");
+                 "splkit gc decode: --version: 'abc' is not a whole number (0..255)");
 }
 
 TEST(CommandLine, MissingArgumentIsNamed) {
@@ -110,6 +110,15 @@ TEST(CommandLine, LogLevelAndConfigProblemsAreCommandLineErrors) {
       {"--config", "/", "scenarios"},
       "splkit scenarios: --config /: not a configuration folder (no threads.yaml, modules.yaml, robots/, "
       "scenarios/)");
+}
+
+TEST(CommandLine, AnEmptyLogLevelAndAFlagWithAValueAreRefused) {
+  const CliResult empty = cliRun({"--log-level", "", "scenarios"});
+  EXPECT_EQ(empty.code, 2);
+  EXPECT_NE(empty.err.find("--log-level: '' is not a level"), std::string::npos) << empty.err;
+  expectCliError({"sim", "--quiet=7"}, "splkit sim: --quiet: a flag takes no value (see splkit sim --help)");
+  expectCliError({"sim", "--realtime=no"},
+                 "splkit sim: --realtime: a flag takes no value (see splkit sim --help)");
 }
 
 TEST(CommandLine, UnknownModuleListsTheKnownOnes) {
