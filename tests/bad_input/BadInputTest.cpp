@@ -155,19 +155,8 @@ std::size_t lineCount(const std::string& text) {
 
 class BadInputTest : public ::testing::TestWithParam<BadInput> {};
 
-// SPLKIT_BAD_INPUT_SAMPLE=N runs every N-th case only (the sanitizer builds, where each run is slow).
-bool sampledOut(const BadInput& c) {
-  const char* sample = std::getenv("SPLKIT_BAD_INPUT_SAMPLE");
-  const long n = sample != nullptr ? std::strtol(sample, nullptr, 10) : 1;
-  if (n <= 1) return false;
-  const Cases& all = allCases();
-  const auto at = std::find_if(all.begin(), all.end(), [&](const BadInput& b) { return b.name == c.name; });
-  return (at - all.begin()) % n != 0;
-}
-
 TEST_P(BadInputTest, IsHandled) {
   const BadInput& c = GetParam();
-  if (sampledOut(c)) GTEST_SKIP() << "SPLKIT_BAD_INPUT_SAMPLE leaves this case out";
   const Scratch scratch;
   setUp(c, scratch.path);
   ChildLimits limits;
