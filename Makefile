@@ -34,8 +34,7 @@ lint: configure format-check
 	./toolchain/check-function-size.sh build/$(PRESET) $(JOBS)
 
 # The bad-input suite runs every case in the release build; under ASan+UBSan every BAD_INPUT_SAMPLE-th
-# (CTest's stride: each run of the instrumented program is several times slower), so every class is still
-# covered.
+# (each run of the instrumented program is several times slower), so every class is still covered.
 BAD_INPUT_SAMPLE ?= 3
 asan: setup
 	cmake --preset asan >/dev/null
@@ -43,7 +42,7 @@ asan: setup
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  ctest --test-dir build/asan $(CTEST_FLAGS) -LE 'long|bad_input'
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-	  ctest --test-dir build/asan $(CTEST_FLAGS) -L bad_input -I ,,$(BAD_INPUT_SAMPLE)
+	  SPLKIT_BAD_INPUT_SAMPLE=$(BAD_INPUT_SAMPLE) ctest --test-dir build/asan $(CTEST_FLAGS) -L bad_input
 
 # TSan finds races between threads: tests labelled single_threaded start no second thread (tests/README.md
 # says how that was established) and are left out here; they run in the release and ASan builds.

@@ -75,8 +75,19 @@ target_link_libraries(splkit_bad_input_tests PRIVATE GTest::gtest GTest::gtest_m
 target_compile_definitions(splkit_bad_input_tests PRIVATE SPLKIT_EXE="$<TARGET_FILE:splkit>"
   SPLKIT_CONFIG_DIR="${SPLKIT_ROOT}/config" SPLKIT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(splkit_bad_input_tests splkit)
-gtest_discover_tests(splkit_bad_input_tests DISCOVERY_TIMEOUT 60
-  PROPERTIES ENVIRONMENT "${SPLKIT_TEST_ENV}" LABELS bad_input)
+# One CTest test per class (a group of cases in one process), not per case: the test binary's own start
+# (OpenCV's libraries, the cases generated) would cost as much as the case.
+set(SPLKIT_BAD_INPUT_GROUPS files numbers_sim numbers_vision numbers_render "numbers_gc:numbers_bench" cli
+  scenario model ahp gc image output control)
+foreach(group IN LISTS SPLKIT_BAD_INPUT_GROUPS)
+  string(REPLACE ":" "_and_" name "${group}")
+  string(REPLACE ":" "_*:Generated/BadInputTest.IsHandled/" filter "${group}")
+  add_test(NAME bad_input.${name} COMMAND splkit_bad_input_tests --gtest_brief=1
+    "--gtest_filter=Generated/BadInputTest.IsHandled/${filter}_*")
+  set_tests_properties(bad_input.${name} PROPERTIES ENVIRONMENT "${SPLKIT_TEST_ENV}" LABELS bad_input)
+endforeach()
+add_test(NAME bad_input.cases COMMAND splkit_bad_input_tests --gtest_brief=1 "--gtest_filter=BadInputCases.*")
+set_tests_properties(bad_input.cases PROPERTIES ENVIRONMENT "${SPLKIT_TEST_ENV}" LABELS bad_input)
 
 # The program itself: errors at the command line are part of its contract.
 add_test(NAME cli.help COMMAND splkit --help)

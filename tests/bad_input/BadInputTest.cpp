@@ -155,8 +155,20 @@ std::size_t lineCount(const std::string& text) {
 
 class BadInputTest : public ::testing::TestWithParam<BadInput> {};
 
+// SPLKIT_BAD_INPUT_SAMPLE=N runs every N-th case only (`make asan`: each run of the instrumented program
+// is several times slower). Every class keeps cases, as the generators interleave nothing.
+bool sampledOut(const BadInput& c) {
+  const char* sample = std::getenv("SPLKIT_BAD_INPUT_SAMPLE");
+  const long n = sample != nullptr ? std::strtol(sample, nullptr, 10) : 1;
+  if (n <= 1) return false;
+  const Cases& all = allCases();
+  const auto at = std::find_if(all.begin(), all.end(), [&](const BadInput& b) { return b.name == c.name; });
+  return (at - all.begin()) % n != 0;
+}
+
 TEST_P(BadInputTest, IsHandled) {
   const BadInput& c = GetParam();
+  if (sampledOut(c)) GTEST_SKIP() << "SPLKIT_BAD_INPUT_SAMPLE leaves this case out";
   const Scratch scratch;
   setUp(c, scratch.path);
   ChildLimits limits;
@@ -191,6 +203,31 @@ TEST_P(BadInputTest, IsHandled) {
 
 INSTANTIATE_TEST_SUITE_P(Generated, BadInputTest, ::testing::ValuesIn(allCases()),
                          [](const ::testing::TestParamInfo<BadInput>& param) { return param.param.name; });
+
+// CTest runs the cases a group at a time by name (tests/CMakeLists.txt, SPLKIT_BAD_INPUT_GROUPS): a case
+// whose name no group's filter matches would never run there.
+TEST(BadInputCases, BelongToAGroupCTestRuns) {
+  const std::vector<std::string> groups = {"files_",
+                                           "numbers_sim_",
+                                           "numbers_vision_",
+                                           "numbers_render_",
+                                           "numbers_gc_",
+                                           "numbers_bench_",
+                                           "cli_",
+                                           "scenario_",
+                                           "model_",
+                                           "ahp_",
+                                           "gc_",
+                                           "image_",
+                                           "output_",
+                                           "control_"};
+  for (const BadInput& c : allCases()) {
+    const bool grouped = std::any_of(groups.begin(), groups.end(),
+                                     [&](const std::string& g) { return c.name.rfind(g, 0) == 0; });
+    EXPECT_TRUE(grouped) << c.name << " is in no group of tests/CMakeLists.txt";
+    EXPECT_EQ(c.name.rfind(c.klass + "_", 0), 0u) << c.name << " does not start with its class";
+  }
+}
 
 TEST(BadInputCases, HaveUniqueNamesAndSayWhatTheyExpect) {
   std::set<std::string> names;
