@@ -48,14 +48,15 @@ asan: setup
 # says how that was established) and are left out here; they run in the release and ASan builds.
 # The test binaries of motion, perception, behaviour and teamcomm hold single_threaded suites only, so TSan
 # does not build them; CTest's placeholders for binaries not built (NAME_NOT_BUILT) are left out. A new
-# binary with a test that starts a thread must join TSAN_TARGETS.
+# binary with a test that starts a thread must join TSAN_TARGETS. The bad-input suite (label bad_input) runs
+# the program as a child process and starts no thread itself: TSan neither builds nor runs it.
 TSAN_TARGETS := splkit splkit_framework_tests splkit_modules_tests splkit_sim_tests splkit_app_tests \
   splkit_integration_tests
 tsan: setup
 	cmake --preset tsan >/dev/null
 	cmake --build --preset tsan -j $(JOBS) --target $(TSAN_TARGETS)
 	TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=$(CURDIR)/tests/tsan.supp \
-	  ctest --test-dir build/tsan $(CTEST_FLAGS) -LE 'long|single_threaded' -E '_NOT_BUILT$$'
+	  ctest --test-dir build/tsan $(CTEST_FLAGS) -LE 'long|single_threaded|bad_input' -E '_NOT_BUILT$$'
 
 # What the robot runs, for the NAO V6's Atom: the simulator, the program and the tests are left out
 # (SPLKIT_BUILD_SIM off), so this also shows that nothing on the robot's side needs them.

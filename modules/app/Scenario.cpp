@@ -1,7 +1,9 @@
 #include "modules/app/Scenario.h"
 
+#include "framework/InputLimits.h"
 #include "framework/Logging.h"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <map>
 #include <sstream>
@@ -110,7 +112,8 @@ ScenarioEvent parseEvent(const ConfigNode& e, std::size_t robotCount) {
   ScenarioEvent ev;
   ev.node = e;
   ev.at = e.required<double>("at");
-  if (!(ev.at >= 0.0 && ev.at <= 86400.0)) e["at"].fail("an event's time is within 0..86400 s");
+  if (!(ev.at >= 0.0 && ev.at <= limits::kSimSeconds))
+    e["at"].fail(fmt::format("an event's time is within 0..{:g} s", limits::kSimSeconds));
   int kinds = 0;
   for (const char* k : {"pause", "resume", "silent", "fall", "kidnap", "touch", "penalize", "ball"})
     kinds += e.has(k) ? 1 : 0;
@@ -274,7 +277,8 @@ Scenario parse(const Config& config, const fs::path& file) {
   s.config = config;
   s.name = root.get<std::string>("name", file.stem().string());
   s.description = root.get<std::string>("description", "");
-  if (root.has("duration")) s.duration = root["duration"].asInRange<double>(0.001, 86400.0);
+  // The same bound as --duration's (InputLimits.h).
+  if (root.has("duration")) s.duration = root["duration"].asInRange<double>(0.001, limits::kSimSeconds);
   s.seed = root.get<std::uint64_t>("seed", 1);
   s.robot = root.get<std::string>("robot_model", s.robot);
   s.threads = root.get<std::string>("threads", s.threads);

@@ -41,6 +41,8 @@ std::vector<KeyCase> topLevel() {
       {"duration_inf", "duration: .inf\n", "duration"},
       {"duration_huge", "duration: 1e12\n", "duration"},
       {"duration_text", "duration: long\n", "duration"},
+      {"duration_over_a_week", "duration: 700000\n", "604800"},
+      {"event_after_a_week", "events: [{at: 700000, robot: 1, fall: front}]\n", "604800"},
       {"seed_negative", "seed: -1\n", "seed"},
       {"seed_fraction", "seed: 1.5\n", "seed"},
       {"seed_huge", "seed: 99999999999999999999999\n", "seed"},
