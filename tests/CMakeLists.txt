@@ -47,7 +47,9 @@ function(splkit_test_binary name folders)
   endforeach()
   add_executable(${name} ${sources})
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
-  target_compile_definitions(${name} PRIVATE SPLKIT_CONFIG_DIR="${SPLKIT_ROOT}/config")
+  # Real NAO images (../shared/data/real-nao) are read where present, never copied here (licences).
+  target_compile_definitions(${name} PRIVATE SPLKIT_CONFIG_DIR="${SPLKIT_ROOT}/config"
+    SPLKIT_REAL_NAO_DIR="${SPLKIT_ROOT}/../shared/data/real-nao" SPLKIT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${SPLKIT_SINGLE_THREADED_FILTER}"
     PROPERTIES ENVIRONMENT "${SPLKIT_TEST_ENV}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "${SPLKIT_SINGLE_THREADED_FILTER}"
