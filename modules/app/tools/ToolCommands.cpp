@@ -26,10 +26,25 @@ class VisionCommand : public Command {
   CLI::App* add(CLI::App& app) override {
     auto* c = app.add_subcommand(
         "vision",
-        "Run the vision pipeline on one image (PNG/JPG, or raw YUYV with --size) and write its percepts");
-    c->add_option("image", o_.image, "Image file")->required();
+        "Run the vision pipeline on one image (PNG/JPG, or raw YUYV with --size) and write its percepts; "
+        "with --annotations, measure ball detection on a folder of images against COCO ball boxes");
+    c->add_option("image", o_.image, "Image file (with --annotations: the folder the file names are in)")
+        ->required();
     c->add_option("--camera", o_.camera, "top|bottom")->capture_default_str();
-    c->add_option("--json", o_.json, "Write the percepts as JSON to this file");
+    c->add_option("--json", o_.json,
+                  "Write the percepts (with --annotations: the figures) as JSON to this file");
+    c->add_option("--annotations", o_.annotations,
+                  "COCO file with ball boxes: evaluate the images of the folder against it")
+        ->check(nonEmptyPath());
+    c->add_option("--only", o_.only, "With --annotations: all, held_back or training (all but held_back)")
+        ->capture_default_str()
+        ->check(oneOf({"all", "held_back", "training"}));
+    c->add_option("--split", o_.split,
+                  "The split file --only reads (default: config/vision/real_nao_split.yaml)")
+        ->check(nonEmptyPath());
+    c->add_option("--annotate-dir", o_.annotateDir,
+                  "With --annotations: write each image with its boxes and detections (PNG) to this folder")
+        ->check(nonEmptyPath());
     c->add_option("--annotate", o_.annotate, "Write the image with the percepts drawn (PNG)");
     c->add_option("--size", o_.size, "WxH of a raw YUYV image (e.g. 640x480)");
     c->add_option("--head-yaw", o_.headYaw, "rad")
@@ -53,7 +68,13 @@ class VisionCommand : public Command {
         ->check(finiteWithin(10, 170, "degrees"));
     return c;
   }
-  int run(const GlobalOptions&) override { return runVision(o_, std::cout, std::cerr); }
+  int run(const GlobalOptions& globals) override {
+    // The split beside the other vision settings, unless given; only looked for when --only needs it.
+    if (!o_.annotations.empty() && o_.only != "all" && o_.split.empty()) {
+      o_.split = (findConfigDir(globals.configDir) / "vision" / "real_nao_split.yaml").string();
+    }
+    return runVision(o_, std::cout, std::cerr);
+  }
 
  private:
   VisionToolOptions o_;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <new>
 #include <numbers>
 #include <opencv2/imgproc.hpp>
@@ -168,28 +169,56 @@ cv::Mat annotateImage(const std::string& path, const cv::Mat& bgr, const vision:
 
 }  // namespace
 
+vision::CameraModel posedCamera(const VisionToolOptions& o, int width, int height, const std::string& what) {
+  const vision::Camera camera = parseCamera(o.camera);
+  checkCameraPose(o.headYaw, o.headPitch, o.torsoHeight, o.torsoRoll, o.torsoPitch);
+  vision::CameraMountParameters mounts;
+  if (!o.fov.empty()) {
+    if (o.fov.size() != 2 || !(o.fov[0] > 10 && o.fov[0] < 170 && o.fov[1] > 10 && o.fov[1] < 170)) {
+      throw ToolUsageError("--fov: two angles in degrees between 10 and 170 expected (horizontal,vertical)");
+    }
+    mounts.horizontalFov = o.fov[0] * std::numbers::pi / 180;
+    mounts.verticalFov = o.fov[1] * std::numbers::pi / 180;
+  }
+  if (width * 3 != height * 4) {
+    throw vision::ImageError(what + ": " + std::to_string(width) + "x" + std::to_string(height) +
+                             " is not 4:3 like the NAO's camera images (1280x960, 640x480, 320x240)");
+  }
+  if (width < 80) throw vision::ImageError(what + ": smaller than 80x60; too small to see anything");
+  return vision::CameraModel(vision::cameraIntrinsics(width, height, mounts),
+                             vision::torsoToRobot(o.torsoHeight, o.torsoRoll, o.torsoPitch) *
+                                 vision::cameraToTorso(camera, o.headYaw, o.headPitch, mounts));
+}
+
+namespace {
+
+void checkSingleImageFlags(const VisionToolOptions& o) {
+  if (o.only != "all" || !o.split.empty() || !o.annotateDir.empty()) {
+    throw ToolUsageError(std::string(o.only != "all"    ? "--only"
+                                     : !o.split.empty() ? "--split"
+                                                        : "--annotate-dir") +
+                         ": only with --annotations (a folder of images with ball boxes)");
+  }
+  std::error_code ec;
+  if (std::filesystem::is_directory(o.image, ec)) {
+    throw vision::ImageError(
+        o.image + ": is a folder, not a file (to evaluate the images in it, give --annotations FILE)");
+  }
+}
+
+}  // namespace
+
 int runVision(const VisionToolOptions& o, std::ostream& out, std::ostream& err) {
   try {
+    if (!o.annotations.empty()) {
+      evaluateVisionFolder(o, out);
+      return 0;
+    }
+    checkSingleImageFlags(o);
     const vision::Camera camera = parseCamera(o.camera);
-    checkCameraPose(o.headYaw, o.headPitch, o.torsoHeight, o.torsoRoll, o.torsoPitch);
-    vision::CameraMountParameters mounts;
-    if (!o.fov.empty()) {
-      if (o.fov.size() != 2 || !(o.fov[0] > 10 && o.fov[0] < 170 && o.fov[1] > 10 && o.fov[1] < 170)) {
-        throw ToolUsageError(
-            "--fov: two angles in degrees between 10 and 170 expected (horizontal,vertical)");
-      }
-      mounts.horizontalFov = o.fov[0] * std::numbers::pi / 180;
-      mounts.verticalFov = o.fov[1] * std::numbers::pi / 180;
-    }
+    posedCamera(o, 640, 480, o.image);  // the flags, before the file is read
     const LoadedImage img = loadVisionImage(o.image, o.size);
-    if (img.width * 3 != img.height * 4) {
-      throw vision::ImageError(o.image + ": " + std::to_string(img.width) + "x" + std::to_string(img.height) +
-                               " is not 4:3 like the NAO's camera images (1280x960, 640x480, 320x240)");
-    }
-    if (img.width < 80) throw vision::ImageError(o.image + ": smaller than 80x60; too small to see anything");
-    const vision::CameraModel model(vision::cameraIntrinsics(img.width, img.height, mounts),
-                                    vision::torsoToRobot(o.torsoHeight, o.torsoRoll, o.torsoPitch) *
-                                        vision::cameraToTorso(camera, o.headYaw, o.headPitch, mounts));
+    const vision::CameraModel model = posedCamera(o, img.width, img.height, o.image);
     vision::VisionParameters params;
     params.trackBall = false;  // one image: a full detection
     vision::VisionPipeline pipeline(params);

@@ -2,8 +2,10 @@
 
 // `splkit vision IMAGE`: the vision pipeline on one image file (PNG/JPG, or raw YUYV), with the camera
 // posed by hand, writing percepts as JSON and an annotated picture. How a team tunes vision on its own
-// robot's images. `splkit render`: one simulated camera image of a scene, for trying the tool (and for
-// its tests) without a robot.
+// robot's images. `splkit vision DIR --annotations FILE`: the ball detector on a folder of images against
+// COCO ball boxes (BallEvaluation.h), printing recall, precision, false positives per image, the centre
+// error and the time per image. `splkit render`: one simulated camera image of a scene, for trying the tool
+// (and for its tests) without a robot.
 
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
@@ -12,23 +14,47 @@
 #include <string>
 #include <vector>
 
+#include "modules/app/tools/BallEvaluation.h"
+#include "perception/vision/CameraModel.h"
 #include "perception/vision/Percepts.h"
 
 namespace splkit {
 
 struct VisionToolOptions {
-  std::string image;
+  std::string image;           // an image file; with `annotations`, the folder the COCO file names are in
   std::string camera = "top";  // top | bottom
-  std::string json;            // percepts file; empty: none
+  std::string json;            // percepts file (with `annotations`: the evaluation); empty: none
   std::string annotate;        // annotated picture; empty: none
   std::string size;            // WxH of a raw YUYV file
   double headYaw = 0.0, headPitch = 0.0;
   double torsoHeight = 0.32, torsoRoll = 0.0, torsoPitch = 0.0;
   std::vector<double> fov;  // horizontal, vertical degrees; empty: the V4 spec's 60.9 x 47.6
+  // Folder mode: evaluate against COCO ball boxes.
+  std::string annotations;   // the COCO file; empty: one image
+  std::string only = "all";  // all | held_back | training (the split's held_back list, or all but it)
+  std::string split;         // the split file --only reads (config/vision/real_nao_split.yaml)
+  std::string annotateDir;   // a folder for each image with its boxes and detections drawn; empty: none
 };
 
 // Returns the process exit code; errors (unreadable or wrong images, impossible poses) go to `err`.
+// With `annotations`, evaluates the folder instead (evaluateVisionFolder).
 int runVision(const VisionToolOptions& options, std::ostream& out, std::ostream& err);
+
+// The camera the pose flags describe (--camera, head and torso angles, --fov) for a picture of width x
+// height. Throws ToolUsageError for a pose or --fov out of range, vision::ImageError "<what>: <reason>" for
+// a size the pipeline cannot take (not 4:3, under 80x60).
+vision::CameraModel posedCamera(const VisionToolOptions& options, int width, int height,
+                                const std::string& what);
+
+// The ball detector `splkit vision DIR --annotations` evaluates: today the whole VisionPipeline (reset
+// before each picture, no tracking) with the camera posed from the flags, its balls as detections. The
+// one place to swap in another detector. Throws ToolUsageError for bad pose flags at once.
+BallFinder defaultBallFinder(const VisionToolOptions& options);
+
+// Folder mode of runVision: reads the COCO file and the --only split, evaluates defaultBallFinder on the
+// images, prints the table and writes --json and --annotate-dir. Throws (ToolUsageError for flags that
+// do not fit together; CocoError, ConfigError, BallEvaluationError, vision::ImageError, OutputFileError).
+void evaluateVisionFolder(const VisionToolOptions& options, std::ostream& out);
 
 struct RenderToolOptions {
   std::string out;  // .png/.jpg picture, or .yuv for raw YUYV bytes
