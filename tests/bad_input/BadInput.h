@@ -52,6 +52,7 @@ Cases modelCases();
 Cases ahpCases();
 Cases gcCases();
 Cases imageCases();
+Cases annotationCases();
 Cases outputCases();
 Cases controlCases();
 

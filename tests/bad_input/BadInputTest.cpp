@@ -243,7 +243,7 @@ const Cases& allCases() {
   static const Cases cases = [] {
     Cases all;
     for (Cases (*generate)() : {fileCases, flagCases, commandLineCases, scenarioCases, modelCases, ahpCases,
-                                gcCases, imageCases, outputCases, controlCases}) {
+                                gcCases, imageCases, annotationCases, outputCases, controlCases}) {
       Cases more = generate();
       all.insert(all.end(), more.begin(), more.end());
     }

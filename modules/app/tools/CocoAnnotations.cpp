@@ -91,6 +91,8 @@ Json parseJson(const std::string& text, const CocoReader& reader) {
   } catch (const Json::parse_error& e) {
     // nlohmann's own text names its internals; the byte offset is what a user can look up.
     reader.fail("", fmt::format("not valid JSON (at byte {})", e.byte));
+  } catch (const Json::out_of_range&) {
+    reader.fail("", "not valid JSON (a number too large for a double, such as 1e400)");
   }
 }
 

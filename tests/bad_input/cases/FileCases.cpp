@@ -27,6 +27,7 @@ std::vector<Reader> readers() {
   return {{"sim", ".yaml", {"sim", "--scenario"}, {"--quiet", "--duration", "0.1"}},
           {"vision", ".png", {"vision"}, {}},
           {"vision_raw", ".yuv", {"vision"}, {"--size", "640x480"}},
+          {"vision_annotations", ".json", {"vision", "{dir}", "--annotations"}, {}},
           {"ahp", ".yaml", {"ahp"}, {}},
           {"gc", ".bin", {"gc", "decode"}, {}}};
 }

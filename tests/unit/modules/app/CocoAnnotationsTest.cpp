@@ -78,6 +78,8 @@ TEST(CocoAnnotations, CrowdBoxesAreIgnoredAndFlagsMayBeZeroOrOne) {
 TEST(CocoAnnotations, MalformedJsonNamesTheFileNotTheParser) {
   EXPECT_EQ(cocoError("{\"images\": [1,"), "x.json: not valid JSON (at byte 15)");
   EXPECT_EQ(cocoError(""), "x.json: not valid JSON (at byte 1)");
+  EXPECT_EQ(cocoError("{\"images\": [1e400]}"),
+            "x.json: not valid JSON (a number too large for a double, such as 1e400)");
   EXPECT_EQ(cocoError("[]"), "x.json: a JSON object with images, annotations and categories expected");
   EXPECT_EQ(cocoError(std::string(100, '[') + std::string(100, ']')),
             "x.json: nested more than 32 levels deep");
