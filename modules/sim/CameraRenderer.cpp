@@ -9,27 +9,17 @@
 #include <string>
 
 #include "framework/Random.h"
+#include "modules/sim/ImagingEffects.h"
+#include "modules/sim/RenderLooks.h"
 #include "perception/vision/Yuyv.h"
 
 namespace splkit {
 
 namespace {
 
-// Texels hold [Y, U, Y, V] so that an even pixel takes the low half (Y U) and an odd pixel the high half
-// (Y V) of the same word: the image is written directly in YUYV order, U sampled at the pair's left
-// pixel and V at its right one.
-using Texel = std::uint32_t;
-
-inline Texel packYuv(int y, int u, int v) {
-  auto c = [](int x) { return static_cast<std::uint32_t>(std::clamp(x, 0, 255)); };
-  return c(y) | c(u) << 8 | c(y) << 16 | c(v) << 24;
-}
-
-inline Texel packRgb(int r, int g, int b) {
-  int y, u, v;
-  vision::bgrToYuv(b, g, r, y, u, v);
-  return packYuv(y, u, v);
-}
+// Texels and the hall's colour codes: RenderLooks.h.
+using render::HallCode, render::kSeam, render::kLamp, render::kCeiling, render::kSkirting, render::kBeam,
+    render::kWall, render::kPanels, render::packRgb, render::Texel;
 
 inline std::uint16_t halfOf(Texel t, int u) {
   return static_cast<std::uint16_t>(t >> (16 * (u & 1)));
@@ -145,8 +135,6 @@ inline int levelOfArea(float area) {
 // coordinates: an interval, since each edge of the rectangle is a half-line in u where w > 0. Columns
 // within a pixel of its ends are neither surely in nor surely out, and go through the exact per-pixel
 // path.
-// The hall's colours by code: 64 floor tiles, then the fixed colours, then the wall panels.
-enum HallCode : int { kSeam = 64, kLamp, kCeiling, kSkirting, kBeam, kWall, kPanels };
 
 struct Columns {
   double lo = -std::numeric_limits<double>::infinity(), hi = std::numeric_limits<double>::infinity();
@@ -196,13 +184,14 @@ struct CameraRenderer::Impl {
   // Level 0 again, each entry the 2x2 texels from it rightwards and down ([x, y] | [x+1, y] << 8 |
   // [x, y+1] << 16 | [x+1, y+1] << 24), in its tiles: a bilinear lookup is one read.
   std::vector<std::uint32_t> quads;
-  std::array<Texel, 256> carpetPalette{};
+  render::CarpetColours carpetColours;
+  render::CarpetPalette carpetPalette{};
   double halfCarpetLength = 0, halfCarpetWidth = 0;
 
   // The hall: floor beyond the carpet, four walls, a ceiling.
   float hallX = 0, hallY = 0, hallHeight = 4.0f;
-  std::vector<float> wallPanelTops;
-  static constexpr int panelsPerWall = 40;
+  render::HallLook hallBase;  // colours by HallCode, panel tops
+  static constexpr int panelsPerWall = render::kPanelsPerWall;
   static constexpr float panelWidth = 0.9f;
 
   std::vector<Primitive> goals;
@@ -220,6 +209,12 @@ struct CameraRenderer::Impl {
                                      double lineY) const;
   void buildMips(std::vector<float> Y, int W, int H);
   void buildPalette(int gy, int gu, int gv, double lineY);
+  // The palettes one frame draws with: the carpet's and the hall's own, or recoloured ones.
+  struct Looks {
+    const Texel* carpet;
+    const Texel* hallColours;
+    const float* panelTops;
+  };
   void buildQuads();
   void buildHall();
   void buildGoals();
@@ -227,30 +222,34 @@ struct CameraRenderer::Impl {
 
   // Per-row scratch of backgroundSpan, by pixel pair.
   struct HallScratch {
-    explicit HallScratch(int width)
-        : at(static_cast<std::size_t>(width) / 2 + 2),
+    HallScratch(int width, const Looks& l)
+        : looks(l),
+          at(static_cast<std::size_t>(width) / 2 + 2),
           heights(at.size()),
           codes(at.size()),
           sampled(at.size()),
           pending(at.size()) {}
+    Looks looks;
     std::vector<float> at, heights;
     std::vector<std::int32_t> codes, sampled, pending;
   };
   // The hall's colour codes of the rays through the row's points u = at[i].
   void hallCodes(const Eigen::Vector3f& o, const Eigen::Vector3f& rowStart, const Eigen::Vector3f& ra,
-                 const float* at, int n, std::int32_t* codes, float* heights) const;
+                 const float* at, int n, std::int32_t* codes, float* heights, const float* panelTops) const;
   enum class Flat { Floor, Ceiling, Either };  // which of the two a row's rays can meet
   template <Flat F>
   void hallCodesOf(const Eigen::Vector3f& o, const Eigen::Vector3f& rowStart, const Eigen::Vector3f& ra,
-                   const float* at, int n, std::int32_t* codes, float* heights) const;
+                   const float* at, int n, std::int32_t* codes, float* heights, const float* panelTops) const;
   void backgroundSpan(const Eigen::Vector3f& o, const Eigen::Vector3f& rowStart, const Eigen::Vector3f& ra,
                       int ua, int ub, std::uint16_t* row, HallScratch& scratch) const;
-  void hallFloorSpan(const GroundRow& g, int u0, int u1, std::uint16_t* row, std::int32_t* codes) const;
-  void nearestSpan(int L, const GroundRow& g, int u0, int u1, std::uint16_t* row, std::int32_t* idx) const;
-  void bilinearSpan(const GroundRow& g, int u0, int u1, std::uint16_t* row, std::int32_t* idx) const;
-  void carpetSpan(const GroundRow& g, float det, int ca, int cb, std::uint16_t* row,
-                  std::int32_t* scratch) const;
-  std::vector<Texel> hallColours;  // by HallCode
+  void hallFloorSpan(const GroundRow& g, int u0, int u1, std::uint16_t* row, std::int32_t* codes,
+                     const Texel* colours) const;
+  void nearestSpan(int L, const GroundRow& g, int u0, int u1, std::uint16_t* row, std::int32_t* idx,
+                   const Texel* palette) const;
+  void bilinearSpan(const GroundRow& g, int u0, int u1, std::uint16_t* row, std::int32_t* idx,
+                    const Texel* palette) const;
+  void carpetSpan(const GroundRow& g, float det, int ca, int cb, std::uint16_t* row, std::int32_t* scratch,
+                  const Texel* palette) const;
 
   // render's stages. What the ground pass reads on every row: the camera's rays (ray(u, v) = rc + u ra
   // + v rbv from o), and image -> texel coordinates of level 0 (G, numerators and denominator linear
@@ -265,6 +264,7 @@ struct CameraRenderer::Impl {
     float g00 = 0, g10 = 0, g20 = 0, det = 0;
     float tw0 = 0, th0 = 0;                                 // level 0's size in texels
     double hallX0 = 0, hallX1 = 0, hallY0 = 0, hallY1 = 0;  // the hall's floor in texel coordinates
+    Looks looks{};
   };
   // One image row being drawn, with the scratch of its spans.
   struct GroundRowOut {
@@ -373,12 +373,8 @@ std::vector<float> CameraRenderer::Impl::carpetLuminance(const std::vector<std::
 }
 
 void CameraRenderer::Impl::buildPalette(int gy, int gu, int gv, double lineY) {
-  // Chroma of a texel from its Y: the share of line white in a blend of green and white.
-  for (int y = 0; y < 256; ++y) {
-    const double c = std::clamp((y - (gy + 4.0)) / (lineY - 4.0 - gy), 0.0, 1.0);
-    carpetPalette[y] = packYuv(y, static_cast<int>(std::lround(gu + c * (128 - gu))),
-                               static_cast<int>(std::lround(gv + c * (128 - gv))));
-  }
+  carpetColours = render::CarpetColours{gy, gu, gv, lineY};
+  carpetPalette = render::carpetPalette(carpetColours, ImagingSettings{});
 }
 
 void CameraRenderer::Impl::buildMips(std::vector<float> Y, int W, int H) {
@@ -437,7 +433,9 @@ void CameraRenderer::Impl::buildHall() {
                                 {140, 100, 60},  {118, 118, 124}, {175, 192, 212}, {205, 185, 95},
                                 {18, 18, 20},    {200, 192, 172}, {90, 110, 80},   {225, 225, 225}};
   constexpr int paletteSize = sizeof(palette) / sizeof(palette[0]);
-  hallColours.assign(kPanels + 4 * panelsPerWall, 0);
+  std::vector<Texel>& hallColours = hallBase.colours;
+  std::vector<float>& wallPanelTops = hallBase.panelTops;
+  hallColours.assign(render::kHallColours, 0);
   hallColours[kSeam] = packRgb(80, 72, 64);
   hallColours[kLamp] = packRgb(252, 250, 240);
   hallColours[kCeiling] = packRgb(196, 196, 190);
@@ -523,7 +521,7 @@ inline int hallFloorCode(float x, float y) {
 }
 
 void CameraRenderer::Impl::hallFloorSpan(const GroundRow& g, int u0, int u1, std::uint16_t* row,
-                                         std::int32_t* __restrict codes) const {
+                                         std::int32_t* __restrict codes, const Texel* hallColours) const {
   const int n = u1 - u0;
   const float s = static_cast<float>(texelSize), ox = static_cast<float>(-halfCarpetLength),
               oy = static_cast<float>(-halfCarpetWidth);
@@ -538,20 +536,21 @@ void CameraRenderer::Impl::hallFloorSpan(const GroundRow& g, int u0, int u1, std
 
 void CameraRenderer::Impl::hallCodes(const Eigen::Vector3f& o, const Eigen::Vector3f& rowStart,
                                      const Eigen::Vector3f& ra, const float* at, int n, std::int32_t* codes,
-                                     float* heights) const {
+                                     float* heights, const float* panelTops) const {
   if (n <= 0) return;
   // The rays' z is linear along the row: when it has one sign over the samples, only the floor or only
   // the ceiling can be met, and the loop for that case leaves the other out.
   const float z0 = rowStart.z() + at[0] * ra.z(), z1 = rowStart.z() + at[n - 1] * ra.z();
-  if (z0 < 0 && z1 < 0) return hallCodesOf<Flat::Floor>(o, rowStart, ra, at, n, codes, heights);
-  if (z0 > 0 && z1 > 0) return hallCodesOf<Flat::Ceiling>(o, rowStart, ra, at, n, codes, heights);
-  hallCodesOf<Flat::Either>(o, rowStart, ra, at, n, codes, heights);
+  if (z0 < 0 && z1 < 0) return hallCodesOf<Flat::Floor>(o, rowStart, ra, at, n, codes, heights, panelTops);
+  if (z0 > 0 && z1 > 0) return hallCodesOf<Flat::Ceiling>(o, rowStart, ra, at, n, codes, heights, panelTops);
+  hallCodesOf<Flat::Either>(o, rowStart, ra, at, n, codes, heights, panelTops);
 }
 
 template <CameraRenderer::Impl::Flat F>
 void CameraRenderer::Impl::hallCodesOf(const Eigen::Vector3f& o, const Eigen::Vector3f& rowStart,
                                        const Eigen::Vector3f& ra, const float* __restrict at, int n,
-                                       std::int32_t* __restrict codes, float* __restrict heights) const {
+                                       std::int32_t* __restrict codes, float* __restrict heights,
+                                       const float* __restrict wallPanelTops) const {
   constexpr float inf = std::numeric_limits<float>::infinity(), eps = 1e-9f;
   const float ox = o.x(), oy = o.y(), oz = o.z();
   const float hx = hallX, hy = hallY, hz = hallHeight, perPanel = 1.0f / panelWidth;
@@ -617,7 +616,7 @@ void CameraRenderer::Impl::backgroundSpan(const Eigen::Vector3f& o, const Eigen:
   for (int i = 0; i < n; i += 2)
     s.at[m++] = centre(i);
   if ((n - 1) % 2 != 0) s.at[m++] = centre(n - 1);
-  hallCodes(o, rowStart, ra, s.at.data(), m, s.sampled.data(), s.heights.data());
+  hallCodes(o, rowStart, ra, s.at.data(), m, s.sampled.data(), s.heights.data(), s.looks.panelTops);
   for (int i = 0, j = 0; i < n; i += 2, ++j)
     s.codes[static_cast<std::size_t>(i)] = s.sampled[static_cast<std::size_t>(j)];
   if ((n - 1) % 2 != 0) s.codes[static_cast<std::size_t>(n - 1)] = s.sampled[static_cast<std::size_t>(m - 1)];
@@ -630,12 +629,12 @@ void CameraRenderer::Impl::backgroundSpan(const Eigen::Vector3f& o, const Eigen:
       s.at[static_cast<std::size_t>(k++)] = centre(i);
     }
   }
-  hallCodes(o, rowStart, ra, s.at.data(), k, s.sampled.data(), s.heights.data());
+  hallCodes(o, rowStart, ra, s.at.data(), k, s.sampled.data(), s.heights.data(), s.looks.panelTops);
   for (int j = 0; j < k; ++j)
     s.codes[static_cast<std::size_t>(s.pending[static_cast<std::size_t>(j)])] =
         s.sampled[static_cast<std::size_t>(j)];
   for (int i = 0; i < n; ++i) {
-    const Texel colour = hallColours[static_cast<std::size_t>(s.codes[static_cast<std::size_t>(i)])];
+    const Texel colour = s.looks.hallColours[static_cast<std::size_t>(s.codes[static_cast<std::size_t>(i)])];
     const int u = p0 + 2 * i;
     if (u >= ua) row[u] = static_cast<std::uint16_t>(colour);
     if (u + 1 < ub) row[u + 1] = static_cast<std::uint16_t>(colour >> 16);
@@ -646,7 +645,7 @@ void CameraRenderer::Impl::backgroundSpan(const Eigen::Vector3f& o, const Eigen:
 // come first, in a loop the compiler vectorises (the division included); the texel reads follow. The
 // caller has made sure the span lies on the carpet; the clamps only keep rounding at its edges inside.
 void CameraRenderer::Impl::nearestSpan(int L, const GroundRow& g, int u0, int u1, std::uint16_t* row,
-                                       std::int32_t* __restrict idx) const {
+                                       std::int32_t* __restrict idx, const Texel* palette) const {
   const auto& m = mips[static_cast<std::size_t>(L)];
   const int maxX = mips[0].width - 1, maxY = mips[0].height - 1, tilesX = m.tilesX;
   const int n = u1 - u0;
@@ -659,13 +658,13 @@ void CameraRenderer::Impl::nearestSpan(int L, const GroundRow& g, int u0, int u1
   }
   const std::uint8_t* tex = m.texels.data();
   for (int i = 0; i < n; ++i)
-    row[u0 + i] = halfOf(carpetPalette[tex[idx[i]]], u0 + i);
+    row[u0 + i] = halfOf(palette[tex[idx[i]]], u0 + i);
 }
 
 // Carpet pixels [u0, u1) of a row seen close up: bilinear between the four nearest level-0 texels, in
 // passes as above (coordinates and weights vectorised, then the reads). `idx` holds 3 (u1 - u0) entries.
 void CameraRenderer::Impl::bilinearSpan(const GroundRow& g, int u0, int u1, std::uint16_t* row,
-                                        std::int32_t* __restrict idx) const {
+                                        std::int32_t* __restrict idx, const Texel* palette) const {
   const auto& m = mips[0];
   const int lastX = m.width - 2, lastY = m.height - 2, tilesX = m.tilesX;
   const int n = u1 - u0;
@@ -693,13 +692,13 @@ void CameraRenderer::Impl::bilinearSpan(const GroundRow& g, int u0, int u1, std:
     wxy[i] = (top * (256 - wy) + bottom * wy + 32768) >> 16;
   }
   for (int i = 0; i < n; ++i)
-    row[u0 + i] = halfOf(carpetPalette[static_cast<std::size_t>(wxy[i])], u0 + i);
+    row[u0 + i] = halfOf(palette[static_cast<std::size_t>(wxy[i])], u0 + i);
 }
 
 // Carpet pixels [ca, cb) of a row by runs of one mip level: the footprint det / w^3 is monotonic along
 // the row, so each level's threshold is crossed at most once, where w reaches cbrt(det / area).
 void CameraRenderer::Impl::carpetSpan(const GroundRow& g, float det, int ca, int cb, std::uint16_t* row,
-                                      std::int32_t* scratch) const {
+                                      std::int32_t* scratch, const Texel* palette) const {
   if (ca >= cb) return;
   // Unused entries stay at cb, so the whole array sorts (and no loop bound depends on n).
   std::array<int, kLevelAreas.size() + 2> cuts;
@@ -719,9 +718,9 @@ void CameraRenderer::Impl::carpetSpan(const GroundRow& g, float det, int ca, int
     const float w = g.w0 + static_cast<float>((u0 + u1) / 2) * g.g20;
     const int L = levelOfArea(det / (w * w * w));
     if (L < 0) {
-      bilinearSpan(g, u0, u1, row, scratch);
+      bilinearSpan(g, u0, u1, row, scratch, palette);
     } else {
-      nearestSpan(L, g, u0, u1, row, scratch);
+      nearestSpan(L, g, u0, u1, row, scratch, palette);
     }
   }
 }
@@ -1031,6 +1030,7 @@ void validateRender(const RenderScene& scene, const vision::CameraModel& camera,
     throw std::invalid_argument("CameraRenderer::render: noise sigma must be in [0, 100]");
   if (!(imaging.blur >= 0 && imaging.blur <= 1))
     throw std::invalid_argument("CameraRenderer::render: blur must be in [0, 1]");
+  render::validateImaging(imaging);
   if (!camera.cameraToGround().matrix().allFinite())
     throw std::invalid_argument("CameraRenderer::render: camera pose is not finite");
   for (std::size_t i = 0; i < scene.balls.size(); ++i)
@@ -1075,6 +1075,9 @@ Eigen::Matrix3d lightInYuv(const ImagingSettings& imaging) {
   Eigen::Vector3d gain = blackBody(imaging.colourTemperature).cwiseQuotient(blackBody(5000.0));
   gain /= 0.299 * gain.x() + 0.587 * gain.y() + 0.114 * gain.z();
   gain *= imaging.exposure;
+  // The camera's white-balance error on top (not renormalised: a wrong gain changes the level too).
+  gain.x() *= imaging.whiteBalanceRed;
+  gain.z() *= imaging.whiteBalanceBlue;
   Eigen::Matrix3d T;
   T << 0.299, 0.587, 0.114, -0.168736, -0.331264, 0.5, 0.5, -0.418688, -0.081312;
   return T * gain.asDiagonal() * T.inverse();
@@ -1154,7 +1157,7 @@ CameraRenderer::Impl::GroundFrame CameraRenderer::Impl::groundFrame(const vision
 
 void CameraRenderer::Impl::drawGround(const GroundFrame& f, std::uint16_t* pix) const {
   std::vector<std::int32_t> scratch(static_cast<std::size_t>(f.W) * 3);  // per-row texel indices and weights
-  HallScratch hallScratch(f.W);
+  HallScratch hallScratch(f.W, f.looks);
   for (int v = 0; v < f.H; ++v) {
     GroundRowOut out{pix + static_cast<std::size_t>(v) * f.W, f.rc + static_cast<float>(v) * f.rbv,
                      scratch.data(), hallScratch};
@@ -1215,9 +1218,9 @@ void CameraRenderer::Impl::groundRuns(const GroundFrame& f, const GroundRow& g, 
     const int u0 = cuts[i], u1 = cuts[i + 1];
     if (u0 >= u1) continue;
     if (carpet.surelyIn(u0)) {
-      carpetSpan(g, f.det, u0, u1, out.row, out.scratch);
+      carpetSpan(g, f.det, u0, u1, out.row, out.scratch, f.looks.carpet);
     } else if (hall.surelyIn(u0) && carpet.surelyOut(u0)) {
-      hallFloorSpan(g, u0, u1, out.row, out.scratch);
+      hallFloorSpan(g, u0, u1, out.row, out.scratch, f.looks.hallColours);
     } else if (hall.surelyOut(u0)) {
       backgroundSpan(f.o, out.rowStart, f.ra, u0, u1, out.row, out.hall);
     } else {
@@ -1236,12 +1239,12 @@ void CameraRenderer::Impl::groundPixel(const GroundFrame& f, const GroundRow& g,
   if (tx >= 0 && ty >= 0 && tx < f.tw0 && ty < f.th0) {
     const int L = levelOfArea(f.det * inv * inv * inv);
     if (L < 0) {
-      bilinearSpan(g, u, u + 1, out.row, out.scratch);
+      bilinearSpan(g, u, u + 1, out.row, out.scratch, f.looks.carpet);
     } else {
-      nearestSpan(L, g, u, u + 1, out.row, out.scratch);
+      nearestSpan(L, g, u, u + 1, out.row, out.scratch, f.looks.carpet);
     }
   } else if (tx > f.hallX0 && ty > f.hallY0 && tx < f.hallX1 && ty < f.hallY1) {
-    hallFloorSpan(g, u, u + 1, out.row, out.scratch);
+    hallFloorSpan(g, u, u + 1, out.row, out.scratch, f.looks.hallColours);
   } else {
     backgroundSpan(f.o, out.rowStart, f.ra, u, u + 1, out.row, out.hall);
   }
@@ -1299,14 +1302,33 @@ void CameraRenderer::render(const RenderScene& scene, const vision::CameraModel&
   yuyv.resize(static_cast<std::size_t>(W) * H * 2);
   std::uint16_t* pix = reinterpret_cast<std::uint16_t*>(yuyv.data());
   const RayBasis rb = rayBasis(camera);
-  im.drawGround(im.groundFrame(camera, rb), pix);
+  Impl::GroundFrame frame = im.groundFrame(camera, rb);
+  // The carpet's and the hall's palettes: the renderer's own unless the settings recolour them.
+  render::CarpetPalette carpet;
+  render::HallLook hallLook;
+  frame.looks = {im.carpetPalette.data(), im.hallBase.colours.data(), im.hallBase.panelTops.data()};
+  if (!render::carpetIsDefault(imaging)) {
+    carpet = render::carpetPalette(im.carpetColours, imaging);
+    frame.looks.carpet = carpet.data();
+  }
+  if (imaging.background != RenderBackground::Hall) {
+    hallLook = render::hallLook(im.hallBase, imaging.background, imaging.lookSeed);
+    frame.looks.hallColours = hallLook.colours.data(), frame.looks.panelTops = hallLook.panelTops.data();
+  }
+  im.drawGround(frame, pix);
   im.drawObjects(scene, camera, rb, pix, W, H);
 
-  // Imaging: optics blur, then the light's gain and colour against the white balance, then noise.
+  // Imaging: the scene's uneven light, optics blur, motion blur, then the light's gain and colour
+  // against the white balance, then noise. Each is skipped at its default (the original bytes).
   std::uint8_t* bytes = yuyv.data();
   const std::size_t rowBytes = static_cast<std::size_t>(W) * 2;
+  if (render::hasUnevenLight(imaging)) render::applyUnevenLight(bytes, W, H, imaging);
   if (imaging.blur > 0) blurImage(bytes, yuyv.size(), H, rowBytes, imaging.blur);
-  if (imaging.exposure != 1.0 || imaging.colourTemperature != 5000.0)
+  if (imaging.blurSigma > 0) render::gaussianBlur(bytes, W, H, imaging.blurSigma);
+  if (imaging.motionBlurLength > 0)
+    render::motionBlur(bytes, W, H, imaging.motionBlurLength, imaging.motionBlurAngle);
+  if (imaging.exposure != 1.0 || imaging.colourTemperature != 5000.0 || imaging.whiteBalanceRed != 1.0 ||
+      imaging.whiteBalanceBlue != 1.0)
     applyLight(bytes, yuyv.size(), lightInYuv(imaging));
   if (imaging.noiseSigma > 0) addImageNoise(bytes, H, rowBytes, imaging, im.noise.data(), Impl::noiseSize);
 }
