@@ -1,5 +1,9 @@
 #include "modules/app/ScenarioSections.h"
 
+#include <cmath>
+#include <cstdint>
+#include <string>
+
 namespace splkit {
 
 namespace {
@@ -65,8 +69,70 @@ void parseNetworkSection(const ConfigNode& n, LinkOptions& network, LinkOptions&
   }
 }
 
+namespace {
+
+// The renderer's randomisable imaging keys (ImagingSettings in modules/sim/CameraRenderer.h), with the
+// renderer's ranges.
+void parseCameraLooks(const ConfigNode& c, ImagingSettings& im) {
+  auto number = [&](const char* key, double& value, double lo, double hi) {
+    if (c.has(key)) value = c[key].asInRange<double>(lo, hi);
+  };
+  number("blur_sigma", im.blurSigma, 0.0, 8.0);
+  number("motion_blur", im.motionBlurLength, 0.0, 100.0);
+  number("motion_blur_angle", im.motionBlurAngle, -M_PI, M_PI);
+  number("carpet_hue", im.carpetHueShift, -M_PI, M_PI);
+  number("carpet_saturation", im.carpetSaturation, 0.0, 3.0);
+  number("carpet_brightness", im.carpetBrightness, 0.1, 3.0);
+  number("illumination_gradient", im.illuminationGradient, -1.0, 1.0);
+  number("illumination_angle", im.illuminationAngle, -M_PI, M_PI);
+  number("vignetting", im.vignetting, 0.0, 1.0);
+  number("shadow_depth", im.shadowDepth, 0.0, 1.0);
+  number("white_balance_red", im.whiteBalanceRed, 0.25, 4.0);
+  number("white_balance_blue", im.whiteBalanceBlue, 0.25, 4.0);
+  if (c.has("shadow_bands")) im.shadowBands = c["shadow_bands"].asInRange<int>(0, 8);
+  if (c.has("look_seed")) im.lookSeed = c["look_seed"].asInRange<std::uint64_t>(0, ~std::uint64_t{0});
+  if (c.has("background")) {
+    const std::string b = c["background"].as<std::string>();
+    if (b == "hall") {
+      im.background = RenderBackground::Hall;
+    } else if (b == "bright") {
+      im.background = RenderBackground::Bright;
+    } else if (b == "dark") {
+      im.background = RenderBackground::Dark;
+    } else if (b == "cluttered") {
+      im.background = RenderBackground::Cluttered;
+    } else {
+      c["background"].fail("background is hall, bright, dark or cluttered, not '" + b + "'");
+    }
+  }
+}
+
+}  // namespace
+
 void parseCamerasSection(const ConfigNode& c, SimCameraSettings& cameras) {
-  c.checkKeys({"top", "bottom", "exposure", "colour_temperature", "noise", "blur"});
+  c.checkKeys({"top",
+               "bottom",
+               "exposure",
+               "colour_temperature",
+               "noise",
+               "blur",
+               "blur_sigma",
+               "motion_blur",
+               "motion_blur_angle",
+               "carpet_hue",
+               "carpet_saturation",
+               "carpet_brightness",
+               "illumination_gradient",
+               "illumination_angle",
+               "vignetting",
+               "shadow_bands",
+               "shadow_depth",
+               "white_balance_red",
+               "white_balance_blue",
+               "background",
+               "look_seed",
+               "randomise",
+               "randomise_seed"});
   for (std::size_t i = 0; i < 2; ++i) {
     const char* key = i == 0 ? "top" : "bottom";
     if (!c.has(key)) continue;
@@ -85,6 +151,12 @@ void parseCamerasSection(const ConfigNode& c, SimCameraSettings& cameras) {
     cameras.imaging.colourTemperature = c["colour_temperature"].asInRange<double>(1500.0, 15000.0);
   if (c.has("noise")) cameras.imaging.noiseSigma = c["noise"].asInRange<double>(0.0, 100.0);
   if (c.has("blur")) cameras.imaging.blur = c["blur"].asInRange<double>(0.0, 1.0);
+  parseCameraLooks(c, cameras.imaging);
+  if (c.has("randomise")) cameras.randomise = c["randomise"].as<bool>();
+  if (c.has("randomise_seed")) {
+    if (!cameras.randomise) c["randomise_seed"].fail("randomise_seed needs randomise: true");
+    cameras.randomiseSeed = c["randomise_seed"].asInRange<std::uint64_t>(0, ~std::uint64_t{0});
+  }
 }
 
 }  // namespace splkit

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "framework/Random.h"
+#include "modules/sim/ImagingRandomiser.h"
 #include "perception/vision/CameraMounts.h"
 
 namespace splkit {
@@ -168,7 +170,9 @@ void SimBody::capture(const CameraRenderer& renderer, const RenderScene& scene,
     const auto id = static_cast<CameraId>(c);
     const vision::CameraIntrinsics k = vision::cameraIntrinsics(settings.width[c], settings.height[c]);
     const vision::CameraModel model(k, poses.toField[c]);
-    ImagingSettings imaging = settings.imaging;
+    // One draw per frame for both cameras: they see the same hall and turn together.
+    ImagingSettings imaging =
+        settings.randomise ? randomImaging(mixSeeds(seed, settings.randomiseSeed)) : settings.imaging;
     // The two cameras' sensors are independent: their noise must not repeat each other's.
     imaging.seed = seed * 2 + c;
     auto pixels = std::make_shared<std::vector<std::uint8_t>>();

@@ -94,6 +94,10 @@ struct SimCameraSettings {
   std::array<int, 2> width{640, 320};
   std::array<int, 2> height{480, 240};
   ImagingSettings imaging;
+  // Each frame's imaging drawn from randomImaging (ImagingRandomiser.h) of the frame's seed mixed with
+  // randomiseSeed, instead of `imaging` (scenario key cameras.randomise).
+  bool randomise = false;
+  std::uint64_t randomiseSeed = 0;
 };
 
 class SimBody final : public Body {
