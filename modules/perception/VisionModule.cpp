@@ -25,7 +25,10 @@ void VisionModule::init() {
   vision::VisionParameters p = pipeline_();
   // Without the robot or field model (a run that provides neither) the defaults stand.
   if (const auto* robot = services ? services->find<const RobotDescription>() : nullptr)
-    if (!robot->links.empty()) model = kinematicModel(*robot);
+    if (!robot->links.empty()) {
+      model = kinematicModel(*robot);
+      if (bodyMask_()) bodyParts_.emplace(*robot, *model, bodyMaskMargin_());
+    }
   if (const auto* field = services ? services->find<const FieldDescription>() : nullptr) {
     // The markings' sizes from the field the run plays on, rather than the defaults.
     p.features.lineWidth = field->lineWidth;
@@ -71,9 +74,11 @@ void VisionModule::process(CameraId id, const CameraFrame& frame, const SensorFr
   if (!frame.pixels || frame.pixels->empty()) return bad("no pixels");
   try {
     const vision::YuyvView image = vision::YuyvView::of(*frame.pixels, frame.width, frame.height);
+    const Eigen::Isometry3d torsoToRobot = torso_->torsoToRobot(sensors);
     const vision::CameraModel camera(vision::cameraIntrinsics(frame.width, frame.height),
-                                     torso_->torsoToRobot(sensors) * frame.cameraToTorso);
-    vision::CameraPercepts percepts = pipelines_[c]->process(image, camera);
+                                     torsoToRobot * frame.cameraToTorso);
+    const vision::BodyMask* mask = updateBodyMask(c, camera, torsoToRobot, sensors);
+    vision::CameraPercepts percepts = pipelines_[c]->process(image, camera, nullptr, mask);
     percepts.camera = static_cast<std::uint8_t>(c);
     percepts.time = frame.time;
     percepts.sequence = frame.sequence;
@@ -85,6 +90,23 @@ void VisionModule::process(CameraId id, const CameraFrame& frame, const SensorFr
     // A bad frame (size, empty, format): this frame is lost, the next one may be fine.
     bad(e.what());
   }
+}
+
+const vision::BodyMask* VisionModule::updateBodyMask(std::size_t c, const vision::CameraModel& camera,
+                                                     const Eigen::Isometry3d& torsoToRobot,
+                                                     const SensorFrame* sensors) {
+  vision::BodyMask& mask = masks_[c];
+  mask.reset(camera);
+  // Without joint angles (no body yet) or a model there is nothing to place the parts by.
+  if (!bodyParts_ || sensors == nullptr) return nullptr;
+  motion::JointAngles q{};
+  for (std::size_t j = 0; j < q.size(); ++j)
+    q[j] = sensors->position[j];
+  bodyParts_->build(q, torsoToRobot, partBoxes_);
+  // A part refused (a non-finite joint angle) is left out; the others still mask.
+  for (const vision::BodyBox& box : partBoxes_)
+    mask.addBox(box);
+  return &mask;
 }
 
 }  // namespace splkit

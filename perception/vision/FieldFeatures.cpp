@@ -17,16 +17,19 @@ namespace features {
 namespace {
 
 // Colour classes at full row and half column resolution (one sample per YUYV pair) below the
-// boundary: far lines are only a pixel or two high, so rows are not skipped.
-void classifyBelowBoundary(FeatureFrame& f) {
+// boundary: far lines are only a pixel or two high, so rows are not skipped. Below the own body's
+// contour (in either column of a sample) the class stays unknown.
+void classifyBelowBoundary(FeatureFrame& f, const BodyMask* bodyMask) {
   const YuyvView& image = f.image;
   const FieldColour& colour = f.colour;
   const int H = f.H, su = f.su, cw = f.cw;
-  std::vector<int> bnd(cw);
+  std::vector<int> bnd(cw), body(cw, H);
   int vStart = H;
   for (int k = 0; k < cw; ++k) {
     bnd[k] = std::max(0, static_cast<int>(std::ceil(f.boundary.vAt(su * k + 0.5 * su))));
     vStart = std::min(vStart, bnd[k]);
+    if (bodyMask)
+      body[k] = std::min(bodyMask->firstMaskedRow(su * k), bodyMask->firstMaskedRow(su * k + su - 1));
   }
   f.cls = cv::Mat(H, cw, CV_8U, cv::Scalar(kUnknown));
   cv::Mat& cls = f.cls;
@@ -34,7 +37,7 @@ void classifyBelowBoundary(FeatureFrame& f) {
     const std::uint8_t* row = image.row(v);
     std::uint8_t* o = cls.ptr<std::uint8_t>(v);
     for (int k = 0; k < cw; ++k) {
-      if (v < bnd[k]) continue;
+      if (v < bnd[k] || v >= body[k]) continue;
       int y, cu, cr;
       if (su == 2) {
         const std::uint8_t* p = row + 4 * k;
@@ -153,7 +156,8 @@ FieldFeatureDetector::FieldFeatureDetector(const FieldFeatureParameters& params)
 }
 
 FieldBoundaryPercept FieldFeatureDetector::detectBoundary(const YuyvView& image, const CameraModel& camera,
-                                                          const FieldColour& colour) const {
+                                                          const FieldColour& colour,
+                                                          const BodyMask* bodyMask) const {
   if (image.empty()) throw ImageError("field boundary: empty image");
   checkYuyvSize(image.width, image.height, "field boundary");
   FieldBoundaryPercept out;
@@ -170,7 +174,10 @@ FieldBoundaryPercept FieldFeatureDetector::detectBoundary(const YuyvView& image,
     if (std::isnan(hv) || hv >= H) continue;
     const int vTop = hv > 0 ? static_cast<int>(std::ceil(hv)) : 0;
     int top = -1, run = 0, gap = 0;
-    for (int v = H - 1 - (H - 1) % step; v >= vTop; v -= step) {
+    // Upwards from the bottom row, or from above the own body where it is in view.
+    const int vBottom = bodyMask ? std::min(H, bodyMask->firstMaskedRow(u)) - 1 : H - 1;
+    if (vBottom < vTop) continue;
+    for (int v = vBottom - vBottom % step; v >= vTop; v -= step) {
       if (colour.isGreen(image.y(u, v), image.cb(u, v), image.cr(u, v))) {
         ++run;
         // A few green samples in a row: noisy samples of a grey floor do not lift the boundary.
@@ -215,7 +222,7 @@ FieldBoundaryPercept FieldFeatureDetector::detectBoundary(const YuyvView& image,
 
 void FieldFeatureDetector::detect(const YuyvView& image, const CameraModel& camera, const FieldColour& colour,
                                   const FieldBoundaryPercept& boundary, CameraPercepts& out,
-                                  BirdsEyeView* view) const {
+                                  BirdsEyeView* view, const BodyMask* bodyMask) const {
   using namespace features;
   checkImageMatchesCamera(image, camera, "field features");
   const CameraIntrinsics& K = camera.intrinsics();
@@ -237,7 +244,7 @@ void FieldFeatureDetector::detect(const YuyvView& image, const CameraModel& came
                  .cw = image.width / su,
                  .fpxV = K.fy,
                  .fpxU = K.fx / su};
-  classifyBelowBoundary(f);
+  classifyBelowBoundary(f, bodyMask);
   if (!makeBirdsEyeView(f)) return;
 
   std::vector<Segment> pieces;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "framework/Fields.h"
+#include "perception/vision/BodyMask.h"
 #include "perception/vision/CameraModel.h"
 #include "perception/vision/FieldColour.h"
 #include "perception/vision/Percepts.h"
@@ -75,12 +76,15 @@ class FieldFeatureDetector {
  public:
   explicit FieldFeatureDetector(const FieldFeatureParameters& params = {});
 
+  // `bodyMask` (optional, the image's size): the own body, where neither the boundary nor the features
+  // are looked for (below its contour, BodyMask.h, the colour classes are "unknown").
   FieldBoundaryPercept detectBoundary(const YuyvView& image, const CameraModel& camera,
-                                      const FieldColour& colour) const;
+                                      const FieldColour& colour, const BodyMask* bodyMask = nullptr) const;
   // Lines, intersections, centre circle, penalty marks and goal posts into `out` (its other fields are
   // left alone). `view`, when given, receives the bird's-eye view.
   void detect(const YuyvView& image, const CameraModel& camera, const FieldColour& colour,
-              const FieldBoundaryPercept& boundary, CameraPercepts& out, BirdsEyeView* view = nullptr) const;
+              const FieldBoundaryPercept& boundary, CameraPercepts& out, BirdsEyeView* view = nullptr,
+              const BodyMask* bodyMask = nullptr) const;
 
   const FieldFeatureParameters& parameters() const { return params_; }
 

@@ -54,6 +54,7 @@ struct RobotScan {
   const FieldColour& colour;
   const RobotParameters& params;
   const std::array<JerseyRef, 7>& refs;
+  const BodyMask* bodyMask;  // may be null
   int W, H;
   int cs;  // column spacing: a NAO 4 m away is ~5 columns wide
   int vs;  // row step
@@ -94,9 +95,9 @@ std::optional<ColumnHit> scanColumn(const RobotScan& s, int u, double limit) {
   const YuyvView& image = s.image;
   const FieldColour& colour = s.colour;
   const int vs = s.vs;
-  // Bottom-up: non-green stretches, bridging single green samples (noise; more would join a line
-  // just below the feet).
-  int v = s.H - 1;
+  // Bottom-up from above the own body: non-green stretches, bridging single green samples (noise; more
+  // would join a line just below the feet).
+  int v = s.bodyMask ? std::min(s.H, s.bodyMask->firstMaskedRow(u)) - 1 : s.H - 1;
   while (v >= 0) {
     while (v >= 0) {
       const YuyvPixel p = image.pixel(u, v);
@@ -229,7 +230,8 @@ RobotDetector::RobotDetector(const RobotParameters& params) : params_(params) {
 
 std::vector<RobotPercept> RobotDetector::detect(const YuyvView& image, const CameraModel& camera,
                                                 const FieldColour& colour,
-                                                const FieldBoundaryPercept& boundary) const {
+                                                const FieldBoundaryPercept& boundary,
+                                                const BodyMask* bodyMask) const {
   checkImageMatchesCamera(image, camera, "robot detector");
   const CameraIntrinsics& k = camera.intrinsics();
   std::vector<RobotPercept> out;
@@ -241,6 +243,7 @@ std::vector<RobotPercept> RobotDetector::detect(const YuyvView& image, const Cam
                     colour,
                     params_,
                     refs,
+                    bodyMask,
                     W,
                     H,
                     std::max(2, W / 80),

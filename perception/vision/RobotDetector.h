@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "framework/Fields.h"
+#include "perception/vision/BodyMask.h"
 #include "perception/vision/CameraModel.h"
 #include "perception/vision/FieldColour.h"
 #include "perception/vision/Percepts.h"
@@ -35,8 +36,11 @@ struct RobotParameters {
 class RobotDetector {
  public:
   explicit RobotDetector(const RobotParameters& params = {});
+  // `bodyMask` (optional, the image's size): the own body; each column is scanned from above its
+  // contour (BodyMask.h), so the own feet and shins are not taken for a robot.
   std::vector<RobotPercept> detect(const YuyvView& image, const CameraModel& camera,
-                                   const FieldColour& colour, const FieldBoundaryPercept& boundary) const;
+                                   const FieldColour& colour, const FieldBoundaryPercept& boundary,
+                                   const BodyMask* bodyMask = nullptr) const;
   const RobotParameters& parameters() const { return params_; }
 
  private:

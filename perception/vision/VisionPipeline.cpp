@@ -25,8 +25,15 @@ void VisionPipeline::reset() {
   ballTracker_.reset();
 }
 
-CameraPercepts VisionPipeline::process(const YuyvView& image, const CameraModel& camera, VisionDebug* debug) {
+CameraPercepts VisionPipeline::process(const YuyvView& image, const CameraModel& camera, VisionDebug* debug,
+                                       const BodyMask* bodyMask) {
   checkImageMatchesCamera(image, camera, "vision");
+  if (bodyMask && (bodyMask->width() != image.width || bodyMask->height() != image.height)) {
+    throw ImageError("vision: the body mask is " + std::to_string(bodyMask->width()) + "x" +
+                     std::to_string(bodyMask->height()) + ", the image " + std::to_string(image.width) + "x" +
+                     std::to_string(image.height));
+  }
+  if (debug) debug->bodyMask = bodyMask ? *bodyMask : BodyMask();
   CameraPercepts out;
   out.width = image.width;
   out.height = image.height;
@@ -35,11 +42,13 @@ CameraPercepts VisionPipeline::process(const YuyvView& image, const CameraModel&
   colour_ = colour;
   if (debug) debug->colour = colour;
   if (!colour.valid) return out;  // no field in sight: nothing on it can be found
-  out.fieldBoundary = features_.detectBoundary(image, camera, colour);
+  out.fieldBoundary = features_.detectBoundary(image, camera, colour, bodyMask);
   if (params_.detectLines) {
-    features_.detect(image, camera, colour, out.fieldBoundary, out, debug ? &debug->birdsEye : nullptr);
+    features_.detect(image, camera, colour, out.fieldBoundary, out, debug ? &debug->birdsEye : nullptr,
+                     bodyMask);
   }
-  if (params_.detectRobots) out.robots = robotDetector_.detect(image, camera, colour, out.fieldBoundary);
+  if (params_.detectRobots)
+    out.robots = robotDetector_.detect(image, camera, colour, out.fieldBoundary, bodyMask);
   out.balls = params_.trackBall ? ballTracker_.update(image, camera, colour, out.fieldBoundary, ballDetector_)
                                 : ballDetector_.detect(image, camera, colour, out.fieldBoundary);
   return out;

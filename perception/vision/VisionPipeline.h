@@ -9,6 +9,7 @@
 
 #include "framework/Fields.h"
 #include "perception/vision/BallDetector.h"
+#include "perception/vision/BodyMask.h"
 #include "perception/vision/CameraModel.h"
 #include "perception/vision/FieldColour.h"
 #include "perception/vision/FieldFeatures.h"
@@ -44,6 +45,7 @@ struct VisionParameters {
 struct VisionDebug {
   FieldColour colour;
   BirdsEyeView birdsEye;
+  BodyMask bodyMask;  // the frame's body mask as given to process (empty without one)
 };
 
 class VisionPipeline {
@@ -51,8 +53,11 @@ class VisionPipeline {
   explicit VisionPipeline(const VisionParameters& params = {});
 
   // `camera` is the camera's pose in the robot frame (ground plane z = 0) at capture time; its
-  // intrinsics must match the image's size (ImageError otherwise).
-  CameraPercepts process(const YuyvView& image, const CameraModel& camera, VisionDebug* debug = nullptr);
+  // intrinsics must match the image's size (ImageError otherwise). `bodyMask`, when given, is the own
+  // body's image in this frame (BodyMask.h; its size must be the image's, ImageError otherwise): the
+  // field boundary, the field features and the robots are not looked for there.
+  CameraPercepts process(const YuyvView& image, const CameraModel& camera, VisionDebug* debug = nullptr,
+                         const BodyMask* bodyMask = nullptr);
   void reset();
   const VisionParameters& parameters() const { return params_; }
 

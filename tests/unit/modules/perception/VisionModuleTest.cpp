@@ -7,6 +7,7 @@
 #include "framework/ControllerSpec.h"
 #include "modules/assembly/RobotController.h"
 #include "modules/assembly/RobotModules.h"
+#include "perception/vision/CameraMounts.h"
 
 namespace splkit {
 namespace {
@@ -19,9 +20,13 @@ Config robotAndFieldModels() {
 }
 
 // VisionModule alone in the perception thread; its camera frames come from the test (external keys).
-ControllerSpec visionThread(bool cameraKeys) {
+ControllerSpec visionThread(bool cameraKeys, bool sensorKey = false) {
   std::string yaml = "threads:\n  - {name: perception, rate_hz: 30, modules: [VisionModule]}\n";
-  if (cameraKeys) yaml += "external_keys: [body.camera_top, body.camera_bottom]\n";
+  if (cameraKeys && sensorKey) {
+    yaml += "external_keys: [body.camera_top, body.camera_bottom, body.sensors]\n";
+  } else if (cameraKeys) {
+    yaml += "external_keys: [body.camera_top, body.camera_bottom]\n";
+  }
   return parseControllerSpec(Config::fromString(yaml, "threads.yaml").root());
 }
 
@@ -77,6 +82,35 @@ TEST(VisionModule, EachNewCameraFrameIsProcessedOnce) {
   EXPECT_FALSE(memory.getData(keys::visionBottom).written());
   EXPECT_EQ(r.robot.controller().stats().front().errors, 0u);
   r.robot.controller().stop();
+}
+
+TEST(VisionModule, BottomFramesWithJointAnglesGetTheBodyMask) {
+  // The standing robot's joint angles and a bottom frame looking down at its feet: the mask is built
+  // (BodyMaskParts) and the frame processed without errors; with a bad margin the module refuses to start.
+  Config config = robotAndFieldModels();
+  VisionRobot r(config);
+  r.robot.configure(visionThread(true, true));
+  Memory& memory = r.robot.memory();
+  r.robot.controller().start();
+  SensorFrame sensors;
+  sensors.position = r.robot.models().robot->pose("stand");
+  memory.insertData(memory.key(keys::bodySensors), sensors);
+  CameraFrame f = greyFrame(1);
+  f.camera = CameraId::Bottom;
+  f.width = 320;
+  f.height = 240;
+  f.pixels = std::make_shared<const std::vector<std::uint8_t>>(320 * 240 * 2, 128);
+  f.cameraToTorso = vision::cameraToTorso(vision::Camera::Bottom, 0.0, 0.5);
+  memory.insertData(memory.key(keys::cameraBottom), f);
+  r.robot.controller().stepTo(0);
+  ASSERT_TRUE(memory.getData(keys::visionBottom).written());
+  EXPECT_EQ(memory.getData(keys::visionBottom)->sequence, 1u);
+  EXPECT_EQ(r.robot.controller().stats().front().errors, 0u);
+  r.robot.controller().stop();
+
+  VisionRobot bad(robotAndFieldModels().overlay(
+      Config::fromString("modules: {VisionModule: {body_mask_margin: 0.5}}\n", "bad.yaml")));
+  EXPECT_ANY_THROW(bad.robot.configure(visionThread(true, true)));
 }
 
 }  // namespace
