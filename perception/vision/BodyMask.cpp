@@ -60,23 +60,25 @@ void monotoneChains(std::span<const Vec2> sorted, std::array<Vec2, kMaxProjected
   }
 }
 
-// A chain's y at increasing x, walking forward from the segment last used. Vertical segments (at the
-// ends) give their first vertex; the callers take the vertices' own extremes separately.
-struct ChainWalk {
-  std::span<const Vec2> chain;
+// A chain's y at n points x0, x0 + 0.5, x0 + 1, ... (column edges and centres), each clamped to the
+// chain's x range, into `out`: one walk along the segments. Vertical segments (at the ends) give their
+// first vertex; the callers take the vertices' own extremes separately.
+void sampleChain(std::span<const Vec2> chain, double x0, std::size_t n, double* out) {
+  const double xMin = chain.front().x(), xMax = chain.back().x();
+  const std::size_t last = chain.size() - 1;
   std::size_t i = 0;
-
-  double at(double x) {
-    if (chain.size() < 2) return chain.front().y();
-    while (i + 2 < chain.size() && chain[i + 1].x() < x)
-      ++i;
-    const Vec2& a = chain[i];
-    const Vec2& b = chain[i + 1];
-    const double dx = b.x() - a.x();
-    if (dx <= 0.0) return a.y();
-    return a.y() + std::clamp((x - a.x()) / dx, 0.0, 1.0) * (b.y() - a.y());
+  const auto slopeOf = [&](std::size_t s) {
+    const double dx = chain[s + 1].x() - chain[s].x();
+    return dx > 0.0 ? (chain[s + 1].y() - chain[s].y()) / dx : 0.0;
+  };
+  double slope = last > 0 ? slopeOf(0) : 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double x = std::clamp(x0 + 0.5 * static_cast<double>(k), xMin, xMax);
+    while (i + 1 < last && chain[i + 1].x() < x)
+      slope = slopeOf(++i);
+    out[k] = chain[i].y() + (x - chain[i].x()) * slope;
   }
-};
+}
 
 // A row coordinate (possibly huge: a part near the camera plane) as an int within [lo, hi].
 int clampRow(double v, int lo, int hi) {
@@ -156,23 +158,29 @@ void BodyMask::addProjected(std::span<const Vec2> top, std::span<const Vec2> bot
   const int u0 = static_cast<int>(std::floor(std::max(xMin, 0.0)));
   const int u1 = static_cast<int>(std::floor(std::min(xMax, width_ - 1.0))) + 1;
   const auto cols = static_cast<std::size_t>(u1 - u0);
-  // The extremes over each column's width [u, u+1] (conservative contour) and at its centre (exact runs).
-  spanTop_.assign(cols, 0.0);
-  spanBottom_.assign(cols, 0.0);
+  // The chains at every column's edges and centre (sample 2i: column u0 + i's left edge, 2i + 1 its
+  // centre), then their extremes over each column's width [u, u+1] (the conservative contour) and at its
+  // centre (the exact runs).
+  const std::size_t samples = 2 * cols + 1;
+  topSamples_.resize(samples);
+  bottomSamples_.resize(samples);
+  sampleChain(top, u0, samples, topSamples_.data());
+  sampleChain(bottom, u0, samples, bottomSamples_.data());
+  spanTop_.resize(cols);
+  spanBottom_.resize(cols);
   const std::size_t firstRun = runs_.size();
-  ChainWalk t{top}, b{bottom};
-  for (int u = u0; u < u1; ++u) {
-    const double a = std::max<double>(u, xMin), e = std::min<double>(u + 1, xMax), c = u + 0.5;
-    const auto i = static_cast<std::size_t>(u - u0);
-    const double tA = t.at(a), bA = b.at(a);
-    Run run{1, 0};
+  runs_.resize(firstRun + cols);
+  for (std::size_t i = 0; i < cols; ++i) {
+    const double c = u0 + static_cast<double>(i) + 0.5;
+    Run& run = runs_[firstRun + i];
+    run = Run{1, 0};
     if (c >= xMin && c <= xMax) {
-      run.first = static_cast<std::int16_t>(clampRow(std::ceil(t.at(c) - 0.5), 0, height_));
-      run.last = static_cast<std::int16_t>(clampRow(std::floor(b.at(c) - 0.5), -1, height_ - 1));
+      run.first = static_cast<std::int16_t>(clampRow(std::ceil(topSamples_[2 * i + 1] - 0.5), 0, height_));
+      run.last =
+          static_cast<std::int16_t>(clampRow(std::floor(bottomSamples_[2 * i + 1] - 0.5), -1, height_ - 1));
     }
-    spanTop_[i] = std::min(tA, t.at(e));
-    spanBottom_[i] = std::max(bA, b.at(e));
-    runs_.push_back(run);
+    spanTop_[i] = std::min(topSamples_[2 * i], topSamples_[2 * i + 2]);
+    spanBottom_[i] = std::max(bottomSamples_[2 * i], bottomSamples_[2 * i + 2]);
   }
   // A vertex lies in the column it falls in (and the one to its left, when on their shared edge).
   const auto vertexExtremes = [&](std::span<const Vec2> chain, std::vector<double>& span, bool least) {

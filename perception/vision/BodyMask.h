@@ -92,7 +92,7 @@ class BodyMask {
   std::vector<Part> parts_;
   std::vector<Run> runs_;
   std::vector<Eigen::Vector2d> outlines_;
-  std::vector<double> spanTop_, spanBottom_;  // scratch of addProjected
+  std::vector<double> topSamples_, bottomSamples_, spanTop_, spanBottom_;  // scratch of addProjected
 };
 
 }  // namespace splkit::vision

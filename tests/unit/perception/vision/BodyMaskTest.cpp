@@ -10,9 +10,13 @@
 #include <vector>
 
 #include "perception/vision/CameraMounts.h"
+#include "perception/vision/VisionPipeline.h"
+#include "tests/unit/perception/vision/VisionFixture.h"
 
 namespace splkit::vision {
 namespace {
+
+constexpr double kPiOver2 = 1.57079632679489661923;
 
 BodyBox boxAt(const Eigen::Vector3d& centre, const Eigen::Vector3d& halfSize, double yaw = 0.0) {
   BodyBox b;
@@ -192,6 +196,47 @@ TEST(BodyMask, PointSetsAndBadParts) {
   EXPECT_FALSE(mask.reset(CameraModel(bad, camera.cameraToGround())));
   EXPECT_FALSE(mask.addPart(triangle));
   EXPECT_EQ(mask.width(), 0);
+}
+
+// The pipeline with a mask: the field features and robots are not looked for below its contour.
+TEST(BodyMask, ThePipelineLooksForNothingInTheMask) {
+  // 1.5 m behind the halfway line, facing it: the line, the circle and the far half in view.
+  CameraRenderer renderer(visiontest::standardField());
+  RenderScene scene;
+  scene.field = &visiontest::standardField();
+  scene.robots.push_back(visiontest::standingRobot({-0.5, 0.4}, kPiOver2, JerseyColour::Blue));
+  visiontest::View view;
+  view.robot = Eigen::Vector3d(-1.5, 0.0, 0.0);
+  const visiontest::Frame frame = visiontest::render(renderer, scene, view);
+  // A flat "body" on the ground from 0.2 to 2.0 m ahead, 6 m wide: the lower part of the image.
+  const BodyBox body = boxAt({1.1, 0.0, 0.005}, {0.9, 3.0, 0.005});
+  BodyMask mask;
+  ASSERT_TRUE(mask.compute(frame.robotCamera, std::span<const BodyBox>(&body, 1)));
+  const int contour = mask.firstMaskedRow(320);
+  ASSERT_GT(contour, 300);
+  ASSERT_LT(contour, 400);
+  const auto lowest = [](const CameraPercepts& p) {
+    double v = 0;
+    for (const LinePercept& l : p.lines)
+      v = std::max({v, l.pixelFrom.y(), l.pixelTo.y()});
+    for (const RobotPercept& r : p.robots)
+      v = std::max(v, r.pixelFoot.y());
+    return v;
+  };
+  VisionPipeline plain, masked;
+  const CameraPercepts without = plain.process(frame.view(), frame.robotCamera);
+  ASSERT_FALSE(without.lines.empty());
+  ASSERT_FALSE(without.robots.empty());
+  EXPECT_GT(lowest(without), contour + 10) << "the unmasked frame has lines and the robot in the masked part";
+  VisionDebug debug;
+  const CameraPercepts with = masked.process(frame.view(), frame.robotCamera, &debug, &mask);
+  EXPECT_FALSE(with.lines.empty()) << "the far lines above the mask are still found";
+  EXPECT_LE(lowest(with), contour + 3);
+  EXPECT_EQ(debug.bodyMask.firstMaskedRow(320), contour) << "kept for annotation";
+  // A mask of another size is an error, as a camera of another size is.
+  BodyMask small;
+  ASSERT_TRUE(small.reset(standingCamera(Camera::Top, 320, 240)));
+  EXPECT_THROW(masked.process(frame.view(), frame.robotCamera, nullptr, &small), ImageError);
 }
 
 }  // namespace
