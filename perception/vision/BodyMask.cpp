@@ -13,8 +13,10 @@ using Vec2 = Eigen::Vector2d;
 // Points this close to the image plane or behind it are cut off (CameraModel::pointToPixel's limit).
 constexpr double kNear = 1e-3;
 // A part's points in front of the camera plus where the hull's segments cross the near plane.
-constexpr int kMaxProjected =
+constexpr std::size_t kMaxProjected =
     BodyMask::kMaxPartPoints + BodyMask::kMaxPartPoints * BodyMask::kMaxPartPoints / 4;
+// The same hull cut to the image rectangle: each cut adds at most one vertex.
+constexpr std::size_t kMaxPolygon = kMaxProjected + 4;
 
 double cross(const Vec2& o, const Vec2& a, const Vec2& b) {
   return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
@@ -47,8 +49,8 @@ int clipAndProject(const std::array<Eigen::Vector3d, BodyMask::kMaxPartPoints>& 
 
 // Andrew's monotone chain over points sorted by (x, y): the chain of least y (image top, since v grows
 // downwards) and of greatest y (image bottom), both from the leftmost point to the rightmost.
-void monotoneChains(std::span<const Vec2> sorted, std::array<Vec2, kMaxProjected>& top, std::size_t& nTop,
-                    std::array<Vec2, kMaxProjected>& bottom, std::size_t& nBottom) {
+void monotoneChains(std::span<const Vec2> sorted, std::array<Vec2, kMaxPolygon>& top, std::size_t& nTop,
+                    std::array<Vec2, kMaxPolygon>& bottom, std::size_t& nBottom) {
   nTop = nBottom = 0;
   for (const Vec2& p : sorted) {
     while (nTop >= 2 && cross(top[nTop - 2], top[nTop - 1], p) <= 0)
@@ -138,7 +140,7 @@ bool BodyMask::addPart(std::span<const Eigen::Vector3d> points) {
   if (m == 0) return true;  // wholly behind the camera
   std::sort(projected.begin(), projected.begin() + m,
             [](const Vec2& a, const Vec2& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
-  std::array<Vec2, kMaxProjected> top, bottom;
+  std::array<Vec2, kMaxPolygon> top, bottom;
   std::size_t nTop = 0, nBottom = 0;
   monotoneChains(std::span<const Vec2>(projected.data(), static_cast<std::size_t>(m)), top, nTop, bottom,
                  nBottom);

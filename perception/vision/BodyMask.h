@@ -67,8 +67,8 @@ class BodyMask {
   // Exact: the centre of pixel (u, v) lies inside a part's image; false outside the image.
   bool masked(int u, int v) const;
 
-  // The parts that reach into the image, and each one's projected outline (pixels, convex, the hull's
-  // vertices in order; it may reach far outside the image), for drawing.
+  // The parts that reach into the image, and each one's outline there (pixels: the projected hull cut
+  // to the image rectangle [0, width] x [0, height], its vertices in order), for drawing.
   std::size_t partCount() const { return parts_.size(); }
   std::span<const Eigen::Vector2d> outline(std::size_t part) const;
 
