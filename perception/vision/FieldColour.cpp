@@ -62,13 +62,16 @@ void checkParameters(const YuyvView& image, const FieldColourParameters& params)
 
 using ChromaHistogram = std::array<int, kBins * kBins>;
 
-// Samples every step-th pixel below the horizon, and their chroma histogram.
-std::vector<Sample> sampleBelowHorizon(const YuyvView& image, const CameraModel& camera, int step,
-                                       ChromaHistogram& hist) {
+// Samples every step-th pixel below the horizon (the whole image without a camera), and their chroma
+// histogram. Without a pose, lower rows weigh more (up to 3 to 1): a camera that sees the field at all
+// sees it at the bottom, while a hall, a wall or spectators fill the top.
+std::vector<Sample> sampleBelowHorizon(const YuyvView& image, const CameraModel* camera, int step,
+                                       ChromaHistogram& hist, long& weight) {
   // Start a couple of steps below the horizon: the hall beyond the carpet lies just above it.
-  const double h0 = camera.horizonV(0.0), h1 = camera.horizonV(image.width);
+  const double h0 = camera ? camera->horizonV(0.0) : -1.0, h1 = camera ? camera->horizonV(image.width) : -1.0;
   std::vector<Sample> samples;
   samples.reserve(static_cast<std::size_t>(image.width / step + 1) * (image.height / step + 1));
+  weight = 0;
   for (int u = step / 2 & ~1; u < image.width; u += step) {
     const double hu = h0 + (h1 - h0) * u / image.width;
     int vStart = 0;
@@ -78,28 +81,33 @@ std::vector<Sample> sampleBelowHorizon(const YuyvView& image, const CameraModel&
       const std::uint8_t* px = image.row(v) + 2 * (u & ~1);
       const Sample s{px[0], px[1], px[3]};
       samples.push_back(s);
-      ++hist[(s.u >> kBinShift) * kBins + (s.v >> kBinShift)];
+      const int w = camera ? 1 : 1 + 2 * v / image.height;
+      hist[(s.u >> kBinShift) * kBins + (s.v >> kBinShift)] += w;
+      weight += w;
     }
   }
   return samples;
 }
 
-// Field-like: far enough from grey that a grey or dark picture does not pass as a field, and green to
-// yellow-green: U below neutral, V not above neutral by more than U is below it (an orange or red floor
-// is not a field). V is not required below neutral: under warm light the camera sees the carpet
-// yellower. du = 128 - U, dv = 128 - V.
+// Field-like: far enough from grey that a grey or dark picture does not pass as a field, and a hue from
+// yellow-green to teal. On the yellow side U is below neutral and V not above neutral by more than U is
+// below it (an orange or red floor is not a field; under warm light the camera sees the carpet yellower,
+// so V need not be below neutral). On the blue side U may lie above neutral while V lies well below it,
+// by more than twice as much: a dim hall's carpet is teal (the HTWK 2015 frames in ../shared/data/real-nao
+// measure about U 130, V 100), while a blue board or jersey (U far above neutral) is not a field.
+// du = 128 - U, dv = 128 - V.
 bool fieldLike(double du, double dv, const FieldColourParameters& params) {
-  return du > 0 && -dv < du && std::abs(du) + std::abs(dv) >= params.minGreenChroma;
+  if (std::abs(du) + std::abs(dv) < params.minGreenChroma) return false;
+  return du > 0 ? -dv < du : dv > 2.0 * -du;
 }
 
 // The field-like peak of the histogram, box-smoothed so that noise does not split the peak: its bins
-// (bestU, bestV); false when there is none, or it holds too small a share of the samples.
-bool histogramPeak(const ChromaHistogram& hist, const FieldColourParameters& params, std::size_t samples,
-                   int& bestU, int& bestV) {
-  const int neutral = 128 >> kBinShift;
+// (bestU, bestV); false when there is none, or it holds too small a share of the (weighted) samples.
+bool histogramPeak(const ChromaHistogram& hist, const FieldColourParameters& params, long weight, int& bestU,
+                   int& bestV) {
   int best = 0;
   bestU = -1, bestV = -1;
-  for (int bu = 1; bu < neutral; ++bu) {
+  for (int bu = 1; bu < kBins - 1; ++bu) {
     for (int bv = 1; bv < kBins - 1; ++bv) {
       const int du = 128 - (bu << kBinShift) - 2, dv = 128 - (bv << kBinShift) - 2;
       if (!fieldLike(du, dv, params)) continue;
@@ -110,7 +118,7 @@ bool histogramPeak(const ChromaHistogram& hist, const FieldColourParameters& par
       if (s > best) best = s, bestU = bu, bestV = bv;
     }
   }
-  return bestU >= 0 && !(best < params.minPeakFraction * samples);
+  return bestU >= 0 && !(best < params.minPeakFraction * weight);
 }
 
 // The green's chroma (pu, pv) and the radius around it that green accepts.
@@ -241,15 +249,16 @@ void mixWithPrevious(const FieldColour& previous, const FieldColourParameters& p
 
 }  // namespace
 
-FieldColour estimateFieldColour(const YuyvView& image, const CameraModel& camera,
+FieldColour estimateFieldColour(const YuyvView& image, const CameraModel* camera,
                                 const FieldColourParameters& params, const FieldColour* previous) {
   checkParameters(image, params);
   FieldColour result;
   ChromaHistogram hist{};
-  const std::vector<Sample> samples = sampleBelowHorizon(image, camera, params.sampleStep, hist);
+  long weight = 0;
+  const std::vector<Sample> samples = sampleBelowHorizon(image, camera, params.sampleStep, hist, weight);
   if (samples.size() < 16) return result;
   int bestU = -1, bestV = -1;
-  if (!histogramPeak(hist, params, samples.size(), bestU, bestV)) return result;
+  if (!histogramPeak(hist, params, weight, bestU, bestV)) return result;
   const std::optional<GreenChroma> green = refinePeak(samples, bestU, bestV, params);
   if (!green) return result;
   const std::optional<int> yHi = greenBrightness(samples, *green, params, result);
@@ -258,6 +267,11 @@ FieldColour estimateFieldColour(const YuyvView& image, const CameraModel& camera
   if (previous && previous->valid) mixWithPrevious(*previous, params, result);
   deriveWhiteBlack(result, params);
   return result;
+}
+
+FieldColour estimateFieldColour(const YuyvView& image, const CameraModel& camera,
+                                const FieldColourParameters& params, const FieldColour* previous) {
+  return estimateFieldColour(image, &camera, params, previous);
 }
 
 }  // namespace splkit::vision

@@ -79,7 +79,12 @@ struct FieldColour {
 };
 
 // Estimates the classes from the image; `previous` (the last frame's estimate of the same camera)
-// smooths them over frames. The camera tells which rows lie below the horizon.
+// smooths them over frames. The camera tells which rows lie below the horizon; without one (null: no
+// pose known, e.g. an image from a file) the whole image is sampled, its lower rows weighing more.
+// An empty image or an odd width is an ImageError, bad parameters std::invalid_argument; an image
+// without field (or too small to tell) gives valid = false.
+FieldColour estimateFieldColour(const YuyvView& image, const CameraModel* camera,
+                                const FieldColourParameters& params, const FieldColour* previous = nullptr);
 FieldColour estimateFieldColour(const YuyvView& image, const CameraModel& camera,
                                 const FieldColourParameters& params, const FieldColour* previous = nullptr);
 

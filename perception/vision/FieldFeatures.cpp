@@ -5,6 +5,7 @@
 #include <opencv2/imgproc.hpp>
 #include <string>
 
+#include "perception/vision/FieldBoundary.h"
 #include "perception/vision/FieldFeatureStages.h"
 
 // The stages of detect() that are large live in files of their own beside this one (FieldLines.cpp,
@@ -154,63 +155,10 @@ FieldFeatureDetector::FieldFeatureDetector(const FieldFeatureParameters& params)
 
 FieldBoundaryPercept FieldFeatureDetector::detectBoundary(const YuyvView& image, const CameraModel& camera,
                                                           const FieldColour& colour) const {
-  if (image.empty()) throw ImageError("field boundary: empty image");
-  checkYuyvSize(image.width, image.height, "field boundary");
-  FieldBoundaryPercept out;
-  if (!colour.valid) return out;
-  const int W = image.width, H = image.height, n = params_.boundaryColumns;
-  const int step = std::max(1, H / 240);
-  // Lines, balls and robots inside the field interrupt the green; a gap longer than this ends the field.
-  const int maxGap = std::max(8, H / 8);
-  std::vector<Vec2> pts;
-  pts.reserve(n);
-  for (int k = 0; k < n; ++k) {
-    const int u = std::min(W - 1, static_cast<int>(std::lround(k * (W - 1.0) / (n - 1))));
-    const double hv = camera.horizonV(u + 0.5);
-    if (std::isnan(hv) || hv >= H) continue;
-    const int vTop = hv > 0 ? static_cast<int>(std::ceil(hv)) : 0;
-    int top = -1, run = 0, gap = 0;
-    for (int v = H - 1 - (H - 1) % step; v >= vTop; v -= step) {
-      if (colour.isGreen(image.y(u, v), image.cb(u, v), image.cr(u, v))) {
-        ++run;
-        // A few green samples in a row: noisy samples of a grey floor do not lift the boundary.
-        if (run >= 4) top = v, gap = 0;
-      } else {
-        run = 0;
-        gap += step;
-        if (top >= 0 && gap > maxGap) break;
-      }
-    }
-    if (top >= 0) pts.emplace_back(u + 0.5, top <= step ? 0 : top);
-  }
-  if (pts.size() < 2) return out;
-  // Single columns far above both neighbours are green things off the field, not its edge.
-  std::vector<Vec2> kept;
-  for (std::size_t i = 0; i < pts.size(); ++i) {
-    if (i > 0 && i + 1 < pts.size() && pts[i].y() < 0.5 * (pts[i - 1].y() + pts[i + 1].y()) - 0.025 * H)
-      continue;
-    kept.push_back(pts[i]);
-  }
-  // The field is convex, so its image edge is a convex function v(u): the lower hull in v of the column
-  // tops ignores the dents of robots and other things standing in front of it.
-  std::vector<Vec2> hull;
-  for (const Vec2& p : kept) {
-    while (hull.size() >= 2 &&
-           features::cross(hull[hull.size() - 1] - hull[hull.size() - 2], p - hull[hull.size() - 2]) <= 0) {
-      hull.pop_back();
-    }
-    hull.push_back(p);
-  }
-  // Report it at every column, from the image's left edge to its right.
-  FieldBoundaryPercept h;
-  h.points = hull;
-  for (int k = 0; k < n; ++k) {
-    const double u = k * (W - 1.0) / (n - 1) + 0.5;
-    out.points.emplace_back(u, std::clamp(h.vAt(u), 0.0, H - 1.0));
-  }
-  out.points.front().x() = 0.0;
-  out.points.back().x() = W;
-  return out;
+  // The estimator of FieldBoundary.h, with this detector's column count.
+  FieldBoundaryParameters p;
+  p.columns = params_.boundaryColumns;
+  return estimateFieldBoundary(image, colour, &camera, p);
 }
 
 void FieldFeatureDetector::detect(const YuyvView& image, const CameraModel& camera, const FieldColour& colour,
