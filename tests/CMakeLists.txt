@@ -60,8 +60,10 @@ splkit_test_binary(splkit_framework_tests unit/framework splkit_framework)
 splkit_test_binary(splkit_motion_tests unit/motion splkit_motion)
 splkit_test_binary(splkit_teamcomm_tests unit/teamcomm splkit_teamcomm)
 splkit_test_binary(splkit_behaviour_tests unit/behaviour splkit_behaviour)
-# Vision's tests render their scenes (the renderer needs no physics: splkit_sim_render has no Bullet).
-splkit_test_binary(splkit_perception_tests unit/perception splkit_perception splkit_sim_render)
+# Vision's tests render their scenes (the renderer needs no physics: splkit_sim_render has no Bullet), and
+# read the real NAO images of ../shared/data/real-nao with imgcodecs.
+find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
+splkit_test_binary(splkit_perception_tests unit/perception splkit_perception splkit_sim_render opencv_imgcodecs)
 splkit_test_binary(splkit_modules_tests
   "unit/modules/assembly;unit/modules/body;unit/modules/motion;unit/modules/perception;unit/modules/robot"
   splkit_modules)

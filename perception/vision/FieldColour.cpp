@@ -155,10 +155,13 @@ std::optional<GreenChroma> refinePeak(const std::vector<Sample>& samples, int be
   const double rms = m > 0 ? std::sqrt(sumD2 / m) : 0.0;
   // In a dark image the green's chroma shrinks towards grey: the radius must stay well clear of neutral,
   // or a grey floor beside the carpet passes as field.
+  // The share was 0.5; 0.8 lets a dim carpet's noisy chroma in (the HTWK 2015 frames: peak 9 levels
+  // from neutral, 0.41 of the carpet green at radius 5, over 0.8 at radius 7) while grey stays out.
+  constexpr double kNeutralShare = 0.8;
   const double neutralDistance = std::hypot(128.0 - pu, 128.0 - pv);
-  const int radius = std::clamp(
-      std::min(static_cast<int>(std::lround(2.5 * rms + 2.0)), static_cast<int>(0.5 * neutralDistance)),
-      params.minChromaRadius, params.maxChromaRadius);
+  const int radius = std::clamp(std::min(static_cast<int>(std::lround(2.5 * rms + 2.0)),
+                                         static_cast<int>(kNeutralShare * neutralDistance)),
+                                params.minChromaRadius, params.maxChromaRadius);
   return GreenChroma{pu, pv, radius};
 }
 

@@ -2,9 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "perception/vision/CameraMounts.h"
+#include "tests/support/RealNao.h"
 
 namespace splkit::vision {
 namespace {
@@ -93,7 +95,7 @@ TEST(FieldColourEstimate, FollowsExposureAndHue) {
   // Dark and bright exposures, a bluish and a yellowish carpet: the thresholds move with the image.
   for (const double gain : {0.4, 1.0, 1.5}) {
     for (const cv::Vec3b& green : {cv::Vec3b(50, 140, 40), cv::Vec3b(90, 150, 30), cv::Vec3b(30, 150, 90)}) {
-      SCOPED_TRACE(testing::Message() << "gain " << gain << " green " << green);
+      SCOPED_TRACE(::testing::Message() << "gain " << gain << " green " << green);
       const SyntheticField s = makeField(green, gain);
       const FieldColour c = estimateFieldColour(s.view(), s.camera, {});
       ASSERT_TRUE(c.valid);
@@ -117,7 +119,7 @@ TEST(FieldColourEstimate, FollowsAWarmAndACoolColourCast) {
   // Warm light (more red, less blue) turns white cream and the carpet yellower; cool light turns white
   // bluish. The white point follows, so white is still white and green still green.
   for (const cv::Scalar& k : {cv::Scalar(0.65, 1.0, 1.25), cv::Scalar(1.35, 1.0, 0.7)}) {
-    SCOPED_TRACE(testing::Message() << "cast " << k);
+    SCOPED_TRACE(::testing::Message() << "cast " << k);
     const cv::Vec3b green(50, 140, 40);
     const SyntheticField s = makeField(green, 1.0, 3.0, k);
     const FieldColour c = estimateFieldColour(s.view(), s.camera, {});
@@ -205,6 +207,96 @@ TEST(FieldColourEstimate, SmoothsWithThePreviousFrame) {
   const FieldColour none;
   EXPECT_EQ(estimateFieldColour(b.view(), b.camera, p, &none).yMean, cb.yMean);
   EXPECT_GT(yOf(cv::Vec3b(235, 235, 235)), cb.whiteY);
+}
+
+// Without a camera pose: a carpet of the given colour in the lower part, a bright neutral wall above
+// it and a blue advertising board on the wall.
+std::vector<std::uint8_t> hallWithoutPose(cv::Vec3b carpet, double gain) {
+  cv::Mat bgr(480, 640, CV_8UC3, scaled(cv::Vec3b(245, 245, 245), std::max(1.0, gain)));
+  cv::rectangle(bgr, cv::Rect(40, 60, 560, 110), scaled(cv::Vec3b(200, 60, 20), gain), cv::FILLED);
+  cv::rectangle(bgr, cv::Rect(0, 200, 640, 280), scaled(carpet, gain), cv::FILLED);
+  cv::line(bgr, {0, 330}, {640, 300}, scaled(cv::Vec3b(235, 235, 235), gain), 6);
+  cv::Mat n(bgr.size(), CV_16SC3);
+  cv::RNG rng(99);
+  rng.fill(n, cv::RNG::NORMAL, 0, 3.0);
+  cv::Mat noisy;
+  cv::add(bgr, n, noisy, cv::noArray(), CV_8UC3);
+  return yuyvFromBgr(noisy);
+}
+
+TEST(FieldColourEstimate, FindsABluerAndADarkerCarpetWithoutAPose) {
+  // Teal (U above neutral, as in a dim hall) and a dark plain green; a white wall and a blue board fill
+  // more than a third of the image.
+  for (const auto& [carpet, gain] :
+       {std::pair{cv::Vec3b(110, 130, 40), 1.0}, std::pair{cv::Vec3b(50, 140, 40), 0.35},
+        std::pair{cv::Vec3b(120, 120, 30), 0.6}}) {
+    SCOPED_TRACE(::testing::Message() << "carpet " << carpet << " gain " << gain);
+    const std::vector<std::uint8_t> bytes = hallWithoutPose(carpet, gain);
+    const FieldColour c = estimateFieldColour(YuyvView(bytes.data(), 640, 480), nullptr, {});
+    ASSERT_TRUE(c.valid);
+    int y, u, v;
+    const cv::Vec3b g = scaled(carpet, gain);
+    bgrToYuv(g[0], g[1], g[2], y, u, v);
+    EXPECT_NEAR(c.uPeak, u, 3);
+    EXPECT_NEAR(c.vPeak, v, 3);
+    EXPECT_TRUE(c.isGreen(y, u, v));
+    const cv::Vec3b board = scaled(cv::Vec3b(200, 60, 20), gain);
+    bgrToYuv(board[0], board[1], board[2], y, u, v);
+    EXPECT_FALSE(c.isGreen(y, u, v)) << "the blue board";
+    EXPECT_FALSE(c.isGreen(245, 128, 128)) << "the white wall";
+    const cv::Vec3b w = scaled(cv::Vec3b(235, 235, 235), gain);
+    bgrToYuv(w[0], w[1], w[2], y, u, v);
+    EXPECT_TRUE(c.isWhite(y, u, v)) << "the line";
+  }
+}
+
+TEST(FieldColourEstimate, ABrightNeutralBackgroundOrABlueBoardAloneIsNoField) {
+  cv::Mat bgr(480, 640, CV_8UC3, cv::Scalar(245, 245, 245));
+  cv::rectangle(bgr, cv::Rect(0, 240, 640, 240), cv::Scalar(200, 60, 20), cv::FILLED);
+  const auto bytes = yuyvFromBgr(bgr);
+  EXPECT_FALSE(estimateFieldColour(YuyvView(bytes.data(), 640, 480), nullptr, {}).valid);
+}
+
+// The share of the pixels in `rows` (every 4th pixel of the YUYV image, as vision sees them: one
+// chroma per pixel pair) that the colour calls green.
+double greenShare(const YuyvView& im, const FieldColour& c, cv::Range rows) {
+  int green = 0, n = 0;
+  for (int r = rows.start; r < rows.end; r += 4) {
+    for (int col = 0; col < im.width; col += 4, ++n)
+      green += c.isGreen(im.y(col, r), im.cb(col, r), im.cr(col, r));
+  }
+  return static_cast<double>(green) / n;
+}
+
+struct RealCase {
+  const char* file;
+  cv::Range carpet, background;  // rows of carpet (few lines) and of hall, by eye
+  double minCarpetShare;         // measured when written, less a margin
+};
+
+TEST(FieldColourEstimate, FindsTheCarpetInADimAndAnOverExposedRealHall) {
+  SPLKIT_REQUIRE_REAL_NAO(dir);
+  // HTWK 2015 (Hefei): a dim hall and a teal carpet (U about 126, above the old yellow-green-only
+  // range); HULKs 00122 (held back: measured here, nothing was tuned on it) and 00254: over-exposed,
+  // a white hall above a pale carpet.
+  const RealCase cases[] = {
+      {"images/htwk_ChinaTest2015GAB03B_AnyBallTest3_00049806_U.png", {200, 480}, {0, 50}, 0.6},
+      {"images/hulks_seg_00122.png", {300, 480}, {0, 60}, 0.8},
+      {"images/hulks_seg_00254.png", {340, 480}, {0, 150}, 0.8},
+  };
+  for (const RealCase& rc : cases) {
+    SCOPED_TRACE(rc.file);
+    const cv::Mat bgr = cv::imread((dir / rc.file).string(), cv::IMREAD_COLOR);
+    ASSERT_FALSE(bgr.empty());
+    const std::vector<std::uint8_t> bytes = yuyvFromBgr(bgr);
+    const YuyvView view(bytes.data(), bgr.cols, bgr.rows);
+    const FieldColour c = estimateFieldColour(view, nullptr, {});
+    ASSERT_TRUE(c.valid);
+    // The dim teal carpet's chroma spreads wider than a radius that keeps grey out (0.66 of it green;
+    // none before: its U above neutral was not field-like). The boundary has its own carpet test.
+    EXPECT_GT(greenShare(view, c, rc.carpet), rc.minCarpetShare);
+    EXPECT_LT(greenShare(view, c, rc.background), 0.1);
+  }
 }
 
 TEST(FieldColourEstimate, BadInputIsAClearError) {
