@@ -126,7 +126,11 @@ FieldBoundaryPercept estimateFieldBoundary(const YuyvView& image, const FieldCol
     const int top =
         vTop >= H ? H
                   : columnTop(image, carpet, u, vTop, params.rowStep, params.nonFieldPenalty, params.minRun);
-    if (top < H) ++withField;
+    // A column without carpet is left out rather than pulling the fit to the image bottom: it is mostly
+    // a robot close to the camera covering the whole column, which at the image's sides the hull could
+    // not bridge (the robot detector then finds no field below that robot).
+    if (top >= H) continue;
+    ++withField;
     // Within a step of the scan's upper end the carpet reaches on beyond it.
     tops.push_back({u + 0.5, top <= vTop + params.rowStep ? static_cast<double>(vTop) : top});
   }

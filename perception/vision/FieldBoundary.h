@@ -19,11 +19,14 @@
 namespace splkit::vision {
 
 struct FieldBoundaryParameters {
-  int columns = 32;               // columns scanned across the width
-  int rowStep = 2;                // rows between two samples of a column
-  int minRun = 4;                 // the score a column's carpet reaches at least
-  double nonFieldPenalty = 2.0;   // a non-field sample counts this much against the field samples
-  double horizonMargin = 0.1;     // share of the height scanned above the horizon (camera pose error)
+  int columns = 32;              // columns scanned across the width
+  int rowStep = 2;               // rows between two samples of a column
+  int minRun = 4;                // the score a column's carpet reaches at least
+  double nonFieldPenalty = 2.0;  // a non-field sample counts this much against the field samples
+  // Share of the height scanned above the camera's horizon, for a pose that may be off. 0 by default:
+  // the carpet then never lies above the horizon, which keeps the robot detector's test "stands below
+  // the boundary" as before (0.1 cost robot_recall_4m 0.97 -> 0.92 in `splkit bench vision`).
+  double horizonMargin = 0.0;
   double outlierFraction = 0.03;  // a column this share of the height above its neighbours is an outlier
   int minFieldColumns = 3;        // fewer columns with field than this: no boundary
 
