@@ -48,7 +48,7 @@ struct FieldBoundaryParameters {
 // reaches the image top). Empty when the colour is invalid, the image too small, or too few columns see
 // field; never throws on image content (an empty image view or odd width is an ImageError, as elsewhere).
 // `camera` may be null (no pose known): then the whole height is scanned; with a camera the scan stops a
-// margin above the horizon.
+// horizon (or `horizonMargin` above it).
 FieldBoundaryPercept estimateFieldBoundary(const YuyvView& image, const FieldColour& colour,
                                            const CameraModel* camera,
                                            const FieldBoundaryParameters& params = {});
