@@ -37,11 +37,16 @@ lint: configure format-check
 # The bad-input suite runs every case in the release build; under ASan+UBSan every BAD_INPUT_SAMPLE-th
 # (each run of the instrumented program is several times slower), so every class is still covered.
 BAD_INPUT_SAMPLE ?= 3
+# Of the multi-process LoLA tests (label lola, 94 s under ASan), ASan runs the game, which drives every
+# part of both processes; the rest run in the release build.
+ASAN_LOLA_TESTS ?= LolaGame\.TwoAgainstTwo
 asan: setup
 	cmake --preset asan >/dev/null
 	cmake --build --preset asan -j $(JOBS)
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-	  ctest --test-dir build/asan $(CTEST_FLAGS) -LE 'long|bad_input'
+	  ctest --test-dir build/asan $(CTEST_FLAGS) -LE 'long|bad_input|lola'
+	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  ctest --test-dir build/asan $(CTEST_FLAGS) -L lola -R '$(ASAN_LOLA_TESTS)'
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  SPLKIT_BAD_INPUT_SAMPLE=$(BAD_INPUT_SAMPLE) ctest --test-dir build/asan $(CTEST_FLAGS) -L bad_input
 
@@ -50,14 +55,16 @@ asan: setup
 # The test binaries of motion, perception, behaviour and teamcomm hold single_threaded suites only, so TSan
 # does not build them; CTest's placeholders for binaries not built (NAME_NOT_BUILT) are left out. A new
 # binary with a test that starts a thread must join TSAN_TARGETS. The bad-input suite (label bad_input) runs
-# the program as a child process and starts no thread itself: TSan neither builds nor runs it.
+# the program as a child process and starts no thread itself: TSan neither builds nor runs it. Nor the
+# multi-process LoLA tests (label lola, 198 s under TSan): the robot program's threads and LolaBody's I/O
+# thread are under TSan in splkit_nao_tests.
 TSAN_TARGETS := splkit splkit-robot splkit_framework_tests splkit_modules_tests splkit_sim_tests splkit_app_tests \
-  splkit_integration_tests splkit_nao_tests splkit_lola_tests
+  splkit_integration_tests splkit_nao_tests
 tsan: setup
 	cmake --preset tsan >/dev/null
 	cmake --build --preset tsan -j $(JOBS) --target $(TSAN_TARGETS)
 	TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=$(CURDIR)/tests/tsan.supp \
-	  ctest --test-dir build/tsan $(CTEST_FLAGS) -LE 'long|single_threaded|bad_input' -E '_NOT_BUILT$$'
+	  ctest --test-dir build/tsan $(CTEST_FLAGS) -LE 'long|single_threaded|bad_input|lola' -E '_NOT_BUILT$$'
 
 # What the robot runs, for the NAO V6's Atom: the simulator, the program and the tests are left out
 # (SPLKIT_BUILD_SIM off), so this also shows that nothing on the robot's side needs them.

@@ -210,6 +210,11 @@ add_test(NAME cli.bench_walk_quick COMMAND splkit --config ${SPLKIT_ROOT}/config
 set_tests_properties(cli.bench_walk_quick PROPERTIES
   PASS_REGULAR_EXPRESSION "ik_roundtrip_max_error_m .*walk_cycle_us .*max_forward_mps .*max_sideways_mps .*max_turn_dps .*falls_per_10min .*odometry_drift_pct .*get up from the back"
   ENVIRONMENT "${SPLKIT_TEST_ENV}" LABELS long)
+# The shipped ball classifier is what `splkit train-ball` makes from the real images and the renderer
+# (docs/vision-real.md): retrained here and compared byte for byte, model and record. Skipped (77) without
+# ../shared/data/real-nao.
+add_test(NAME vision.ball_model_reproducible COMMAND sh -c "test -f \"${SPLKIT_ROOT}/../shared/data/real-nao/annotations.json\" || exit 77; \"$<TARGET_FILE:splkit>\" --config \"${SPLKIT_ROOT}/config\" train-ball --out \"${CMAKE_CURRENT_BINARY_DIR}/ball_classifier.txt\" --record \"${CMAKE_CURRENT_BINARY_DIR}/ball_classifier_record.yaml\" && cmp \"${CMAKE_CURRENT_BINARY_DIR}/ball_classifier.txt\" \"${SPLKIT_ROOT}/config/vision/ball_classifier.txt\" && cmp \"${CMAKE_CURRENT_BINARY_DIR}/ball_classifier_record.yaml\" \"${SPLKIT_ROOT}/config/vision/ball_classifier_record.yaml\"")
+set_tests_properties(vision.ball_model_reproducible PROPERTIES SKIP_RETURN_CODE 77 ENVIRONMENT "${SPLKIT_TEST_ENV}" LABELS long)
 add_test(NAME cli.sim_reach_goal_pictures COMMAND sh -c "\"$<TARGET_FILE:splkit>\" --config \"${SPLKIT_ROOT}/config\" sim --scenario reach_goal --quiet --out \"${CMAKE_CURRENT_BINARY_DIR}/reach-goal\" && test -s \"${CMAKE_CURRENT_BINARY_DIR}/reach-goal/allocation_progress.png\"")
 set_tests_properties(cli.sim_reach_goal_pictures PROPERTIES ENVIRONMENT "${SPLKIT_TEST_ENV}")
 

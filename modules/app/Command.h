@@ -35,5 +35,6 @@ std::unique_ptr<Command> visionCommand();
 std::unique_ptr<Command> renderCommand();
 std::unique_ptr<Command> gcCommand();
 std::unique_ptr<Command> ahpCommand();
+std::unique_ptr<Command> trainBallCommand();
 
 }  // namespace splkit

@@ -222,6 +222,7 @@ struct Program {
     commands.push_back(renderCommand());
     commands.push_back(gcCommand());
     commands.push_back(ahpCommand());
+    commands.push_back(trainBallCommand());
     for (auto& c : commands)
       chosen.push_back(c->add(app));
   }

@@ -1,6 +1,15 @@
 #include "modules/assembly/RobotModels.h"
 
+#include <filesystem>
+
+#include "framework/BoundedFile.h"
 #include "modules/field/FieldConfig.h"
+
+namespace splkit {
+namespace {
+constexpr std::size_t kModelFileBytes = 4 * 1024 * 1024;  // a classifier of ~10k weights is ~100 KiB
+}  // namespace
+}  // namespace splkit
 
 namespace splkit {
 
@@ -18,8 +27,25 @@ void provideModels(const Config& config, const Body* body, Services& services, R
     models.identity = identityFromConfig(root["identity"]);
     services.provide<const RobotIdentity>(&*models.identity);
   }
+  if (root.has("vision_models") && root["vision_models"].has("ball")) {
+    const ConfigNode node = root["vision_models"]["ball"];
+    const std::string path = node.as<std::string>();
+    std::error_code ec;
+    if (!path.empty() && std::filesystem::exists(path, ec)) {
+      try {
+        models.ballClassifier = loadBallClassifier(path);
+      } catch (const std::exception& e) {
+        node.fail(std::string("the ball classifier: ") + e.what());
+      }
+      services.provide<const vision::BallClassifier>(&*models.ballClassifier);
+    }
+  }
   models.body = BodyTraits::of(body);
   services.provide<const BodyTraits>(&models.body);
+}
+
+vision::BallClassifier loadBallClassifier(const std::string& path) {
+  return vision::BallClassifier::parse(readBoundedFile(path, kModelFileBytes, "a model file"), path);
 }
 
 }  // namespace splkit

@@ -43,8 +43,12 @@ void VisionModule::init() {
     if (size[0] <= 0 || size[1] <= 0 || size[0] % 2 != 0)
       throw std::invalid_argument("VisionModule: image size " + std::to_string(size[0]) + "x" +
                                   std::to_string(size[1]) + " is not a YUYV size (positive, even width)");
+  // The ball classifier the run's models hold (RobotModels); without one, balls are found by colour.
+  std::shared_ptr<const vision::BallClassifier> classifier;
+  if (const auto* c = services ? services->find<const vision::BallClassifier>() : nullptr)
+    classifier = std::shared_ptr<const vision::BallClassifier>(std::shared_ptr<void>(), c);  // not owned
   for (auto& pipeline : pipelines_)
-    pipeline.emplace(p);
+    pipeline.emplace(p, classifier);
 }
 
 void VisionModule::cycle() {

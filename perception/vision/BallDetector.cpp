@@ -62,7 +62,8 @@ FieldBoundaryPercept greenTopBoundary(const YuyvView& im, const CameraModel& cam
   return out;
 }
 
-BallDetector::BallDetector(const BallParameters& params) : params_(params) {
+BallDetector::BallDetector(const BallParameters& params, std::shared_ptr<const BallClassifier> classifier)
+    : params_(params), classifier_(std::move(classifier)) {
   if (!(params.radius > 0) || !(params.maxDistance > 0) || params.redetectInterval < 1) {
     throw std::invalid_argument(
         "BallParameters: radius and maxDistance must be positive, redetectInterval >= 1");
@@ -190,9 +191,17 @@ void seedRow(const YuyvView& image, const FieldColour& colour, int v, double r, 
 }  // namespace
 
 std::vector<BallPercept> BallDetector::detect(const YuyvView& image, const CameraModel& camera,
-                                              const FieldColour& colour,
-                                              const FieldBoundaryPercept& boundary) const {
+                                              const FieldColour& colour, const FieldBoundaryPercept& boundary,
+                                              const BodyMask* bodyMask) const {
   checkImageMatchesCamera(image, camera, "ball detector");
+  std::vector<BallPercept> colourBalls = detectByColour(image, camera, colour, boundary);
+  if (!classifier_ || !classifier_->loaded()) return colourBalls;
+  return judge(image, camera, boundary, bodyMask, colourBalls);
+}
+
+std::vector<BallPercept> BallDetector::detectByColour(const YuyvView& image, const CameraModel& camera,
+                                                      const FieldColour& colour,
+                                                      const FieldBoundaryPercept& boundary) const {
   std::vector<BallPercept> out;
   if (!colour.valid) return out;
   const int H = image.height;

@@ -10,6 +10,9 @@
 #include <vector>
 
 #include "framework/Fields.h"
+#include "perception/vision/BallCandidates.h"
+#include "perception/vision/BallClassifier.h"
+#include "perception/vision/BodyMask.h"
 #include "perception/vision/CameraModel.h"
 #include "perception/vision/FieldColour.h"
 #include "perception/vision/Percepts.h"
@@ -21,6 +24,15 @@ struct BallParameters {
   double radius = 0.05;
   double maxDistance = 8.0;    // m; candidates farther away are not considered
   double minConfidence = 0.5;  // percepts below it are dropped
+  // The classifier's probability a ball needs (docs/vision-real.md): a ball the colour detector fitted
+  // (two cues agree) needs less than a colour-free candidate alone.
+  double minProbabilityFitted = 0.5;
+  double minProbability = 0.97;
+  // Colour-free candidates (BallCandidates) also with a camera pose. Off by default: on rendered frames
+  // they cost false balls (0.010 of the frames without a ball against 0.000) and on real images they
+  // found no held-back ball (docs/vision-real.md); without a pose (detectInImage) they are all there is.
+  bool colourFree = false;
+  BallCandidateParameters candidates;
   int redetectInterval = 5;    // frames between full detections while tracking
   double minSimilarity = 0.6;  // histogram correlation a tracked patch must keep
   double pixelSigma = 1.5;     // for covariances
@@ -31,6 +43,13 @@ struct BallParameters {
   void visit(V&& v) const {
     v("max_distance", maxDistance, within(0.5, 50.0, "m; farther ball candidates are not considered"));
     v("min_confidence", minConfidence, within(0.0, 1.0, "percepts below it are dropped"));
+    v("min_probability", minProbability,
+      within(0.0, 1.0, "the ball classifier's probability a colour-free candidate needs"));
+    v("min_probability_fitted", minProbabilityFitted,
+      within(0.0, 1.0, "the ball classifier's probability a ball the colour detector fitted needs"));
+    v("colour_free", colourFree,
+      described("colour-free candidates judged by the classifier, with a pose too"));
+    v("candidates", candidates, described("where a ball might be, before the classifier"));
     v("redetect_interval", redetectInterval,
       within(1, 1000, "frames between full detections while tracking"));
     v("min_similarity", minSimilarity, within(0.0, 1.0, "histogram correlation a tracked patch must keep"));
@@ -47,14 +66,32 @@ FieldBoundaryPercept greenTopBoundary(const YuyvView& image, const CameraModel& 
 
 class BallDetector {
  public:
-  explicit BallDetector(const BallParameters& params = {});
-  // Full detection: every ball found, best first.
+  explicit BallDetector(const BallParameters& params = {},
+                        std::shared_ptr<const BallClassifier> classifier = nullptr);
+  // Full detection: every ball found, best first. With a classifier, the colour detector's balls (and,
+  // with colourFree, the colour-free candidates, sized for the camera's pose, below the boundary, off the
+  // own body) are judged by it; without one, the colour detector's balls stand.
   std::vector<BallPercept> detect(const YuyvView& image, const CameraModel& camera, const FieldColour& colour,
-                                  const FieldBoundaryPercept& boundary) const;
+                                  const FieldBoundaryPercept& boundary,
+                                  const BodyMask* bodyMask = nullptr) const;
+  // For an image whose camera pose is unknown: candidates of every size below the boundary (none: the
+  // whole image) judged by the classifier, percepts in pixels only (position and covariance unset),
+  // best first. Empty without a classifier.
+  std::vector<BallPercept> detectInImage(const YuyvView& image,
+                                         const FieldBoundaryPercept& boundary = {}) const;
   const BallParameters& parameters() const { return params_; }
+  const BallClassifier* classifier() const { return classifier_.get(); }
 
  private:
+  std::vector<BallPercept> detectByColour(const YuyvView& image, const CameraModel& camera,
+                                          const FieldColour& colour,
+                                          const FieldBoundaryPercept& boundary) const;
+  std::vector<BallPercept> judge(const YuyvView& image, const CameraModel& camera,
+                                 const FieldBoundaryPercept& boundary, const BodyMask* bodyMask,
+                                 const std::vector<BallPercept>& colourBalls) const;
+
   BallParameters params_;
+  std::shared_ptr<const BallClassifier> classifier_;
 };
 
 // One tracker per camera: keeps the last ball's patch histogram between frames.
@@ -64,7 +101,8 @@ class BallTracker {
   // Runs the detector when due (every redetectInterval frames, or when there is no track), otherwise
   // searches near the last ball by histogram comparison; returns the balls of this frame, best first.
   std::vector<BallPercept> update(const YuyvView& image, const CameraModel& camera, const FieldColour& colour,
-                                  const FieldBoundaryPercept& boundary, const BallDetector& detector);
+                                  const FieldBoundaryPercept& boundary, const BallDetector& detector,
+                                  const BodyMask* bodyMask = nullptr);
   void reset();
   bool tracking() const;
 

@@ -79,11 +79,11 @@ bool BallTracker::tracking() const {
 
 std::vector<BallPercept> BallTracker::update(const YuyvView& image, const CameraModel& camera,
                                              const FieldColour& colour, const FieldBoundaryPercept& boundary,
-                                             const BallDetector& detector) {
+                                             const BallDetector& detector, const BodyMask* bodyMask) {
   checkImageMatchesCamera(image, camera, "ball tracker");
   State& s = *state_;
   const auto fullDetection = [&]() {
-    std::vector<BallPercept> balls = detector.detect(image, camera, colour, boundary);
+    std::vector<BallPercept> balls = detector.detect(image, camera, colour, boundary, bodyMask);
     if (balls.empty()) {
       s = State{};
       return balls;

@@ -144,4 +144,9 @@ FieldBoundaryPercept estimateFieldBoundary(const YuyvView& image, const FieldCol
   return out;
 }
 
+FieldBoundaryPercept fieldBoundaryWithoutPose(const YuyvView& image) {
+  const FieldColour colour = estimateFieldColour(image, nullptr, FieldColourParameters{});
+  return estimateFieldBoundary(image, colour, nullptr);
+}
+
 }  // namespace splkit::vision

@@ -53,4 +53,8 @@ FieldBoundaryPercept estimateFieldBoundary(const YuyvView& image, const FieldCol
                                            const CameraModel* camera,
                                            const FieldBoundaryParameters& params = {});
 
+// The boundary of an image whose camera pose is unknown (a photo, a log frame without joints): the field
+// colour estimated without a pose, then the boundary from it; empty where no field colour is found.
+FieldBoundaryPercept fieldBoundaryWithoutPose(const YuyvView& image);
+
 }  // namespace splkit::vision

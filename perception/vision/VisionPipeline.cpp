@@ -13,10 +13,11 @@ const VisionParameters& checkedVisionParameters(const VisionParameters& params) 
 }
 }  // namespace
 
-VisionPipeline::VisionPipeline(const VisionParameters& params)
+VisionPipeline::VisionPipeline(const VisionParameters& params,
+                               std::shared_ptr<const BallClassifier> ballClassifier)
     : params_(checkedVisionParameters(params)),
       features_(params.features),
-      ballDetector_(params.ball),
+      ballDetector_(params.ball, std::move(ballClassifier)),
       ballTracker_(params.ball),
       robotDetector_(params.robots) {}
 
@@ -49,8 +50,9 @@ CameraPercepts VisionPipeline::process(const YuyvView& image, const CameraModel&
   }
   if (params_.detectRobots)
     out.robots = robotDetector_.detect(image, camera, colour, out.fieldBoundary, bodyMask);
-  out.balls = params_.trackBall ? ballTracker_.update(image, camera, colour, out.fieldBoundary, ballDetector_)
-                                : ballDetector_.detect(image, camera, colour, out.fieldBoundary);
+  out.balls = params_.trackBall
+                  ? ballTracker_.update(image, camera, colour, out.fieldBoundary, ballDetector_, bodyMask)
+                  : ballDetector_.detect(image, camera, colour, out.fieldBoundary, bodyMask);
   return out;
 }
 

@@ -50,7 +50,9 @@ struct VisionDebug {
 
 class VisionPipeline {
  public:
-  explicit VisionPipeline(const VisionParameters& params = {});
+  // `ballClassifier`: the learned ball verifier (BallClassifier.h); none: balls by colour alone.
+  explicit VisionPipeline(const VisionParameters& params = {},
+                          std::shared_ptr<const BallClassifier> ballClassifier = nullptr);
 
   // `camera` is the camera's pose in the robot frame (ground plane z = 0) at capture time; its
   // intrinsics must match the image's size (ImageError otherwise). `bodyMask`, when given, is the own

@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <optional>
 
-namespace splkit::testing {
+namespace splkit::testdata {
 
 inline std::optional<std::filesystem::path> realNaoDir() {
   const char* env = std::getenv("SPLKIT_REAL_NAO");
@@ -23,10 +23,10 @@ inline std::optional<std::filesystem::path> realNaoDir() {
   return std::nullopt;
 }
 
-}  // namespace splkit::testing
+}  // namespace splkit::testdata
 
 // Skips the calling test with a message when the real images are absent.
 #define SPLKIT_REQUIRE_REAL_NAO(dirVar)                                                              \
-  const auto dirVar##Opt = ::splkit::testing::realNaoDir();                                         \
+  const auto dirVar##Opt = ::splkit::testdata::realNaoDir();                                         \
   if (!dirVar##Opt) GTEST_SKIP() << "../shared/data/real-nao not found (set SPLKIT_REAL_NAO to it)"; \
   const std::filesystem::path dirVar = *dirVar##Opt

@@ -19,6 +19,7 @@
 #include "framework/Config.h"
 #include "framework/Random.h"
 #include "modules/app/bench/Benchmarks.h"
+#include "modules/assembly/RobotModels.h"
 #include "modules/field/FieldConfig.h"
 #include "modules/sim/CameraRenderer.h"
 #include "perception/vision/CameraMounts.h"
@@ -518,6 +519,7 @@ struct VisionBench {
   int w = 0, h = 0;
   std::vector<std::uint8_t> yuyv;
   cv::Mat bgr;
+  std::shared_ptr<const vision::BallClassifier> classifier;  // config/vision/ball_classifier.txt
 };
 
 // One script for every setting, so that the settings differ only in imaging.
@@ -569,7 +571,7 @@ Evaluation evaluate(VisionBench& b, const Setting& setting) {
   e.errorByDistance.resize(kDistances.size());
   vision::VisionParameters params;
   params.trackBall = false;  // independent scenes: every frame a full detection
-  vision::VisionPipeline pipeline(params);
+  vision::VisionPipeline pipeline(params, b.classifier);
   for (std::size_t i = 0; i < script.size(); ++i) {
     const Scripted& f = script[i];
     const CameraModel cam = robotCamera(f, w, h);
@@ -625,7 +627,7 @@ void bench320(VisionBench& b, nlohmann::json& out) {
   std::vector<std::uint8_t>& yuyv = b.yuyv;
   vision::VisionParameters params;
   params.trackBall = false;
-  vision::VisionPipeline pipeline(params);
+  vision::VisionPipeline pipeline(params, b.classifier);
   std::vector<double> visionMs, renderMs;
   for (std::size_t i = 0; i < script.size(); i += 2) {
     const Scripted& f = script[i];
@@ -659,7 +661,7 @@ void benchTypicalFrame(const BenchOptions& options, VisionBench& b, nlohmann::js
   const CameraModel fieldCam(cam.intrinsics(), robotToField(f.robot) * cam.cameraToGround());
   const RenderScene scene = sceneOf(f, field);
   std::vector<double> renderMs, visionMs;
-  vision::VisionPipeline pipeline;
+  vision::VisionPipeline pipeline({}, b.classifier);
   for (int k = 0; k < (options.quick ? 20 : 200); ++k) {
     ImagingSettings imaging;
     imaging.seed = static_cast<std::uint64_t>(k);
@@ -685,7 +687,9 @@ nlohmann::json benchVision(const BenchOptions& options, const std::filesystem::p
       fieldFromConfig(Config::loadFile((configDir / "fields" / "spl2025.yaml").string()).root()["field"]);
   const CameraRenderer renderer(field);
   const int w = 640, h = 480;
-  VisionBench b{field, renderer, makeScript(options, field, w, h), w, h, {}, {}};
+  VisionBench b{field, renderer, makeScript(options, field, w, h), w, h, {}, {}, {}};
+  b.classifier = std::make_shared<vision::BallClassifier>(
+      loadBallClassifier((configDir / "vision" / "ball_classifier.txt").string()));
   const std::vector<Setting> chosen = chosenSettings(options);
   std::printf("vision benchmark: %zu scripted frames at %dx%d per setting, %zu settings, one core\n",
               b.script.size(), b.w, b.h, chosen.size());
@@ -709,10 +713,16 @@ nlohmann::json benchVision(const BenchOptions& options, const std::filesystem::p
   }
   bench320(b, out);
   benchTypicalFrame(options, b, out);
+  benchVisionReal(configDir, out);
   out["robustness"] = robustness;
-  out["targets"] = {{"ball_recall_5m", ">= 0.99"},  {"ball_false_positive_rate", "<= 0.001"},
-                    {"ball_error_2m_m", "<= 0.05"}, {"intersection_type_accuracy", ">= 0.90"},
-                    {"render_ms_640", "<= 2"},      {"vision_ms_640", "<= 3"}};
+  out["targets"] = {{"ball_recall_5m", ">= 0.99"},
+                    {"ball_false_positive_rate", "<= 0.001"},
+                    {"ball_error_2m_m", "<= 0.05"},
+                    {"intersection_type_accuracy", ">= 0.90"},
+                    {"render_ms_640", "<= 2"},
+                    {"vision_ms_640", "<= 3"},
+                    {"real_held_back_ball_recall", ">= 0.95"},
+                    {"real_held_back_ball_precision", ">= 0.95"}};
   std::printf("  320x240: render %.2f ms, vision %.2f ms; baseline (OpenCV YUYV->BGR, 640x480) %.3f ms\n",
               out["render_ms_320"].get<double>(), out["vision_ms_320"].get<double>(),
               out["baseline_yuyv_to_bgr_ms_640"].get<double>());

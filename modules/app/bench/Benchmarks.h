@@ -38,6 +38,9 @@ nlohmann::json benchWalk(const BenchOptions& options, const std::filesystem::pat
 // positives, lines, intersections, goal posts, robots, under noise and lighting sweeps; render and vision
 // time per frame on one core.
 nlohmann::json benchVision(const BenchOptions& options, const std::filesystem::path& configDir);
+// The real-image figures of bench vision (BenchVisionReal.cpp), into `out`; skipped with a line when the
+// real images are absent.
+void benchVisionReal(const std::filesystem::path& configDir, nlohmann::json& out);
 
 // A robot process against the simulator's LoLA server in real time, idle and loaded: deadline misses,
 // the round trip, the codec's time per map.

@@ -39,6 +39,10 @@ class VisionCommand : public Command {
     c->add_option("--only", o_.only, "With --annotations: all, held_back or training (all but held_back)")
         ->capture_default_str()
         ->check(oneOf({"all", "held_back", "training"}));
+    c->add_option("--model", o_.model, "The ball classifier (default: config/vision/ball_classifier.txt)");
+    c->add_flag("--posed", o_.posed,
+                "With --annotations: the whole pipeline with the camera posed by the flags, not the "
+                "pose-free detector");
     c->add_option("--split", o_.split,
                   "The split file --only reads (default: config/vision/real_nao_split.yaml)")
         ->check(nonEmptyPath());
@@ -70,6 +74,8 @@ class VisionCommand : public Command {
   }
   int run(const GlobalOptions& globals) override {
     // The split beside the other vision settings, unless given; only looked for when --only needs it.
+    if (o_.model.empty())
+      o_.model = (findConfigDir(globals.configDir) / "vision" / "ball_classifier.txt").string();
     if (!o_.annotations.empty() && o_.only != "all" && o_.split.empty()) {
       o_.split = (findConfigDir(globals.configDir) / "vision" / "real_nao_split.yaml").string();
     }

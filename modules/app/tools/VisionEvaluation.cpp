@@ -6,19 +6,29 @@
 #include <set>
 
 #include "modules/app/OutputFile.h"
+#include "modules/app/Paths.h"
 #include "modules/app/tools/BallEvaluationReport.h"
 #include "modules/app/tools/ImageInput.h"
 #include "modules/app/tools/VisionTool.h"
+#include "modules/assembly/RobotModels.h"
+#include "perception/vision/FieldBoundary.h"
 #include "perception/vision/VisionPipeline.h"
 #include "perception/vision/Yuyv.h"
 
 namespace splkit {
 
 BallFinder defaultBallFinder(const VisionToolOptions& options) {
+  const std::string model =
+      options.model.empty() ? (findConfigDir("") / "vision" / "ball_classifier.txt").string() : options.model;
+  return options.posed ? posedBallFinder(options, model) : poseFreeBallFinder(model);
+}
+
+BallFinder posedBallFinder(const VisionToolOptions& options, const std::string& model) {
   posedCamera(options, 640, 480, "the camera");  // bad pose flags fail now, not at the first image
   vision::VisionParameters params;
   params.trackBall = false;  // every picture on its own: a full detection
-  auto pipeline = std::make_shared<vision::VisionPipeline>(params);
+  auto pipeline = std::make_shared<vision::VisionPipeline>(
+      params, std::make_shared<vision::BallClassifier>(loadBallClassifier(model)));
   return [pipeline, options](const cv::Mat& bgr) {
     const vision::CameraModel camera = posedCamera(options, bgr.cols, bgr.rows, "the picture");
     const std::vector<std::uint8_t> yuyv = vision::yuyvFromBgr(bgr);
@@ -27,6 +37,21 @@ BallFinder defaultBallFinder(const VisionToolOptions& options) {
         pipeline->process(vision::YuyvView(yuyv.data(), bgr.cols, bgr.rows), camera);
     std::vector<BallDetection> balls;
     for (const auto& b : percepts.balls)
+      balls.push_back({b.pixel.x(), b.pixel.y(), b.radiusPx, b.confidence});
+    return balls;
+  };
+}
+
+BallFinder poseFreeBallFinder(const std::string& model) {
+  // Real pictures come without the camera's pose: the field boundary and the ball are found without one
+  // (BallDetector::detectInImage), the ball classifier judging candidates of every size.
+  auto detector = std::make_shared<vision::BallDetector>(
+      vision::BallParameters{}, std::make_shared<vision::BallClassifier>(loadBallClassifier(model)));
+  return [detector](const cv::Mat& bgr) {
+    const std::vector<std::uint8_t> yuyv = vision::yuyvFromBgr(bgr);
+    const vision::YuyvView view(yuyv.data(), bgr.cols, bgr.rows);
+    std::vector<BallDetection> balls;
+    for (const auto& b : detector->detectInImage(view, vision::fieldBoundaryWithoutPose(view)))
       balls.push_back({b.pixel.x(), b.pixel.y(), b.radiusPx, b.confidence});
     return balls;
   };

@@ -33,6 +33,8 @@ struct VisionToolOptions {
   std::string annotations;   // the COCO file; empty: one image
   std::string only = "all";  // all | held_back | training (the split's held_back list, or all but it)
   std::string split;         // the split file --only reads (config/vision/real_nao_split.yaml)
+  std::string model;         // the ball classifier (config/vision/ball_classifier.txt); empty: found there
+  bool posed = false;        // folder mode: the pipeline with the camera posed by the flags
   std::string annotateDir;   // a folder for each image with its boxes and detections drawn; empty: none
 };
 
@@ -46,10 +48,17 @@ int runVision(const VisionToolOptions& options, std::ostream& out, std::ostream&
 vision::CameraModel posedCamera(const VisionToolOptions& options, int width, int height,
                                 const std::string& what);
 
-// The ball detector `splkit vision DIR --annotations` evaluates: today the whole VisionPipeline (reset
-// before each picture, no tracking) with the camera posed from the flags, its balls as detections. The
-// one place to swap in another detector. Throws ToolUsageError for bad pose flags at once.
+// The ball detector `splkit vision DIR --annotations` evaluates: poseFreeBallFinder with --model (the
+// pictures of a data set come without their camera's pose), or with --posed the whole pipeline with the
+// camera posed by the flags (a team's own pictures taken from one known pose). The one place to swap in
+// another detector. Throws ToolUsageError for bad pose flags at once.
 BallFinder defaultBallFinder(const VisionToolOptions& options);
+// The whole VisionPipeline (reset before each picture, no tracking) with the camera posed from the
+// flags and the classifier of `modelPath`, its balls as detections.
+BallFinder posedBallFinder(const VisionToolOptions& options, const std::string& modelPath);
+// The detector for pictures of unknown camera pose with the classifier of `modelPath`
+// (BallDetector::detectInImage below the pose-free field boundary). Throws when the model is unusable.
+BallFinder poseFreeBallFinder(const std::string& modelPath);
 
 // Folder mode of runVision: reads the COCO file and the --only split, evaluates defaultBallFinder on the
 // images, prints the table and writes --json and --annotate-dir. Throws (ToolUsageError for flags that

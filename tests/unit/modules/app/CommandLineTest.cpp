@@ -43,10 +43,10 @@ TEST(CommandLine, UnknownSubcommandIsNamedWithTheLegalOnes) {
   expectCliError(
       {"frob"},
       "splkit: unknown subcommand 'frob' (subcommands: sim, scenarios, modules, bench, vision, render, "
-      "gc, ahp)");
+      "gc, ahp, train-ball)");
   expectCliError({},
                  "splkit: a subcommand is required (subcommands: sim, scenarios, modules, bench, vision, "
-                 "render, gc, ahp)");
+                 "render, gc, ahp, train-ball)");
   expectCliError({"gc", "frob"}, "splkit gc: unknown subcommand 'frob' (subcommands: decode)");
   expectCliError({"--frob"}, "splkit: unknown flag '--frob' (see splkit --help)");
 }

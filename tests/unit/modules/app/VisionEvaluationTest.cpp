@@ -51,7 +51,9 @@ class VisionFolder : public ::testing::Test {
     std::ostringstream sink;
     ASSERT_EQ(runRender(with, SPLKIT_CONFIG_DIR, sink, sink), 0) << sink.str();
     ASSERT_EQ(runRender(without, SPLKIT_CONFIG_DIR, sink, sink), 0) << sink.str();
-    const auto balls = defaultBallFinder(VisionToolOptions{})(loadVisionImage(with.out, "").bgr);
+    VisionToolOptions posed;
+    posed.posed = true;
+    const auto balls = defaultBallFinder(posed)(loadVisionImage(with.out, "").bgr);
     ASSERT_EQ(balls.size(), 1u);
     const double r = balls[0].radius;
     nlohmann::json coco = {
@@ -94,6 +96,7 @@ class VisionFolder : public ::testing::Test {
     VisionToolOptions o;
     o.image = dir_.string();
     o.annotations = path("annotations.json");
+    o.posed = true;  // the rendered frames' camera is the flags' default pose
     return o;
   }
 
