@@ -74,10 +74,12 @@ cp "$program" "$root/bin/splkit-robot.bin"
 strip --strip-unneeded "$root/bin/splkit-robot.bin" "$root/lib/"*
 chmod 0755 "$root/bin/splkit-robot.bin" "$root/lib/$loader_name"
 
-# The configuration the robot reads: modules, threads, robot models, fields. Scenarios, benchmark and AHP
-# files are the simulator's and stay out.
+# The configuration the robot reads: modules, threads, robot models, fields, the ball classifier.
+# Scenarios, benchmark and AHP files, and the real images' split, are the simulator's and stay out.
 cp "$repo/config/modules.yaml" "$repo/config/robot.yaml" "$repo/config/"threads*.yaml "$root/config/"
 cp -r "$repo/config/robots" "$repo/config/fields" "$root/config/"
+mkdir -p "$root/config/vision"
+cp "$repo/config/vision/ball_classifier.txt" "$root/config/vision/"
 cp "$here/splkit-robot.service" "$root/share/systemd/"
 
 # The launcher. --inhibit-cache: the robot's /etc/ld.so.cache lists its own (32-bit) libraries, which are

@@ -46,7 +46,7 @@ launcher="$root/bin/splkit-robot"
 for f in "$launcher" "$root/bin/splkit-robot.bin" "$loader"; do
   [[ -x $f ]] || fail "the bundle has no executable ${f#"$work/unpacked/"}"
 done
-for f in config/modules.yaml config/threads.yaml share/systemd/splkit-robot.service; do
+for f in config/modules.yaml config/threads.yaml config/vision/ball_classifier.txt share/systemd/splkit-robot.service; do
   [[ -f $root/$f ]] || fail "the bundle has no $f"
 done
 echo "ok: unpacked into an empty folder: $(find "$root" -type f | wc -l) files"

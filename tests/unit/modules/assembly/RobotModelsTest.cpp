@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <string>
 
 #include "modules/assembly/RobotConfig.h"
@@ -101,6 +102,37 @@ TEST(RobotModels, RobotControllerProvidesThemBeforeItsModulesAreConfigured) {
   EXPECT_EQ(robot.services().find<const RobotDescription>(), &*robot.models().robot);
   EXPECT_EQ(robot.services().find<const FieldDescription>(), &*robot.models().field);
   EXPECT_TRUE(robot.services().find<const BodyTraits>()->walksByVelocity);
+}
+
+// The ball classifier of the configuration folder is found, read once and lent; a broken file is an
+// error at the key that names it; a missing one means no classifier (balls by colour alone).
+TEST(RobotModels, TheBallClassifierOfTheConfigFolderIsLentAndABrokenOneRefused) {
+  Services services;
+  RobotModels models;
+  provideModels(robotAndField(), nullptr, services, models);
+  const auto* classifier = services.find<const vision::BallClassifier>();
+  ASSERT_NE(classifier, nullptr);
+  EXPECT_TRUE(classifier->loaded());
+
+  const std::string broken = ::testing::TempDir() + "broken_classifier.txt";
+  { std::ofstream(broken) << "splkit-ball-classifier 2\nmembers 1\nfeatures 3\n"; }
+  const Config pointed =
+      robotAndField().overlay(Config::fromString("vision_models: {ball: \"" + broken + "\"}", "layer.yaml"));
+  Services s2;
+  RobotModels m2;
+  try {
+    provideModels(pointed, nullptr, s2, m2);
+    FAIL() << "a broken model was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("layer.yaml"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(broken + ":3: the model takes 3 features"), std::string::npos)
+        << e.what();
+  }
+  Services s3;
+  RobotModels m3;
+  provideModels(robotAndField().overlay(Config::fromString("vision_models: {ball: /no/such/model.txt}", "l")),
+                nullptr, s3, m3);
+  EXPECT_EQ(s3.find<const vision::BallClassifier>(), nullptr);
 }
 
 }  // namespace

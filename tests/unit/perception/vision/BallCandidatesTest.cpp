@@ -8,17 +8,17 @@
 namespace splkit::vision {
 namespace {
 
-struct Seen {
+struct RenderedBall {
   visiontest::Frame frame;
   Eigen::Vector2d pixel;
   double radius = 0;
 };
 
-Seen renderedBall(const Eigen::Vector2d& ball, ImagingSettings imaging = {}) {
+RenderedBall renderedBall(const Eigen::Vector2d& ball, ImagingSettings imaging = {}) {
   static const CameraRenderer renderer(visiontest::standardField());
   visiontest::View view;
   view.robot = Eigen::Vector3d(-2.0, 0.0, 0.0);
-  Seen s;
+  RenderedBall s;
   s.frame = visiontest::render(renderer, visiontest::sceneWithBall(ball), view, imaging);
   const Eigen::Vector2d g = visiontest::toRobot(view.robot, ball);
   s.pixel = *s.frame.robotCamera.pointToPixel({g.x(), g.y(), 0.05});
@@ -26,7 +26,7 @@ Seen renderedBall(const Eigen::Vector2d& ball, ImagingSettings imaging = {}) {
   return s;
 }
 
-bool hasCandidateOn(const std::vector<BallCandidate>& c, const Seen& s) {
+bool hasCandidateOn(const std::vector<BallCandidate>& c, const RenderedBall& s) {
   return std::any_of(c.begin(), c.end(), [&](const BallCandidate& k) {
     // Candidates are loose about size (the print's contrast peaks in a window smaller than the ball):
     // the classifier, trained on candidates like these, judges them.
@@ -37,7 +37,7 @@ bool hasCandidateOn(const std::vector<BallCandidate>& c, const Seen& s) {
 
 TEST(BallCandidates, ARenderedBallIsACandidateWithOrWithoutThePose) {
   for (double x : {-0.5, 0.5, 1.5}) {  // 1.5, 2.5 and 3.5 m ahead
-    const Seen s = renderedBall({x, 0.2});
+    const RenderedBall s = renderedBall({x, 0.2});
     const std::vector<BallCandidate> free = findBallCandidates(s.frame.view(), {});
     EXPECT_TRUE(hasCandidateOn(free, s)) << "ball at x = " << x << ", " << s.radius << " px";
     CandidateContext posed;
@@ -59,12 +59,12 @@ TEST(BallCandidates, TheGreenOfTheCarpetDoesNotMatter) {
   ImagingSettings blue;
   blue.carpetHueShift = 0.6;  // a bluer carpet than the renderer's own
   blue.carpetBrightness = 0.7;
-  const Seen s = renderedBall({0.0, -0.3}, blue);
+  const RenderedBall s = renderedBall({0.0, -0.3}, blue);
   EXPECT_TRUE(hasCandidateOn(findBallCandidates(s.frame.view(), {}), s));
 }
 
 TEST(BallCandidates, MaskAndUpperLimitKeepCandidatesOut) {
-  const Seen s = renderedBall({-0.5, 0.0});
+  const RenderedBall s = renderedBall({-0.5, 0.0});
   CandidateContext below;
   below.upperLimit = [&](double) { return s.pixel.y() + 3 * s.radius; };
   for (const BallCandidate& c : findBallCandidates(s.frame.view(), {}, below))
@@ -75,7 +75,7 @@ TEST(BallCandidates, MaskAndUpperLimitKeepCandidatesOut) {
 }
 
 TEST(BallCandidates, SameImageSameListAndTinyImagesGiveNone) {
-  const Seen s = renderedBall({0.5, 0.5});
+  const RenderedBall s = renderedBall({0.5, 0.5});
   const auto a = findBallCandidates(s.frame.view(), {});
   const auto b = findBallCandidates(s.frame.view(), {});
   ASSERT_EQ(a.size(), b.size());
@@ -87,7 +87,7 @@ TEST(BallCandidates, SameImageSameListAndTinyImagesGiveNone) {
 }
 
 TEST(BallPatch, FeaturesAreFiniteAndNormalisedAgainstExposure) {
-  const Seen s = renderedBall({0.0, 0.0});
+  const RenderedBall s = renderedBall({0.0, 0.0});
   PatchFeatures f, brighter;
   ASSERT_TRUE(ballPatchFeatures(s.frame.view(), s.pixel, s.radius, f));
   for (float v : f)
