@@ -68,7 +68,7 @@ double meanWhere(const Frame& f, int channel, Keep keep) {
   return n > 0 ? sum / n : -1;
 }
 
-double meanOf(const Frame& f, int channel) {
+double channelMean(const Frame& f, int channel) {
   return meanWhere(f, channel, [](int, int) { return true; });
 }
 
@@ -108,7 +108,7 @@ TEST(ImagingEffects, MotionBlurSmearsAlongItsDirection) {
   EXPECT_LT(roughness(along, 1, 0), 0.4 * rowSharp);
   EXPECT_GT(roughness(along, 0, 1) / colSharp, roughness(along, 1, 0) / rowSharp + 0.2);
   EXPECT_LT(roughness(down, 0, 1), 0.4 * colSharp);
-  EXPECT_NEAR(meanOf(along, 0), meanOf(sharp, 0), 1.5);  // the light is kept
+  EXPECT_NEAR(channelMean(along, 0), channelMean(sharp, 0), 1.5);  // the light is kept
 }
 
 TEST(ImagingEffects, GaussianBlurSoftensAndKeepsTheLevel) {
@@ -118,8 +118,8 @@ TEST(ImagingEffects, GaussianBlurSoftensAndKeepsTheLevel) {
   const Frame soft = renderWith(im);
   EXPECT_LT(roughness(soft, 1, 0), 0.6 * roughness(sharp, 1, 0));
   EXPECT_LT(roughness(soft, 0, 1), 0.6 * roughness(sharp, 0, 1));
-  EXPECT_NEAR(meanOf(soft, 0), meanOf(sharp, 0), 1.0);
-  EXPECT_NEAR(meanOf(soft, 1), meanOf(sharp, 1), 1.0);
+  EXPECT_NEAR(channelMean(soft, 0), channelMean(sharp, 0), 1.0);
+  EXPECT_NEAR(channelMean(soft, 1), channelMean(sharp, 1), 1.0);
 }
 
 TEST(ImagingEffects, CarpetHueSaturationAndBrightness) {
@@ -189,8 +189,8 @@ TEST(ImagingEffects, WhiteBalanceGainsShiftChroma) {
   im.whiteBalanceBlue = 1.0;
   im.whiteBalanceRed = 1.25;
   const Frame red = renderWith(im);
-  EXPECT_GT(meanOf(blue, 1), meanOf(plain, 1) + 3);
-  EXPECT_GT(meanOf(red, 2), meanOf(plain, 2) + 3);
+  EXPECT_GT(channelMean(blue, 1), channelMean(plain, 1) + 3);
+  EXPECT_GT(channelMean(red, 2), channelMean(plain, 2) + 3);
 }
 
 TEST(ImagingEffects, UnevenLight) {
