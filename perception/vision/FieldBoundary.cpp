@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 namespace splkit::vision {
@@ -25,13 +26,14 @@ int scanTop(const CameraModel* camera, double u, int height, double margin) {
 // dim carpet whose chroma noise exceeds the radius), while white, black and grey stay near neutral and
 // walls, boards and floors of other colours point elsewhere.
 struct CarpetTest {
-  int pu, pv, m2;  // the peak's offset from neutral (128 - U, 128 - V) and its squared length
+  int pu, pv;       // the peak's offset from neutral (128 - U, 128 - V)
+  std::int64_t m2;  // and its squared length
 
   explicit CarpetTest(const FieldColour& c) : pu(128 - c.uPeak), pv(128 - c.vPeak), m2(pu * pu + pv * pv) {}
   bool operator()(int u, int v) const {
     const int su = 128 - u, sv = 128 - v;
-    const int dot = su * pu + sv * pv, s2 = su * su + sv * sv;
-    // cos^2(25 deg) = 0.82; 0.25^2 = 1 / 16; 3^2 = 9
+    const std::int64_t dot = su * pu + sv * pv, s2 = su * su + sv * sv;
+    // cos^2(25 deg) = 0.82; 0.25^2 = 1 / 16; 3^2 = 9. 64 bits: 100 dot^2 reaches 1e11 (found by fuzzing).
     return dot > 0 && 100 * dot * dot >= 82 * s2 * m2 && 16 * s2 >= m2 && s2 >= 16 && s2 <= 9 * m2;
   }
 };
