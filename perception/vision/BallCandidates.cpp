@@ -67,7 +67,6 @@ Stats squareStats(const HalfIntegrals& t, double cx, double cy, double half, dou
   st.sd = std::sqrt(std::max(0.0, sy2 / n - st.mean * st.mean));
   st.sat = static_cast<double>(t.box(t.s, x0, y0, x1, y1)) / n;
   *area = n;
-  // Reuse: callers that need raw sums recompute them from mean and area.
   return st;
 }
 

@@ -32,6 +32,24 @@ void keepBest(std::vector<BallPercept>& out, std::vector<bool>& fitted, const Ei
   out.push_back(b);
 }
 
+// The candidates the classifier accepts, one per ball; the first `fittedCount` are the colour
+// detector's fitted balls and need only `minFitted`, the others `minFree`.
+std::vector<BallPercept> accepted(const YuyvView& image, const BallClassifier& classifier,
+                                  const std::vector<BallCandidate>& candidates, std::size_t fittedCount,
+                                  double minFitted, double minFree) {
+  std::vector<BallPercept> out;
+  std::vector<bool> fitted;
+  PatchFeatures f;
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    const BallCandidate& c = candidates[i];
+    if (!ballPatchFeatures(image, c.centre, c.radius, f)) continue;
+    const double p = classifier.probability(f);
+    const bool fit = i < fittedCount;
+    if (p >= (fit ? minFitted : minFree)) keepBest(out, fitted, c.centre, c.radius, p, fit);
+  }
+  return out;
+}
+
 void byConfidence(std::vector<BallPercept>& balls) {
   std::stable_sort(balls.begin(), balls.end(),
                    [](const BallPercept& a, const BallPercept& b) { return a.confidence > b.confidence; });
@@ -61,19 +79,9 @@ std::vector<BallPercept> BallDetector::judge(const YuyvView& image, const Camera
     for (const BallCandidate& c : findBallCandidates(image, params_.candidates, context))
       candidates.push_back(c);
   }
-  std::vector<BallPercept> out;
-  std::vector<bool> fitted;
-  PatchFeatures f;
-  for (std::size_t i = 0; i < candidates.size(); ++i) {
-    const BallCandidate& c = candidates[i];
-    if (!ballPatchFeatures(image, c.centre, c.radius, f)) continue;
-    const double p = classifier_->probability(f);
-    const bool fit = i < fittedCount;
-    if (p >= (fit ? params_.minProbabilityFitted : params_.minProbability))
-      keepBest(out, fitted, c.centre, c.radius, p, fit);
-  }
   std::vector<BallPercept> placed;
-  for (BallPercept& b : out) {
+  for (BallPercept& b : accepted(image, *classifier_, candidates, fittedCount, params_.minProbabilityFitted,
+                                 params_.minProbability)) {
     const auto g = camera.pixelToGround(b.pixel, params_.radius);
     if (!g || g->norm() > params_.maxDistance) continue;
     b.position = *g;
@@ -86,17 +94,12 @@ std::vector<BallPercept> BallDetector::judge(const YuyvView& image, const Camera
 
 std::vector<BallPercept> BallDetector::detectInImage(const YuyvView& image,
                                                      const FieldBoundaryPercept& boundary) const {
-  std::vector<BallPercept> out;
-  if (!classifier_ || !classifier_->loaded() || image.empty()) return out;
+  if (!classifier_ || !classifier_->loaded() || image.empty()) return {};
   CandidateContext context;
   if (!boundary.points.empty()) context.upperLimit = [&](double u) { return boundary.vAt(u); };
-  std::vector<bool> fitted;
-  PatchFeatures f;
-  for (const BallCandidate& c : findBallCandidates(image, params_.candidates, context)) {
-    if (!ballPatchFeatures(image, c.centre, c.radius, f)) continue;
-    const double p = classifier_->probability(f);
-    if (p >= params_.minProbability) keepBest(out, fitted, c.centre, c.radius, p, false);
-  }
+  std::vector<BallPercept> out =
+      accepted(image, *classifier_, findBallCandidates(image, params_.candidates, context), 0,
+               params_.minProbability, params_.minProbability);
   byConfidence(out);
   return out;
 }

@@ -33,6 +33,17 @@ struct TrainBallOptions {
   int folds = 0;  // > 1: cross-validate on the training part instead of writing a model
 };
 
+// A labelled image's boxes as the evaluation takes them (ignored boxes marked difficult).
+CocoImage cocoImage(const LabelledImage& image) {
+  CocoImage coco;
+  coco.fileName = image.path;
+  for (const cv::Rect2d& r : image.balls)
+    coco.balls.push_back({0, r.x, r.y, r.width, r.height, false, false});
+  for (const cv::Rect2d& r : image.ignore)
+    coco.balls.push_back({0, r.x, r.y, r.width, r.height, true, false});
+  return coco;
+}
+
 // The detector with a given classifier on one image of the set, matched against its boxes.
 ImageEvaluation evaluateOn(const LabelledImage& image, const vision::BallClassifier& model) {
   const LoadedImage loaded = loadVisionImage(image.path, "");
@@ -43,14 +54,7 @@ ImageEvaluation evaluateOn(const LabelledImage& image, const vision::BallClassif
   std::vector<BallDetection> found;
   for (const auto& b : detector.detectInImage(view, vision::fieldBoundaryWithoutPose(view)))
     found.push_back({b.pixel.x(), b.pixel.y(), b.radiusPx, b.confidence});
-  CocoImage coco;
-  coco.fileName = image.path;
-  coco.width = loaded.width, coco.height = loaded.height;
-  for (const cv::Rect2d& r : image.balls)
-    coco.balls.push_back({0, r.x, r.y, r.width, r.height, false, false});
-  for (const cv::Rect2d& r : image.ignore)
-    coco.balls.push_back({0, r.x, r.y, r.width, r.height, true, false});
-  return matchBalls(coco, found);
+  return matchBalls(cocoImage(image), found);
 }
 
 // K-fold cross-validation over the training images (fold k: every K-th image), each fold's model trained
@@ -104,13 +108,7 @@ BallEvaluation heldBackScores(const RealNaoSet& set, const std::string& model) {
   const BallFinder finder = poseFreeBallFinder(model);
   for (const LabelledImage& image : set.part(RealNaoPart::HeldBack)) {
     const LoadedImage loaded = loadVisionImage(image.path, "");
-    CocoImage coco;
-    coco.fileName = image.path;
-    for (const cv::Rect2d& r : image.balls)
-      coco.balls.push_back({0, r.x, r.y, r.width, r.height, false, false});
-    for (const cv::Rect2d& r : image.ignore)
-      coco.balls.push_back({0, r.x, r.y, r.width, r.height, true, false});
-    images.push_back(matchBalls(coco, finder(loaded.bgr)));
+    images.push_back(matchBalls(cocoImage(image), finder(loaded.bgr)));
   }
   return summarise(images);
 }
