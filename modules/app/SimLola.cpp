@@ -100,21 +100,19 @@ void SimRunner::serveCycle(Time t) {
   for (;;) {
     // Take what has come (a client that stopped answering is read too: it may be back).
     std::vector<pollfd> fds;
-    bool waiting = false;
+    std::chrono::microseconds patience{0};
     for (LolaServer* s : servers) {
       s->receive();
       if (s->fd() >= 0) fds.push_back({s->fd(), POLLIN, 0});
-      waiting = waiting || s->awaiting();
+      patience = std::max(patience, s->patienceLeft());
     }
     const auto now = std::chrono::steady_clock::now();
-    if ((!options_.lolaRealtime && !waiting) || now >= deadline || fds.empty()) break;
-    // Lockstep: a connected client gets LolaServerOptions::answerTimeout (2 s) before it counts as missed.
-    const int timeoutMs =
-        options_.lolaRealtime
-            ? static_cast<int>(
-                  std::chrono::duration_cast<std::chrono::milliseconds>(deadline - now).count()) +
-                  1
-            : 2000;
+    if ((!options_.lolaRealtime && patience.count() == 0) || now >= deadline || fds.empty()) break;
+    // Lockstep: each client's answer is waited for as long as its LolaServer allows (patienceLeft).
+    const auto left = options_.lolaRealtime
+                          ? std::chrono::duration_cast<std::chrono::microseconds>(deadline - now)
+                          : patience;
+    const int timeoutMs = static_cast<int>(left.count() / 1000) + 1;
     if (::poll(fds.data(), fds.size(), timeoutMs) <= 0 && !options_.lolaRealtime) break;
   }
   for (LolaServer* s : servers)

@@ -44,8 +44,9 @@ void writeAllFd(int fd, const std::uint8_t* bytes, std::size_t n) {
   }
 }
 
-// One answer per packet: wait for LoLA's next packet (its bytes are read and dropped: the plan needs only
-// the time, which the packets give), then send the command for this moment.
+// The first command at once (the I/O thread may have taken a packet and left it unanswered: LoLA must
+// not wait for that answer), then one answer per packet: wait for LoLA's next packet (its bytes are read
+// and dropped: the plan needs only the time, which the packets give), then send the command for then.
 void runSafeState(HandlerState& s, int fd) {
   JointArray<float> start{};
   for (std::size_t j = 0; j < kJointCount; ++j)
@@ -57,11 +58,12 @@ void runSafeState(HandlerState& s, int fd) {
   std::array<std::uint8_t, 4096> sink{};
   const int cycles = static_cast<int>(plan.duration() / s.cycleSeconds) + 1;
   for (int k = 0; k < cycles; ++k) {
-    pollfd p{fd, POLLIN, 0};
-    // LoLA sends every 12 ms; a simulator in lockstep may take up to its answer timeout (2 s) after a
-    // packet the I/O thread took and left unanswered.
-    if (::poll(&p, 1, 3000) <= 0) return;  // LoLA gone (or stopped talking)
-    if (::recv(fd, sink.data(), sink.size(), MSG_DONTWAIT) == 0) return;
+    if (k > 0) {
+      pollfd p{fd, POLLIN, 0};
+      // LoLA sends every 12 ms; a simulator in lockstep may wait for another robot's answers.
+      if (::poll(&p, 1, 3000) <= 0) return;  // LoLA gone (or stopped talking)
+      if (::recv(fd, sink.data(), sink.size(), MSG_DONTWAIT) == 0) return;
+    }
     plan.command(static_cast<float>(k) * s.cycleSeconds, position.data(), stiffness.data());
     const std::size_t n = lola::encodeJointCommand(position.data(), stiffness.data(), out);
     writeAllFd(fd, out.data(), n);

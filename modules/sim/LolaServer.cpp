@@ -72,8 +72,12 @@ void LolaServer::sendSensors(const SensorFrame& frame, Time now) {
   answered_ = false;
 }
 
-bool LolaServer::awaiting() const {
-  return client_.valid() && !answered_ && waitFor_;
+std::chrono::microseconds LolaServer::patienceLeft() const {
+  if (!client_.valid() || answered_) return std::chrono::microseconds(0);
+  const std::chrono::microseconds budget = waitFor_ ? options_.answerTimeout : options_.lateAnswerTimeout;
+  const auto waited =
+      std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - sentAt_);
+  return std::max(budget - waited, std::chrono::microseconds(0));
 }
 
 void LolaServer::receive() {
@@ -169,7 +173,7 @@ void LolaServer::endCycle() {
   if (client_.valid() && !answered_) {
     ++stats_.missed;
     ++misses_;
-    waitFor_ = false;  // do not wait for it again until it answers
+    waitFor_ = false;  // until it answers again it gets only lateAnswerTimeout
   } else if (client_.valid()) {
     misses_ = 0;
   }

@@ -27,9 +27,12 @@ namespace splkit {
 struct LolaServerOptions {
   int limpAfterMisses = 3;
   lola::RobotIds ids;
-  // Lockstep: how long to wait for a connected client's answer before counting a miss; after a miss
-  // the client is not waited for again until it answers (a hung process must not stall the game).
+  // Lockstep: how long to wait for a connected client's answer before counting a miss. After a miss
+  // the client gets only `lateAnswerTimeout` (wall clock, about a real LoLA cycle) until it answers
+  // again: a hung process costs the game real time, not 2 s a cycle, and a slow one (a crash handler
+  // taking over, a loaded machine) still has the time a real LoLA would give it.
   std::chrono::milliseconds answerTimeout{2000};
+  std::chrono::milliseconds lateAnswerTimeout{12};
 };
 
 struct LolaServerStats {
@@ -51,8 +54,10 @@ class LolaServer {
   // A body cycle begins: take a waiting client (a newer one replaces the old), send it the frame.
   // `now` is the sim time of the frame (the client's body clock starts at its first packet).
   void sendSensors(const SensorFrame& frame, Time now);
-  // Lockstep: true while a sent packet awaits its answer from a client worth waiting for.
-  bool awaiting() const;
+  // Lockstep: true while a sent packet awaits its answer and the client's time to answer is not over.
+  bool awaiting() const { return patienceLeft().count() > 0; }
+  // Lockstep: how much longer this cycle's answer is waited for (zero: not waiting).
+  std::chrono::microseconds patienceLeft() const;
   // Reads what the client sent (non-blocking); answers lay over the command.
   void receive();
   // The cycle ends: counts a miss when no answer came, and limps the body after several.
