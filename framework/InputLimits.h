@@ -34,6 +34,16 @@ inline constexpr std::size_t kAhpCriteria = 16;
 // v18) is under 300 bytes.
 inline constexpr std::size_t kGcPacketFileBytes = 64 * 1024;
 
+// COCO annotation files (`splkit vision DIR --annotations`, `splkit train-ball`). Whole data sets run to
+// tens of MB (COCO 2017's val instances: 25 MB); real-nao's 34 images take 19 KB. The nesting bound is
+// far above the format's own four levels and keeps a hostile "[[[[..." from exhausting the stack.
+inline constexpr std::size_t kCocoFileBytes = 64 * 1024 * 1024;
+inline constexpr int kCocoDepth = 32;
+
+// A ball classifier file (config/vision/ball_classifier.txt, `--model`): three perceptrons of 6.8k
+// weights each take 283 KB as text.
+inline constexpr std::size_t kModelFileBytes = 4 * 1024 * 1024;
+
 // One simulated run: a week of simulated time is far beyond any match (2 x 10 min halves).
 inline constexpr double kSimSeconds = 7.0 * 24.0 * 3600.0;
 

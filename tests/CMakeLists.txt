@@ -250,9 +250,18 @@ set_tests_properties(cli.vision_bad_pose PROPERTIES FIXTURES_REQUIRED vision_fra
   PASS_REGULAR_EXPRESSION "--head-pitch: 1.2 is out of range -0.672..0.5149 rad")
 add_test(NAME cli.vision_bad_height COMMAND splkit vision ${SPLKIT_VISION_DIR}/frame.png --torso-height 3)
 set_tests_properties(cli.vision_bad_height PROPERTIES FIXTURES_REQUIRED vision_frames PASS_REGULAR_EXPRESSION "--torso-height: 3 is out of range 0.05..1 m")
+# A ball classifier that is not one, or not there: the single-image path loads it as the robot would.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/not_a_model.txt "hello\n")
+add_test(NAME cli.vision_bad_model COMMAND splkit vision ${SPLKIT_VISION_DIR}/frame.png --model ${CMAKE_CURRENT_BINARY_DIR}/not_a_model.txt)
+set_tests_properties(cli.vision_bad_model PROPERTIES FIXTURES_REQUIRED vision_frames
+  PASS_REGULAR_EXPRESSION "not_a_model.txt:1: not a ball classifier")
+add_test(NAME cli.vision_missing_model COMMAND splkit vision ${SPLKIT_VISION_DIR}/frame.png --model /nonexistent/model.txt)
+set_tests_properties(cli.vision_missing_model PROPERTIES FIXTURES_REQUIRED vision_frames
+  PASS_REGULAR_EXPRESSION "/nonexistent/model.txt: no such file")
 set_tests_properties(cli.render_frame cli.render_frame_yuyv cli.vision_png cli.vision_yuyv cli.vision_writes_files
   cli.vision_yuyv_wrong_size cli.vision_grey cli.vision_odd_size cli.vision_not_4_3 cli.vision_not_an_image
-  cli.vision_missing cli.vision_bad_pose cli.vision_bad_height PROPERTIES ENVIRONMENT "${SPLKIT_TEST_ENV}")
+  cli.vision_missing cli.vision_bad_pose cli.vision_bad_height cli.vision_bad_model cli.vision_missing_model
+  PROPERTIES ENVIRONMENT "${SPLKIT_TEST_ENV}")
 # The error cases exit non-zero as well.
 foreach(t grey_640x480 odd_641x481 wide_640x360 not_an_image)
   add_test(NAME cli.vision_fails_${t} COMMAND splkit vision ${SPLKIT_GC_DATA}/${t}.png)

@@ -33,7 +33,9 @@
 //     - {at: 12, robot: 1, penalize: pushing}     # any penalty of FACTS.md 5, by the referee
 //     - {at: 15, ball: [x, y, vx, vy]}
 //   cameras: {top: [640, 480], bottom: [320, 240],   # 160x120, 320x240, 640x480 or 1280x960
-//             exposure: 1.0, colour_temperature: 5000, noise: 2.0, blur: 0.0}   # camera perception only
+//             exposure: 1.0, colour_temperature: 5000, noise: 2.0, blur: 0.0,   # camera perception only
+//             randomise: true, randomise_seed: 7}   # or each frame's look drawn (docs/simulator.md lists
+//                                                   # the other imaging keys: carpet, light, background)
 //   (a team may add jersey: blue | red | yellow | black | white | green | orange | purple | brown | gray)
 //   modules: {MotionScript: {steps: [...]}}     # module parameters, the same for every robot
 

@@ -3,13 +3,8 @@
 #include <filesystem>
 
 #include "framework/BoundedFile.h"
+#include "framework/InputLimits.h"
 #include "modules/field/FieldConfig.h"
-
-namespace splkit {
-namespace {
-constexpr std::size_t kModelFileBytes = 4 * 1024 * 1024;  // a classifier of ~10k weights is ~100 KiB
-}  // namespace
-}  // namespace splkit
 
 namespace splkit {
 
@@ -45,7 +40,7 @@ void provideModels(const Config& config, const Body* body, Services& services, R
 }
 
 vision::BallClassifier loadBallClassifier(const std::string& path) {
-  return vision::BallClassifier::parse(readBoundedFile(path, kModelFileBytes, "a model file"), path);
+  return vision::BallClassifier::parse(readBoundedFile(path, limits::kModelFileBytes, "a model file"), path);
 }
 
 }  // namespace splkit

@@ -10,6 +10,7 @@
 
 #include "framework/BoundedFile.h"
 #include "framework/Config.h"
+#include "framework/InputLimits.h"
 
 namespace splkit {
 
@@ -17,7 +18,7 @@ namespace {
 
 using Json = nlohmann::json;
 
-// Thrown from the parser's callback when the nesting passes kCocoDepth.
+// Thrown from the parser's callback when the nesting passes limits::kCocoDepth.
 struct CocoTooDeep {};
 
 // Errors name the file and the element ("annotations[3].bbox").
@@ -81,13 +82,13 @@ class CocoReader {
 
 Json parseJson(const std::string& text, const CocoReader& reader) {
   const Json::parser_callback_t depthGuard = [](int depth, Json::parse_event_t, Json&) {
-    if (depth > kCocoDepth) throw CocoTooDeep{};
+    if (depth > limits::kCocoDepth) throw CocoTooDeep{};
     return true;
   };
   try {
     return Json::parse(text, depthGuard);
   } catch (const CocoTooDeep&) {
-    reader.fail("", fmt::format("nested more than {} levels deep", kCocoDepth));
+    reader.fail("", fmt::format("nested more than {} levels deep", limits::kCocoDepth));
   } catch (const Json::parse_error& e) {
     // nlohmann's own text names its internals; the byte offset is what a user can look up.
     reader.fail("", fmt::format("not valid JSON (at byte {})", e.byte));
@@ -226,7 +227,7 @@ CocoSet parseCocoBalls(const std::string& text, const std::string& file) {
 CocoSet readCocoBalls(const std::string& path) {
   std::string text;
   try {
-    text = readBoundedFile(path, kCocoFileBytes, "a COCO annotations file");
+    text = readBoundedFile(path, limits::kCocoFileBytes, "a COCO annotations file");
   } catch (const InputFileError& e) {
     throw CocoError(e.what());
   }

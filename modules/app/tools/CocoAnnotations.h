@@ -14,12 +14,6 @@
 
 namespace splkit {
 
-// COCO files of whole data sets run to tens of MB (COCO 2017's val instances: 25 MB); a ball set of
-// thousands of images stays under 1 MB (real-nao's 34 images: 19 KB). The nesting bound is far above
-// the format's own four levels and keeps a hostile "[[[[..." from exhausting the stack.
-inline constexpr std::size_t kCocoFileBytes = 64 * 1024 * 1024;
-inline constexpr int kCocoDepth = 32;
-
 // what() is "<file>: <element>: <reason>".
 class CocoError : public std::runtime_error {
  public:
@@ -52,10 +46,10 @@ struct CocoSet {
   std::vector<CocoImage> images;  // in file order
 };
 
-// Reads `path` (bounded by kCocoFileBytes). Refused: unreadable files, invalid JSON, missing or mistyped
-// keys, duplicate image, annotation or category ids, duplicate file names, file names that are absolute
-// or climb out of the folder (".."), sizes that are not positive, boxes with no area or outside their
-// image, annotations of unknown images or categories, no category named "ball". Annotations of other
+// Reads `path` (bounded by limits::kCocoFileBytes). Refused: unreadable files, invalid JSON, missing or
+// mistyped keys, duplicate image, annotation or category ids, duplicate file names, file names that are
+// absolute or climb out of the folder (".."), sizes that are not positive, boxes with no area or outside
+// their image, annotations of unknown images or categories, no category named "ball". Annotations of other
 // categories are skipped.
 CocoSet readCocoBalls(const std::string& path);
 // The same on text already read; `file` names it in messages.

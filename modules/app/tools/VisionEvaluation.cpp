@@ -17,9 +17,13 @@
 
 namespace splkit {
 
+std::string ballModelPath(const VisionToolOptions& options) {
+  return options.model.empty() ? (findConfigDir("") / "vision" / "ball_classifier.txt").string()
+                               : options.model;
+}
+
 BallFinder defaultBallFinder(const VisionToolOptions& options) {
-  const std::string model =
-      options.model.empty() ? (findConfigDir("") / "vision" / "ball_classifier.txt").string() : options.model;
+  const std::string model = ballModelPath(options);
   return options.posed ? posedBallFinder(options, model) : poseFreeBallFinder(model);
 }
 

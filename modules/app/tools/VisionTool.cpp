@@ -11,6 +11,7 @@
 #include "modules/app/OutputFile.h"
 #include "modules/app/tools/ImageInput.h"
 #include "modules/app/tools/ToolChecks.h"
+#include "modules/assembly/RobotModels.h"
 #include "perception/vision/CameraMounts.h"
 #include "perception/vision/VisionPipeline.h"
 #include "perception/vision/Yuyv.h"
@@ -221,7 +222,9 @@ int runVision(const VisionToolOptions& o, std::ostream& out, std::ostream& err) 
     const vision::CameraModel model = posedCamera(o, img.width, img.height, o.image);
     vision::VisionParameters params;
     params.trackBall = false;  // one image: a full detection
-    vision::VisionPipeline pipeline(params);
+    // The ball classifier the robot loads (or --model): the same judgement as on the robot.
+    vision::VisionPipeline pipeline(
+        params, std::make_shared<vision::BallClassifier>(loadBallClassifier(ballModelPath(o))));
     vision::CameraPercepts percepts =
         pipeline.process(vision::YuyvView(img.yuyv.data(), img.width, img.height), model);
     percepts.camera = static_cast<std::uint8_t>(camera);

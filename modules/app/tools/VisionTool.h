@@ -48,6 +48,8 @@ int runVision(const VisionToolOptions& options, std::ostream& out, std::ostream&
 vision::CameraModel posedCamera(const VisionToolOptions& options, int width, int height,
                                 const std::string& what);
 
+// The ball classifier file: --model, or config/vision/ball_classifier.txt.
+std::string ballModelPath(const VisionToolOptions& options);
 // The ball detector `splkit vision DIR --annotations` evaluates: poseFreeBallFinder with --model (the
 // pictures of a data set come without their camera's pose), or with --posed the whole pipeline with the
 // camera posed by the flags (a team's own pictures taken from one known pose). The one place to swap in
