@@ -3,7 +3,8 @@ seed: 21
 epochs: 30
 hidden: 32
 members: 3
+mining_rounds: 2
 rendered_frames: 1200
 real_training_images: 23
-patches: {real_ball: 1880, real_other: 13580, rendered_ball: 10552, rendered_other: 146760}
-held_back: {images: 11, balls: 4, found: 0, false_positives: 0}
+patches: {real_ball: 1880, real_other: 14204, real_mined: 6908, rendered_ball: 10854, rendered_other: 154700}
+held_back: {images: 11, balls: 4, found: 1, false_positives: 6}

@@ -27,7 +27,9 @@ struct BallParameters {
   // The classifier's probability a ball needs (docs/vision-real.md): a ball the colour detector fitted
   // (two cues agree) needs less than a colour-free candidate alone.
   double minProbabilityFitted = 0.5;
-  double minProbability = 0.97;
+  double minProbability = 0.95;
+  // A colour-free candidate scoring at least this is moved to the best window near it (BallRefinement.h).
+  double refineGate = 0.3;
   // Colour-free candidates (BallCandidates) also with a camera pose. Off by default: on rendered frames
   // they cost false balls (0.010 of the frames without a ball against 0.000) and on real images they
   // found no held-back ball (docs/vision-real.md); without a pose (detectInImage) they are all there is.
@@ -47,6 +49,9 @@ struct BallParameters {
       within(0.0, 1.0, "the ball classifier's probability a colour-free candidate needs"));
     v("min_probability_fitted", minProbabilityFitted,
       within(0.0, 1.0, "the ball classifier's probability a ball the colour detector fitted needs"));
+    v("refine_gate", refineGate,
+      within(0.0, 2.0,
+             "a colour-free candidate scoring this is searched for its best window; above 1: none"));
     v("colour_free", colourFree,
       described("colour-free candidates judged by the classifier, with a pose too"));
     v("candidates", candidates, described("where a ball might be, before the classifier"));

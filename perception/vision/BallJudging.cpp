@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "perception/vision/BallDetector.h"
+#include "perception/vision/BallRefinement.h"
 #include "perception/vision/BallVerification.h"
 
 namespace splkit::vision {
@@ -32,21 +33,20 @@ void keepBest(std::vector<BallPercept>& out, std::vector<bool>& fitted, const Ei
   out.push_back(b);
 }
 
-// The candidates the classifier accepts, one per ball; the first `fittedCount` are the colour
-// detector's fitted balls and need only `minFitted`, the others `minFree`.
+// The candidates the classifier accepts, one per ball: the colour detector's fitted balls need only
+// `minFitted` and keep their circles; the colour-free candidates are refined (BallRefinement.h) and need
+// `minFree`.
 std::vector<BallPercept> accepted(const YuyvView& image, const BallClassifier& classifier,
-                                  const std::vector<BallCandidate>& candidates, std::size_t fittedCount,
-                                  double minFitted, double minFree) {
+                                  const std::vector<BallCandidate>& fittedBalls,
+                                  const std::vector<BallCandidate>& freeCandidates, const BallParameters& p) {
   std::vector<BallPercept> out;
   std::vector<bool> fitted;
-  PatchFeatures f;
-  for (std::size_t i = 0; i < candidates.size(); ++i) {
-    const BallCandidate& c = candidates[i];
-    if (!ballPatchFeatures(image, c.centre, c.radius, f)) continue;
-    const double p = classifier.probability(f);
-    const bool fit = i < fittedCount;
-    if (p >= (fit ? minFitted : minFree)) keepBest(out, fitted, c.centre, c.radius, p, fit);
-  }
+  for (const JudgedCandidate& j : judgeCandidates(image, classifier, fittedBalls, 2.0))
+    if (j.probability >= p.minProbabilityFitted)
+      keepBest(out, fitted, j.window.centre, j.window.radius, j.probability, true);
+  for (const JudgedCandidate& j : judgeCandidates(image, classifier, freeCandidates, p.refineGate))
+    if (j.probability >= p.minProbability)
+      keepBest(out, fitted, j.window.centre, j.window.radius, j.probability, false);
   return out;
 }
 
@@ -71,17 +71,14 @@ std::vector<BallPercept> BallDetector::judge(const YuyvView& image, const Camera
   if (bodyMask && !bodyMask->empty()) {
     context.masked = [bodyMask](int u, int v) { return v >= bodyMask->firstMaskedRow(u); };
   }
-  std::vector<BallCandidate> candidates;
+  std::vector<BallCandidate> fittedBalls;  // judged first, so that their circles stand
   for (const BallPercept& b : colourBalls)
-    candidates.push_back({b.pixel, b.radiusPx, 1.0});
-  const std::size_t fittedCount = candidates.size();  // judged first, so that their circles stand
-  if (params_.colourFree) {
-    for (const BallCandidate& c : findBallCandidates(image, params_.candidates, context))
-      candidates.push_back(c);
-  }
+    fittedBalls.push_back({b.pixel, b.radiusPx, 1.0});
+  const std::vector<BallCandidate> free = params_.colourFree
+                                              ? findBallCandidates(image, params_.candidates, context)
+                                              : std::vector<BallCandidate>{};
   std::vector<BallPercept> placed;
-  for (BallPercept& b : accepted(image, *classifier_, candidates, fittedCount, params_.minProbabilityFitted,
-                                 params_.minProbability)) {
+  for (BallPercept& b : accepted(image, *classifier_, fittedBalls, free, params_)) {
     const auto g = camera.pixelToGround(b.pixel, params_.radius);
     if (!g || g->norm() > params_.maxDistance) continue;
     b.position = *g;
@@ -98,8 +95,7 @@ std::vector<BallPercept> BallDetector::detectInImage(const YuyvView& image,
   CandidateContext context;
   if (!boundary.points.empty()) context.upperLimit = [&](double u) { return boundary.vAt(u); };
   std::vector<BallPercept> out =
-      accepted(image, *classifier_, findBallCandidates(image, params_.candidates, context), 0,
-               params_.minProbability, params_.minProbability);
+      accepted(image, *classifier_, {}, findBallCandidates(image, params_.candidates, context), params_);
   byConfidence(out);
   return out;
 }

@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 #include "field/FieldDescription.h"
 #include "framework/Random.h"
 #include "modules/app/tools/ImageInput.h"
 #include "modules/sim/CameraRenderer.h"
 #include "perception/vision/BallCandidates.h"
+#include "perception/vision/BallRefinement.h"
 #include "perception/vision/CameraMounts.h"
 #include "perception/vision/FieldBoundary.h"
 
@@ -111,6 +113,72 @@ void addRealPatches(const std::vector<LabelledImage>& images, const BallTraining
                         rng, set, set.realPositives, set.realNegatives);
   }
   set.addingReal = false;
+}
+
+namespace {
+
+// A refined window that lies on none of the image's balls (nor near one, nor on an ignored box).
+bool hardNegative(const vision::JudgedCandidate& j, const LabelledImage& image) {
+  const BallCandidate& w = j.window;
+  const auto onBox = [&](const std::vector<cv::Rect2d>& boxes) {
+    return std::any_of(boxes.begin(), boxes.end(), [&](const cv::Rect2d& b) {
+      return candidateIsBall(b, w.centre.x(), w.centre.y(), w.radius);
+    });
+  };
+  return !onBox(image.balls) && !nearAny(image.balls, w) && !nearAny(image.ignore, w) && !onBox(image.ignore);
+}
+
+}  // namespace
+
+int addImageHardNegatives(const vision::YuyvView& view, const LabelledImage& truth,
+                          const vision::BallClassifier& model, const BallTrainingOptions& o, Random& rng,
+                          PatchSet& set) {
+  vision::BallCandidateParameters params;
+  params.maxCandidates = 400;  // beyond what detection looks at: the next image's ball may rank lower
+  const vision::FieldBoundaryPercept boundary = vision::fieldBoundaryWithoutPose(view);
+  vision::CandidateContext context;
+  if (!boundary.points.empty()) context.upperLimit = [&](double u) { return boundary.vAt(u); };
+  int mined = 0;
+  PatchFeatures f;
+  for (const vision::JudgedCandidate& j : vision::judgeCandidates(
+           view, model, vision::findBallCandidates(view, params, context), o.miningGate)) {
+    if (j.probability < o.miningGate || !hardNegative(j, truth)) continue;
+    ++mined;
+    for (int k = 0; k < 4; ++k) {
+      if (!vision::ballPatchFeatures(view, j.window.centre, j.window.radius, f,
+                                     k == 0 ? vision::PatchSampling{} : augmentation(rng)))
+        continue;
+      addSample(set, f, false);
+      ++(set.addingReal ? set.realNegatives : set.renderedNegatives), ++set.minedNegatives;
+    }
+  }
+  return mined;
+}
+
+int addHardNegatives(const std::vector<LabelledImage>& images, const vision::BallClassifier& model,
+                     const BallTrainingOptions& o, PatchSet& set) {
+  Random rng(o.seed * 6151 + static_cast<std::uint64_t>(set.minedNegatives) + 5);
+  const bool wasReal = std::exchange(set.addingReal, true);
+  int mined = 0;
+  for (const LabelledImage& image : images) {
+    const LoadedImage loaded = loadVisionImage(image.path, "");
+    mined += addImageHardNegatives(vision::YuyvView(loaded.yuyv.data(), loaded.width, loaded.height), image,
+                                   model, o, rng, set);
+  }
+  set.addingReal = wasReal;
+  return mined;
+}
+
+vision::BallClassifier trainWithMining(PatchSet& set, const std::vector<LabelledImage>& images,
+                                       const FieldDescription& field, const BallTrainingOptions& o) {
+  vision::BallClassifier model = trainBallClassifier(set, o);
+  for (int round = 0; round < o.miningRounds; ++round) {
+    const int mined =
+        addHardNegatives(images, model, o, set) + addRenderedHardNegatives(field, model, o, set);
+    if (mined == 0) break;
+    model = trainBallClassifier(set, o);
+  }
+  return model;
 }
 
 }  // namespace splkit

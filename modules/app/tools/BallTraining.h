@@ -30,9 +30,12 @@ struct LabelledImage {
 
 struct BallTrainingOptions {
   std::uint64_t seed = 21;
-  int augmentPerBall = 160;   // augmented copies of each real ball
-  int renderedFrames = 1200;  // rendered frames (a ball in most of them)
-  int members = 3;            // perceptrons in the ensemble, from seeds mlp.seed, mlp.seed + 1, ...
+  int augmentPerBall = 160;        // augmented copies of each real ball
+  int renderedFrames = 1200;       // rendered frames (a ball in most of them)
+  int members = 3;                 // perceptrons in the ensemble, from seeds mlp.seed, mlp.seed + 1, ...
+  int miningRounds = 2;            // retrainings with the hard negatives the last model let through
+  double miningGate = 0.3;         // a window the last model scores this high is mined (when not a ball)
+  int miningRenderedFrames = 400;  // the first of the rendered frames, mined too
   vision::MlpTrainingOptions mlp;
 };
 
@@ -43,6 +46,7 @@ struct PatchSet {
   std::vector<std::uint8_t> real;  // 1: from a real image, 0: rendered
   bool addingReal = false;         // what addRealPatches is doing
   int realPositives = 0, realNegatives = 0, renderedPositives = 0, renderedNegatives = 0;
+  int minedNegatives = 0;  // of the negatives: hard ones (addHardNegatives, addRenderedHardNegatives)
   std::size_t size() const { return y.size(); }
 };
 
@@ -54,6 +58,22 @@ void addRenderedPatches(const FieldDescription& field, const BallTrainingOptions
 // Weighs the four groups (real or rendered, ball or not) by fixed shares, whatever their sizes, so that
 // the many rendered patches do not drown the few real ones; then trains.
 vision::BallClassifier trainBallClassifier(PatchSet& set, const BallTrainingOptions& options);
+// Hard negatives: on each real image, the windows the pose-free detector reaches with `model` (its
+// candidates, refined as BallRefinement.h refines them) that score at least options.miningGate and are
+// neither a ball nor near one, each with augmented copies. Each returns how many windows it mined.
+int addHardNegatives(const std::vector<LabelledImage>& images, const vision::BallClassifier& model,
+                     const BallTrainingOptions& options, PatchSet& set);
+// The same on the first options.miningRenderedFrames rendered frames (those addRenderedPatches drew).
+int addRenderedHardNegatives(const FieldDescription& field, const vision::BallClassifier& model,
+                             const BallTrainingOptions& options, PatchSet& set);
+// One image's hard negatives (`truth` gives its balls and ignored boxes; its path is not read).
+int addImageHardNegatives(const vision::YuyvView& view, const LabelledImage& truth,
+                          const vision::BallClassifier& model, const BallTrainingOptions& options,
+                          Random& rng, PatchSet& set);
+// trainBallClassifier, then options.miningRounds times: mine the real images and the rendered frames
+// with the model, and train again on everything.
+vision::BallClassifier trainWithMining(PatchSet& set, const std::vector<LabelledImage>& images,
+                                       const FieldDescription& field, const BallTrainingOptions& options);
 
 // Augmented copies of one ball (centre and radius in pixels) into `set`; returns how many.
 int addBallPatches(const vision::YuyvView& view, const Eigen::Vector2d& centre, double radius, int copies,

@@ -95,29 +95,55 @@ RenderedFrame randomFrame(const FieldDescription& field, Random& rng) {
 
 }  // namespace
 
-void addRenderedPatches(const FieldDescription& field, const BallTrainingOptions& o, PatchSet& set) {
-  Random rng(o.seed * 104729 + 3);
+namespace {
+
+// The seeded rendered frames in order, each given to `use` with its image and the ball's box (if any);
+// the frames depend only on the seed, so mining sees the frames training saw.
+template <class Use>
+void forEachRenderedFrame(const FieldDescription& field, std::uint64_t seed, int frames, Use&& use) {
+  Random rng(seed * 104729 + 3);
   const CameraRenderer renderer(field);
   std::vector<std::uint8_t> yuyv;
-  const vision::BallCandidateParameters params;
-  for (int i = 0; i < o.renderedFrames; ++i) {
+  for (int i = 0; i < frames; ++i) {
     const RenderedFrame f = randomFrame(field, rng);
+    if (!f.ball && !f.scene.balls.empty()) continue;  // a ball too small or off the image: neither
     const vision::CameraModel fieldCam(f.robotCamera.intrinsics(), f.robot * f.robotCamera.cameraToGround());
     renderer.render(f.scene, fieldCam, f.imaging, yuyv);
-    const vision::YuyvView view(yuyv.data(), kW, kH);
-    std::vector<cv::Rect2d> balls;
-    if (f.ball) {
-      balls.push_back(*f.ball);
-      const Eigen::Vector2d c(f.ball->x + 0.5 * f.ball->width, f.ball->y + 0.5 * f.ball->height);
-      set.renderedPositives += addBallPatches(view, c, 0.5 * f.ball->width, 6, rng, set);
-    } else if (!f.scene.balls.empty()) {
-      continue;  // a ball too small or off the image: its candidates would be neither
-    }
-    const vision::CandidateContext context{
-        [&](double u, double v) { return expectedRadius(f.robotCamera, u, v); }, {}, {}};
-    addCandidatePatches(view, vision::findBallCandidates(view, params, context), balls, {}, rng, set,
-                        set.renderedPositives, set.renderedNegatives);
+    use(f, vision::YuyvView(yuyv.data(), kW, kH));
   }
+}
+
+}  // namespace
+
+void addRenderedPatches(const FieldDescription& field, const BallTrainingOptions& o, PatchSet& set) {
+  Random rng(o.seed * 15485863 + 11);  // the patches' augmentation; the frames have their own
+  const vision::BallCandidateParameters params;
+  forEachRenderedFrame(
+      field, o.seed, o.renderedFrames, [&](const RenderedFrame& f, const vision::YuyvView& view) {
+        std::vector<cv::Rect2d> balls;
+        if (f.ball) {
+          balls.push_back(*f.ball);
+          const Eigen::Vector2d c(f.ball->x + 0.5 * f.ball->width, f.ball->y + 0.5 * f.ball->height);
+          set.renderedPositives += addBallPatches(view, c, 0.5 * f.ball->width, 6, rng, set);
+        }
+        const vision::CandidateContext context{
+            [&](double u, double v) { return expectedRadius(f.robotCamera, u, v); }, {}, {}};
+        addCandidatePatches(view, vision::findBallCandidates(view, params, context), balls, {}, rng, set,
+                            set.renderedPositives, set.renderedNegatives);
+      });
+}
+
+int addRenderedHardNegatives(const FieldDescription& field, const vision::BallClassifier& model,
+                             const BallTrainingOptions& o, PatchSet& set) {
+  Random rng(o.seed * 32452843 + static_cast<std::uint64_t>(set.minedNegatives) + 13);
+  int mined = 0;
+  const int frames = std::min(o.renderedFrames, o.miningRenderedFrames);
+  forEachRenderedFrame(field, o.seed, frames, [&](const RenderedFrame& f, const vision::YuyvView& view) {
+    LabelledImage truth;
+    if (f.ball) truth.balls.push_back(*f.ball);
+    mined += addImageHardNegatives(view, truth, model, o, rng, set);
+  });
+  return mined;
 }
 
 vision::BallClassifier trainBallClassifier(PatchSet& set, const BallTrainingOptions& o) {

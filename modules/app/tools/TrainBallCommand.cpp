@@ -70,7 +70,7 @@ int crossValidate(const std::vector<LabelledImage>& training, const FieldDescrip
       (static_cast<int>(i % o.folds) == k ? test : fit).push_back(training[i]);
     PatchSet patches = rendered;
     addRealPatches(fit, o.training, patches);
-    const vision::BallClassifier model = trainBallClassifier(patches, o.training);
+    const vision::BallClassifier model = trainWithMining(patches, fit, field, o.training);
     for (const LabelledImage& image : test)
       all.push_back(evaluateOn(image, model));
   }
@@ -121,8 +121,9 @@ std::string trainingRecord(const TrainBallOptions& o, std::size_t images, const 
   r << "# Written by `splkit train-ball` beside the model it trained (docs/vision-real.md).\n"
     << "seed: " << o.training.seed << "\nepochs: " << o.training.mlp.epochs
     << "\nhidden: " << o.training.mlp.hidden << "\nmembers: " << o.training.members
-    << "\nrendered_frames: " << o.training.renderedFrames << "\nreal_training_images: " << images
-    << "\npatches: {real_ball: " << p.realPositives << ", real_other: " << p.realNegatives
+    << "\nmining_rounds: " << o.training.miningRounds << "\nrendered_frames: " << o.training.renderedFrames
+    << "\nreal_training_images: " << images << "\npatches: {real_ball: " << p.realPositives
+    << ", real_other: " << p.realNegatives << ", real_mined: " << p.minedNegatives
     << ", rendered_ball: " << p.renderedPositives << ", rendered_other: " << p.renderedNegatives << "}\n"
     << "held_back: {images: " << e.images.size() << ", balls: " << e.balls << ", found: " << e.found
     << ", false_positives: " << e.falsePositives << "}\n";
@@ -143,7 +144,8 @@ int runTrainBall(const TrainBallOptions& o, const std::filesystem::path& configD
   std::cout << "train-ball: " << training.size() << " real training images; patches: real "
             << patches.realPositives << " ball / " << patches.realNegatives << " not, rendered "
             << patches.renderedPositives << " / " << patches.renderedNegatives << "\n";
-  const vision::BallClassifier model = trainBallClassifier(patches, o.training);
+  const vision::BallClassifier model = trainWithMining(patches, training, field, o.training);
+  std::cout << "train-ball: " << patches.minedNegatives << " hard negative patches mined\n";
   const std::string out = o.out.empty() ? (configDir / "vision" / "ball_classifier.txt").string() : o.out;
   writeFileAtomically(out, model.serialize());
   std::cout << "train-ball: wrote " << out << "\n";
@@ -175,6 +177,14 @@ class TrainBallCommand : public Command {
     c->add_option("--members", o_.training.members, "Perceptrons in the ensemble")
         ->capture_default_str()
         ->check(wholeWithin(1, 16));
+    c->add_option("--mining-rounds", o_.training.miningRounds,
+                  "Retrainings with the hard negatives the last model let through")
+        ->capture_default_str()
+        ->check(wholeWithin(0, 10));
+    c->add_option("--mining-rendered", o_.training.miningRenderedFrames,
+                  "Rendered frames mined for hard negatives (the first of --rendered)")
+        ->capture_default_str()
+        ->check(wholeWithin(0, 100000));
     c->add_option("--rendered", o_.training.renderedFrames, "Rendered frames")
         ->capture_default_str()
         ->check(wholeWithin(0, 100000));

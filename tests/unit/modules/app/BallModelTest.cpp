@@ -13,7 +13,10 @@
 #include "modules/app/tools/ImageInput.h"
 #include "modules/app/tools/VisionTool.h"
 #include "modules/assembly/RobotModels.h"
+#include "perception/vision/BallPatch.h"
+#include "perception/vision/BallRefinement.h"
 #include "tests/support/RealNao.h"
+#include "tests/unit/perception/vision/VisionFixture.h"
 
 namespace splkit {
 namespace {
@@ -60,6 +63,31 @@ TEST(BallModel, FindsBallsInRealImagesAndNothingOnLines) {
   }
   for (const char* file : {"images/hulks_seg_00330.png", "images/hulks_seg_00104.png"})
     EXPECT_TRUE(finder(loadVisionImage((dir / file).string(), "").bgr).empty()) << file;
+}
+
+// A candidate a fifth of a radius beside a rendered ball and a size step too large, as the coarse
+// candidate grid gives them: refined by the shipped model it moves onto the ball and scores higher; with
+// the gate above 1 it is left where it was.
+TEST(BallModel, RefiningACandidateMovesItOntoTheBall) {
+  const vision::BallClassifier model = loadBallClassifier((kVision / "ball_classifier.txt").string());
+  const CameraRenderer renderer(visiontest::standardField());
+  visiontest::View view;
+  view.robot = Eigen::Vector3d(-2.0, 0.0, 0.0);
+  const Eigen::Vector2d ball(0.0, 0.2);  // 2 m ahead
+  const visiontest::Frame frame = visiontest::render(renderer, visiontest::sceneWithBall(ball), view, {});
+  const Eigen::Vector2d g = visiontest::toRobot(view.robot, ball);
+  const Eigen::Vector2d pixel = *frame.robotCamera.pointToPixel({g.x(), g.y(), 0.05});
+  const double radius = frame.robotCamera.sphereRadiusPixels(g, 0.05);
+  const vision::BallCandidate off{pixel + Eigen::Vector2d(0.2 * radius, -0.2 * radius), 1.25 * radius, 1.0};
+  const auto kept = vision::judgeCandidates(frame.view(), model, {off}, 2.0);
+  ASSERT_EQ(kept.size(), 1u);
+  EXPECT_EQ(kept[0].window.centre, off.centre);
+  EXPECT_EQ(kept[0].window.radius, off.radius);
+  const auto moved = vision::judgeCandidates(frame.view(), model, {off}, 0.0);
+  ASSERT_EQ(moved.size(), 1u);
+  EXPECT_GT(moved[0].probability, kept[0].probability);
+  EXPECT_LT((moved[0].window.centre - pixel).norm(), (off.centre - pixel).norm());
+  EXPECT_LT(std::abs(moved[0].window.radius - radius), std::abs(off.radius - radius));
 }
 
 }  // namespace
