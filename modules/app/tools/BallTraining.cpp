@@ -117,15 +117,10 @@ void addRealPatches(const std::vector<LabelledImage>& images, const BallTraining
 
 namespace {
 
-// A refined window that lies on none of the image's balls (nor near one, nor on an ignored box).
+// A refined window that is neither on nor near a ball or an ignored box (the same rule as for the
+// candidates' negatives; near covers on: the grown box holds the box).
 bool hardNegative(const vision::JudgedCandidate& j, const LabelledImage& image) {
-  const BallCandidate& w = j.window;
-  const auto onBox = [&](const std::vector<cv::Rect2d>& boxes) {
-    return std::any_of(boxes.begin(), boxes.end(), [&](const cv::Rect2d& b) {
-      return candidateIsBall(b, w.centre.x(), w.centre.y(), w.radius);
-    });
-  };
-  return !onBox(image.balls) && !nearAny(image.balls, w) && !nearAny(image.ignore, w) && !onBox(image.ignore);
+  return !nearAny(image.balls, j.window) && !nearAny(image.ignore, j.window);
 }
 
 }  // namespace
