@@ -6,6 +6,25 @@
 
 namespace splkit::motion {
 
+// What is asked of the head, which the head engine lays over whichever engine drives the body. Auto
+// leaves the head to that engine (the key pose's angles, or the walk's). Angles are (yaw, pitch) rad;
+// LookAt puts the target (robot frame: on the ground under the torso, m) in the middle of `camera`'s
+// image (0 top, 1 bottom); Scan sweeps the field's scan pattern. maxSpeed (rad/s) lowers the engine's
+// limit when it is above 0.
+struct HeadRequest {
+  enum class Mode : std::uint8_t { Auto, Angles, LookAt, Scan };
+  Mode mode = Mode::Auto;
+  Eigen::Vector2f angles = Eigen::Vector2f::Zero();
+  Eigen::Vector3f target = Eigen::Vector3f::Zero();
+  std::uint8_t camera = 0;
+  float maxSpeed = 0.0f;
+
+  template <class V>
+  void visit(V&& v) const {
+    v("mode", mode), v("angles", angles), v("target", target), v("camera", camera), v("maxSpeed", maxSpeed);
+  }
+};
+
 // What behaviour asks of motion: a named key pose (stand, sit, ...), or walking at a velocity (the walk
 // engine on a body moved by its joints, or the body itself where it walks by velocity, like the
 // simulator's kinematic mode). Kick requests join with the kick engine.
@@ -14,10 +33,14 @@ struct MotionRequest {
   double duration = 0.0;  // s, at least; motion lengthens it to respect joint speed limits
   bool walk = false;
   Eigen::Vector3f walkVelocity = Eigen::Vector3f::Zero();  // vx, vy m/s, vtheta rad/s, torso frame
+  // Where behaviour wants the head, over the head control's standing request ("motion.head_request")
+  // when it is not Auto.
+  HeadRequest head;
 
   template <class V>
   void visit(V&& v) const {
     v("pose", pose), v("duration", duration), v("walk", walk), v("walkVelocity", walkVelocity);
+    v("head", head);
   }
 };
 

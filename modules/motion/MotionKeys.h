@@ -13,6 +13,8 @@ inline constexpr KeyName<motion::MotionRequest> motionRequest{"motion.request"};
 inline constexpr KeyName<ActuatorFrame> motionCommand{"motion.command"};  // to the body
 inline constexpr KeyName<motion::MotionStatus> motionStatus{"motion.status"};
 inline constexpr KeyName<motion::Odometry> odometry{"motion.odometry"};
+// The head control's request (planning thread, HeadControl); the motion request's own head wins over it.
+inline constexpr KeyName<motion::HeadRequest> headRequest{"motion.head_request"};
 // (vx, vy m/s, vtheta rad/s) for a body that walks by velocity (BodyTraits), written while it changes.
 inline constexpr KeyName<Eigen::Vector3f> walkVelocity{"motion.walk_velocity"};
 
