@@ -1,5 +1,6 @@
 #include "perception/localisation/MeasurementModel.h"
 
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -20,6 +21,16 @@ const MeasurementParameters& checkedMeasurementParameters(const MeasurementParam
 // A line's direction is only known modulo pi: the residual is taken into (-pi/2, pi/2].
 double wrapHalfTurn(double a) {
   return a - kMeasurementPi * std::round(a / kMeasurementPi);
+}
+
+// wrapAngle for the sums of a few wrapped angles the model forms, without fmod's cost.
+double wrapSmallAngle(double a) {
+  if (!std::isfinite(a)) return a;
+  while (a > kMeasurementPi)
+    a -= 2 * kMeasurementPi;
+  while (a <= -kMeasurementPi)
+    a += 2 * kMeasurementPi;
+  return a;
 }
 
 }  // namespace
@@ -146,9 +157,11 @@ MeasurementModel::Best MeasurementModel::bestLine(const Pose2& pose, double c, d
     const double sign = dot >= 0 ? 1.0 : -1.0;
     const double predicted = sign * (l.offset - l.normal.x() * pose.x - l.normal.y() * pose.y);
     const double ed = p.offset - predicted;
+    const double m2Distance = ed * ed * p.information(0, 0);
+    if (m2Distance > p.gate) continue;  // before the angle's atan2: most parallel lines fail here
     const double cross = sign * (l.normal.x() * n.y() - l.normal.y() * n.x());
     const double ea = std::atan2(cross, std::abs(dot));
-    const double m2 = ed * ed * p.information(0, 0) + ea * ea * p.information(1, 1);
+    const double m2 = m2Distance + ea * ea * p.information(1, 1);
     if (m2 > p.gate || (best.landmark >= 0 && m2 >= best.m2)) continue;
     if (!overlaps(l, pose, c, s, p)) continue;
     best = {static_cast<int>(i), m2};
@@ -167,7 +180,7 @@ MeasurementModel::Best MeasurementModel::bestPoint(const Pose2& pose, double c, 
     double m2 = r.dot(p.information * r);
     if (p.hasDirection) {
       const double raw = p.direction + pose.theta - l.direction;
-      const double ed = l.modPi ? wrapHalfTurn(raw) : wrapAngle(raw);
+      const double ed = l.modPi ? wrapHalfTurn(raw) : wrapSmallAngle(raw);
       m2 += ed * ed / p.directionVariance;
     }
     if (m2 > p.gate || (best.landmark >= 0 && m2 >= best.m2)) continue;

@@ -1,6 +1,5 @@
 #include "perception/localisation/Observations.h"
 
-#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
 #include <numeric>
