@@ -19,7 +19,7 @@ const MeasurementParameters& checkedMeasurementParameters(const MeasurementParam
 }
 
 // A line's direction is only known modulo pi: the residual is taken into (-pi/2, pi/2].
-double wrapHalfTurn(double a) {
+double wrapMeasurementHalfTurn(double a) {
   return a - kMeasurementPi * std::round(a / kMeasurementPi);
 }
 
@@ -180,7 +180,7 @@ MeasurementModel::Best MeasurementModel::bestPoint(const Pose2& pose, double c, 
     double m2 = r.dot(p.information * r);
     if (p.hasDirection) {
       const double raw = p.direction + pose.theta - l.direction;
-      const double ed = l.modPi ? wrapHalfTurn(raw) : wrapSmallAngle(raw);
+      const double ed = l.modPi ? wrapMeasurementHalfTurn(raw) : wrapSmallAngle(raw);
       m2 += ed * ed / p.directionVariance;
     }
     if (m2 > p.gate || (best.landmark >= 0 && m2 >= best.m2)) continue;
@@ -280,7 +280,7 @@ bool MeasurementModel::linearPoint(const Pose2& pose, const Eigen::Matrix3d& pos
     h.row(1) << s, -c, -predicted.x();
     if (p.hasDirection) {
       const double raw = p.direction - (l.direction - pose.theta);
-      r(2) = l.modPi ? wrapHalfTurn(raw) : wrapAngle(raw);
+      r(2) = l.modPi ? wrapMeasurementHalfTurn(raw) : wrapAngle(raw);
       h.row(2) << 0, 0, -1;
     }
     const Eigen::MatrixXd hr = h.topRows(rows);

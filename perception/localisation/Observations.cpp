@@ -8,7 +8,7 @@ namespace splkit::localisation {
 
 namespace {
 
-bool finiteVector(const Eigen::Vector2d& v) {
+bool finiteObservationPoint(const Eigen::Vector2d& v) {
   return std::isfinite(v.x()) && std::isfinite(v.y());
 }
 
@@ -22,7 +22,7 @@ bool usableObservationCovariance(const Eigen::Matrix2d& c, double maxEigenvalue)
   return largest <= maxEigenvalue;
 }
 
-bool usableConfidence(double c) {
+bool usableObservationConfidence(double c) {
   return std::isfinite(c) && c >= 0 && c <= 1;
 }
 
@@ -33,9 +33,9 @@ class ObservationCollector {
 
   template <class P>
   void point(ObservationKind kind, const P& p) {
-    if (!finiteVector(p.position) || p.position.norm() > limits_.maxDistance ||
+    if (!finiteObservationPoint(p.position) || p.position.norm() > limits_.maxDistance ||
         !usableObservationCovariance(p.covariance, limits_.maxCovariance) ||
-        !usableConfidence(p.confidence)) {
+        !usableObservationConfidence(p.confidence)) {
       ++out_.rejected;
       return;
     }
@@ -67,9 +67,9 @@ class ObservationCollector {
   }
 
   void line(const vision::LinePercept& p) {
-    if (!finiteVector(p.from) || !finiteVector(p.to) || p.from.norm() > limits_.maxDistance ||
-        p.to.norm() > limits_.maxDistance || (p.to - p.from).norm() < limits_.minLineLength ||
-        !usableConfidence(p.confidence)) {
+    if (!finiteObservationPoint(p.from) || !finiteObservationPoint(p.to) ||
+        p.from.norm() > limits_.maxDistance || p.to.norm() > limits_.maxDistance ||
+        (p.to - p.from).norm() < limits_.minLineLength || !usableObservationConfidence(p.confidence)) {
       ++out_.rejected;
       return;
     }

@@ -25,11 +25,11 @@ Pose2 poseExplaining(const Eigen::Vector2d& seen, double seenDirection, const Ei
   return {at.x() - (c * seen.x() - s * seen.y()), at.y() - (s * seen.x() + c * seen.y()), theta};
 }
 
-bool onCarpet(const Pose2& p, const FieldLandmarks& f) {
+bool candidateOnCarpet(const Pose2& p, const FieldLandmarks& f) {
   return p.finite() && std::abs(p.x) <= f.halfCarpet.x() && std::abs(p.y) <= f.halfCarpet.y();
 }
 
-const Observation* nearestLine(const ObservationSet& set) {
+const Observation* nearestSeenLine(const ObservationSet& set) {
   for (const Observation& o : set.items)
     if (o.kind == ObservationKind::Line) return &o;  // the set is nearest first
   return nullptr;
@@ -122,7 +122,7 @@ bool sameCandidate(const Pose2& a, const Pose2& b) {
 std::vector<Pose2> poseCandidates(const ObservationSet& set, const FieldLandmarks& landmarks,
                                   std::size_t max) {
   std::vector<Pose2> made;
-  const Observation* line = nearestLine(set);
+  const Observation* line = nearestSeenLine(set);
   for (const Observation& o : set.items) {
     if (!o.a.allFinite() || !o.b.allFinite() || !std::isfinite(o.direction)) continue;
     circleCandidates(o, landmarks, made);
@@ -133,7 +133,7 @@ std::vector<Pose2> poseCandidates(const ObservationSet& set, const FieldLandmark
 
   std::vector<Pose2> unique;
   for (const Pose2& p : made) {
-    if (!onCarpet(p, landmarks)) continue;
+    if (!candidateOnCarpet(p, landmarks)) continue;
     if (std::none_of(unique.begin(), unique.end(), [&](const Pose2& u) { return sameCandidate(p, u); }))
       unique.push_back(p);
   }
