@@ -26,6 +26,7 @@ set(SPLKIT_SINGLE_THREADED_SUITES
   BallDetectorRendered BallDetectorSynthetic BallTrackerRendered CameraModelTest FieldColourEstimate
   FieldFeatureDetector RobotDetectorRendered VisionPipelineTest YuyvTest
   LowVarianceResampleTest NisMonitorTest OdometryMotionModelTest ParticleFilterTest PoseKalmanFilterTest
+  FieldLandmarks LocalisationObservations MeasurementModels MeasurementLinearise PoseCandidates FieldSymmetry
   # unit/teamcomm
   BitStream BudgetGovernor GameControllerCodec GameControllerReceiver GameControllerReturnData Ipv4
   SimNetwork TeamChannel TeamChannelOverUdp TeamMessage TeamReceiver UdpNetwork UdpSocket LatchedNetwork
