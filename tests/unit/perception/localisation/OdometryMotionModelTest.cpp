@@ -74,7 +74,7 @@ TEST(OdometryMotionModelTest, SpreadGrowsWithDistanceAndTurn) {
   EXPECT_EQ(turn(0, 0), shortStep(0, 0));
 }
 
-TEST(OdometryMotionModelTest, FallWidensTheStepOnce) {
+TEST(OdometryMotionModelTest, FallStateWidensTheStep) {
   const OdometryMotionModel model{MotionNoiseParameters{}};
   const Pose2 step{0.1, 0, 0.05};
   for (const BodyState state : {BodyState::Falling, BodyState::Lying, BodyState::GettingUp}) {
