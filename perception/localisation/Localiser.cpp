@@ -1,0 +1,266 @@
+#include "perception/localisation/Localiser.h"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+
+#include "perception/localisation/FieldSymmetry.h"
+#include "perception/localisation/PoseCandidates.h"
+
+namespace splkit::localisation {
+
+namespace {
+
+constexpr double kFrameEvidence = 4.0;
+
+// A cluster's covariance, kept symmetric and positive definite for the Kalman filter's start.
+Eigen::Matrix3d regularised(const Eigen::Matrix3d& c) {
+  Eigen::Matrix3d s = 0.5 * (c + c.transpose());
+  s.diagonal() += Eigen::Vector3d(1e-4, 1e-4, 1e-4);
+  return s;
+}
+
+// The confidence a covariance stands for: 1 when the position is known to a few centimetres and the
+// heading to a few degrees, falling toward 0 as either spreads over a metre or a radian.
+double confidenceOf(const Eigen::Matrix3d& c) {
+  const double positionSigma = std::sqrt(std::max(0.0, c(0, 0) + c(1, 1)));
+  const double headingSigma = std::sqrt(std::max(0.0, c(2, 2)));
+  const double v = std::exp(-positionSigma / 0.5) * std::exp(-headingSigma / 0.5);
+  return std::isfinite(v) ? std::clamp(v, 0.0, 1.0) : 0.0;
+}
+
+}  // namespace
+
+Localiser::Localiser(const FieldDescription& field, const LocaliserParameters& p, std::uint64_t seed)
+    : field_(field),
+      p_(p),
+      landmarks_(field),
+      measurement_(landmarks_, p.measurement),
+      motion_(p.motion),
+      particles_(p.particles, seed),
+      kalman_(p.kalman),
+      nis_(p.kalman.nisWindow, p.kalman.nisBound) {
+  logLikelihood_.resize(static_cast<std::size_t>(std::max(1, p.particles.count)));
+  particles_.initUniform(ownHalf(field));
+}
+
+void Localiser::resetTo(const Pose2& pose, const Eigen::Matrix3d& covariance) {
+  particles_.initAround({pose}, covariance);
+  mode_ = FilterMode::Particles;
+  framesLost_ = 0;
+  toKalmanIfUnimodal(nullptr);
+}
+
+void Localiser::resetUniform(const std::vector<PoseRegion>& regions) {
+  particles_.initUniform(regions);
+  mode_ = FilterMode::Particles;
+  framesLost_ = 0;
+}
+
+void Localiser::game(const GameContext& g) {
+  using P = GameContext::Phase;
+  const GameContext before = game_;
+  game_ = g;
+  // A robot switched on, or a game (re)started: it stands at a side line of its own half.
+  if (g.phase == P::Initial && before.phase != P::Initial) resetUniform(ownHalf(field_));
+  // Back from a penalty: the referee puts it at a side line of its own half, at the penalty cross's
+  // height, facing the field (FACTS.md, penalties). Where it was before says nothing any more.
+  if (before.penalised && !g.penalised) {
+    std::vector<Pose2> returns = penaltyReturns(field_);
+    const Eigen::Matrix3d spread = Eigen::Vector3d(0.3 * 0.3, 0.2 * 0.2, 0.3 * 0.3).asDiagonal();
+    particles_.initAround(returns, spread);
+    mode_ = FilterMode::Particles;
+    framesLost_ = 0;
+  }
+}
+
+void Localiser::odometry(const Eigen::Vector3d& cumulative) {
+  if (!cumulative.allFinite()) {
+    ++counters_.odometryRejected;
+    return;
+  }
+  if (!lastOdometry_) {
+    lastOdometry_ = cumulative;
+    return;
+  }
+  const std::optional<Pose2> step = motion_.step(*lastOdometry_, cumulative);
+  lastOdometry_ = cumulative;
+  if (!step) {  // an odometry reset or garbage: take the new value as the reference and move on
+    ++counters_.odometryRejected;
+    return;
+  }
+  if (mode_ == FilterMode::Particles)
+    particles_.predict(*step, motion_, body_);
+  else
+    kalman_.predict(*step, motion_.covariance(*step, body_));
+  if (body_ != BodyState::Upright && mode_ == FilterMode::Kalman) toParticles(nullptr);
+}
+
+void Localiser::percepts(const vision::CameraPercepts& frame) {
+  const ObservationSet obs = observationsFrom(frame, p_.limits);
+  counters_.perceptsRejected += obs.rejected;
+  if (frame.time > time_) time_ = frame.time;
+  if (obs.items.empty()) return;
+  counters_.perceptsUsed += obs.items.size();
+  if (mode_ == FilterMode::Particles)
+    updateParticles(obs);
+  else
+    updateKalman(obs);
+  if (inOwnHalfByRule(game_.phase) || game_.goalkeeper) enforceOwnHalf();
+  updated_ = true;
+}
+
+void Localiser::updateParticles(const ObservationSet& obs) {
+  const std::vector<Particle>& cloud = particles_.particles();
+  logLikelihood_.resize(cloud.size());
+  measurement_.logLikelihoods(cloud, obs, logLikelihood_);
+  // A frame's percepts share one camera pose, so their errors are correlated (the tilt moves them all):
+  // a frame counts as at most kFrameEvidence independent observations. That also keeps the likelihood's
+  // scale independent of how much a frame holds, which the injection's averages need.
+  const double n = static_cast<double>(obs.items.size());
+  const double temper = std::min(n, kFrameEvidence) / n;
+  for (double& v : logLikelihood_) v *= temper;
+  if (!particles_.weigh(logLikelihood_)) {
+    counters_.perceptsRejected += obs.items.size();
+    return;
+  }
+  particles_.resampleIfNeeded();
+  // Two ways poses that explain what is seen now replace the lightest particles (sensor resetting): the
+  // likelihood has collapsed against its long-run average (a kidnap, augmented MCL), or the best
+  // cluster explains too little of the frame (the cloud never covered the true pose).
+  const double collapse = particles_.injectionShare();
+  if (collapse > 0.0) {
+    injectCandidates(obs, std::nullopt);
+  } else {
+    const std::vector<PoseCluster> clusters = particles_.clusters();
+    if (clusters.empty() || fitOf(clusters.front().mean, obs) < p_.handOver.minFit)
+      injectCandidates(obs, p_.handOver.resetShare);
+  }
+  toKalmanIfUnimodal(&obs);
+}
+
+// The share of a frame's observations a pose explains inside the gate.
+double Localiser::fitOf(const Pose2& pose, const ObservationSet& obs) const {
+  if (obs.items.empty()) return 0.0;
+  int explained = 0;
+  for (const Observation& o : obs.items) explained += measurement_.associate(pose, o).landmark >= 0 ? 1 : 0;
+  return explained / static_cast<double>(obs.items.size());
+}
+
+void Localiser::injectCandidates(const ObservationSet& obs, std::optional<double> share) {
+  std::vector<Pose2> candidates = poseCandidates(obs, landmarks_);
+  // While the rules keep the robot in its own half, a candidate in the other is the mirror's.
+  if (inOwnHalfByRule(game_.phase) || game_.goalkeeper)
+    for (Pose2& c : candidates)
+      if (c.x > 0.5) c = mirrored(c);
+  if (candidates.empty()) return;
+  const Eigen::Matrix3d spread = Eigen::Vector3d(0.1 * 0.1, 0.1 * 0.1, 0.1 * 0.1).asDiagonal();
+  if (particles_.inject(candidates, spread, share) > 0) ++counters_.injections;
+}
+
+void Localiser::toKalmanIfUnimodal(const ObservationSet* obs) {
+  const std::vector<PoseCluster> clusters = particles_.clusters();
+  if (clusters.empty()) return;
+  const PoseCluster& best = clusters.front();
+  const HandOverParameters& h = p_.handOver;
+  const double positionSigma = std::sqrt(std::max(best.covariance(0, 0), best.covariance(1, 1)));
+  const double headingSigma = std::sqrt(best.covariance(2, 2));
+  if (best.weight < h.unimodalWeight || positionSigma > h.unimodalSigma || headingSigma > h.unimodalSigmaTheta)
+    return;
+  if (obs != nullptr && fitOf(best.mean, *obs) < h.minFit) return;
+  kalman_.reset(best.mean, regularised(best.covariance));
+  nis_.reset();
+  framesLost_ = 0;
+  mode_ = FilterMode::Kalman;
+  ++counters_.toKalman;
+}
+
+void Localiser::updateKalman(const ObservationSet& obs) {
+  const std::vector<LinearMeasurement> linear =
+      measurement_.linearise(kalman_.pose(), kalman_.poseCovariance(), obs);
+  int accepted = 0;
+  for (const LinearMeasurement& m : linear) {
+    const std::optional<double> nis = kalman_.update(m);
+    if (!nis) continue;
+    ++accepted;
+    nis_.add(*nis, static_cast<int>(m.residual.size()));
+  }
+  const double fit = accepted / static_cast<double>(obs.items.size());
+  framesLost_ = fit >= p_.handOver.lostFit ? 0 : framesLost_ + 1;
+  if (!nis_.consistent() || framesLost_ >= p_.handOver.lostFrames) toParticles(&obs);
+}
+
+void Localiser::toParticles(const ObservationSet* obs) {
+  const double s = p_.handOver.reseedSigma;
+  Eigen::Matrix3d spread = kalman_.poseCovariance();
+  spread.diagonal() += Eigen::Vector3d(s * s, s * s, 0.25 * s * s);
+  particles_.initAround({kalman_.pose()}, regularised(spread));
+  if (obs != nullptr) injectCandidates(*obs, 0.5);
+  mode_ = FilterMode::Particles;
+  framesLost_ = 0;
+  ++counters_.toParticles;
+}
+
+// By the rules a robot is in its own half here: a belief in the other half is its mirror image.
+void Localiser::enforceOwnHalf() {
+  // m: the kick-off robot stands at the centre circle's edge, so a belief just past the halfway line is
+  // noise, not the mirror.
+  const double margin = 0.5;
+  if (estimatePose().x > margin) mirrorBelief();
+}
+
+void Localiser::mirrorBelief() {
+  if (mode_ == FilterMode::Kalman)
+    kalman_.reset(mirrored(kalman_.pose()), kalman_.poseCovariance());
+  else
+    particles_.mirror();
+  mirrorVotes_ = 0;
+  ++counters_.symmetryFlips;
+}
+
+void Localiser::teamBall(const worldmodel::TeamBallEstimate& team, const worldmodel::BallEstimate& own) {
+  // Only others' balls are evidence: the team ball must rest on teammates as well as on this robot.
+  if (!team.known || !own.known || team.contributors < 2 || inOwnHalfByRule(game_.phase)) {
+    mirrorVotes_ = 0;
+    return;
+  }
+  const Pose2 pose = mode_ == FilterMode::Kalman ? kalman_.pose() : estimatePose();
+  if (teamBallPrefersMirror(pose, own.positionInRobot, team.position, p_.handOver.mirrorTolerance))
+    ++mirrorVotes_;
+  else
+    mirrorVotes_ = 0;
+  if (mirrorVotes_ >= p_.handOver.mirrorFrames) mirrorBelief();
+}
+
+Pose2 Localiser::estimatePose() const {
+  if (mode_ == FilterMode::Kalman) return kalman_.pose();
+  const std::vector<PoseCluster> clusters = particles_.clusters();
+  return clusters.empty() ? Pose2{} : clusters.front().mean;
+}
+
+PoseEstimate Localiser::estimate() const {
+  PoseEstimate e = counters_;
+  e.mode = mode_;
+  e.time = time_;
+  if (mode_ == FilterMode::Kalman) {
+    e.pose = kalman_.pose().vector();
+    e.covariance = kalman_.poseCovariance();
+    e.hypotheses.push_back({e.pose, 1.0});
+    e.odometryScale = kalman_.scale();
+    e.slip = kalman_.slip();
+    e.confidence = confidenceOf(e.covariance);
+  } else {
+    const std::vector<PoseCluster> clusters = particles_.clusters();
+    for (std::size_t i = 0; i < clusters.size() && i < 4; ++i)
+      e.hypotheses.push_back({clusters[i].mean.vector(), clusters[i].weight});
+    if (!clusters.empty()) {
+      e.pose = clusters.front().mean.vector();
+      e.covariance = clusters.front().covariance;
+      e.confidence = confidenceOf(e.covariance) * clusters.front().weight;
+    }
+  }
+  e.valid = updated_ && e.pose.allFinite() && e.covariance.allFinite();
+  return e;
+}
+
+}  // namespace splkit::localisation

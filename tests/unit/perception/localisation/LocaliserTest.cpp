@@ -1,0 +1,167 @@
+// The Localiser as a whole on synthetic percepts: global localisation from the own half, the hand-over
+// to the Kalman filter and back, a kidnap recovered, the symmetry held by the game state and broken by a
+// teammate's ball, and garbage that never reaches the estimate.
+
+#include "perception/localisation/Localiser.h"
+
+#include <gtest/gtest.h>
+
+#include "tests/unit/perception/localisation/SyntheticPercepts.h"
+
+namespace splkit::localisation {
+namespace {
+
+constexpr std::int64_t kFrameNs = 33'333'333;
+
+// A robot walking a slow circle, its odometry reporting 10 % short (the walk's measured drift).
+class Walker {
+ public:
+  explicit Walker(Pose2 start) : truth_(start) {}
+  void step(Localiser& l, const FieldDescription& field, Random& rng, const Pose2& move = {0.01, 0, 0.01}) {
+    truth_ = truth_ * move;
+    odometry_ = odometry_ * Pose2{0.9 * move.x, 0.9 * move.y, move.theta};
+    l.odometry(odometry_.vector());
+    time_ += kFrameNs;
+    l.percepts(testing::perceive(field, truth_, rng, time_));
+  }
+  Pose2& truth() { return truth_; }
+
+ private:
+  Pose2 truth_;
+  Pose2 odometry_;
+  std::int64_t time_ = 0;
+};
+
+double positionError(const PoseEstimate& e, const Pose2& truth) {
+  return std::hypot(e.pose.x() - truth.x, e.pose.y() - truth.y);
+}
+double headingError(const PoseEstimate& e, const Pose2& truth) {
+  return std::abs(wrapAngle(e.pose.z() - truth.theta));
+}
+
+GameContext phase(GameContext::Phase p) {
+  GameContext g;
+  g.phase = p;
+  return g;
+}
+
+TEST(Localiser, FindsItselfInTheOwnHalfAndHandsOverToTheKalmanFilter) {
+  const FieldDescription field;
+  Localiser l(field, {}, 7);
+  l.game(phase(GameContext::Phase::Initial));
+  Random rng(3);
+  Walker w({-2.0, -1.0, 0.4});
+  for (int i = 0; i < 150; ++i) w.step(l, field, rng);
+  const PoseEstimate e = l.estimate();
+  ASSERT_TRUE(e.valid);
+  EXPECT_LT(positionError(e, w.truth()), 0.15);
+  EXPECT_LT(headingError(e, w.truth()), 0.1);
+  EXPECT_EQ(e.mode, FilterMode::Kalman);
+  EXPECT_GE(e.toKalman, 1u);
+}
+
+TEST(Localiser, RecoversFromAKidnapThroughTheParticleFilter) {
+  const FieldDescription field;
+  Localiser l(field, {}, 11);
+  l.game(phase(GameContext::Phase::Playing));
+  l.resetTo({-2.0, -1.0, 0.4}, Eigen::Vector3d(0.01, 0.01, 0.01).asDiagonal());
+  Random rng(5);
+  Walker w({-2.0, -1.0, 0.4});
+  for (int i = 0; i < 60; ++i) w.step(l, field, rng);
+  ASSERT_LT(positionError(l.estimate(), w.truth()), 0.2);
+  w.truth() = {1.5, 1.2, -2.0};  // picked up and put down without a word
+  int recovered = -1;
+  for (int i = 0; i < 600 && recovered < 0; ++i) {
+    w.step(l, field, rng);
+    const PoseEstimate e = l.estimate();
+    if (positionError(e, w.truth()) < 0.3 && headingError(e, w.truth()) < 0.26) recovered = i;
+  }
+  ASSERT_GE(recovered, 0) << "not recovered in 20 s";
+  const PoseEstimate e = l.estimate();
+  EXPECT_GE(e.toParticles, 1u);
+  EXPECT_GE(e.injections, 1u);
+}
+
+TEST(Localiser, KeepsTheOwnHalfAtTheStartOfAGame) {
+  const FieldDescription field;
+  Random rng(9);
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    Localiser l(field, {}, seed);
+    l.game(phase(GameContext::Phase::Initial));
+    Walker w({-1.5, 2.9, -M_PI / 2});  // at the side line, facing the field
+    for (int i = 0; i < 120; ++i) w.step(l, field, rng, {0.005, 0, 0});
+    const PoseEstimate e = l.estimate();
+    EXPECT_LT(positionError(e, w.truth()), 0.3) << "seed " << seed;
+    EXPECT_LT(e.pose.x(), 0.0) << "seed " << seed;
+  }
+}
+
+TEST(Localiser, ComesBackFromAPenaltyAtTheOwnSideLine) {
+  const FieldDescription field;
+  Localiser l(field, {}, 13);
+  GameContext g = phase(GameContext::Phase::Playing);
+  l.game(g);
+  l.resetTo({2.0, 0.0, 0.0}, Eigen::Vector3d(0.01, 0.01, 0.01).asDiagonal());
+  g.penalised = true;
+  l.game(g);
+  g.penalised = false;
+  l.game(g);
+  Random rng(2);
+  const Pose2 entry{-(field.length / 2 - field.penaltyMarkDistance), -field.width / 2, M_PI / 2};
+  Walker w(entry);
+  for (int i = 0; i < 90; ++i) w.step(l, field, rng, {0.005, 0, 0});
+  const PoseEstimate e = l.estimate();
+  EXPECT_LT(positionError(e, w.truth()), 0.3);
+  EXPECT_LT(headingError(e, w.truth()), 0.26);
+}
+
+TEST(Localiser, ATeammatesBallFlipsAMirroredBelief) {
+  const FieldDescription field;
+  Localiser l(field, {}, 17);
+  l.game(phase(GameContext::Phase::Playing));
+  const Pose2 truth{-2.0, 1.0, 0.3};
+  l.resetTo(mirrored(truth), Eigen::Vector3d(0.01, 0.01, 0.01).asDiagonal());
+  Random rng(4);
+  Walker w(truth);
+  const Eigen::Vector2d ball{-1.0, 0.5};
+  worldmodel::BallEstimate own;
+  worldmodel::TeamBallEstimate team;
+  team.known = true;
+  team.contributors = 3;
+  team.position = ball;
+  for (int i = 0; i < 60; ++i) {
+    w.step(l, field, rng, {0.0, 0, 0});
+    own.known = true;
+    own.positionInRobot = w.truth().toLocal(ball);
+    l.teamBall(team, own);
+  }
+  const PoseEstimate e = l.estimate();
+  EXPECT_GE(e.symmetryFlips, 1u);
+  EXPECT_LT(positionError(e, w.truth()), 0.3);
+}
+
+TEST(Localiser, RejectsGarbageAndCountsIt) {
+  const FieldDescription field;
+  Localiser l(field, {}, 19);
+  const Pose2 truth{-2.0, -1.0, 0.4};
+  l.resetTo(truth, Eigen::Vector3d(0.01, 0.01, 0.01).asDiagonal());
+  Random rng(6);
+  l.odometry({0, 0, 0});
+  l.odometry({std::nan(""), 0, 0});
+  l.odometry({50, 0, 0});  // 50 m in one frame: a reset, not a step
+  vision::CameraPercepts bad = testing::perceive(field, truth, rng, kFrameNs);
+  ASSERT_FALSE(bad.intersections.empty());
+  bad.intersections[0].position.x() = std::nan("");
+  bad.goalPosts.push_back({});
+  bad.goalPosts.back().position = {1e9, 0};
+  l.percepts(bad);
+  l.percepts(vision::CameraPercepts{});  // nothing seen: prediction only
+  const PoseEstimate e = l.estimate();
+  EXPECT_GE(e.odometryRejected, 2u);
+  EXPECT_GE(e.perceptsRejected, 2u);
+  EXPECT_TRUE(e.pose.allFinite());
+  EXPECT_LT(positionError(e, truth), 0.2);
+}
+
+}  // namespace
+}  // namespace splkit::localisation
