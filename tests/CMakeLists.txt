@@ -25,6 +25,7 @@ set(SPLKIT_SINGLE_THREADED_SUITES
   # unit/perception
   BallDetectorRendered BallDetectorSynthetic BallTrackerRendered CameraModelTest FieldColourEstimate
   FieldFeatureDetector RobotDetectorRendered VisionPipelineTest YuyvTest
+  BallFilter TeamBall ObstacleModel
   # unit/teamcomm
   BitStream BudgetGovernor GameControllerCodec GameControllerReceiver GameControllerReturnData Ipv4
   SimNetwork TeamChannel TeamChannelOverUdp TeamMessage TeamReceiver UdpNetwork UdpSocket LatchedNetwork
