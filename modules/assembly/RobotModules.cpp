@@ -4,11 +4,13 @@
 #include "modules/behaviour/GameStateLeds.h"
 #include "modules/behaviour/MotionScript.h"
 #include "modules/behaviour/TeamAllocator.h"
+#include "modules/behaviour/TeamModel.h"
 #include "modules/body/BodyCameras.h"
 #include "modules/body/BodyModules.h"
 #include "modules/motion/MotionEngine.h"
 #include "modules/perception/OdometrySelfState.h"
 #include "modules/perception/VisionModule.h"
+#include "modules/perception/WorldModel.h"
 #include "modules/teamcomm/GameController.h"
 #include "modules/teamcomm/TeamComm.h"
 
@@ -27,6 +29,8 @@ void registerRobotModules(ModuleFactory& factory) {
   factory.add<VisionModule>();
   factory.add<OdometrySelfState>();
   factory.add<GameStateLeds>();
+  factory.add<WorldModel>();
+  factory.add<TeamModel>();
 }
 
 }  // namespace splkit

@@ -1,0 +1,110 @@
+#include "modules/perception/WorldModel.h"
+
+#include <algorithm>
+
+#include "field/FieldDescription.h"
+#include "motion/fall/FallDetector.h"
+
+namespace splkit {
+
+WorldModel::WorldModel() : Module(kName, kDescription) {}
+
+void WorldModel::init() {
+  const Services* services = environment().services;
+  worldmodel::BallFilterParameters ball = ballParameters_();
+  // The ball's rolling deceleration is the field's (config/fields/*.yaml), not a tunable of the filter.
+  if (const auto* field = services ? services->find<const FieldDescription>() : nullptr)
+    ball.rollingDeceleration = field->ball.rollingDeceleration;
+  filter_.emplace(ball);
+  obstacles_.emplace(robotParameters_());
+  if (const auto* id = services ? services->find<const RobotIdentity>() : nullptr) identity_ = *id;
+}
+
+// The step between successive cumulative odometry values, in the robot frame of the earlier one. A
+// non-finite value is refused and counted; a reset (the step counter going back) starts again from it.
+void WorldModel::takeOdometry() {
+  const Ref<motion::Odometry> o = odometry_();
+  if (!o.written() || o.sequence() == odometrySequence_) return;
+  odometrySequence_ = o.sequence();
+  const Eigen::Vector3d now = o->pose.cast<double>();
+  if (!now.allFinite()) {
+    ++odometryRejected_;
+    return;
+  }
+  if (lastOdometry_ && o->steps >= lastOdometrySteps_) {
+    const localisation::Pose2 step =
+        localisation::Pose2::from(*lastOdometry_).inverse() * localisation::Pose2::from(now);
+    pendingStep_ = pendingStep_ * step;
+  }
+  lastOdometry_ = now;
+  lastOdometrySteps_ = o->steps;
+}
+
+void WorldModel::takePose() {
+  const localisation::PoseEstimate* p = pose_().get();
+  if (p == nullptr || !p->valid || !p->pose.allFinite()) return;
+  lastPose_ = localisation::Pose2::from(p->pose);
+}
+
+bool WorldModel::camerasUsable() const {
+  const motion::MotionStatus* s = status_().get();
+  if (s == nullptr) return true;
+  return s->fallState != motion::fallStateName(motion::FallState::Falling) &&
+         s->fallState != motion::fallStateName(motion::FallState::Lying);
+}
+
+std::array<vision::JerseyColour, 2> WorldModel::ownColours() const {
+  std::array<vision::JerseyColour, 2> colours{vision::JerseyColour::Unknown, vision::JerseyColour::Unknown};
+  const GameControlData* gc = game_().get();
+  if (gc == nullptr || !identity_) return colours;
+  // GameControlData's team colours are vision's JerseyColour values (0 blue .. 9 grey).
+  const auto colour = [](std::uint8_t c) {
+    return c <= 9 ? static_cast<vision::JerseyColour>(c) : vision::JerseyColour::Unknown;
+  };
+  for (const TeamInfo& t : gc->teams)
+    if (t.teamNumber == identity_->teamNumber)
+      colours = {colour(t.fieldPlayerColour), colour(t.goalkeeperColour)};
+  return colours;
+}
+
+// The ball filter moved on to `t` (s) and by the odometry gathered so far.
+void WorldModel::advanceTo(double t) {
+  if (!filterTime_) filterTime_ = t;
+  filter_->predict(std::max(0.0, t - *filterTime_), pendingStep_);
+  pendingStep_ = {};
+  filterTime_ = std::max(*filterTime_, t);
+}
+
+void WorldModel::takeFrame(const vision::CameraPercepts& frame, bool usable) {
+  ++framesTaken_;
+  const double t = toSeconds(frame.time);
+  advanceTo(t);
+  if (!usable) return;
+  // The best ball the filter takes (best first); the others are refused and counted by it.
+  for (const vision::BallPercept& b : frame.balls)
+    if (filter_->update(b, t)) break;
+  if (!lastPose_) return;
+  for (const vision::RobotPercept& r : frame.robots)
+    obstacles_->seen(r, *lastPose_, ownColours(), t);
+}
+
+void WorldModel::cycle() {
+  takeOdometry();
+  takePose();
+  const bool usable = camerasUsable();
+  const std::array<const Input<vision::CameraPercepts>*, 2> cameras{&top_, &bottom_};
+  for (std::size_t c = 0; c < cameras.size(); ++c) {
+    const Ref<vision::CameraPercepts> frame = (*cameras[c])();
+    if (!frame.written() || frame->sequence == lastFrame_[c]) continue;
+    lastFrame_[c] = frame->sequence;
+    takeFrame(*frame, usable);
+  }
+  const double t = toSeconds(now());
+  advanceTo(t);
+  worldmodel::BallEstimate e = filter_->estimate(lastPose_.value_or(localisation::Pose2{}), t);
+  e.time = now();
+  ball_.set(std::move(e));
+  robotsSeen_.set(obstacles_->list(t));
+}
+
+}  // namespace splkit
