@@ -1,10 +1,13 @@
 #include "modules/sim/TruthPercepts.h"
 
+#include "modules/sim/TruthSight.h"
+
 #include <algorithm>
 #include <cmath>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace splkit {
 
@@ -75,6 +78,15 @@ TruthPerceiver::TruthPerceiver(const FieldDescription& field, const TruthPercept
   if (!(params_.dropout >= 0 && params_.dropout <= 1))
     throw std::invalid_argument("truth perception: dropout is a probability (0..1)");
   if (!(params_.maxDistance > 0)) throw std::invalid_argument("truth perception: max distance is > 0");
+  if (!(params_.maxMiss >= 0 && params_.maxMiss <= 1))
+    throw std::invalid_argument("truth perception: max_miss is a probability (0..1)");
+  if (!(params_.missPerMetre >= 0 && params_.tiltSigma >= 0 && params_.falseRate >= 0 &&
+        params_.confidencePerMetre >= 0))
+    throw std::invalid_argument(
+        "truth perception: miss_per_metre, tilt_sigma, false_rate and confidence_per_metre are >= 0");
+  if (!(params_.falseRate <= 20 && params_.tiltSigma <= 0.5))
+    throw std::invalid_argument(
+        "truth perception: false_rate is at most 20 a frame, tilt_sigma at most 0.5 rad");
 
   const double shortBar = std::max(2 * field.penaltyMarkSize, 0.3);
   for (const FieldLine& l : field.lines())
@@ -94,42 +106,6 @@ vision::CameraModel TruthPerceiver::cameraModel(vision::Camera camera, const Tru
                              fieldToRobot * view.cameraToField[c]);
 }
 
-struct TruthPerceiver::Sight {
-  const vision::CameraModel& model;
-  const TruthPerceptionParameters& params;
-  Random& random;
-  Eigen::Isometry3d fieldToRobot;
-  Eigen::Isometry3d robotToCamera;
-  Eigen::Vector2d cameraGround;
-
-  Eigen::Vector3d toRobot(const Eigen::Vector2d& field, double z = 0.0) const {
-    return Eigen::Vector3d(fieldToRobot * Eigen::Vector3d(field.x(), field.y(), z));
-  }
-  // In view: in front, inside the image, below the horizon, near enough.
-  std::optional<Eigen::Vector2d> visible(const Eigen::Vector3d& p) const {
-    if ((p.head<2>() - cameraGround).norm() > params.maxDistance) return std::nullopt;
-    const auto px = model.pointToPixel(p);
-    if (!px || !model.inImage(*px) || px->y() < model.horizonV(px->x())) return std::nullopt;
-    return px;
-  }
-  bool dropped() { return random.uniform() < params.dropout; }
-  double sigmaAt(const Eigen::Vector2d& p) const { return params.sigma + params.sigmaPerMetre * p.norm(); }
-  Eigen::Vector2d noisy(const Eigen::Vector2d& p) {
-    const double s = sigmaAt(p);
-    const double dx = random.normal(0.0, s), dy = random.normal(0.0, s);
-    return Eigen::Vector2d(p.x() + dx, p.y() + dy);
-  }
-  Eigen::Matrix2d covariance(const Eigen::Vector2d& p) const {
-    const double s = sigmaAt(p);
-    return Eigen::Matrix2d(Eigen::Matrix2d::Identity() * std::max(s * s, 1e-8));
-  }
-  // The noisy point's pixel; the true one where the noise pushed it behind the camera.
-  Eigen::Vector2d pixelOf(const Eigen::Vector2d& p, double z, const Eigen::Vector2d& fallback) const {
-    const auto px = model.pointToPixel(Eigen::Vector3d(p.x(), p.y(), z));
-    return px ? *px : fallback;
-  }
-};
-
 vision::CameraPercepts TruthPerceiver::perceive(vision::Camera camera, const TruthView& view,
                                                 Random& random) const {
   const vision::CameraModel model = cameraModel(camera, view);
@@ -139,6 +115,17 @@ vision::CameraPercepts TruthPerceiver::perceive(vision::Camera camera, const Tru
               robotToField(view.torsoToField).inverse(),
               model.cameraToGround().inverse(),
               model.position().head<2>()};
+  if (params_.occlusion) {
+    std::vector<Eigen::Vector2d> robots;
+    for (const TruthRobot& r : view.robots)
+      robots.push_back(sight.toRobot(r.torsoToField.translation().head<2>()).head<2>());
+    sight.occluders.emplace(std::move(robots), model.position());
+  }
+  if (params_.tiltSigma > 0) {
+    sight.tilted = true;
+    sight.tilt.pitch = random.normal(0.0, params_.tiltSigma);
+    sight.tilt.roll = random.normal(0.0, params_.tiltSigma);
+  }
   vision::CameraPercepts out;
   out.camera = static_cast<std::uint8_t>(camera);
   out.width = model.intrinsics().width;
@@ -149,6 +136,7 @@ vision::CameraPercepts TruthPerceiver::perceive(vision::Camera camera, const Tru
   seeMarks(sight, out);
   seeGoalPosts(sight, out);
   seeRobots(sight, view, out);
+  seeFalsePoints(sight, out);
   return out;
 }
 
@@ -156,13 +144,16 @@ void TruthPerceiver::seeBalls(Sight& sight, const TruthView& view, vision::Camer
   for (const Eigen::Vector3d& ball : view.balls) {
     const Eigen::Vector3d p = sight.toRobot(ball.head<2>(), ball.z());
     const auto px = sight.visible(p);
-    if (!px || sight.dropped()) continue;
+    if (!px || sight.hidden(p) || sight.missed(p.head<2>().norm())) continue;
+    const Eigen::Vector2d noisy = sight.noisy(p.head<2>());
+    const auto at = sight.placed(noisy, p.z());
+    if (!at) continue;
     vision::BallPercept b;
-    b.position = sight.noisy(p.head<2>());
-    b.covariance = sight.covariance(p.head<2>());
-    b.pixel = sight.pixelOf(b.position, p.z(), *px);
-    b.radiusPx = sight.model.sphereRadiusPixels(b.position, field_.ball.radius);
-    b.confidence = 1.0;
+    b.position = *at;
+    b.covariance = sight.covariance(p.head<2>(), p.z());
+    b.pixel = sight.pixelOf(noisy, p.z(), *px);
+    b.radiusPx = sight.model.sphereRadiusPixels(noisy, field_.ball.radius);
+    b.confidence = sight.confidenceAt(p.head<2>().norm());
     out.balls.push_back(b);
   }
 }
@@ -176,35 +167,64 @@ void TruthPerceiver::seeLines(Sight& sight, vision::CameraPercepts& out) const {
     if (!part) continue;
     const Eigen::Vector2d from = a.head<2>() + part->first * (b - a).head<2>();
     const Eigen::Vector2d to = a.head<2>() + part->second * (b - a).head<2>();
-    if ((to - from).norm() < params_.minLineLength || sight.dropped()) continue;
-    vision::LinePercept lp;
-    lp.from = sight.noisy(from);
-    lp.to = sight.noisy(to);
-    // The clipped ends lie on the image border (or the near plane): project the true ends if noise
-    // moved one behind the camera.
-    const auto pf = model.pointToPixel(Eigen::Vector3d(from.x(), from.y(), 0.0));
-    const auto pt = model.pointToPixel(Eigen::Vector3d(to.x(), to.y(), 0.0));
-    lp.pixelFrom = sight.pixelOf(lp.from, 0.0, pf.value_or(Eigen::Vector2d::Zero()));
-    lp.pixelTo = sight.pixelOf(lp.to, 0.0, pt.value_or(Eigen::Vector2d::Zero()));
-    lp.confidence = 1.0;
-    out.lines.push_back(lp);
+    if (!sight.occluders) {
+      seeLinePart(sight, from, to, out);
+      continue;
+    }
+    // Split where robots hide it: each visible piece is a line of its own, as the detector sees it.
+    for (const auto& [t0, t1] : sight.occluders->visibleParts(from, to))
+      seeLinePart(sight, from + t0 * (to - from), from + t1 * (to - from), out);
   }
+}
+
+void TruthPerceiver::seeLinePart(Sight& sight, const Eigen::Vector2d& from, const Eigen::Vector2d& to,
+                                 vision::CameraPercepts& out) const {
+  const vision::CameraModel& model = sight.model;
+  if ((to - from).norm() < params_.minLineLength) return;
+  if (params_.falseRate > 0) sight.linesInView.emplace_back(from, to);
+  // Its distance is that of its nearest point to the robot: a line that starts at the feet is seen.
+  const Eigen::Vector2d along = to - from;
+  const double t = std::clamp(-from.dot(along) / std::max(along.squaredNorm(), 1e-12), 0.0, 1.0);
+  const double distance = (from + t * along).norm();
+  if (sight.missed(distance)) return;
+  const Eigen::Vector2d noisyFrom = sight.noisy(from), noisyTo = sight.noisy(to);
+  const auto atFrom = sight.placed(noisyFrom), atTo = sight.placed(noisyTo);
+  if (!atFrom || !atTo) return;
+  vision::LinePercept lp;
+  lp.from = *atFrom;
+  lp.to = *atTo;
+  // The clipped ends lie on the image border (or the near plane): project the true ends if noise
+  // moved one behind the camera.
+  const auto pf = model.pointToPixel(Eigen::Vector3d(from.x(), from.y(), 0.0));
+  const auto pt = model.pointToPixel(Eigen::Vector3d(to.x(), to.y(), 0.0));
+  lp.pixelFrom = sight.pixelOf(noisyFrom, 0.0, pf.value_or(Eigen::Vector2d::Zero()));
+  lp.pixelTo = sight.pixelOf(noisyTo, 0.0, pt.value_or(Eigen::Vector2d::Zero()));
+  lp.confidence = sight.confidenceAt(distance);
+  out.lines.push_back(lp);
 }
 
 void TruthPerceiver::seeJunctions(Sight& sight, vision::CameraPercepts& out) const {
   for (const Junction& j : junctions_) {
     const Eigen::Vector3d p = sight.toRobot(j.position);
     const auto px = sight.visible(p);
-    if (!px || sight.dropped()) continue;
+    if (!px || sight.hidden(p) || sight.missed(p.head<2>().norm())) continue;
+    const Eigen::Vector2d noisy = sight.noisy(p.head<2>());
+    const auto at = sight.placed(noisy);
+    if (!at) continue;
     vision::IntersectionPercept ip;
     ip.type = j.type;
-    ip.position = sight.noisy(p.head<2>());
+    ip.position = *at;
     ip.covariance = sight.covariance(p.head<2>());
-    ip.pixel = sight.pixelOf(ip.position, 0.0, *px);
+    ip.pixel = sight.pixelOf(noisy, 0.0, *px);
     const Eigen::Vector3d dir =
         sight.fieldToRobot.linear() * Eigen::Vector3d(j.direction.x(), j.direction.y(), 0.0);
     ip.direction = std::atan2(dir.y(), dir.x());
-    ip.confidence = 1.0;
+    // Through a tilted camera the junction's arms turn with the ground under them.
+    if (sight.tilted) {
+      if (const auto ahead = sight.placed(noisy + 0.1 * dir.head<2>()))
+        ip.direction = std::atan2((*ahead - *at).y(), (*ahead - *at).x());
+    }
+    ip.confidence = sight.confidenceAt(p.head<2>().norm());
     out.intersections.push_back(ip);
   }
 }
@@ -214,12 +234,15 @@ void TruthPerceiver::seeMarks(Sight& sight, vision::CameraPercepts& out) const {
   auto point = [&](const Eigen::Vector2d& field, std::vector<vision::PointPercept>& into) {
     const Eigen::Vector3d p = sight.toRobot(field);
     const auto px = sight.visible(p);
-    if (!px || sight.dropped()) return;
+    if (!px || sight.hidden(p) || sight.missed(p.head<2>().norm())) return;
+    const Eigen::Vector2d noisy = sight.noisy(p.head<2>());
+    const auto at = sight.placed(noisy);
+    if (!at) return;
     vision::PointPercept pp;
-    pp.position = sight.noisy(p.head<2>());
+    pp.position = *at;
     pp.covariance = sight.covariance(p.head<2>());
-    pp.pixel = sight.pixelOf(pp.position, 0.0, *px);
-    pp.confidence = 1.0;
+    pp.pixel = sight.pixelOf(noisy, 0.0, *px);
+    pp.confidence = sight.confidenceAt(p.head<2>().norm());
     into.push_back(pp);
   };
   point(field_.centreCircleCentre(), out.centreCircle);
@@ -227,22 +250,26 @@ void TruthPerceiver::seeMarks(Sight& sight, vision::CameraPercepts& out) const {
     point(m, out.penaltyMarks);
 }
 
+// A post is found by its foot (as vision does), so a robot in front of the foot hides it.
 void TruthPerceiver::seeGoalPosts(Sight& sight, vision::CameraPercepts& out) const {
   const vision::CameraIntrinsics& k = sight.model.intrinsics();
   for (const Eigen::Vector2d& post : posts_) {
     const Eigen::Vector3d p = sight.toRobot(post);
     const auto px = sight.visible(p);
-    if (!px || sight.dropped()) continue;
+    if (!px || sight.hidden(p) || sight.missed(p.head<2>().norm())) continue;
+    const Eigen::Vector2d noisy = sight.noisy(p.head<2>());
+    const auto at = sight.placed(noisy);
+    if (!at) continue;
     vision::GoalPostPercept gp;
-    gp.position = sight.noisy(p.head<2>());
+    gp.position = *at;
     gp.covariance = sight.covariance(p.head<2>());
-    gp.pixelBase = sight.pixelOf(gp.position, 0.0, *px);
+    gp.pixelBase = sight.pixelOf(noisy, 0.0, *px);
     const auto top = sight.model.pointToPixel(sight.toRobot(post, field_.goal.height));
     gp.pixelTop = top ? *top : Eigen::Vector2d(px->x(), 0.0);
     gp.pixelTop.y() = std::max(gp.pixelTop.y(), 0.0);
     const double depth = (sight.robotToCamera * p).x();
     gp.widthPx = depth > 0 ? k.fx * field_.goal.postDiameter / depth : 0.0;
-    gp.confidence = 1.0;
+    gp.confidence = sight.confidenceAt(p.head<2>().norm());
     out.goalPosts.push_back(gp);
   }
 }
@@ -273,18 +300,22 @@ Eigen::Vector4d robotBox(const vision::CameraModel& model, const Eigen::Vector3d
 }  // namespace
 
 void TruthPerceiver::seeRobots(Sight& sight, const TruthView& view, vision::CameraPercepts& out) const {
-  for (const TruthRobot& r : view.robots) {
+  for (std::size_t i = 0; i < view.robots.size(); ++i) {
+    const TruthRobot& r = view.robots[i];
     const Eigen::Vector2d foot = r.torsoToField.translation().head<2>();
     const Eigen::Vector3d p = sight.toRobot(foot);
     const auto px = sight.visible(p);
-    if (!px || sight.dropped()) continue;
+    if (!px || sight.hidden(p, static_cast<int>(i)) || sight.missed(p.head<2>().norm())) continue;
+    const Eigen::Vector2d noisy = sight.noisy(p.head<2>());
+    const auto at = sight.placed(noisy);
+    if (!at) continue;
     vision::RobotPercept rp;
-    rp.position = sight.noisy(p.head<2>());
+    rp.position = *at;
     rp.covariance = sight.covariance(p.head<2>());
-    rp.pixelFoot = sight.pixelOf(rp.position, 0.0, *px);
+    rp.pixelFoot = sight.pixelOf(noisy, 0.0, *px);
     rp.box = robotBox(sight.model, p, sight.cameraGround);
     rp.jersey = r.jersey;
-    rp.confidence = 1.0;
+    rp.confidence = sight.confidenceAt(p.head<2>().norm());
     out.robots.push_back(rp);
   }
 }

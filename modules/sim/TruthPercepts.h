@@ -6,10 +6,16 @@
 // image, nearer than a maximum distance) is reported: balls, the visible part of every straight line,
 // the L/T/X junctions of the lines, the centre circle's centre, the penalty marks, the goal posts and
 // the other robots, each dropped with a probability and moved by Gaussian noise that grows with the
-// distance; pixels are the projections of the noisy points. Occlusion is not modelled.
+// distance; pixels are the projections of the noisy points. Optionally (every option off by default,
+// which keeps the percepts of before they existed bit for bit) like a real camera: other robots hide
+// what lies behind them (TruthOcclusion.h), misses grow with distance, one camera tilt error per frame
+// moves every ground percept of the frame (TruthTilt.h), false points appear, and confidences fall
+// with distance.
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <array>
+#include <optional>
 #include <vector>
 
 #include "field/FieldDescription.h"
@@ -29,6 +35,18 @@ struct TruthPerceptionParameters {
   double sigmaPerMetre = 0.02;
   double dropout = 0.0;
   double minLineLength = 0.2;
+  // Like a real camera (docs/simulator.md, "Truth perception", gives a realistic preset):
+  bool occlusion = false;           // other robots hide the percepts behind them
+  double missPerMetre = 0.0;        // miss probability dropout + missPerMetre * distance ...
+  double maxMiss = 0.9;             // ... capped here (never below dropout)
+  double tiltSigma = 0.0;           // rad, the per-frame pitch and roll error of the camera
+  double falseRate = 0.0;           // false point percepts per camera image (Poisson mean)
+  double confidencePerMetre = 0.0;  // confidence 1 / (1 + confidencePerMetre * distance)
+
+  // The probability that a percept at `distance` (m from the robot) is missing.
+  double missProbability(double distance) const {
+    return std::max(dropout, std::min(maxMiss, dropout + missPerMetre * distance));
+  }
 
   const std::array<int, 2>& size(std::size_t camera) const { return camera == 0 ? topSize : bottomSize; }
 
@@ -42,6 +60,13 @@ struct TruthPerceptionParameters {
     v("sigma_per_metre", sigmaPerMetre, within(0.0, 5.0, "m of noise added per metre of distance"));
     v("dropout", dropout, within(0.0, 1.0, "probability that a percept is missing"));
     v("min_line_length", minLineLength, within(0.0, 10.0, "m of a line in view for it to count"));
+    v("occlusion", occlusion, described("other robots (0.3 m wide, 0.57 m tall) hide what is behind them"));
+    v("miss_per_metre", missPerMetre, within(0.0, 1.0, "miss probability added per metre of distance"));
+    v("max_miss", maxMiss, within(0.0, 1.0, "cap of the distance-dependent miss probability"));
+    v("tilt_sigma", tiltSigma, within(0.0, 0.5, "rad; one camera pitch and roll error per frame"));
+    v("false_rate", falseRate, within(0.0, 20.0, "false points (junction, mark, ball) per camera image"));
+    v("confidence_per_metre", confidencePerMetre,
+      within(0.0, 10.0, "confidence is 1 / (1 + this * distance in m)"));
   }
 };
 
@@ -64,11 +89,13 @@ Eigen::Isometry3d robotToField(const Eigen::Isometry3d& torsoToField);
 
 class TruthPerceiver {
  public:
-  // Throws std::invalid_argument on impossible parameters (image sizes, negative noise, dropout
-  // outside 0..1).
+  // Throws std::invalid_argument on impossible parameters (image sizes, negative noise, a probability
+  // outside 0..1, a negative rate).
   TruthPerceiver(const FieldDescription& field, const TruthPerceptionParameters& params);
 
-  // Draws from `random` in a fixed order, so the same view and generator state give the same bits.
+  // Draws from `random` in a fixed order, so the same view and generator state give the same bits: the
+  // frame's tilt error (when tilt_sigma > 0), then each kind of percept in turn, then the false ones
+  // (when false_rate > 0). Nothing more is drawn while the realistic options are off.
   vision::CameraPercepts perceive(vision::Camera camera, const TruthView& view, Random& random) const;
   // The camera model (robot frame) the percepts' pixels come from.
   vision::CameraModel cameraModel(vision::Camera camera, const TruthView& view) const;
@@ -83,6 +110,10 @@ class TruthPerceiver {
   void seeMarks(Sight& sight, vision::CameraPercepts& out) const;
   void seeGoalPosts(Sight& sight, vision::CameraPercepts& out) const;
   void seeRobots(Sight& sight, const TruthView& view, vision::CameraPercepts& out) const;
+  void seeLinePart(Sight& sight, const Eigen::Vector2d& from, const Eigen::Vector2d& to,
+                   vision::CameraPercepts& out) const;
+  void seeFalsePoints(Sight& sight, vision::CameraPercepts& out) const;
+  std::optional<Eigen::Vector3d> falsePoint(Sight& sight, bool nearLine, double height) const;
 
   struct Junction {
     vision::IntersectionType type;
