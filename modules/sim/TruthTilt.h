@@ -5,7 +5,8 @@
 // camera (the error of the torso's IMU angles and the joint chain, as vision::CameraModel::groundCovariance
 // models it). Every ground percept of that frame is seen where the true pixel's ray, turned by the same
 // error, meets the ground: a point at ground distance d from a camera at height h moves by about
-// (d^2 + h^2) / h * pitch toward or away from the robot, and by about d * roll sideways.
+// (d^2 + h^2) / h * pitch toward or away from the robot; roll swings the ray about the forward axis,
+// so a point straight ahead moves sideways by about h * roll, one off to the side mostly nearer or farther.
 
 #include <Eigen/Core>
 #include <optional>
