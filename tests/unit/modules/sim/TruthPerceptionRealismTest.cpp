@@ -40,7 +40,7 @@ TruthView realismView(double x, double y, double yaw, const Eigen::Vector2d& bal
   return v;
 }
 
-TruthRobot robotAt(double x, double y) {
+TruthRobot occluderRobotAt(double x, double y) {
   TruthRobot r;
   r.torsoToField.translation() = Eigen::Vector3d(x, y, 0.32);
   r.jersey = vision::JerseyColour::Red;
@@ -67,8 +67,8 @@ std::uint64_t perceptsDigest(const TruthPerceptionParameters& params, std::uint6
   std::vector<TruthView> views = {
       realismView(-1.0, 0.0, 0.0, {0.5, 0.0}), realismView(2.5, 1.075, 0.0, {4.0, 1.075}),
       realismView(0.0, -2.0, 1.2, {1.0, 0.5}), realismView(-3.0, 2.0, -0.6, {-1.0, 1.0})};
-  views[0].robots = {robotAt(0.0, 0.3), robotAt(1.5, -0.5)};
-  views[2].robots = {robotAt(0.5, 0.0)};
+  views[0].robots = {occluderRobotAt(0.0, 0.3), occluderRobotAt(1.5, -0.5)};
+  views[2].robots = {occluderRobotAt(0.5, 0.0)};
   Random random(seed);
   Hasher h;
   for (int frame = 0; frame < 40; ++frame) {
@@ -137,7 +137,7 @@ TEST(TruthPerception, ARobotBetweenTheCameraAndAPostHidesIt) {
   TruthView view = realismView(2.5, 1.075, 0.0, {6.0, 3.0});
   const auto clear = perceiver.perceive(vision::Camera::Top, view, random);
   ASSERT_EQ(clear.goalPosts.size(), 1u);
-  view.robots = {robotAt(2.5 + 1.0, 1.075 - 0.136)};  // halfway along the ray to the post
+  view.robots = {occluderRobotAt(2.5 + 1.0, 1.075 - 0.136)};  // halfway along the ray to the post
   const auto hidden = perceiver.perceive(vision::Camera::Top, view, random);
   EXPECT_TRUE(hidden.goalPosts.empty());
   // The robot itself (too near for the top camera) is seen by the bottom one.
@@ -157,9 +157,9 @@ TEST(TruthPerception, ARobotBetweenTheCameraAndAPostHidesIt) {
       EXPECT_FALSE(shadow.hides(Eigen::Vector3d(q.x(), q.y(), 0.0))) << q.transpose();
     }
   // Stepped aside by 0.6 m, it hides the post no more; without occlusion it never did.
-  view.robots = {robotAt(2.5 + 1.0, 1.075 + 0.5)};
+  view.robots = {occluderRobotAt(2.5 + 1.0, 1.075 + 0.5)};
   EXPECT_EQ(perceiver.perceive(vision::Camera::Top, view, random).goalPosts.size(), 1u);
-  view.robots = {robotAt(2.5 + 1.0, 1.075 - 0.136)};
+  view.robots = {occluderRobotAt(2.5 + 1.0, 1.075 - 0.136)};
   const TruthPerceiver blind(realismField(), exactRealism());
   EXPECT_EQ(blind.perceive(vision::Camera::Top, view, random).goalPosts.size(), 1u);
 }
@@ -170,12 +170,12 @@ TEST(TruthPerception, ABallOrARobotBehindARobotIsHidden) {
   const TruthPerceiver perceiver(realismField(), p);
   Random random(22);
   TruthView view = realismView(-1.0, 0.0, 0.0, {1.5, 0.0});
-  view.robots = {robotAt(0.3, 0.0), robotAt(2.5, 0.05)};
+  view.robots = {occluderRobotAt(0.3, 0.0), occluderRobotAt(2.5, 0.05)};
   const auto seen = perceiver.perceive(vision::Camera::Top, view, random);
   EXPECT_TRUE(seen.balls.empty());
   ASSERT_EQ(seen.robots.size(), 1u);
   EXPECT_NEAR(seen.robots[0].position.x(), 1.3, 1e-9);
-  view.robots = {robotAt(0.3, 0.6), robotAt(2.5, 0.05)};
+  view.robots = {occluderRobotAt(0.3, 0.6), occluderRobotAt(2.5, 0.05)};
   const auto aside = perceiver.perceive(vision::Camera::Top, view, random);
   EXPECT_EQ(aside.balls.size(), 1u);
   EXPECT_EQ(aside.robots.size(), 2u);
@@ -257,7 +257,7 @@ TEST(TruthPerception, TheTiltErrorMovesAWholeFrameAtOnce) {
   p.tiltSigma = 0.01;
   const TruthPerceiver tilted(realismField(), p), exact(realismField(), exactRealism());
   TruthView view = realismView(2.5, 1.075, 0.0, {4.0, 1.075});
-  view.robots = {robotAt(3.5, 0.2)};
+  view.robots = {occluderRobotAt(3.5, 0.2)};
   const Eigen::Vector3d camera = exact.cameraModel(vision::Camera::Top, view).position();
   Random random(24), none(24);
   const auto truth = exact.perceive(vision::Camera::Top, view, none);
