@@ -27,7 +27,7 @@ set(SPLKIT_SINGLE_THREADED_SUITES
   FieldFeatureDetector RobotDetectorRendered VisionPipelineTest YuyvTest
   LowVarianceResampleTest NisMonitorTest OdometryMotionModelTest ParticleFilterTest PoseKalmanFilterTest
   FieldLandmarks LocalisationObservations MeasurementModels MeasurementLinearise PoseCandidates FieldSymmetry
-  BallFilter TeamBall ObstacleModel
+  BallFilter TeamBall ObstacleModel Localiser
   # unit/teamcomm
   BitStream BudgetGovernor GameControllerCodec GameControllerReceiver GameControllerReturnData Ipv4
   SimNetwork TeamChannel TeamChannelOverUdp TeamMessage TeamReceiver UdpNetwork UdpSocket LatchedNetwork

@@ -8,6 +8,7 @@
 #include "modules/body/BodyCameras.h"
 #include "modules/body/BodyModules.h"
 #include "modules/motion/MotionEngine.h"
+#include "modules/perception/Localisation.h"
 #include "modules/perception/OdometrySelfState.h"
 #include "modules/perception/VisionModule.h"
 #include "modules/perception/WorldModel.h"
@@ -29,6 +30,7 @@ void registerRobotModules(ModuleFactory& factory) {
   factory.add<VisionModule>();
   factory.add<OdometrySelfState>();
   factory.add<GameStateLeds>();
+  factory.add<Localisation>();
   factory.add<WorldModel>();
   factory.add<TeamModel>();
 }
