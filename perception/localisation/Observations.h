@@ -22,7 +22,7 @@ struct Observation {
   Eigen::Vector2d b = Eigen::Vector2d::Zero();  // a line's other end
   IntersectionType type = IntersectionType::L;  // intersections only
   // Robot-frame heading (rad): an L's bisector or a T's stem; for the centre circle, the direction of the
-  // line through it (a line's direction, so only known modulo pi).
+  // line through it (a line's direction, so only known modulo pi); for a line, from a to b.
   double direction = 0;
   bool hasDirection = false;
   // The percept's covariance (m^2); zero for lines, whose noise the measurement parameters give.
