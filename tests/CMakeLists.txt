@@ -20,8 +20,8 @@ set(SPLKIT_SINGLE_THREADED_SUITES
   AhpTool FieldDescription Kernels KinematicModel KinematicRobot MassMatrix MinimalBody PlotTest PlotTicks
   Referee RobotDescription RobotMotions SimBody SimRobot SimSolver SimWorld TruthPerception
   # unit/motion
-  ArmKinematics BodyModel FallDetector ForwardKinematics HeadKinematics KeyframeMotion LegKinematics
-  PoseInterpolator WalkEngine
+  ArmKinematics BodyModel FallDetector ForwardKinematics HeadEngine HeadKinematics HeadScan KeyframeMotion
+  LegKinematics PoseInterpolator WalkEngine
   # unit/perception
   BallDetectorRendered BallDetectorSynthetic BallTrackerRendered CameraModelTest FieldColourEstimate
   FieldFeatureDetector RobotDetectorRendered VisionPipelineTest YuyvTest
