@@ -14,8 +14,8 @@ set(SPLKIT_TEST_ENV "SPLKIT_LOG_LEVEL=warn")
 # whose test comes to start a thread (a worker, a Controller, a parallel Sim run) must leave this list.
 set(SPLKIT_SINGLE_THREADED_SUITES
   # unit/behaviour
-  Ahp AhpFastPath AllianceAgent BehaviourLayer Capability CbbaAgent CbbaRules GlobalGreedy Greedy Hungarian
-  HybridAllocator NearestGreedy Problem RoleAssigner SoccerRoles
+  Ahp AhpFastPath AllianceAgent BehaviourLayer Capability CbbaAgent CbbaRules GlobalGreedy Greedy HeadPolicy
+  Hungarian HybridAllocator NearestGreedy Problem RoleAssigner SoccerRoles
   # unit/modules
   AhpTool FieldDescription Kernels KinematicModel KinematicRobot MassMatrix MinimalBody PlotTest PlotTicks
   Referee RobotDescription RobotMotions SimBody SimRobot SimSolver SimWorld TruthPerception
