@@ -1,6 +1,7 @@
 #include "modules/motion/MotionEngine.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "framework/Logging.h"
 #include "framework/Services.h"
@@ -59,6 +60,8 @@ void MotionEngine::init() {
     walk_.emplace(kinematicModel(robot), p, joints::toAngles(robot.pose("stand")));
   }
   fall_.emplace(robot, fallSettings_());
+  const bool hasHead = !robot.links.empty() && kinematicModel(robot).headYawLink >= 0;
+  if (hasHead) headMotion_.emplace(robot, head_(), standingHeight_());
 }
 
 void MotionEngine::play(const std::string& pose, double duration, const JointArray<float>& from) {
@@ -72,11 +75,31 @@ void MotionEngine::playTo(const motion::JointAngles& target, const std::string& 
   playing_ = name;
 }
 
+void MotionEngine::integrateBodyWalk() {
+  // The body has moved at the velocity commanded last cycle since then (Euler, with the heading at the
+  // start of the interval, as modules/sim/KinematicRobot moves); its noise and slip are what the odometry
+  // does not know.
+  if (!bodyWalking_) return;
+  const double dt = toSeconds(now() - bodyWalkSince_);
+  bodyWalkSince_ = now();
+  if (!(dt > 0.0)) return;
+  Eigen::Vector3f& pose = bodyOdometry_.pose;
+  const double theta = pose.z(), c = std::cos(theta), s = std::sin(theta);
+  const Eigen::Vector3d& v = bodyMoving_;
+  pose.x() += static_cast<float>(dt * (c * v.x() - s * v.y()));
+  pose.y() += static_cast<float>(dt * (s * v.x() + c * v.y()));
+  pose.z() = static_cast<float>(std::remainder(theta + dt * v.z(), 2.0 * M_PI));
+  ++bodyOdometry_.steps;  // one a body cycle integrated: a kinematic body takes no steps
+  odometry_.set(bodyOdometry_);
+}
+
 void MotionEngine::stopBodyWalking() {
   if (!bodyWalking_) return;
+  integrateBodyWalk();
   bodyWalk_.set(Eigen::Vector3f::Zero());
   bodyWalking_ = false;
   bodyWalkVelocity_.setZero();
+  bodyMoving_.setZero();
 }
 
 void MotionEngine::fallCycle(const Cycle& c) {
@@ -153,9 +176,18 @@ void MotionEngine::requestCycle(const Cycle& c, const motion::MotionRequest* req
 
 void MotionEngine::bodyWalkCycle(const motion::MotionRequest* req) {
   if (req != nullptr && req->walk) {
+    integrateBodyWalk();
+    if (!bodyWalking_) {
+      bodyWalkSince_ = now();
+      odometry_.set(bodyOdometry_);  // where the walk starts from
+    }
     bodyWalk_.set(req->walkVelocity);
     bodyWalkVelocity_ = req->walkVelocity;
     bodyWalking_ = true;
+    // The body ignores a non-finite velocity (keeps the last one) and clamps the rest.
+    const Eigen::Vector3d v = req->walkVelocity.cast<double>();
+    const Eigen::Vector3d limit(bodyMaxVx_(), bodyMaxVy_(), bodyMaxVtheta_());
+    if (v.allFinite()) bodyMoving_ = v.cwiseMax(-limit).cwiseMin(limit);
   } else {
     stopBodyWalking();
   }
@@ -262,7 +294,27 @@ void MotionEngine::cycle() {
     requestCycle(c, request_().get());
   }
   writePose();
+  const bool bodyBusy = fall_->busy() || mode_ == Mode::Safe || mode_ == Mode::Fall || mode_ == Mode::Lying ||
+                        mode_ == Mode::GetUp;
+  headCycle(c, request_().get(), bodyBusy);
   writeStatus(c.t);
+}
+
+void MotionEngine::headCycle(const Cycle& c, const motion::MotionRequest* req, bool bodyBusy) {
+  const Time last = lastHeadCycle_;
+  lastHeadCycle_ = now();
+  if (!headMotion_) return;
+  const ActuatorFrame* written = command_.get().get();
+  if (bodyBusy || written == nullptr) return headMotion_->release();
+  motion::HeadRequest wanted;
+  if (req != nullptr && req->head.mode != motion::HeadRequest::Mode::Auto) {
+    wanted = req->head;
+  } else if (const motion::HeadRequest* standing = headRequest_().get()) {
+    wanted = *standing;
+  }
+  if (wanted.mode == motion::HeadRequest::Mode::Auto && !headMotion_->active()) return;  // today's head
+  const double dt = last > 0 ? std::min(toSeconds(now() - last), 0.1) : toSeconds(robot_->cycleTime);
+  headMotion_->apply(wanted, c.sensed, c.from, dt, command_.edit());
 }
 
 }  // namespace splkit

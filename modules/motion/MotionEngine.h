@@ -10,9 +10,12 @@
 //               then soften the joints (safe_stiffness)
 //
 // Priority: the fall engine whenever it is busy, then the safe stance, then what is requested (a pose or
-// the walk). A kick engine is one more engine chosen from the request beside the walk; head motion will own
-// the two head joints, laid over whichever engine drives the body. Bodies that walk by velocity (the
-// simulator's kinematic mode, BodyTraits) get the walk velocity as motion.walk_velocity instead.
+// the walk). A kick engine is one more engine chosen from the request beside the walk. The head
+// (HeadMotion, motion/head) owns the two head joints, laid over whichever engine drives the body after it
+// has written its command, except during a fall, lying, a get-up and the safe stance: the motion request's
+// own head when it is not Auto, else motion.head_request; with neither, the body's engine keeps the head.
+// Bodies that walk by velocity (the simulator's kinematic mode, BodyTraits) get the walk velocity as
+// motion.walk_velocity instead, and the odometry is that velocity integrated (bodyWalkCycle).
 
 #include <optional>
 
@@ -21,6 +24,7 @@
 #include "framework/Module.h"
 #include "modules/body/BodyKeys.h"
 #include "modules/motion/FallMotion.h"
+#include "modules/motion/HeadMotion.h"
 #include "modules/motion/MotionKeys.h"
 #include "modules/motion/PoseMotion.h"
 #include "modules/motion/WalkMotion.h"
@@ -58,7 +62,9 @@ class MotionEngine final : public Module {
   void safeCycle(const Cycle& c);
   void requestCycle(const Cycle& c, const motion::MotionRequest* req);
   void bodyWalkCycle(const motion::MotionRequest* req);
+  void integrateBodyWalk();
   void stopBodyWalking();
+  void headCycle(const Cycle& c, const motion::MotionRequest* req, bool bodyBusy);
   void walkCycle(const Cycle& c, const motion::MotionRequest* req);
   void walkStep(const Cycle& c, bool wantWalk, const motion::MotionRequest* req);
   void writePose();
@@ -67,6 +73,7 @@ class MotionEngine final : public Module {
   Input<SensorFrame> sensors_{this, keys::bodySensors};
   Input<motion::MotionRequest> request_{this, keys::motionRequest};
   Input<WatchdogStatus> watchdog_{this, kWatchdogKey, Need::Optional};
+  Input<motion::HeadRequest> headRequest_{this, keys::headRequest, Need::Optional};
   Output<ActuatorFrame> command_{this, keys::motionCommand};
   Output<motion::MotionStatus> status_{this, keys::motionStatus};
   Output<motion::Odometry> odometry_{this, keys::odometry};
@@ -85,17 +92,34 @@ class MotionEngine final : public Module {
   Parameter<FallSettings> fallSettings_{this, "fall", {}, "Fall protection and get-ups"};
   Parameter<motion::WalkParameters> walkParameters_{
       this, "walk", {}, "The walk (motion/walk/WalkParameters.h); its cycle is the robot's"};
+  Parameter<motion::HeadEngineParameters> head_{
+      this, "head", {}, "The head over the body (motion/head/HeadEngine.h): speed and acceleration limits"};
+  Parameter<double> standingHeight_{
+      this, "standing_height", 0.32, "m; torso height for look-at while no joint angles are known", 0.1, 1.0};
+  // The body that walks by velocity clamps it (modules/sim/KinematicRobot.h maxVelocity, which motion may
+  // not include): the odometry integrates the clamped command, so these must match the body's.
+  Parameter<double> bodyMaxVx_{
+      this, "body_max_vx", 0.25, "m/s; a velocity-walking body's forward limit (odometry)", 0.01, 5.0};
+  Parameter<double> bodyMaxVy_{
+      this, "body_max_vy", 0.15, "m/s; a velocity-walking body's sideways limit (odometry)", 0.01, 5.0};
+  Parameter<double> bodyMaxVtheta_{
+      this, "body_max_vtheta", 1.0, "rad/s; a velocity-walking body's turn limit (odometry)", 0.01, 10.0};
 
   const RobotDescription* robot_ = nullptr;  // the robot model service (modules/assembly/RobotModels)
   bool bodyWalksByVelocity_ = false;
   std::optional<WalkMotion> walk_;
   std::optional<FallMotion> fall_;
+  std::optional<HeadMotion> headMotion_;
   PoseMotion pose_;
   Mode mode_ = Mode::Pose;
   std::string playing_;  // the pose or motion last started
   std::string rejected_;
   bool bodyWalking_ = false;
   Eigen::Vector3f bodyWalkVelocity_ = Eigen::Vector3f::Zero();
+  Eigen::Vector3d bodyMoving_ = Eigen::Vector3d::Zero();  // what the body does with it: finite, clamped
+  Time bodyWalkSince_ = 0;                                // integrated up to then
+  motion::Odometry bodyOdometry_;
+  Time lastHeadCycle_ = 0;
   Time lastCycle_ = 0;
   Eigen::Vector3d gyroBias_ = Eigen::Vector3d::Zero();
 };
