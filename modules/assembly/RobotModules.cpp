@@ -2,6 +2,7 @@
 
 #include "modules/behaviour/AuctionTraffic.h"
 #include "modules/behaviour/GameStateLeds.h"
+#include "modules/behaviour/HeadControl.h"
 #include "modules/behaviour/MotionScript.h"
 #include "modules/behaviour/TeamAllocator.h"
 #include "modules/body/BodyCameras.h"
@@ -27,6 +28,7 @@ void registerRobotModules(ModuleFactory& factory) {
   factory.add<VisionModule>();
   factory.add<OdometrySelfState>();
   factory.add<GameStateLeds>();
+  factory.add<HeadControl>();
 }
 
 }  // namespace splkit
