@@ -9,8 +9,8 @@ namespace splkit {
 
 namespace {
 
-constexpr auto kHeadYaw = static_cast<std::size_t>(Joint::HeadYaw);
-constexpr auto kHeadPitch = static_cast<std::size_t>(Joint::HeadPitch);
+constexpr auto kOverlayYawJoint = static_cast<std::size_t>(Joint::HeadYaw);
+constexpr auto kOverlayPitchJoint = static_cast<std::size_t>(Joint::HeadPitch);
 constexpr double kHandedBack = 1e-6;  // rad: the head is at the body's angles
 
 }  // namespace
@@ -39,15 +39,15 @@ void HeadMotion::apply(const motion::HeadRequest& request, const SensorFrame& se
     if (!active_) return;
     // Hand back: to the body engine's angles of this cycle, then let go.
     wanted.mode = motion::HeadRequest::Mode::Angles;
-    wanted.angles = {cmd.position[kHeadYaw], cmd.position[kHeadPitch]};
+    wanted.angles = {cmd.position[kOverlayYawJoint], cmd.position[kOverlayPitchJoint]};
     wanted.maxSpeed = 0.0f;
   }
   if (!active_) engine_.reset();
   active_ = true;
-  const motion::HeadAngles current{from[kHeadYaw], from[kHeadPitch]};
+  const motion::HeadAngles current{from[kOverlayYawJoint], from[kOverlayPitchJoint]};
   const motion::HeadAngles next = engine_.cycle(wanted, current, torso_.torsoToRobot(&sensed).inverse(), dt);
-  cmd.position[kHeadYaw] = static_cast<float>(next.yaw);
-  cmd.position[kHeadPitch] = static_cast<float>(next.pitch);
+  cmd.position[kOverlayYawJoint] = static_cast<float>(next.yaw);
+  cmd.position[kOverlayPitchJoint] = static_cast<float>(next.pitch);
   // Handed back once at the body's angles (as near as the limits allow: a body pose beyond the range
   // that narrows with the yaw is taken back by the body's engine from there).
   const motion::HeadAngles& target = engine_.target();
