@@ -2,6 +2,7 @@
 
 #include "modules/behaviour/AuctionTraffic.h"
 #include "modules/behaviour/GameStateLeds.h"
+#include "modules/behaviour/HeadControl.h"
 #include "modules/behaviour/MotionScript.h"
 #include "modules/behaviour/TeamAllocator.h"
 #include "modules/behaviour/TeamModel.h"
@@ -33,6 +34,7 @@ void registerRobotModules(ModuleFactory& factory) {
   factory.add<Localisation>();
   factory.add<WorldModel>();
   factory.add<TeamModel>();
+  factory.add<HeadControl>();
 }
 
 }  // namespace splkit
