@@ -270,7 +270,7 @@ Scenario parse(const Config& config, const fs::path& file) {
   checkUtf8(root);
   root.checkKeys({"name", "description", "duration", "seed", "robot_model", "robot", "threads", "fidelity",
                   "physics_hz", "game", "ball", "sensors", "kinematic", "network", "teams", "events",
-                  "modules", "cameras"});
+                  "modules", "cameras", "pictures"});
   checkModulesSection(root["modules"], knownModules());
   Scenario s;
   s.file = file;
@@ -299,6 +299,7 @@ Scenario parse(const Config& config, const fs::path& file) {
     s.robots.push_back(ScenarioRobot{});
   }
   if (root.has("events")) parseEvents(root["events"], s);
+  if (root.has("pictures")) parsePicturesSection(root["pictures"], s.robots.size(), s.localisationPictures);
   return s;
 }
 

@@ -38,6 +38,8 @@
 //                                                   # the other imaging keys: carpet, light, background)
 //   (a team may add jersey: blue | red | yellow | black | white | green | orange | purple | brown | gray)
 //   modules: {MotionScript: {steps: [...]}}     # module parameters, the same for every robot
+//   pictures: {localisation: [1, 2]}   # with --out: localisation.png of these robots (1-based positions
+//                                      # in the list above, as events' robot:)
 
 #include <Eigen/Core>
 #include <array>
@@ -101,8 +103,9 @@ struct Scenario {
   SimCameraSettings cameras;  // image sizes and imaging effects when perception runs on cameras
   std::array<vision::JerseyColour, 2> jerseys{vision::JerseyColour::Blue, vision::JerseyColour::Red};
   std::vector<ScenarioRobot> robots;
-  std::vector<ScenarioEvent> events;  // in time order
-  Config config;                      // the whole file, for its modules section
+  std::vector<ScenarioEvent> events;      // in time order
+  std::vector<int> localisationPictures;  // robots (indices into robots) that localisation.png shows
+  Config config;                          // the whole file, for its modules section
 };
 
 // A scenario from an already loaded file (file names it in the result): its own keys, text and modules

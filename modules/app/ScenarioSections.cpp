@@ -1,5 +1,6 @@
 #include "modules/app/ScenarioSections.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -156,6 +157,23 @@ void parseCamerasSection(const ConfigNode& c, SimCameraSettings& cameras) {
   if (c.has("randomise_seed")) {
     if (!cameras.randomise) c["randomise_seed"].fail("randomise_seed needs randomise: true");
     cameras.randomiseSeed = c["randomise_seed"].asInRange<std::uint64_t>(0, ~std::uint64_t{0});
+  }
+}
+
+void parsePicturesSection(const ConfigNode& p, std::size_t robotCount, std::vector<int>& localisation) {
+  if (!p.isMap()) p.fail("pictures is a map, such as {localisation: [1]}");
+  p.checkKeys({"localisation"});
+  if (!p.has("localisation")) return;
+  const ConfigNode list = p["localisation"];
+  if (!list.isSequence()) list.fail("pictures.localisation lists robots, such as [1, 2]");
+  for (const ConfigNode& e : list.elements()) {
+    const int r = e.as<int>();
+    if (r < 1 || static_cast<std::size_t>(r) > robotCount)
+      e.fail("robot " + std::to_string(r) + " does not exist (the scenario has " +
+             std::to_string(robotCount) + ", numbered from 1)");
+    if (std::find(localisation.begin(), localisation.end(), r - 1) != localisation.end())
+      e.fail("robot " + std::to_string(r) + " is listed twice");
+    localisation.push_back(r - 1);
   }
 }
 

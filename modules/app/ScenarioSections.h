@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <cstddef>
 #include <string>
+#include <vector>
 
 #include "modules/app/Scenario.h"
 
@@ -26,5 +27,8 @@ void parseKinematicSection(const ConfigNode& k, KinematicOptions& o);
 // The team messages' link and the GameController's (the same air unless `gamecontroller:` says).
 void parseNetworkSection(const ConfigNode& n, LinkOptions& network, LinkOptions& gameController);
 void parseCamerasSection(const ConfigNode& c, SimCameraSettings& cameras);
+// pictures: {localisation: [robot, ...]}: 1-based positions among the scenario's robotCount robots, each
+// at most once; stored 0-based.
+void parsePicturesSection(const ConfigNode& p, std::size_t robotCount, std::vector<int>& localisation);
 
 }  // namespace splkit

@@ -5,6 +5,7 @@
 #include "modules/behaviour/BehaviourKeys.h"
 #include "modules/behaviour/TeamAllocator.h"
 #include "modules/motion/MotionKeys.h"
+#include "modules/perception/PerceptionKeys.h"
 #include "modules/sim/TruthPercepts.h"
 #include "motion/MotionRequest.h"
 
@@ -32,6 +33,7 @@ void SimRunner::applyEvent(Time t, const ScenarioEvent& e) {
     }
     case ScenarioEvent::Kind::Kidnap:
       r->embodiment->teleport(e.values.head<2>(), e.values.z());
+      localisation_.kidnapped(e.robot, toSeconds(t));
       j["to"] = {e.values.x(), e.values.y(), e.values.z()};
       break;
     case ScenarioEvent::Kind::Touch:
@@ -83,8 +85,17 @@ void SimRunner::refereeStep(Time t) {
   gameController_->deliver(t);
 }
 
+// How long after a SET or a return from a penalty the estimate is judged (LocalisationReport checkpoints):
+// time for a robot that stands and looks around to have seen the field.
+constexpr double kJudgeAfterSeconds = 5.0;
+
 void SimRunner::applyRefereeEvent(const RefereeEvent& re) {
   switch (re.kind) {
+    case RefereeEvent::Kind::State:
+      if (re.state == GameState::Set)
+        for (std::size_t i = 0; i < robots_.size(); ++i)
+          localisation_.checkpoint(static_cast<int>(i), toSeconds(re.time) + kJudgeAfterSeconds, "set");
+      break;
     case RefereeEvent::Kind::Goal:
     case RefereeEvent::Kind::BallOut:
       world_->rollBall(re.placement, Eigen::Vector2d::Zero());
@@ -102,6 +113,9 @@ void SimRunner::applyRefereeEvent(const RefereeEvent& re) {
         if (r->spec.team == re.team && r->spec.player == re.player) {
           r->penalized = false;
           r->embodiment->teleport(re.placement, re.placement.y() > 0 ? -M_PI / 2 : M_PI / 2);
+          const int robot = static_cast<int>(&r - &robots_[0]);
+          localisation_.returned(robot, toSeconds(re.time));
+          localisation_.checkpoint(robot, toSeconds(re.time) + kJudgeAfterSeconds, "return");
         }
       }
       break;
@@ -129,6 +143,9 @@ void SimRunner::measureAll(Time t) {
     SimTruth truth = r->body->truth();
     r->recentTruth.push_back(truth);
     if (r->recentTruth.size() > 8) r->recentTruth.pop_front();
+    r->truthHistory.push_back(truth);
+    while (r->truthHistory.front().time < truth.time - kNanosPerSecond)
+      r->truthHistory.pop_front();
     if (!r->served()) r->memory().insertData(r->truthKey, std::move(truth));
   }
   for (std::size_t i = 0; i < robots_.size(); ++i) {
@@ -166,6 +183,68 @@ void SimRunner::scoreVision() {
       const Eigen::Vector3d ball = robotToField(torso).inverse() * truth->ball;
       ++r.ballFrames[c];
       r.ballError[c] += (sample->balls.front().position - ball.head<2>()).norm();
+    }
+  }
+  scoreLocalisation();
+}
+
+namespace {
+
+// The truth nearest in time to `time` (the estimates' inputs are a few body cycles old).
+const SimTruth& truthAt(const std::deque<SimTruth>& history, Time time) {
+  const SimTruth* best = &history.back();
+  for (const SimTruth& h : history)
+    if (std::abs(h.time - time) < std::abs(best->time - time)) best = &h;
+  return *best;
+}
+
+// The simulator's world frame into a team's own frame (+x toward the goal it attacks): sign -1 turns
+// the field half a turn, (x, y, theta) -> (-x, -y, theta + pi).
+Eigen::Vector3d toTeamFrame(const Eigen::Vector3d& pose, int sign) {
+  if (sign > 0) return pose;
+  return {-pose.x(), -pose.y(), std::remainder(pose.z() + M_PI, 2.0 * M_PI)};
+}
+
+}  // namespace
+
+// Each robot's new estimates, once per sequence; none while it is penalised (off the field, where the
+// estimate means nothing).
+void SimRunner::scoreLocalisation() {
+  for (std::size_t i = 0; i < robots_.size(); ++i) {
+    RobotRun& r = *robots_[i];
+    if (r.served() || r.penalized || r.truthHistory.empty()) continue;
+    Memory& memory = r.memory();
+    // Which goal the team attacks now; without a referee teams[0] attacks +x.
+    const int sign = referee_ ? referee_->attackSign(r.spec.team) : (r.spec.team == 0 ? 1 : -1);
+    const int robot = static_cast<int>(i);
+    if (memory.hasKey(keys::localisationPose)) {
+      const auto pose = memory.getData(keys::localisationPose);
+      if (pose && pose.sequence() != r.lastPoseSequence) {
+        r.lastPoseSequence = pose.sequence();
+        const SimTruth& truth = truthAt(r.truthHistory, pose->time);
+        localisation_.sample(robot, toSeconds(pose->time), toTeamFrame(truth.groundPose, sign), *pose);
+      }
+    }
+    if (memory.hasKey(keys::worldBall)) {
+      const auto ball = memory.getData(keys::worldBall);
+      if (ball && ball.sequence() != r.lastBallSequence) {
+        r.lastBallSequence = ball.sequence();
+        const SimTruth& truth = truthAt(r.truthHistory, ball->time);
+        const Eigen::Vector2d inRobot =
+            Eigen::Rotation2Dd(-truth.groundPose.z()) * (truth.ball.head<2>() - truth.groundPose.head<2>());
+        const Eigen::Vector2d onField = double(sign) * truth.ball.head<2>();
+        localisation_.ball(robot, toSeconds(ball->time), inRobot, onField, *ball);
+      }
+    }
+    if (memory.hasKey(keys::teamBall)) {
+      const auto team = memory.getData(keys::teamBall);
+      if (team && team.sequence() != r.lastTeamBallSequence) {
+        r.lastTeamBallSequence = team.sequence();
+        // The team ball has no time of its own: the truth when it was written.
+        const SimTruth& truth = truthAt(r.truthHistory, team.writeTime());
+        localisation_.teamBall(robot, toSeconds(team.writeTime()), double(sign) * truth.ball.head<2>(),
+                               *team);
+      }
     }
   }
 }

@@ -14,6 +14,7 @@
 
 #include "framework/ControllerSpec.h"
 #include "framework/ModuleFactory.h"
+#include "modules/app/LocalisationReport.h"
 #include "modules/app/Scenario.h"
 #include "modules/app/SimRun.h"
 #include "modules/app/plot/AllocationReport.h"
@@ -68,6 +69,10 @@ struct RobotRun {
   double pathLength = 0.0;
   double turned = 0.0;  // rad, unwrapped heading change since the odometry began
   double lastHeading = 0.0;
+  // Localisation and the world model against the truth (LocalisationReport): the truth of the last
+  // second (estimates carry the time of their newest input), and the last sequence compared per key.
+  std::deque<SimTruth> truthHistory;
+  std::uint64_t lastPoseSequence = 0, lastBallSequence = 0, lastTeamBallSequence = 0;
 
   bool served() const { return lola != nullptr; }
   Memory& memory() { return robot->memory(); }
@@ -98,6 +103,9 @@ class SimRunner {
   void countFalls(Time t);
   void measureAll(Time t);
   void scoreVision();
+  // Every new localisation.pose, world.ball and world.team_ball against the truth at its time, in the
+  // robot's team frame (SimRunSteps.cpp).
+  void scoreLocalisation();
   void sampleAllocation(Time t);
   void samplePaths(Time t);
   void removeFromField(RobotRun& r);
@@ -118,6 +126,8 @@ class SimRunner {
   nlohmann::json runSummary(const nlohmann::json& robots, std::uint64_t errors) const;
   // The allocator's figures, and its plots when the run draws pictures.
   void addAllocation(nlohmann::json& summary) const;
+  // The localisation pictures the scenario asks for (pictures: {localisation: [...]}).
+  void addLocalisationPictures(nlohmann::json& summary) const;
 
   const SimOptions& options_;
   Scenario scenario_;
@@ -140,6 +150,7 @@ class SimRunner {
   std::optional<SimCameras> cameras_;
   std::vector<SimCameraRobot> cameraRobots_;
   AllocationReport allocation_;
+  LocalisationReport localisation_;
   nlohmann::json events_ = nlohmann::json::array();
   std::size_t nextEvent_ = 0;
   Time cycle_ = 0;

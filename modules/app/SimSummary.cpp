@@ -129,6 +129,8 @@ nlohmann::json SimRunner::robotSummary(std::size_t i, std::uint64_t& errors) con
   addStatus<motion::MotionStatus>(memory, keys::motionStatus, "motion", rs);
   addStatus<TeamCommStatus>(memory, keys::teamCommStatus, "teamcomm", rs);
   addTeammates(memory, rs);
+  if (localisation_.seen(static_cast<int>(i)))
+    rs["localisation"] = localisation_.summary(static_cast<int>(i));
   addStatus<AuctionTrafficStatus>(memory, keys::trafficStatus, "traffic", rs);
   addStatus<GameControllerStatus>(memory, keys::gameControllerStatus, "gamecontroller", rs);
   addStatus<motion::MotionStatus>(memory, keys::motionStatus, "final_motion", rs);
@@ -212,6 +214,7 @@ nlohmann::json SimRunner::runSummary(const nlohmann::json& robots, std::uint64_t
     summary["state_timeline"] = nlohmann::json::array();
   }
   addAllocation(summary);
+  addLocalisationPictures(summary);
   return summary;
 }
 
@@ -223,6 +226,16 @@ void SimRunner::addAllocation(nlohmann::json& summary) const {
   std::filesystem::create_directories(options_.pictures, ec);
   if (ec) throw std::runtime_error(options_.pictures.string() + ": cannot create folder: " + ec.message());
   summary["pictures"] = allocation_.writePictures(options_.pictures);
+}
+
+void SimRunner::addLocalisationPictures(nlohmann::json& summary) const {
+  if (options_.pictures.empty() || scenario_.localisationPictures.empty()) return;
+  std::error_code ec;
+  std::filesystem::create_directories(options_.pictures, ec);
+  if (ec) throw std::runtime_error(options_.pictures.string() + ": cannot create folder: " + ec.message());
+  for (const std::string& file :
+       localisation_.writePictures(options_.pictures, field_, scenario_.localisationPictures))
+    summary["pictures"].push_back(file);
 }
 
 }  // namespace splkit
