@@ -105,6 +105,7 @@ bench: build
 	./build/bin/splkit bench walk --json build/bench_walk.json
 	./build/bin/splkit bench vision --json build/bench_vision.json
 	./build/bin/splkit bench lola --json build/bench_lola.json
+	./build/bin/splkit bench localisation --json build/bench_localisation.json
 	./build/$(PRESET)/bin/splkit_microbench --benchmark_min_time=0.2
 
 format:

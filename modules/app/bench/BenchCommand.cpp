@@ -16,10 +16,13 @@ class BenchCommand : public Command {
  public:
   CLI::App* add(CLI::App& app) override {
     auto* c = app.add_subcommand(
-        "bench", "Run a benchmark (memory, controller, sim, teamcomm, allocation, walk, vision, lola)");
-    c->add_option("name", name_, "memory | controller | sim | teamcomm | allocation | walk | vision | lola")
+        "bench",
+        "Run a benchmark (memory, controller, sim, teamcomm, allocation, walk, vision, lola, localisation)");
+    c->add_option("name", name_,
+                  "memory | controller | sim | teamcomm | allocation | walk | vision | lola | localisation")
         ->required()
-        ->check(oneOf({"memory", "controller", "sim", "teamcomm", "allocation", "walk", "vision", "lola"}));
+        ->check(oneOf({"memory", "controller", "sim", "teamcomm", "allocation", "walk", "vision", "lola",
+                       "localisation"}));
     c->add_option("--json", json_, "Write the figures as JSON to this file")->check(nonEmptyPath());
     seconds_ = c->add_option("--seconds", options_.seconds, "Seconds per timed phase (controller, lola)")
                    ->check(finiteWithin(0.5, 3600.0, "s"));
@@ -68,6 +71,7 @@ class BenchCommand : public Command {
     if (name_ == "walk") return benchWalk(options_, config);
     if (name_ == "vision") return benchVision(options_, config);
     if (name_ == "lola") return benchLola(options_, config);
+    if (name_ == "localisation") return benchLocalisation(options_, config);
     return benchSim(options_, config);
   }
 

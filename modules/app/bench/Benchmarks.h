@@ -46,4 +46,10 @@ void benchVisionReal(const std::filesystem::path& configDir, nlohmann::json& out
 // the round trip, the codec's time per map.
 nlohmann::json benchLola(const BenchOptions& options, const std::filesystem::path& configDir);
 
+// Localisation and the world model in full dynamics against the truth, in camera and truth perception:
+// pose and heading error on a route among walking occluders, the filter's modes, recovery from kidnaps,
+// symmetry errors at game starts and penalty returns, ball and team-ball errors (and, once the Localiser
+// lands, the cost of an update).
+nlohmann::json benchLocalisation(const BenchOptions& options, const std::filesystem::path& configDir);
+
 }  // namespace splkit

@@ -47,7 +47,9 @@ void expectRefused(const std::string& name, const std::string& text, const std::
 TEST(ScenarioChecks, ShippedScenariosLoad) {
   for (const auto& dir : {kConfig / "scenarios", kConfig / "bench"}) {
     for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-      if (entry.path().extension() != ".yaml" || entry.path().filename() == "threads_teamcomm.yaml") continue;
+      // config/bench also holds the benchmarks' threads files (threads_*.yaml), which are no scenarios.
+      if (entry.path().extension() != ".yaml" || entry.path().filename().string().rfind("threads_", 0) == 0)
+        continue;
       EXPECT_NO_THROW(loadScenario(kConfig, entry.path().string())) << entry.path();
     }
   }

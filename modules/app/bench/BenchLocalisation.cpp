@@ -1,0 +1,246 @@
+// `splkit bench localisation`: localisation and the world model measured on simulated NAOs in full
+// dynamics, through the whole program (cameras, vision, Localisation, WorldModel, TeamModel), against the
+// simulator's ground truth (LocalisationReport, the "localisation" section of each robot's summary).
+// Every phase runs in camera perception (the headline) and in truth perception (the figures with a
+// _truth suffix). The method is in docs/benchmarks.md#localisation.
+//
+// It runs config/bench/threads_localisation.yaml, whose modules (Localisation, WorldModel, TeamModel,
+// HeadControl) land with issue 22's WP5: until they are registered the scenarios do not load.
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "framework/Random.h"
+#include "modules/app/SimRun.h"
+#include "modules/app/bench/Benchmarks.h"
+
+namespace splkit {
+
+namespace {
+
+// The places on the field the phases draw from (the SPL field, 9 x 6 m): inside the lines by 0.5 m.
+constexpr double kLocHalfLength = 4.0, kLocHalfWidth = 2.5;
+
+struct LocScenario {
+  std::string name;
+  double duration = 10;
+  std::uint64_t seed = 1;
+  std::string game;     // the game: section
+  std::string robots;   // team 5's robots: entries
+  std::string events;   // events: entries, one per line ("  - {...}\n")
+  std::string walkers;  // RouteWalker's players, as a YAML list
+};
+
+// A scenario of team 5 in dynamic fidelity with the localisation threads, where runSimulation reads it.
+std::filesystem::path writeLocalisationScenario(const std::filesystem::path& dir, const LocScenario& s) {
+  std::filesystem::create_directories(dir);
+  const auto file = dir / (s.name + ".yaml");
+  std::ofstream out(file);
+  out << "name: " << s.name << "\nduration: " << s.duration << "\nseed: " << s.seed
+      << "\nfidelity: dynamic\nthreads: bench/threads_localisation.yaml\ngame: " << s.game
+      << "\nteams:\n  - number: 5\n    robots:\n"
+      << s.robots << "modules:\n  RouteWalker: {players: " << s.walkers << ", seed: " << s.seed
+      << ", speed: 0.2}\n";
+  if (!s.events.empty()) out << "events:\n" << s.events;
+  return file;
+}
+
+std::string robotEntry(int player, double x, double y, double yaw) {
+  std::ostringstream o;
+  o << "      - {player: " << player << ", at: [" << x << ", " << y << ", " << yaw << "], pose: stand}\n";
+  return o.str();
+}
+
+nlohmann::json runLocalisationScenario(const std::filesystem::path& configDir,
+                                       const std::filesystem::path& file, const std::string& perception) {
+  SimOptions sim;
+  sim.configDir = configDir;
+  sim.scenario = file.string();
+  sim.perception = perception;
+  sim.physicsThreads = 1;
+  sim.parallel = false;
+  return runSimulation(sim);
+}
+
+// The localisation section of robot `index` (0-based), or null when it has none.
+nlohmann::json localisationOf(const nlohmann::json& summary, std::size_t index) {
+  const auto& robots = summary.at("robots");
+  if (index >= robots.size() || !robots[index].contains("localisation")) return nullptr;
+  return robots[index]["localisation"];
+}
+
+double figure(const nlohmann::json& j, const char* a, const char* b = nullptr) {
+  if (j.is_null() || !j.contains(a)) return std::nan("");
+  const nlohmann::json& v = b == nullptr ? j[a] : (j[a].contains(b) ? j[a][b] : nlohmann::json());
+  return v.is_number() ? v.get<double>() : std::nan("");
+}
+
+// Robot 1 on a route with six occluders walking routes of their own, the ball rolled with a velocity
+// every 10 s: pose and heading error, the filter's modes, the own ball at 1-4 m, the team ball.
+void benchRoutePhase(const BenchOptions& options, const std::filesystem::path& configDir,
+                     const std::filesystem::path& tmp, const std::string& perception,
+                     const std::string& suffix, nlohmann::json& out) {
+  LocScenario s;
+  s.name = "localisation_route_" + perception;
+  s.duration = options.quick ? 20.0 : 300.0;
+  s.seed = 11;
+  s.game = "{state: playing, half_seconds: 3600}";
+  s.walkers = "[1, 2, 3, 4, 5, 6, 7]";
+  Random random(s.seed);
+  for (int p = 1; p <= 7; ++p)
+    s.robots += robotEntry(p, -3.5 + p, p % 2 == 0 ? 1.0 : -1.0, 0.0);
+  for (double at = 5; at < s.duration; at += 10) {
+    std::ostringstream e;
+    e << "  - {at: " << at << ", ball: [" << random.uniform(-kLocHalfLength, kLocHalfLength) << ", "
+      << random.uniform(-kLocHalfWidth, kLocHalfWidth) << ", " << random.uniform(-1.0, 1.0) << ", "
+      << random.uniform(-1.0, 1.0) << "]}\n";
+    s.events += e.str();
+  }
+  const nlohmann::json summary =
+      runLocalisationScenario(configDir, writeLocalisationScenario(tmp, s), perception);
+  const nlohmann::json loc = localisationOf(summary, 0);
+  out["pose_rmse_m" + suffix] = figure(loc, "pose_rmse_m");
+  out["heading_rmse_deg" + suffix] = figure(loc, "heading_rmse_deg");
+  out["share_particles" + suffix] = figure(loc, "share_particles");
+  out["share_kalman" + suffix] = figure(loc, "share_kalman");
+  out["ball_error_m" + suffix] = figure(loc, "ball", "error_1_4m_mean_m");
+  // The team ball: the mean over the seven robots of each one's mean error while it knew the ball.
+  std::vector<double> team;
+  for (std::size_t i = 0; i < 7; ++i)
+    if (const double e = figure(localisationOf(summary, i), "team_ball", "error_mean_m"); std::isfinite(e))
+      team.push_back(e);
+  double sum = 0;
+  for (double e : team)
+    sum += e;
+  out["team_ball_error_m" + suffix] = team.empty() ? std::nan("") : sum / static_cast<double>(team.size());
+  std::printf(
+      "  route (%s, %.0f s): pose_rmse_m %.3f heading_rmse_deg %.2f share_kalman %.2f ball_error_m %.3f "
+      "team_ball_error_m %.3f\n",
+      perception.c_str(), s.duration, out["pose_rmse_m" + suffix].get<double>(),
+      out["heading_rmse_deg" + suffix].get<double>(), out["share_kalman" + suffix].get<double>(),
+      out["ball_error_m" + suffix].get<double>(), out["team_ball_error_m" + suffix].get<double>());
+}
+
+// Robot 1 alone on a route, kidnapped every 25 s to a seeded random pose: the time to recover.
+void benchKidnapPhase(const BenchOptions& options, const std::filesystem::path& configDir,
+                      const std::filesystem::path& tmp, const std::string& perception,
+                      const std::string& suffix, nlohmann::json& out) {
+  const int kidnaps = options.quick ? 2 : 20;
+  LocScenario s;
+  s.name = "localisation_kidnap_" + perception;
+  s.duration = 25.0 * (kidnaps + 1);
+  s.seed = 12;
+  s.game = "{state: playing, half_seconds: 3600}";
+  s.walkers = "[1]";
+  s.robots = robotEntry(1, -2.0, 0.0, 0.0);
+  Random random(s.seed);
+  for (int k = 1; k <= kidnaps; ++k) {
+    std::ostringstream e;
+    e << "  - {at: " << 25.0 * k << ", robot: 1, kidnap: [" << random.uniform(-kLocHalfLength, kLocHalfLength)
+      << ", " << random.uniform(-kLocHalfWidth, kLocHalfWidth) << ", " << random.uniform(-M_PI, M_PI)
+      << "]}\n";
+    s.events += e.str();
+  }
+  const nlohmann::json loc =
+      localisationOf(runLocalisationScenario(configDir, writeLocalisationScenario(tmp, s), perception), 0);
+  out["kidnap_recovery_s" + suffix] = figure(loc, "kidnaps", "recovery_median_s");
+  out["kidnap_recovery_p90_s" + suffix] = figure(loc, "kidnaps", "recovery_p90_s");
+  out["kidnaps_unrecovered" + suffix] = figure(loc, "kidnaps", "unrecovered");
+  out["kidnaps" + suffix] = kidnaps;
+  std::printf("  kidnaps (%s, %d): recovery median %.2f s p90 %.2f s, %.0f not recovered\n",
+              perception.c_str(), kidnaps, out["kidnap_recovery_s" + suffix].get<double>(),
+              out["kidnap_recovery_p90_s" + suffix].get<double>(),
+              out["kidnaps_unrecovered" + suffix].get<double>());
+}
+
+// The mirrored checkpoints (the estimate nearer (-x, -y, theta + pi) of the truth) of a run's robot 1.
+int mirroredCheckpoints(const nlohmann::json& loc, int& judged) {
+  int mirrored = 0;
+  if (loc.is_null()) return 0;
+  for (const auto& c : loc.at("checkpoints")) {
+    if (!c.value("judged", false)) continue;
+    ++judged;
+    if (c.value("mirrored", false)) ++mirrored;
+  }
+  return mirrored;
+}
+
+// Game starts (robot 1 placed at a seeded random pose in its own half, judged at SET + 5 s) and returns
+// from an illegal-motion-in-set penalty (15 s, judged at the return + 5 s): the estimates on the wrong
+// side of the field's point symmetry.
+void benchSymmetryPhase(const BenchOptions& options, const std::filesystem::path& configDir,
+                        const std::filesystem::path& tmp, const std::string& perception,
+                        const std::string& suffix, nlohmann::json& out) {
+  const int starts = options.quick ? 2 : 20, returns = options.quick ? 2 : 20;
+  int judged = 0, errors = 0;
+  Random random(13);
+  for (int k = 0; k < starts; ++k) {
+    LocScenario s;
+    s.name = "localisation_start_" + perception + "_" + std::to_string(k + 1);
+    s.duration = 9.0;
+    s.seed = 100 + static_cast<std::uint64_t>(k);
+    s.game = "{state: ready, ready_seconds: 3, set_seconds: 10, half_seconds: 3600}";
+    s.walkers = "[]";
+    s.robots = robotEntry(1, random.uniform(-kLocHalfLength, -0.5),
+                          random.uniform(-kLocHalfWidth, kLocHalfWidth), random.uniform(-M_PI, M_PI));
+    errors += mirroredCheckpoints(
+        localisationOf(runLocalisationScenario(configDir, writeLocalisationScenario(tmp, s), perception), 0),
+        judged);
+  }
+  LocScenario s;
+  s.name = "localisation_returns_" + perception;
+  s.duration = 30.0 * returns + 10.0;
+  s.seed = 14;
+  s.game = "{state: playing, half_seconds: 3600, penalty_seconds: 15}";
+  s.walkers = "[1]";
+  s.robots = robotEntry(1, -2.0, 0.0, 0.0);
+  for (int k = 0; k < returns; ++k)
+    s.events += "  - {at: " + std::to_string(10 + 30 * k) + ", robot: 1, penalize: illegal_motion_in_set}\n";
+  errors += mirroredCheckpoints(
+      localisationOf(runLocalisationScenario(configDir, writeLocalisationScenario(tmp, s), perception), 0),
+      judged);
+  out["symmetry_errors" + suffix] = errors;
+  out["symmetry_judged" + suffix] = judged;
+  std::printf("  symmetry (%s): %d of %d judged estimates mirrored (%d starts, %d returns)\n",
+              perception.c_str(), errors, judged, starts, returns);
+}
+
+// The cost of one localisation update (prediction and update, offline on TruthPerceiver frames, steady
+// clock, median and p95) in particle mode and in Kalman mode, with a baseline.
+// TODO(lead, WP5): fill in with the Localiser once it lands (perception/localisation): feed it recorded
+// TruthPerceiver frames and odometry, time `update` per frame in both modes, and set update_us_particles,
+// update_us_particles_p95, update_us_kalman, update_us_kalman_p95 and the baseline. Until then the figures
+// are null.
+void benchLocalisationUpdate(const BenchOptions&, const std::filesystem::path&, nlohmann::json& out) {
+  out["update_us_particles"] = nullptr;
+  out["update_us_kalman"] = nullptr;
+  std::printf(
+      "  update_us: not measured yet (TODO: the Localiser's offline timing, BenchLocalisation.cpp)\n");
+}
+
+}  // namespace
+
+nlohmann::json benchLocalisation(const BenchOptions& options, const std::filesystem::path& configDir) {
+  nlohmann::json out;
+  out["quick"] = options.quick;
+  const auto tmp =
+      std::filesystem::temp_directory_path() / ("splkit_bench_localisation_" + std::to_string(::getpid()));
+  std::printf("localisation benchmark%s\n", options.quick ? " (quick)" : "");
+  for (const char* perception : {"camera", "truth"}) {
+    const std::string suffix = std::string(perception) == "camera" ? "" : "_truth";
+    benchRoutePhase(options, configDir, tmp, perception, suffix, out);
+    benchKidnapPhase(options, configDir, tmp, perception, suffix, out);
+    benchSymmetryPhase(options, configDir, tmp, perception, suffix, out);
+  }
+  benchLocalisationUpdate(options, configDir, out);
+  std::filesystem::remove_all(tmp);
+  return out;
+}
+
+}  // namespace splkit
