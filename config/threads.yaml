@@ -3,7 +3,9 @@
 # Perception runs at the cameras' 30 Hz. Its modules are the cameras (BodyCameras: the body's new frames
 # into memory) and the camera pipeline (VisionModule); a simulated run in truth perception (the
 # simulator's default) puts TruthPerception in their place, which writes the same percepts from the
-# ground truth, so the rest of the program is the same in both modes.
+# ground truth, so the rest of the program is the same in both modes. Localisation and the world model
+# follow in the same thread; planning holds the team's model (which tells the team what the robot
+# believes: no ground truth reaches the team from this file) and head control.
 threads:
   - name: action
     period_ms: 12          # the NAO V6 body cycle (LoLA)
@@ -12,10 +14,10 @@ threads:
     modules: [BodySensors, MotionEngine, BodyActuators]
   - name: planning
     rate_hz: 30
-    modules: [GameController, TruthSelfState, TeamComm, MotionScript]
+    modules: [GameController, TeamModel, TeamComm, HeadControl, MotionScript]
   - name: perception
     rate_hz: 30
-    modules: [BodyCameras, VisionModule]
+    modules: [BodyCameras, VisionModule, Localisation, WorldModel]
 # Written by the simulator's side of the run (ground truth), for modules that read it. GameController
 # packets arrive as bytes over the run's network (UDP, or the simulated radio) and the GameController
 # module writes gamecontroller.data.

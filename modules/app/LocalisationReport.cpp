@@ -62,6 +62,7 @@ void LocalisationReport::sample(int robot, double t, const Eigen::Vector3d& trut
     s.estimate.setConstant(std::numeric_limits<double>::quiet_NaN());
   }
   robots_[robot].poses.push_back(s);
+  robots_[robot].last = e;
 }
 
 void LocalisationReport::ball(int robot, double t, const Eigen::Vector2d& truthInRobot,
@@ -195,7 +196,15 @@ nlohmann::json LocalisationReport::summary(int robot) const {
                       {"mirrored_samples", mirroredSamples},
                       {"kidnaps", recoveries(tr, true)},
                       {"returns", recoveries(tr, false)},
-                      {"checkpoints", checkpoints(tr)}};
+                      {"checkpoints", checkpoints(tr)},
+                      {"filter",
+                       {{"percepts_used", tr.last.perceptsUsed},
+                        {"percepts_rejected", tr.last.perceptsRejected},
+                        {"odometry_rejected", tr.last.odometryRejected},
+                        {"injections", tr.last.injections},
+                        {"to_kalman", tr.last.toKalman},
+                        {"to_particles", tr.last.toParticles},
+                        {"symmetry_flips", tr.last.symmetryFlips}}}};
   std::vector<double> own, near, team;
   for (const BallSample& b : tr.balls) {
     own.push_back(b.error);

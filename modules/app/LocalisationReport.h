@@ -94,6 +94,7 @@ class LocalisationReport {
     std::vector<Checkpoint> checkpoints;
     std::vector<BallSample> balls, teamBalls;
     std::size_t ballSamples = 0, teamBallSamples = 0;  // known or not
+    localisation::PoseEstimate last;                   // its counters: what the filter did
   };
   // Seconds from events[i] to recovery; nullopt when it never recovered before the next event.
   std::optional<double> recoveryAfter(const Trace&, std::size_t event) const;

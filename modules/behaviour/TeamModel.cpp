@@ -119,7 +119,13 @@ void TeamModel::cycle() {
   const double t = toSeconds(now());
   self_.set(selfMessage(t));
   const std::vector<worldmodel::TeammateBall> mates = teammateBalls(t);
-  teamBall_.set(worldmodel::fuseTeamBall(mates, ownBall(t), teamBallParameters_()));
+  worldmodel::TeamBallEstimate team = worldmodel::fuseTeamBall(mates, ownBall(t), teamBallParameters_());
+  const worldmodel::TeamBallEstimate others =
+      worldmodel::fuseTeamBall(mates, std::nullopt, teamBallParameters_());
+  team.othersKnown = others.known;
+  team.othersPosition = others.position;
+  team.othersContributors = others.contributors;
+  teamBall_.set(team);
   obstacles_.set(obstacles(t));
 }
 

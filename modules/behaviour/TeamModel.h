@@ -53,7 +53,8 @@ class TeamModel final : public Module {
   Input<worldmodel::BallEstimate> ball_{this, keys::worldBall, Need::Optional};
   Input<worldmodel::ObstacleList> robotsSeen_{this, keys::worldRobotsSeen, Need::Optional};
   Input<Teammates> teammates_{this, keys::teammates, Need::Previous};
-  Input<GameControlData> game_{this, keys::gameControllerData, Need::Optional};
+  // Previous: GameController reads teamcomm.self for its return packets, so it cannot also order first.
+  Input<GameControlData> game_{this, keys::gameControllerData, Need::Previous};
   Input<motion::MotionStatus> status_{this, keys::motionStatus, Need::Optional};
   Output<worldmodel::TeamBallEstimate> teamBall_{this, keys::teamBall};
   Output<worldmodel::ObstacleList> obstacles_{this, keys::worldObstacles};

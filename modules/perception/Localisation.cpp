@@ -10,12 +10,18 @@ namespace {
 localisation::GameContext::Phase phaseOf(GameState s) {
   using P = localisation::GameContext::Phase;
   switch (s) {
-    case GameState::Initial: return P::Initial;
-    case GameState::Ready: return P::Ready;
-    case GameState::Set: return P::Set;
-    case GameState::Playing: return P::Playing;
-    case GameState::Finished: return P::Finished;
-    case GameState::Standby: return P::Standby;
+    case GameState::Initial:
+      return P::Initial;
+    case GameState::Ready:
+      return P::Ready;
+    case GameState::Set:
+      return P::Set;
+    case GameState::Playing:
+      return P::Playing;
+    case GameState::Finished:
+      return P::Finished;
+    case GameState::Standby:
+      return P::Standby;
   }
   return P::Unknown;
 }

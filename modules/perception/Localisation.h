@@ -44,8 +44,8 @@ class Localisation final : public Module {
 
   Parameter<localisation::LocaliserParameters> filter_{
       this, "filter", {}, "The localiser's tunables (perception/localisation/Localiser.h)"};
-  Parameter<int> seed_{this, "seed", 1, "Seed of the particle filter, mixed with the robot's identity", 0,
-                       1 << 30};
+  Parameter<int> seed_{this, "seed", 1, "Seed of the particle filter, mixed with the robot's identity",
+                       0,    1 << 30};
 
   std::unique_ptr<localisation::Localiser> localiser_;
   RobotIdentity identity_;

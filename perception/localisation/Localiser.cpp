@@ -12,6 +12,9 @@ namespace splkit::localisation {
 namespace {
 
 constexpr double kFrameEvidence = 4.0;
+constexpr double kKeeperMargin = 2.0;  // m past the halfway line
+// Two lines fit many poses (a corner seen from anywhere along a diagonal); three features pin one.
+constexpr int kMinExplained = 3;
 
 // A cluster's covariance, kept symmetric and positive definite for the Kalman filter's start.
 Eigen::Matrix3d regularised(const Eigen::Matrix3d& c) {
@@ -119,7 +122,8 @@ void Localiser::updateParticles(const ObservationSet& obs) {
   // scale independent of how much a frame holds, which the injection's averages need.
   const double n = static_cast<double>(obs.items.size());
   const double temper = std::min(n, kFrameEvidence) / n;
-  for (double& v : logLikelihood_) v *= temper;
+  for (double& v : logLikelihood_)
+    v *= temper;
   if (!particles_.weigh(logLikelihood_)) {
     counters_.perceptsRejected += obs.items.size();
     return;
@@ -139,21 +143,33 @@ void Localiser::updateParticles(const ObservationSet& obs) {
   toKalmanIfUnimodal(&obs);
 }
 
-// The share of a frame's observations a pose explains inside the gate.
-double Localiser::fitOf(const Pose2& pose, const ObservationSet& obs) const {
-  if (obs.items.empty()) return 0.0;
+// How many of a frame's observations a pose explains inside the gate, and which share.
+int Localiser::explainedBy(const Pose2& pose, const ObservationSet& obs) const {
   int explained = 0;
-  for (const Observation& o : obs.items) explained += measurement_.associate(pose, o).landmark >= 0 ? 1 : 0;
-  return explained / static_cast<double>(obs.items.size());
+  for (const Observation& o : obs.items)
+    explained += measurement_.associate(pose, o).landmark >= 0 ? 1 : 0;
+  return explained;
+}
+double Localiser::fitOf(const Pose2& pose, const ObservationSet& obs) const {
+  return obs.items.empty() ? 0.0 : explainedBy(pose, obs) / static_cast<double>(obs.items.size());
 }
 
 void Localiser::injectCandidates(const ObservationSet& obs, std::optional<double> share) {
   std::vector<Pose2> candidates = poseCandidates(obs, landmarks_);
-  // While the rules keep the robot in its own half, a candidate in the other is the mirror's.
-  if (inOwnHalfByRule(game_.phase) || game_.goalkeeper)
-    for (Pose2& c : candidates)
-      if (c.x > 0.5) c = mirrored(c);
   if (candidates.empty()) return;
+  // A view fits a pose and its mirror alike, so of each pair the one on the belief's side is taken: the
+  // rules' own half where they apply, else the side the robot believed it was on (after a kidnap a guess
+  // that the team ball corrects, teamBall()).
+  const bool byRule = inOwnHalfByRule(game_.phase) || game_.goalkeeper;
+  const double margin = inOwnHalfByRule(game_.phase) ? 0.5 : kKeeperMargin;
+  const Pose2 reference = estimatePose();
+  for (Pose2& c : candidates) {
+    const Pose2 m = mirrored(c);
+    if (byRule ? c.x > margin
+               : std::hypot(m.x - reference.x, m.y - reference.y) <
+                     std::hypot(c.x - reference.x, c.y - reference.y))
+      c = m;
+  }
   const Eigen::Matrix3d spread = Eigen::Vector3d(0.1 * 0.1, 0.1 * 0.1, 0.1 * 0.1).asDiagonal();
   if (particles_.inject(candidates, spread, share) > 0) ++counters_.injections;
 }
@@ -165,9 +181,11 @@ void Localiser::toKalmanIfUnimodal(const ObservationSet* obs) {
   const HandOverParameters& h = p_.handOver;
   const double positionSigma = std::sqrt(std::max(best.covariance(0, 0), best.covariance(1, 1)));
   const double headingSigma = std::sqrt(best.covariance(2, 2));
-  if (best.weight < h.unimodalWeight || positionSigma > h.unimodalSigma || headingSigma > h.unimodalSigmaTheta)
+  if (best.weight < h.unimodalWeight || positionSigma > h.unimodalSigma ||
+      headingSigma > h.unimodalSigmaTheta)
     return;
-  if (obs != nullptr && fitOf(best.mean, *obs) < h.minFit) return;
+  if (obs != nullptr && (fitOf(best.mean, *obs) < h.minFit || explainedBy(best.mean, *obs) < kMinExplained))
+    return;
   kalman_.reset(best.mean, regularised(best.covariance));
   nis_.reset();
   framesLost_ = 0;
@@ -201,11 +219,13 @@ void Localiser::toParticles(const ObservationSet* obs) {
   ++counters_.toParticles;
 }
 
-// By the rules a robot is in its own half here: a belief in the other half is its mirror image.
+// By the rules a robot is in its own half here: a belief in the other half is its mirror image. The
+// goalkeeper may run out for the ball, so only a belief well inside the other half is taken for the
+// mirror of its own (it guards the goal at x = -4.5).
 void Localiser::enforceOwnHalf() {
   // m: the kick-off robot stands at the centre circle's edge, so a belief just past the halfway line is
   // noise, not the mirror.
-  const double margin = 0.5;
+  const double margin = inOwnHalfByRule(game_.phase) ? 0.5 : kKeeperMargin;
   if (estimatePose().x > margin) mirrorBelief();
 }
 
@@ -219,13 +239,14 @@ void Localiser::mirrorBelief() {
 }
 
 void Localiser::teamBall(const worldmodel::TeamBallEstimate& team, const worldmodel::BallEstimate& own) {
-  // Only others' balls are evidence: the team ball must rest on teammates as well as on this robot.
-  if (!team.known || !own.known || team.contributors < 2 || inOwnHalfByRule(game_.phase)) {
+  // Only a converged pose is worth flipping (a wrong particle cloud is the particle filter's business),
+  // and only the teammates' ball is evidence (the fused one leans on the own).
+  if (mode_ != FilterMode::Kalman || !team.othersKnown || !own.known || inOwnHalfByRule(game_.phase)) {
     mirrorVotes_ = 0;
     return;
   }
-  const Pose2 pose = mode_ == FilterMode::Kalman ? kalman_.pose() : estimatePose();
-  if (teamBallPrefersMirror(pose, own.positionInRobot, team.position, p_.handOver.mirrorTolerance))
+  if (teamBallPrefersMirror(kalman_.pose(), own.positionInRobot, team.othersPosition,
+                            p_.handOver.mirrorTolerance))
     ++mirrorVotes_;
   else
     mirrorVotes_ = 0;

@@ -27,16 +27,16 @@
 namespace splkit::localisation {
 
 struct HandOverParameters {
-  double unimodalWeight = 0.9;  // the heaviest cluster's share of the weight to hand to the Kalman filter
-  double unimodalSigma = 0.25;  // m, and its position spread at most this
+  double unimodalWeight = 0.9;      // the heaviest cluster's share of the weight to hand to the Kalman filter
+  double unimodalSigma = 0.25;      // m, and its position spread at most this
   double unimodalSigmaTheta = 0.3;  // rad
-  int lostFrames = 15;          // frames with observations but none inside the gate: back to particles
-  double reseedSigma = 0.3;     // m (and rad / 2): the cloud re-seeded around the Kalman filter's pose
-  double mirrorTolerance = 1.0; // m: how much better the mirror must explain the team ball
-  int mirrorFrames = 10;        // consecutive updates that must prefer the mirror before it flips
-  double minFit = 0.6;          // share of a frame's observations the cluster must explain to hand over
-  double lostFit = 0.3;         // the Kalman filter is lost in a frame explaining less than this share
-  double resetShare = 0.1;      // share of the cloud replaced by pose candidates while it fits badly
+  int lostFrames = 10;              // frames in a row explaining less than lost_fit: back to particles
+  double reseedSigma = 0.3;         // m (and rad / 2): the cloud re-seeded around the Kalman filter's pose
+  double mirrorTolerance = 1.0;     // m: how much better the mirror must explain the team ball
+  int mirrorFrames = 10;            // consecutive updates that must prefer the mirror before it flips
+  double minFit = 0.6;              // share of a frame's observations the cluster must explain to hand over
+  double lostFit = 0.5;             // the Kalman filter is lost in a frame explaining less than this share
+  double resetShare = 0.1;          // share of the cloud replaced by pose candidates while it fits badly
 
   template <class V>
   void visit(V&& v) const {
@@ -98,6 +98,7 @@ class Localiser {
   void updateKalman(const ObservationSet& obs);
   void toKalmanIfUnimodal(const ObservationSet* obs);
   double fitOf(const Pose2& pose, const ObservationSet& obs) const;
+  int explainedBy(const Pose2& pose, const ObservationSet& obs) const;
   void injectCandidates(const ObservationSet& obs, std::optional<double> share);
   void toParticles(const ObservationSet* obs);
   void enforceOwnHalf();

@@ -31,7 +31,10 @@ struct TeammateBall {
 };
 
 struct TeamBallParameters {
-  double maxAge = 5;           // s: older reports are stale
+  // s: older reports are stale. A robot sends about one message per 7 s (the 1200-packet budget of a
+  // game shared by 7 robots, FACTS.md), so a shorter age would leave the team ball to the own ball;
+  // the age weighting keeps old reports from pulling a moving ball back.
+  double maxAge = 8;
   double outlierDistance = 1;  // m from the consensus
   double ownWeight = 2;        // the own ball counts this many times a teammate's
   double ageHalfLife = 1.5;    // s: a report's weight halves with this much age

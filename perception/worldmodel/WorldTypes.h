@@ -36,11 +36,17 @@ struct TeamBallEstimate {
   double age = 0;             // s, of the newest contribution
   int contributors = 0;       // robots whose ball was used (the robot itself included)
   std::vector<int> outliers;  // players whose ball disagreed with the consensus
+  // The teammates' consensus without this robot's own ball: the evidence localisation weighs against its
+  // own view when the field's symmetry is in doubt (the fused ball above leans on the own ball).
+  bool othersKnown = false;
+  Eigen::Vector2d othersPosition = Eigen::Vector2d::Zero();
+  int othersContributors = 0;
 
   template <class V>
   void visit(V&& v) const {
     v("known", known), v("position", position), v("velocity", velocity), v("age", age);
-    v("contributors", contributors), v("outliers", outliers);
+    v("contributors", contributors), v("outliers", outliers), v("othersKnown", othersKnown);
+    v("othersPosition", othersPosition), v("othersContributors", othersContributors);
   }
 };
 

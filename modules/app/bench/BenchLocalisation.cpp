@@ -93,7 +93,9 @@ void benchRoutePhase(const BenchOptions& options, const std::filesystem::path& c
   s.game = "{state: playing, half_seconds: 3600}";
   s.walkers = "[1, 2, 3, 4, 5, 6, 7]";
   Random random(s.seed);
-  for (int p = 1; p <= 7; ++p)
+  // The measured robot is listed first (index 0) and is player 2: player 1 keeps goal, and localisation
+  // holds a goalkeeper to its own half.
+  for (int p : {2, 1, 3, 4, 5, 6, 7})
     s.robots += robotEntry(p, -3.5 + p, p % 2 == 0 ? 1.0 : -1.0, 0.0);
   for (double at = 5; at < s.duration; at += 10) {
     std::ostringstream e;
@@ -137,8 +139,8 @@ void benchKidnapPhase(const BenchOptions& options, const std::filesystem::path& 
   s.duration = 25.0 * (kidnaps + 1);
   s.seed = 12;
   s.game = "{state: playing, half_seconds: 3600}";
-  s.walkers = "[1]";
-  s.robots = robotEntry(1, -2.0, 0.0, 0.0);
+  s.walkers = "[2]";
+  s.robots = robotEntry(2, -2.0, 0.0, 0.0);  // not the goalkeeper (player 1)
   Random random(s.seed);
   for (int k = 1; k <= kidnaps; ++k) {
     std::ostringstream e;
@@ -198,8 +200,8 @@ void benchSymmetryPhase(const BenchOptions& options, const std::filesystem::path
   s.duration = 30.0 * returns + 10.0;
   s.seed = 14;
   s.game = "{state: playing, half_seconds: 3600, penalty_seconds: 15}";
-  s.walkers = "[1]";
-  s.robots = robotEntry(1, -2.0, 0.0, 0.0);
+  s.walkers = "[2]";
+  s.robots = robotEntry(2, -2.0, 0.0, 0.0);
   for (int k = 0; k < returns; ++k)
     s.events += "  - {at: " + std::to_string(10 + 30 * k) + ", robot: 1, penalize: illegal_motion_in_set}\n";
   errors += mirroredCheckpoints(

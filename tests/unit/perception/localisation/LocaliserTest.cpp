@@ -51,7 +51,8 @@ TEST(Localiser, FindsItselfInTheOwnHalfAndHandsOverToTheKalmanFilter) {
   l.game(phase(GameContext::Phase::Initial));
   Random rng(3);
   Walker w({-2.0, -1.0, 0.4});
-  for (int i = 0; i < 150; ++i) w.step(l, field, rng);
+  for (int i = 0; i < 150; ++i)
+    w.step(l, field, rng);
   const PoseEstimate e = l.estimate();
   ASSERT_TRUE(e.valid);
   EXPECT_LT(positionError(e, w.truth()), 0.15);
@@ -67,9 +68,12 @@ TEST(Localiser, RecoversFromAKidnapThroughTheParticleFilter) {
   l.resetTo({-2.0, -1.0, 0.4}, Eigen::Vector3d(0.01, 0.01, 0.01).asDiagonal());
   Random rng(5);
   Walker w({-2.0, -1.0, 0.4});
-  for (int i = 0; i < 60; ++i) w.step(l, field, rng);
+  for (int i = 0; i < 60; ++i)
+    w.step(l, field, rng);
   ASSERT_LT(positionError(l.estimate(), w.truth()), 0.2);
-  w.truth() = {1.5, 1.2, -2.0};  // picked up and put down without a word
+  // Picked up and put down without a word, in the half it was in: which half, nothing it sees can tell
+  // (the field is point-symmetric); the team ball can (ATeammatesBallFlipsAMirroredBelief).
+  w.truth() = {-0.8, 1.8, -2.0};
   int recovered = -1;
   for (int i = 0; i < 600 && recovered < 0; ++i) {
     w.step(l, field, rng);
@@ -89,7 +93,8 @@ TEST(Localiser, KeepsTheOwnHalfAtTheStartOfAGame) {
     Localiser l(field, {}, seed);
     l.game(phase(GameContext::Phase::Initial));
     Walker w({-1.5, 2.9, -M_PI / 2});  // at the side line, facing the field
-    for (int i = 0; i < 120; ++i) w.step(l, field, rng, {0.005, 0, 0});
+    for (int i = 0; i < 120; ++i)
+      w.step(l, field, rng, {0.005, 0, 0});
     const PoseEstimate e = l.estimate();
     EXPECT_LT(positionError(e, w.truth()), 0.3) << "seed " << seed;
     EXPECT_LT(e.pose.x(), 0.0) << "seed " << seed;
@@ -109,7 +114,8 @@ TEST(Localiser, ComesBackFromAPenaltyAtTheOwnSideLine) {
   Random rng(2);
   const Pose2 entry{-(field.length / 2 - field.penaltyMarkDistance), -field.width / 2, M_PI / 2};
   Walker w(entry);
-  for (int i = 0; i < 90; ++i) w.step(l, field, rng, {0.005, 0, 0});
+  for (int i = 0; i < 90; ++i)
+    w.step(l, field, rng, {0.005, 0, 0});
   const PoseEstimate e = l.estimate();
   EXPECT_LT(positionError(e, w.truth()), 0.3);
   EXPECT_LT(headingError(e, w.truth()), 0.26);
@@ -128,6 +134,9 @@ TEST(Localiser, ATeammatesBallFlipsAMirroredBelief) {
   worldmodel::TeamBallEstimate team;
   team.known = true;
   team.contributors = 3;
+  team.othersKnown = true;
+  team.othersContributors = 3;
+  team.othersPosition = ball;
   team.position = ball;
   for (int i = 0; i < 60; ++i) {
     w.step(l, field, rng, {0.0, 0, 0});

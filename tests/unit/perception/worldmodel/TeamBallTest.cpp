@@ -40,8 +40,8 @@ TEST(TeamBall, WeightsAreConfidenceTimesTheAgeDecay) {
   EXPECT_TRUE(e.outliers.empty());
 }
 
-TEST(TeamBall, AReportSixSecondsOldIsIgnored) {
-  const std::vector<TeammateBall> mates{report(2, 1.0, 1.0, 0.5), report(3, -3.0, 2.0, 6.0)};
+TEST(TeamBall, AReportNineSecondsOldIsIgnored) {
+  const std::vector<TeammateBall> mates{report(2, 1.0, 1.0, 0.5), report(3, -3.0, 2.0, 9.0)};
   const TeamBallEstimate e = fuseTeamBall(mates, std::nullopt, TeamBallParameters{});
   ASSERT_TRUE(e.known);
   EXPECT_EQ(e.contributors, 1);
@@ -49,7 +49,7 @@ TEST(TeamBall, AReportSixSecondsOldIsIgnored) {
   EXPECT_NEAR(e.position.x(), 1.0, 1e-12);
   EXPECT_NEAR(e.position.y(), 1.0, 1e-12);
   // Only stale reports: unknown.
-  const std::vector<TeammateBall> stale{report(3, -3.0, 2.0, 6.0)};
+  const std::vector<TeammateBall> stale{report(3, -3.0, 2.0, 9.0)};
   EXPECT_FALSE(fuseTeamBall(stale, std::nullopt, TeamBallParameters{}).known);
 }
 
