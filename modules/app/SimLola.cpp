@@ -10,6 +10,8 @@
 #include "framework/Logging.h"
 #include "modules/app/SimRunner.h"
 
+#include <cmath>
+
 namespace splkit {
 
 namespace {
@@ -28,16 +30,18 @@ lola::RobotIds simulatedIds(int teamNumber, int player) {
   return {id("BODY"), "6.0.0", id("HEAD"), "6.0.0"};
 }
 
-// The robot process's own layer: who it is, where it starts (its odometry's origin, while there is no
-// localisation), and its first team-message sequence number drawn from the run's seed.
-void writeRobotLayer(const std::filesystem::path& file, const RobotRun& r, int teamNumber,
+// The robot process's own layer: who it is, where it starts (localisation's start, in its team's frame:
+// a team places its robots where its configuration says, so this is no ground truth), and its first
+// team-message sequence number drawn from the run's seed. `sign` is +1 where the team attacks +x.
+void writeRobotLayer(const std::filesystem::path& file, const RobotRun& r, int teamNumber, int sign,
                      std::uint64_t seed) {
+  const double theta = sign > 0 ? r.spec.at.z() : std::remainder(r.spec.at.z() + M_PI, 2 * M_PI);
   std::ofstream out(file);
   out << "# Written by splkit sim --serve-lola for the robot process of "
       << robotName(teamNumber, r.spec.player) << ".\nidentity: {team_number: " << teamNumber
       << ", player_number: " << r.spec.player << "}\n"
-      << "modules:\n  OdometrySelfState: {start_x: " << r.spec.at.x() << ", start_y: " << r.spec.at.y()
-      << ", start_theta: " << r.spec.at.z() << "}\n  TeamComm: {first_sequence: " << seed << "}\n";
+      << "modules:\n  Localisation: {start_known: true, start_pose: [" << sign * r.spec.at.x() << ", "
+      << sign * r.spec.at.y() << ", " << theta << "]}\n  TeamComm: {first_sequence: " << seed << "}\n";
   if (!out) throw std::runtime_error(file.string() + ": cannot write the robot's layer");
 }
 
@@ -52,7 +56,8 @@ void SimRunner::addServedRobot(RobotRun& r, int teamNumber) {
   if (perception_ == "camera")
     r.cameraStream = std::make_unique<CameraStreamServer>(dir / (name + ".camera"));
   const std::uint64_t robotSeed = seed_ * 1000003ULL + robots_.size();
-  writeRobotLayer(dir / (name + ".yaml"), r, teamNumber, streamSeed(robotSeed, 0) >> 48);
+  const int sign = referee_ ? referee_->attackSign(r.spec.team) : (r.spec.team == 0 ? 1 : -1);
+  writeRobotLayer(dir / (name + ".yaml"), r, teamNumber, sign, streamSeed(robotSeed, 0) >> 48);
   log().info(
       "serving LoLA for robot {} at {}: splkit-robot --socket {} --layer {} --layer {}{} --udp-loopback",
       robots_.size() + 1, (dir / name).string(), (dir / name).string(), scenario_.file.string(),

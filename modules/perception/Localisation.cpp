@@ -1,5 +1,8 @@
 #include "modules/perception/Localisation.h"
 
+#include <cmath>
+#include <stdexcept>
+
 #include "framework/Random.h"
 #include "motion/fall/FallDetector.h"
 
@@ -46,6 +49,13 @@ void Localisation::init() {
   const std::uint64_t seed =
       mixSeeds(static_cast<std::uint64_t>(seed_()), identity_.teamNumber * 256u + identity_.playerNumber);
   localiser_ = std::make_unique<localisation::Localiser>(*field, filter_(), seed);
+  if (startKnown_()) {
+    const auto [x, y, theta] = startPose_();
+    const auto [sxy, st] = startSigma_();
+    if (!std::isfinite(x + y + theta + sxy + st) || sxy <= 0 || st <= 0)
+      throw std::invalid_argument("Localisation: start_pose and start_sigma must be finite, sigmas above 0");
+    localiser_->knownStart({x, y, theta}, Eigen::Vector3d(sxy * sxy, sxy * sxy, st * st).asDiagonal());
+  }
 }
 
 void Localisation::takeGame() {

@@ -13,6 +13,7 @@
 #include "modules/teamcomm/TeamCommKeys.h"
 #include "perception/localisation/Localiser.h"
 
+#include <array>
 #include <memory>
 
 namespace splkit {
@@ -46,6 +47,13 @@ class Localisation final : public Module {
       this, "filter", {}, "The localiser's tunables (perception/localisation/Localiser.h)"};
   Parameter<int> seed_{this, "seed", 1, "Seed of the particle filter, mixed with the robot's identity",
                        0,    1 << 30};
+  // Where the team placed the robot, when it knows (its configuration's placement): the belief starts
+  // there instead of anywhere in the own half.
+  Parameter<bool> startKnown_{this, "start_known", false, "Start from start_pose rather than the own half"};
+  Parameter<std::array<double, 3>> startPose_{
+      this, "start_pose", {0.0, 0.0, 0.0}, "Start pose [x, y, theta] (m, rad) in the own team's field frame"};
+  Parameter<std::array<double, 2>> startSigma_{
+      this, "start_sigma", {0.2, 0.2}, "Start uncertainty [position m, heading rad]"};
 
   std::unique_ptr<localisation::Localiser> localiser_;
   RobotIdentity identity_;

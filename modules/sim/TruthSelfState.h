@@ -28,7 +28,8 @@ class TruthSelfState final : public Module {
 
  private:
   Input<SimTruth> truth_{this, keys::simTruth};
-  Input<GameControlData> game_{this, keys::gameControllerData, Need::Optional};
+  // Previous: GameController reads teamcomm.self for its return packets, so it cannot also order first.
+  Input<GameControlData> game_{this, keys::gameControllerData, Need::Previous};
   Output<RobotStateMessage> self_{this, keys::teamSelf};
   RobotIdentity identity_;
 };

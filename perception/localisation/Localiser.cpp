@@ -51,7 +51,21 @@ void Localiser::resetTo(const Pose2& pose, const Eigen::Matrix3d& covariance) {
   particles_.initAround({pose}, covariance);
   mode_ = FilterMode::Particles;
   framesLost_ = 0;
-  toKalmanIfUnimodal(nullptr);
+  updated_ = true;  // a known pose is an estimate before anything is seen
+  const HandOverParameters& h = p_.handOver;
+  // A narrow belief is one mode already: the Kalman filter takes it as it is (the cloud's clusters would
+  // cut its tails off at the cluster radius).
+  if (std::sqrt(std::max(covariance(0, 0), covariance(1, 1))) <= h.unimodalSigma &&
+      std::sqrt(covariance(2, 2)) <= h.unimodalSigmaTheta && kalman_.reset(pose, regularised(covariance))) {
+    nis_.reset();
+    mode_ = FilterMode::Kalman;
+    ++counters_.toKalman;
+  }
+}
+
+void Localiser::knownStart(const Pose2& pose, const Eigen::Matrix3d& covariance) {
+  start_.emplace(pose, covariance);
+  resetTo(pose, covariance);
 }
 
 void Localiser::resetUniform(const std::vector<PoseRegion>& regions) {
@@ -65,7 +79,12 @@ void Localiser::game(const GameContext& g) {
   const GameContext before = game_;
   game_ = g;
   // A robot switched on, or a game (re)started: it stands at a side line of its own half.
-  if (g.phase == P::Initial && before.phase != P::Initial) resetUniform(ownHalf(field_));
+  if (g.phase == P::Initial && before.phase != P::Initial) {
+    if (start_)
+      resetTo(start_->first, start_->second);
+    else
+      resetUniform(ownHalf(field_));
+  }
   // Back from a penalty: the referee puts it at a side line of its own half, at the penalty cross's
   // height, facing the field (FACTS.md, penalties). Where it was before says nothing any more.
   if (before.penalised && !g.penalised) {

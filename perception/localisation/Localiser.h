@@ -89,7 +89,10 @@ class Localiser {
 
   PoseEstimate estimate() const;
   FilterMode mode() const { return mode_; }
-  // For tests and the bench: put the belief somewhere.
+  // Where the team places the robot at INITIAL, when its configuration says: the belief starts there
+  // (now and at every INITIAL) instead of anywhere in the own half.
+  void knownStart(const Pose2& p, const Eigen::Matrix3d& covariance);
+  // Put the belief somewhere (tests, the bench, a known start).
   void resetTo(const Pose2& p, const Eigen::Matrix3d& covariance);
   void resetUniform(const std::vector<PoseRegion>& regions);
 
@@ -117,6 +120,7 @@ class Localiser {
   BodyState body_ = BodyState::Upright;
   GameContext game_;
   std::optional<Eigen::Vector3d> lastOdometry_;
+  std::optional<std::pair<Pose2, Eigen::Matrix3d>> start_;
   std::vector<double> logLikelihood_;  // scratch, one per particle
   int framesLost_ = 0;
   int mirrorVotes_ = 0;

@@ -32,7 +32,8 @@ TEST(VisionRun, CameraModeRendersAt30HzAndSeesTheBallNearTheTruth) {
   EXPECT_EQ(s["perception"], "camera");
   EXPECT_EQ(s["module_errors"], 0);
   // The frames reach vision as memory keys (BodyCameras), not through the body.
-  EXPECT_EQ(perceptionModules(s), nlohmann::json({"BodyCameras", "VisionModule"}));
+  EXPECT_EQ(perceptionModules(s),
+            nlohmann::json({"BodyCameras", "VisionModule", "Localisation", "WorldModel"}));
   const auto& v = s["robots"][0]["vision"];
   for (const char* camera : {"top", "bottom"}) {
     // 30 Hz over 2 s: frames for the perception ticks at 0, 1/30, ..., 2 s (the last one taken at the
@@ -51,7 +52,8 @@ TEST(VisionRun, CameraModeRendersAt30HzAndSeesTheBallNearTheTruth) {
 TEST(VisionRun, TruthModeRendersNoFrameAndStillWritesPercepts) {
   const auto s = runSimulation(visionRun("truth", 1.0));
   EXPECT_EQ(s["perception"], "truth");
-  EXPECT_EQ(perceptionModules(s), nlohmann::json({"TruthPerception"}));  // no camera in this mode
+  EXPECT_EQ(perceptionModules(s),
+            nlohmann::json({"TruthPerception", "Localisation", "WorldModel"}));  // no camera
   const auto& v = s["robots"][0]["vision"];
   for (const char* camera : {"top", "bottom"}) {
     EXPECT_EQ(v[camera]["frames_rendered"], 0) << camera;

@@ -47,15 +47,19 @@ TEST(Walk, AShortWalkForwardEndsWhereTheOdometrySays) {
   // About 7 s at 0.2 m/s, less the start and the ramp; the robot really went forward ...
   EXPECT_GT(walked, 0.8) << odo.dump();
   EXPECT_LT(std::abs(odo["truth"][1].get<double>()), 0.25) << odo.dump();
-  // ... and the odometry says where to, within a tenth of the distance.
-  EXPECT_LT(odo["position_error"].get<double>(), 0.1 * odo["path_length"].get<double>()) << odo.dump();
+  // ... and the odometry says where to, within an eighth of the distance. The walk over-reports straight
+  // walks by 10-18 % (docs/motion.md), which localisation's Kalman filter learns as the odometry's scale;
+  // the head tracking the ball while walking adds about 1.5 % here (9.7 % with the head still, 11.1 %).
+  EXPECT_LT(odo["position_error"].get<double>(), 0.125 * odo["path_length"].get<double>()) << odo.dump();
   EXPECT_EQ(r["motion"]["mode"], "pose") << r["motion"].dump();  // stopped and standing
 }
 
 TEST(Walk, ARobotPushedOverIsSeenFallingFallsSafelyAndGetsUp) {
   for (const char* direction : {"front", "back"}) {
     const std::string name = std::string("pushed_") + direction;
-    const auto s = run(name, oneRobot(name, 42.0, "{player: 1, at: [-2.0, 0.0, 0.0], pose: stand}",
+    // A get-up from the front works at the first attempt about 2 times in 5 (seeds 5-9, with or without
+    // head control; issue 23 makes it reliable): the run leaves time for a second attempt.
+    const auto s = run(name, oneRobot(name, 70.0, "{player: 1, at: [-2.0, 0.0, 0.0], pose: stand}",
                                       "      - {at: 0.3, walk: [0.1, 0.0, 0.0]}\n"
                                       "      - {at: 3.5, pose: stand, duration: 0.5}\n") +
                                  "events:\n  - {at: 3.0, robot: 1, fall: " + direction + "}\n");

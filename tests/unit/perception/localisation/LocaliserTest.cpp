@@ -174,3 +174,29 @@ TEST(Localiser, RejectsGarbageAndCountsIt) {
 
 }  // namespace
 }  // namespace splkit::localisation
+
+namespace splkit::localisation {
+namespace {
+
+TEST(Localiser, DeadReckonsOnOdometryAloneFromAKnownStart) {
+  const FieldDescription field;
+  Localiser l(field, {}, 23);
+  l.knownStart({-3.0, 1.0, 0.0}, Eigen::Vector3d(0.04, 0.04, 0.04).asDiagonal());
+  l.game(phase(GameContext::Phase::Initial));  // the known start, not the whole own half
+  ASSERT_TRUE(l.estimate().valid);
+  const double startVariance = l.estimate().covariance(0, 0);
+  Pose2 odometry{0.4, -0.2, 0.1};  // the walk's frame need not start at the robot's pose
+  l.odometry(odometry.vector());
+  for (int i = 0; i < 30; ++i) {
+    odometry = odometry * Pose2{0.05, 0.0, 0.0};
+    l.odometry(odometry.vector());
+  }
+  const PoseEstimate e = l.estimate();
+  EXPECT_NEAR(e.pose.x(), -1.5, 0.05);
+  EXPECT_NEAR(e.pose.y(), 1.0, 0.05);
+  EXPECT_NEAR(e.pose.z(), 0.0, 0.02);
+  EXPECT_GT(e.covariance(0, 0), startVariance);  // the belief widens while nothing is seen
+}
+
+}  // namespace
+}  // namespace splkit::localisation
