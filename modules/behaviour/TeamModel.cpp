@@ -125,6 +125,7 @@ void TeamModel::cycle() {
   team.othersKnown = others.known;
   team.othersPosition = others.position;
   team.othersContributors = others.contributors;
+  team.othersAge = others.age;
   teamBall_.set(team);
   obstacles_.set(obstacles(t));
 }

@@ -184,13 +184,28 @@ void Localiser::injectCandidates(const ObservationSet& obs, std::optional<double
   const Pose2 reference = estimatePose();
   for (Pose2& c : candidates) {
     const Pose2 m = mirrored(c);
-    if (byRule ? c.x > margin
-               : std::hypot(m.x - reference.x, m.y - reference.y) <
-                     std::hypot(c.x - reference.x, c.y - reference.y))
-      c = m;
+    bool toMirror = false;
+    if (byRule) {
+      toMirror = c.x > margin;
+    } else {
+      // The side the cloud covers (the own half at the start); where it covers neither (a kidnap), the
+      // side of the belief.
+      const int here = particlesNear(c), there = particlesNear(m);
+      toMirror = here != there ? there > here
+                               : std::hypot(m.x - reference.x, m.y - reference.y) <
+                                     std::hypot(c.x - reference.x, c.y - reference.y);
+    }
+    if (toMirror) c = m;
   }
   const Eigen::Matrix3d spread = Eigen::Vector3d(0.1 * 0.1, 0.1 * 0.1, 0.1 * 0.1).asDiagonal();
   if (particles_.inject(candidates, spread, share) > 0) ++counters_.injections;
+}
+
+int Localiser::particlesNear(const Pose2& pose) const {
+  int n = 0;
+  for (const Particle& p : particles_.particles())
+    n += (p.pose.x - pose.x) * (p.pose.x - pose.x) + (p.pose.y - pose.y) * (p.pose.y - pose.y) < 1.0 ? 1 : 0;
+  return n;
 }
 
 void Localiser::toKalmanIfUnimodal(const ObservationSet* obs) {
@@ -258,18 +273,24 @@ void Localiser::mirrorBelief() {
 }
 
 void Localiser::teamBall(const worldmodel::TeamBallEstimate& team, const worldmodel::BallEstimate& own) {
+  const HandOverParameters& h = p_.handOver;
   // Only a converged pose is worth flipping (a wrong particle cloud is the particle filter's business),
-  // and only the teammates' ball is evidence (the fused one leans on the own).
-  if (mode_ != FilterMode::Kalman || !team.othersKnown || !own.known || inOwnHalfByRule(game_.phase)) {
+  // only the teammates' ball is evidence (the fused one leans on the own), and only fresh reports of at
+  // least two of them (one message per 7 s each: an old report may show where the ball was).
+  const bool usable = mode_ == FilterMode::Kalman && team.othersKnown && team.othersContributors >= 2 &&
+                      team.othersAge <= h.mirrorMaxAge && own.known && own.age <= h.mirrorMaxAge &&
+                      !inOwnHalfByRule(game_.phase);
+  if (!usable) {
     mirrorVotes_ = 0;
     return;
   }
-  if (teamBallPrefersMirror(kalman_.pose(), own.positionInRobot, team.othersPosition,
-                            p_.handOver.mirrorTolerance))
-    ++mirrorVotes_;
-  else
-    mirrorVotes_ = 0;
-  if (mirrorVotes_ >= p_.handOver.mirrorFrames) mirrorBelief();
+  const Pose2 pose = kalman_.pose();
+  const Eigen::Vector2d seen = pose.apply(own.positionInRobot);
+  const bool prefersMirror =
+      teamBallPrefersMirror(pose, own.positionInRobot, team.othersPosition, h.mirrorTolerance) &&
+      (seen - team.othersPosition).norm() >= h.mirrorMargin;
+  mirrorVotes_ = prefersMirror ? mirrorVotes_ + 1 : 0;
+  if (mirrorVotes_ >= h.mirrorFrames) mirrorBelief();
 }
 
 Pose2 Localiser::estimatePose() const {

@@ -32,8 +32,10 @@ struct HandOverParameters {
   double unimodalSigmaTheta = 0.3;  // rad
   int lostFrames = 10;              // frames in a row explaining less than lost_fit: back to particles
   double reseedSigma = 0.3;         // m (and rad / 2): the cloud re-seeded around the Kalman filter's pose
-  double mirrorTolerance = 1.0;     // m: how much better the mirror must explain the team ball
-  int mirrorFrames = 10;            // consecutive updates that must prefer the mirror before it flips
+  double mirrorTolerance = 0.5;     // m: the mirrored own ball lies this near the teammates' ball ...
+  double mirrorMargin = 2.0;        // m: ... and the own ball at least this far from it
+  double mirrorMaxAge = 2.0;        // s: the teammates' newest report and the own sighting at most this old
+  int mirrorFrames = 30;            // consecutive updates that must prefer the mirror before it flips
   double minFit = 0.6;              // share of a frame's observations the cluster must explain to hand over
   double lostFit = 0.5;             // the Kalman filter is lost in a frame explaining less than this share
   double resetShare = 0.1;          // share of the cloud replaced by pose candidates while it fits badly
@@ -45,7 +47,9 @@ struct HandOverParameters {
     v("unimodal_sigma_theta", unimodalSigmaTheta, within(0.01, 3.0, "rad, cluster heading spread"));
     v("lost_frames", lostFrames, within(1, 1000, "frames with nothing inside the gate before handing back"));
     v("reseed_sigma", reseedSigma, within(0.01, 3.0, "m, spread of the cloud re-seeded at hand-back"));
-    v("mirror_tolerance", mirrorTolerance, within(0.1, 5.0, "m, team-ball evidence needed to flip"));
+    v("mirror_tolerance", mirrorTolerance, within(0.05, 5.0, "m, the mirrored own ball near the team's"));
+    v("mirror_margin", mirrorMargin, within(0.1, 10.0, "m, the own ball at least this far from the team's"));
+    v("mirror_max_age", mirrorMaxAge, within(0.0, 60.0, "s, the newest reports a flip rests on"));
     v("mirror_frames", mirrorFrames, within(1, 1000, "updates preferring the mirror before it flips"));
     v("min_fit", minFit, within(0.0, 1.0, "share of observations explained to hand to the Kalman filter"));
     v("lost_fit", lostFit, within(0.0, 1.0, "share of observations explained below which Kalman is lost"));
@@ -102,6 +106,7 @@ class Localiser {
   void toKalmanIfUnimodal(const ObservationSet* obs);
   double fitOf(const Pose2& pose, const ObservationSet& obs) const;
   int explainedBy(const Pose2& pose, const ObservationSet& obs) const;
+  int particlesNear(const Pose2& pose) const;  // within 1 m
   void injectCandidates(const ObservationSet& obs, std::optional<double> share);
   void toParticles(const ObservationSet* obs);
   void enforceOwnHalf();

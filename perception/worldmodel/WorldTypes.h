@@ -41,12 +41,14 @@ struct TeamBallEstimate {
   bool othersKnown = false;
   Eigen::Vector2d othersPosition = Eigen::Vector2d::Zero();
   int othersContributors = 0;
+  double othersAge = 0;  // s, of their newest report
 
   template <class V>
   void visit(V&& v) const {
     v("known", known), v("position", position), v("velocity", velocity), v("age", age);
     v("contributors", contributors), v("outliers", outliers), v("othersKnown", othersKnown);
     v("othersPosition", othersPosition), v("othersContributors", othersContributors);
+    v("othersAge", othersAge);
   }
 };
 

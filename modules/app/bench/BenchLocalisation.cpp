@@ -27,6 +27,12 @@ namespace {
 // The places on the field the phases draw from (the SPL field, 9 x 6 m): inside the lines by 0.5 m.
 constexpr double kLocHalfLength = 4.0, kLocHalfWidth = 2.5;
 
+// Truth perception as a camera sees (docs/simulator.md, "Truth perception"): robots hide what is behind
+// them, misses grow with distance, one tilt error per image, false points, confidences falling with
+// distance. Camera perception ignores it.
+constexpr const char* kRealisticTruth =
+    "{occlusion: true, miss_per_metre: 0.05, tilt_sigma: 0.01, false_rate: 0.05, confidence_per_metre: 0.1}";
+
 struct LocScenario {
   std::string name;
   double duration = 10;
@@ -46,9 +52,22 @@ std::filesystem::path writeLocalisationScenario(const std::filesystem::path& dir
       << "\nfidelity: dynamic\nthreads: bench/threads_localisation.yaml\ngame: " << s.game
       << "\nteams:\n  - number: 5\n    robots:\n"
       << s.robots << "modules:\n  RouteWalker: {players: " << s.walkers << ", seed: " << s.seed
-      << ", speed: 0.2}\n";
+      << ", speed: 0.2}\n  TruthPerception: {percepts: " << kRealisticTruth << "}\n";
   if (!s.events.empty()) out << "events:\n" << s.events;
   return file;
+}
+
+// The ball put somewhere on the field with a random velocity every 10 s, from 5 s on.
+std::string ballEvents(Random& random, double duration) {
+  std::string events;
+  for (double at = 5; at < duration; at += 10) {
+    std::ostringstream e;
+    e << "  - {at: " << at << ", ball: [" << random.uniform(-kLocHalfLength, kLocHalfLength) << ", "
+      << random.uniform(-kLocHalfWidth, kLocHalfWidth) << ", " << random.uniform(-1.0, 1.0) << ", "
+      << random.uniform(-1.0, 1.0) << "]}\n";
+    events += e.str();
+  }
+  return events;
 }
 
 std::string robotEntry(int player, double x, double y, double yaw) {
@@ -95,15 +114,10 @@ void benchRoutePhase(const BenchOptions& options, const std::filesystem::path& c
   Random random(s.seed);
   // The measured robot is listed first (index 0) and is player 2: player 1 keeps goal, and localisation
   // holds a goalkeeper to its own half.
+  // They start in their own half, as a game does (localisation starts there), and walk the whole field.
   for (int p : {2, 1, 3, 4, 5, 6, 7})
-    s.robots += robotEntry(p, -3.5 + p, p % 2 == 0 ? 1.0 : -1.0, 0.0);
-  for (double at = 5; at < s.duration; at += 10) {
-    std::ostringstream e;
-    e << "  - {at: " << at << ", ball: [" << random.uniform(-kLocHalfLength, kLocHalfLength) << ", "
-      << random.uniform(-kLocHalfWidth, kLocHalfWidth) << ", " << random.uniform(-1.0, 1.0) << ", "
-      << random.uniform(-1.0, 1.0) << "]}\n";
-    s.events += e.str();
-  }
+    s.robots += robotEntry(p, -4.0 + 0.5 * p, p % 2 == 0 ? 1.5 : -1.5, 0.0);
+  s.events = ballEvents(random, s.duration);
   const nlohmann::json summary =
       runLocalisationScenario(configDir, writeLocalisationScenario(tmp, s), perception);
   const nlohmann::json loc = localisationOf(summary, 0);
@@ -139,9 +153,13 @@ void benchKidnapPhase(const BenchOptions& options, const std::filesystem::path& 
   s.duration = 25.0 * (kidnaps + 1);
   s.seed = 12;
   s.game = "{state: playing, half_seconds: 3600}";
-  s.walkers = "[2]";
-  s.robots = robotEntry(2, -2.0, 0.0, 0.0);  // not the goalkeeper (player 1)
+  // Three teammates walk routes of their own and see the ball (rolled every 10 s): nothing a robot sees
+  // of the point-symmetric field tells the halves apart after a kidnap, their ball does.
+  s.walkers = "[2, 3, 4, 5]";
+  s.robots = robotEntry(2, -2.0, 0.0, 0.0) + robotEntry(3, -1.0, 2.0, -1.0) + robotEntry(4, -1.5, -2.0, 1.0) +
+             robotEntry(5, -3.0, 1.0, 0.0);  // not the goalkeeper (player 1)
   Random random(s.seed);
+  s.events = ballEvents(random, s.duration);
   for (int k = 1; k <= kidnaps; ++k) {
     std::ostringstream e;
     e << "  - {at: " << 25.0 * k << ", robot: 1, kidnap: [" << random.uniform(-kLocHalfLength, kLocHalfLength)
@@ -213,19 +231,6 @@ void benchSymmetryPhase(const BenchOptions& options, const std::filesystem::path
               perception.c_str(), errors, judged, starts, returns);
 }
 
-// The cost of one localisation update (prediction and update, offline on TruthPerceiver frames, steady
-// clock, median and p95) in particle mode and in Kalman mode, with a baseline.
-// TODO(lead, WP5): fill in with the Localiser once it lands (perception/localisation): feed it recorded
-// TruthPerceiver frames and odometry, time `update` per frame in both modes, and set update_us_particles,
-// update_us_particles_p95, update_us_kalman, update_us_kalman_p95 and the baseline. Until then the figures
-// are null.
-void benchLocalisationUpdate(const BenchOptions&, const std::filesystem::path&, nlohmann::json& out) {
-  out["update_us_particles"] = nullptr;
-  out["update_us_kalman"] = nullptr;
-  std::printf(
-      "  update_us: not measured yet (TODO: the Localiser's offline timing, BenchLocalisation.cpp)\n");
-}
-
 }  // namespace
 
 nlohmann::json benchLocalisation(const BenchOptions& options, const std::filesystem::path& configDir) {
@@ -240,7 +245,7 @@ nlohmann::json benchLocalisation(const BenchOptions& options, const std::filesys
     benchKidnapPhase(options, configDir, tmp, perception, suffix, out);
     benchSymmetryPhase(options, configDir, tmp, perception, suffix, out);
   }
-  benchLocalisationUpdate(options, configDir, out);
+  benchLocalisationUpdate(options, out);
   std::filesystem::remove_all(tmp);
   return out;
 }

@@ -48,8 +48,9 @@ nlohmann::json benchLola(const BenchOptions& options, const std::filesystem::pat
 
 // Localisation and the world model in full dynamics against the truth, in camera and truth perception:
 // pose and heading error on a route among walking occluders, the filter's modes, recovery from kidnaps,
-// symmetry errors at game starts and penalty returns, ball and team-ball errors (and, once the Localiser
-// lands, the cost of an update).
+// symmetry errors at game starts and penalty returns, ball and team-ball errors, and the cost of an update.
 nlohmann::json benchLocalisation(const BenchOptions& options, const std::filesystem::path& configDir);
+// The cost figures alone (update_us_*), offline (BenchLocalisationUpdate.cpp).
+void benchLocalisationUpdate(const BenchOptions& options, nlohmann::json& out);
 
 }  // namespace splkit

@@ -129,7 +129,7 @@ TEST(Localiser, ATeammatesBallFlipsAMirroredBelief) {
   l.resetTo(mirrored(truth), Eigen::Vector3d(0.01, 0.01, 0.01).asDiagonal());
   Random rng(4);
   Walker w(truth);
-  const Eigen::Vector2d ball{-1.0, 0.5};
+  const Eigen::Vector2d ball{-2.5, 0.5};  // far enough from the centre for its mirror to differ
   worldmodel::BallEstimate own;
   worldmodel::TeamBallEstimate team;
   team.known = true;
@@ -196,6 +196,44 @@ TEST(Localiser, DeadReckonsOnOdometryAloneFromAKnownStart) {
   EXPECT_NEAR(e.pose.y(), 1.0, 0.05);
   EXPECT_NEAR(e.pose.z(), 0.0, 0.02);
   EXPECT_GT(e.covariance(0, 0), startVariance);  // the belief widens while nothing is seen
+}
+
+}  // namespace
+}  // namespace splkit::localisation
+
+namespace splkit::localisation {
+namespace {
+
+// A stale report, a single teammate or a ball near the centre (where the mirror lies close by) is no
+// reason to turn a good pose round.
+TEST(Localiser, WeakTeamBallEvidenceFlipsNothing) {
+  const FieldDescription field;
+  const Pose2 truth{-2.0, 1.0, 0.3};
+  worldmodel::TeamBallEstimate good;
+  good.known = good.othersKnown = true;
+  good.contributors = good.othersContributors = 3;
+  const Eigen::Vector2d ball{-2.5, 0.5};
+  good.othersPosition = -ball;  // where the mirror of the truth would see it
+  auto stale = good, single = good, central = good;
+  stale.othersAge = 5.0;
+  single.othersContributors = 1;
+  central.othersPosition = Eigen::Vector2d(-0.3, -0.2);
+  for (const auto& [name, team] : {std::pair{"stale", stale}, {"single", single}, {"central", central}}) {
+    Localiser l(field, {}, 29);
+    l.game(phase(GameContext::Phase::Playing));
+    l.resetTo(truth, Eigen::Vector3d(0.01, 0.01, 0.01).asDiagonal());
+    Random rng(8);
+    Walker w(truth);
+    worldmodel::BallEstimate own;
+    own.known = true;
+    for (int i = 0; i < 90; ++i) {
+      w.step(l, field, rng, {0.0, 0, 0});
+      own.positionInRobot =
+          w.truth().toLocal(std::string(name) == "central" ? Eigen::Vector2d(0.3, 0.2) : ball);
+      l.teamBall(team, own);
+    }
+    EXPECT_EQ(l.estimate().symmetryFlips, 0u) << name;
+  }
 }
 
 }  // namespace
