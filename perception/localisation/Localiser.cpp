@@ -250,6 +250,7 @@ void Localiser::toParticles(const ObservationSet* obs) {
   if (obs != nullptr) injectCandidates(*obs, 0.5);
   mode_ = FilterMode::Particles;
   framesLost_ = 0;
+  sideConfirmed_ = false;  // which half it comes back in is a guess until the team's ball agrees
   ++counters_.toParticles;
 }
 
@@ -275,9 +276,12 @@ void Localiser::mirrorBelief() {
 void Localiser::teamBall(const worldmodel::TeamBallEstimate& team, const worldmodel::BallEstimate& own) {
   const HandOverParameters& h = p_.handOver;
   // Only a converged pose is worth flipping (a wrong particle cloud is the particle filter's business),
-  // only the teammates' ball is evidence (the fused one leans on the own), and only fresh reports of at
-  // least two of them (one message per 7 s each: an old report may show where the ball was).
-  const bool usable = mode_ == FilterMode::Kalman && team.othersKnown && team.othersContributors >= 2 &&
+  // only the teammates' ball is evidence (the fused one leans on the own), and only a fresh report (one
+  // message per 7 s each: an old report may show where the ball was). One teammate may be the one that
+  // is mirrored, so it takes two, unless this robot's side is itself a guess (re-localised since it last
+  // agreed with the team).
+  const int needed = sideConfirmed_ ? 2 : 1;
+  const bool usable = mode_ == FilterMode::Kalman && team.othersKnown && team.othersContributors >= needed &&
                       team.othersAge <= h.mirrorMaxAge && own.known && own.age <= h.mirrorMaxAge &&
                       !inOwnHalfByRule(game_.phase);
   if (!usable) {
@@ -286,11 +290,16 @@ void Localiser::teamBall(const worldmodel::TeamBallEstimate& team, const worldmo
   }
   const Pose2 pose = kalman_.pose();
   const Eigen::Vector2d seen = pose.apply(own.positionInRobot);
+  const bool distinct = (seen - (-seen)).norm() >= h.mirrorMargin;  // far enough from the centre
+  if (distinct && (seen - team.othersPosition).norm() <= h.mirrorTolerance) sideConfirmed_ = true;
   const bool prefersMirror =
       teamBallPrefersMirror(pose, own.positionInRobot, team.othersPosition, h.mirrorTolerance) &&
       (seen - team.othersPosition).norm() >= h.mirrorMargin;
   mirrorVotes_ = prefersMirror ? mirrorVotes_ + 1 : 0;
-  if (mirrorVotes_ >= h.mirrorFrames) mirrorBelief();
+  if (mirrorVotes_ >= h.mirrorFrames) {
+    mirrorBelief();
+    sideConfirmed_ = true;
+  }
 }
 
 Pose2 Localiser::estimatePose() const {

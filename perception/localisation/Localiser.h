@@ -129,6 +129,7 @@ class Localiser {
   std::vector<double> logLikelihood_;  // scratch, one per particle
   int framesLost_ = 0;
   int mirrorVotes_ = 0;
+  bool sideConfirmed_ = true;  // by the rules' own half, or by the team's ball since the last hand-back
   bool updated_ = false;
   std::int64_t time_ = 0;
   PoseEstimate counters_;  // the counters only
