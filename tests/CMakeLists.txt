@@ -213,12 +213,11 @@ add_test(NAME cli.bench_walk_quick COMMAND splkit --config ${SPLKIT_ROOT}/config
 set_tests_properties(cli.bench_walk_quick PROPERTIES
   PASS_REGULAR_EXPRESSION "ik_roundtrip_max_error_m .*walk_cycle_us .*max_forward_mps .*max_sideways_mps .*max_turn_dps .*falls_per_10min .*odometry_drift_pct .*get up from the back"
   ENVIRONMENT "${SPLKIT_TEST_ENV}" LABELS long)
-# bench localisation runs config/bench/threads_localisation.yaml, whose Localisation, WorldModel, TeamModel
-# and HeadControl land with issue 22's WP5: enable these lines once they are registered.
-# add_test(NAME cli.bench_localisation_quick COMMAND splkit --config ${SPLKIT_ROOT}/config bench localisation --quick --json ${CMAKE_CURRENT_BINARY_DIR}/bench_localisation.json)
-# set_tests_properties(cli.bench_localisation_quick PROPERTIES
-#   PASS_REGULAR_EXPRESSION "route \\(camera.*pose_rmse_m .*kidnaps \\(camera.*symmetry \\(camera.*route \\(truth.*symmetry \\(truth"
-#   ENVIRONMENT "${SPLKIT_TEST_ENV}" LABELS long)
+# bench localisation (quick: every phase short, about a minute): every figure printed, in both modes.
+add_test(NAME cli.bench_localisation_quick COMMAND splkit --config ${SPLKIT_ROOT}/config bench localisation --quick --json ${CMAKE_CURRENT_BINARY_DIR}/bench_localisation.json)
+set_tests_properties(cli.bench_localisation_quick PROPERTIES
+  PASS_REGULAR_EXPRESSION "route \\(camera.*pose_rmse_m .*kidnaps \\(camera.*symmetry \\(camera.*route \\(truth.*symmetry \\(truth.*update_us .*particles median [0-9]"
+  ENVIRONMENT "${SPLKIT_TEST_ENV}" LABELS long)
 # The shipped ball classifier is what `splkit train-ball` makes from the real images and the renderer
 # (docs/vision-real.md): retrained here and compared byte for byte, model and record. Skipped (77) without
 # ../shared/data/real-nao.
