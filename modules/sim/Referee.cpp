@@ -245,8 +245,11 @@ void Referee::penalize(Time /*now*/, int team, int player, Penalty penalty) {
 }
 
 void Referee::checkRobots(Time now, double dt, const RefereeInput& in, std::vector<RefereeEvent>& events) {
-  const double halfL = field_.length / 2 + field_.lineWidth / 2;
-  const double halfW = field_.width / 2 + field_.lineWidth / 2;
+  // Left the field: beyond the lines' outer edge by more than half a foot (0.08 m of the NAO's 0.16 m
+  // sole), so that a robot put back on the side line after a penalty, standing on it, is still in.
+  constexpr double kBeyondLine = 0.08;
+  const double halfL = field_.length / 2 + field_.lineWidth / 2 + kBeyondLine;
+  const double halfW = field_.width / 2 + field_.lineWidth / 2 + kBeyondLine;
   for (const auto& robot : in.robots) {
     if (robot.team < 0 || robot.team > 1 || robot.player < 1 || robot.player > static_cast<int>(kMaxPlayers))
       continue;

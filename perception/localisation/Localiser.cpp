@@ -119,9 +119,12 @@ void Localiser::odometry(const Eigen::Vector3d& cumulative) {
 }
 
 void Localiser::percepts(const vision::CameraPercepts& frame) {
+  if (frame.time > time_) time_ = frame.time;
+  // A falling, lying or rising body's camera does not look from where the robot frame assumes (upright,
+  // on the ground under the torso): what it sees would mislead, so it only predicts.
+  if (body_ != BodyState::Upright) return;
   const ObservationSet obs = observationsFrom(frame, p_.limits);
   counters_.perceptsRejected += obs.rejected;
-  if (frame.time > time_) time_ = frame.time;
   if (obs.items.empty()) return;
   counters_.perceptsUsed += obs.items.size();
   if (mode_ == FilterMode::Particles)

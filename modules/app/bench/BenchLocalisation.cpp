@@ -9,8 +9,10 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -152,7 +154,9 @@ void benchKidnapPhase(const BenchOptions& options, const std::filesystem::path& 
   s.name = "localisation_kidnap_" + perception;
   s.duration = 25.0 * (kidnaps + 1);
   s.seed = 12;
-  s.game = "{state: playing, half_seconds: 3600}";
+  // A kidnap is a teleport in mid-step, and the dynamic body often falls from it; the referee would call
+  // a robot that lies 15 s inactive, and nothing of a penalised robot is measured.
+  s.game = "{state: playing, half_seconds: 3600, inactive_seconds: 600, fallen_seconds: 600}";
   // Three teammates walk routes of their own and see the ball (rolled every 10 s): nothing a robot sees
   // of the point-symmetric field tells the halves apart after a kidnap, their ball does.
   s.walkers = "[2, 3, 4, 5]";
@@ -169,14 +173,31 @@ void benchKidnapPhase(const BenchOptions& options, const std::filesystem::path& 
   }
   const nlohmann::json loc =
       localisationOf(runLocalisationScenario(configDir, writeLocalisationScenario(tmp, s), perception), 0);
-  out["kidnap_recovery_s" + suffix] = figure(loc, "kidnaps", "recovery_median_s");
-  out["kidnap_recovery_p90_s" + suffix] = figure(loc, "kidnaps", "recovery_p90_s");
+  // Over every kidnap: one not recovered before the next counts as never (infinite), so the median and
+  // the p90 are "not recovered" (null) once half or a tenth of them were not.
+  std::vector<double> recoveries;
+  if (!loc.is_null())
+    for (const auto& e : loc["kidnaps"]["events"])
+      recoveries.push_back(e["recovery_s"].is_number() ? e["recovery_s"].get<double>() : INFINITY);
+  std::sort(recoveries.begin(), recoveries.end());
+  auto censored = [&](double q) {  // nearest rank, which an infinite value cannot turn into NaN
+    if (recoveries.empty()) return nlohmann::json();
+    const auto rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(recoveries.size())));
+    const double v = recoveries[std::max<std::size_t>(rank, 1) - 1];
+    return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+  };
+  out["kidnap_recovery_s" + suffix] = censored(0.5);
+  out["kidnap_recovery_p90_s" + suffix] = censored(0.9);
+  out["kidnap_recovered_median_s" + suffix] = figure(loc, "kidnaps", "recovery_median_s");
   out["kidnaps_unrecovered" + suffix] = figure(loc, "kidnaps", "unrecovered");
   out["kidnaps" + suffix] = kidnaps;
-  std::printf("  kidnaps (%s, %d): recovery median %.2f s p90 %.2f s, %.0f not recovered\n",
-              perception.c_str(), kidnaps, out["kidnap_recovery_s" + suffix].get<double>(),
-              out["kidnap_recovery_p90_s" + suffix].get<double>(),
-              out["kidnaps_unrecovered" + suffix].get<double>());
+  auto seconds = [](const nlohmann::json& j) { return j.is_number() ? j.get<double>() : INFINITY; };
+  std::printf(
+      "  kidnaps (%s, %d): recovery median %.2f s p90 %.2f s (inf: not recovered), %.0f not recovered, "
+      "median of the recovered %.2f s\n",
+      perception.c_str(), kidnaps, seconds(out["kidnap_recovery_s" + suffix]),
+      seconds(out["kidnap_recovery_p90_s" + suffix]), out["kidnaps_unrecovered" + suffix].get<double>(),
+      out["kidnap_recovered_median_s" + suffix].get<double>());
 }
 
 // The mirrored checkpoints (the estimate nearer (-x, -y, theta + pi) of the truth) of a run's robot 1.
@@ -246,7 +267,11 @@ nlohmann::json benchLocalisation(const BenchOptions& options, const std::filesys
     benchSymmetryPhase(options, configDir, tmp, perception, suffix, out);
   }
   benchLocalisationUpdate(options, out);
-  std::filesystem::remove_all(tmp);
+  // The scenarios stay for a look (splkit sim --scenario FILE --out DIR, with pictures: added) when asked.
+  if (std::getenv("SPLKIT_KEEP_BENCH_SCENARIOS") == nullptr)
+    std::filesystem::remove_all(tmp);
+  else
+    std::printf("scenarios kept in %s\n", tmp.c_str());
   return out;
 }
 

@@ -166,6 +166,14 @@ TEST(Referee, LeavingTheFieldIsPenalisedFor45SecondsThenTheRobotReturns) {
   EXPECT_DOUBLE_EQ(back->placement.y(), 3.0);
 }
 
+TEST(Referee, ARobotStandingOnTheSideLineAfterItsReturnHasNotLeftTheField) {
+  Game g;
+  g.toPlaying();
+  g.input.robots = {{0, 3, {-3.2, 3.06}, false, true}};  // its centre over the line's outer edge
+  g.runTo(60.0);
+  EXPECT_EQ(g.referee.data().teams[0].players[2].penalty, Penalty::None);
+}
+
 TEST(Referee, LyingFallenOrStandingStillTooLongIsInactivity) {
   Game g;
   g.toPlaying();

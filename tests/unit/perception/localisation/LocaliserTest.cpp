@@ -238,3 +238,31 @@ TEST(Localiser, WeakTeamBallEvidenceFlipsNothing) {
 
 }  // namespace
 }  // namespace splkit::localisation
+
+namespace splkit::localisation {
+namespace {
+
+// While the body is down the camera looks from nowhere the robot frame expects: percepts then change
+// nothing, and the fall hands the Kalman filter's belief back to the particles, widened.
+TEST(Localiser, AFallWidensTheBeliefAndItsPerceptsAreIgnored) {
+  const FieldDescription field;
+  Localiser l(field, {}, 31);
+  const Pose2 truth{-2.0, 1.0, 0.3};
+  l.resetTo(truth, Eigen::Vector3d(0.01, 0.01, 0.01).asDiagonal());
+  ASSERT_EQ(l.mode(), FilterMode::Kalman);
+  Random rng(3);
+  l.odometry({0, 0, 0});
+  l.body(BodyState::Lying);
+  l.odometry({0.01, 0, 0});
+  EXPECT_EQ(l.mode(), FilterMode::Particles);
+  const std::uint64_t used = l.estimate().perceptsUsed;
+  l.percepts(testing::perceive(field, {2.0, -1.0, 0.0}, rng, kFrameNs));  // a view from elsewhere
+  EXPECT_EQ(l.estimate().perceptsUsed, used);
+  l.body(BodyState::Upright);
+  l.percepts(testing::perceive(field, truth, rng, 2 * kFrameNs));
+  EXPECT_GT(l.estimate().perceptsUsed, used);
+  EXPECT_LT(std::hypot(l.estimate().pose.x() - truth.x, l.estimate().pose.y() - truth.y), 0.3);
+}
+
+}  // namespace
+}  // namespace splkit::localisation
