@@ -139,9 +139,11 @@ std::vector<RefereeEvent> Referee::update(Time now, const RefereeInput& in) {
 
   if (data_.state == GameState::Playing) playingClock(now, in, events);
   if (data_.state != GameState::Initial && data_.state != GameState::Finished) {
+    // The robots are judged before the penalties tick: one whose penalty ends here is put back on the
+    // field by the simulator after this update, and its position in `in` is still where it waited.
     // Penalties given in this update start counting from the next one.
-    tickPenalties(now, dt, events);
     checkRobots(now, dt, in, events);
+    tickPenalties(now, dt, events);
   }
   return events;
 }
@@ -281,6 +283,11 @@ void Referee::tickPenalties(Time now, double dt, std::vector<RefereeEvent>& even
     for (std::size_t p = 0; p < kMaxPlayers; ++p) {
       RobotInfo& info = data_.teams[t].players[p];
       if (info.penalty == Penalty::None || info.penalty == Penalty::Substitute) continue;
+      const bool givenNow = std::any_of(events.begin(), events.end(), [&](const RefereeEvent& e) {
+        return e.kind == RefereeEvent::Kind::Penalty && e.team == static_cast<int>(t) &&
+               e.player == static_cast<int>(p) + 1;
+      });
+      if (givenNow) continue;
       RobotTimers& timer = timers_[t][p];
       timer.penaltyLeft -= dt;
       info.secsTillUnpenalised =

@@ -166,6 +166,25 @@ TEST(Referee, LeavingTheFieldIsPenalisedFor45SecondsThenTheRobotReturns) {
   EXPECT_DOUBLE_EQ(back->placement.y(), 3.0);
 }
 
+// The simulator puts a robot back after the update that ends its penalty; in that update it is still
+// where it waited, off the field, which must not count as leaving it.
+TEST(Referee, ARobotWhosePenaltyEndsIsNotCalledOutWhereItWaited) {
+  Game g;
+  g.toPlaying();
+  g.input.robots = {{0, 3, {2.0, 3.3}, false, true}};
+  g.runTo(52.0);
+  ASSERT_EQ(g.referee.data().teams[0].players[2].penalty, Penalty::LeavingTheField);
+  g.input.robots = {{0, 3, {0.0, 5.0}, false, true}};  // off the field, waiting
+  double t = 52.0;
+  while (t < 120.0 && g.referee.data().teams[0].players[2].penalty != Penalty::None)
+    g.runTo(t += 0.05);
+  ASSERT_NE(g.last(RefereeEvent::Kind::Unpenalised), nullptr);
+  EXPECT_LT(t, 100.0) << "called out again as it came back";
+  g.input.robots = {{0, 3, {-3.2, 3.0}, false, true}};  // where the simulator puts it
+  g.runTo(t + 5.0);
+  EXPECT_EQ(g.referee.data().teams[0].players[2].penalty, Penalty::None);
+}
+
 TEST(Referee, ARobotStandingOnTheSideLineAfterItsReturnHasNotLeftTheField) {
   Game g;
   g.toPlaying();
