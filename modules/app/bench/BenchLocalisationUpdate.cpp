@@ -61,7 +61,7 @@ std::vector<UpdateTick> updateTicks(const FieldDescription& field, int ticks) {
   return out;
 }
 
-double microseconds(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
+double elapsedUs(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
   return std::chrono::duration<double, std::micro>(b - a).count();
 }
 
@@ -77,14 +77,14 @@ void timeLocaliser(localisation::Localiser& l, const std::vector<UpdateTick>& ti
     auto t0 = Clock::now();
     l.odometry(tick.odometry);
     const auto t1 = Clock::now();
-    if (!kalman) times.predict.push_back(microseconds(t0, t1));
+    if (!kalman) times.predict.push_back(elapsedUs(t0, t1));
     for (const vision::CameraPercepts& f : tick.frames) {
       const bool k = l.mode() == localisation::FilterMode::Kalman;
       const auto a = Clock::now();
       l.percepts(f);
       const auto b = Clock::now();
       // The prediction belongs to the frame that follows it.
-      const double us = microseconds(a, b) + (&f == &tick.frames[0] ? microseconds(t0, t1) : 0.0);
+      const double us = elapsedUs(a, b) + (&f == &tick.frames[0] ? elapsedUs(t0, t1) : 0.0);
       (k ? times.kalman : times.particles).push_back(us);
     }
   }
