@@ -12,20 +12,22 @@
 namespace splkit {
 namespace {
 
-using visiontest::Frame;
+// Not `Frame`: a unity batch of this binary meets framework/Memory.h after this file, and its
+// splkit::Frame must stay unambiguous.
+using RenderedFrame = visiontest::Frame;
 using visiontest::View;
 
 struct Yuv {
   int y, u, v;
 };
 
-Yuv pixelAt(const Frame& f, const Eigen::Vector2d& px) {
+Yuv pixelAt(const RenderedFrame& f, const Eigen::Vector2d& px) {
   const int u = static_cast<int>(px.x()), v = static_cast<int>(px.y());
   const auto view = f.view();
   return {view.y(u, v), view.cb(u, v), view.cr(u, v)};
 }
 
-Yuv pixelOfPoint(const Frame& f, const Eigen::Vector3d& fieldPoint) {
+Yuv pixelOfPoint(const RenderedFrame& f, const Eigen::Vector3d& fieldPoint) {
   const auto px = f.fieldCamera.pointToPixel(fieldPoint);
   const bool seen = px && f.fieldCamera.inImage(*px);
   EXPECT_TRUE(seen) << "point " << fieldPoint.transpose() << " not in the image";
@@ -36,7 +38,7 @@ bool isGreen(const Yuv& c) {
   return c.u < 118 && c.v < 116 && c.y < 160;
 }
 
-double meanOf(const Frame& f, int channel) {  // 0: Y, 1: U, 2: V
+double meanOf(const RenderedFrame& f, int channel) {  // 0: Y, 1: U, 2: V
   const auto view = f.view();
   double sum = 0;
   for (int v = 0; v < view.height; ++v)
@@ -84,7 +86,7 @@ TEST_F(CameraRendererTest, OutputSizeFollowsTheIntrinsics) {
        {std::pair{640, 480}, std::pair{320, 240}, std::pair{1280, 960}, std::pair{102, 50}}) {
     View view = typicalView();
     view.width = w, view.height = h;
-    const Frame f = visiontest::render(renderer, scene, view);
+    const RenderedFrame f = visiontest::render(renderer, scene, view);
     EXPECT_EQ(f.yuyv.size(), static_cast<std::size_t>(w) * h * 2) << w << "x" << h;
   }
 }
@@ -92,7 +94,7 @@ TEST_F(CameraRendererTest, OutputSizeFollowsTheIntrinsics) {
 TEST_F(CameraRendererTest, LinesAreWhiteAndTheCarpetGreen) {
   RenderScene scene;
   scene.field = &visiontest::standardField();
-  const Frame f = visiontest::render(renderer, scene, typicalView(), clean());
+  const RenderedFrame f = visiontest::render(renderer, scene, typicalView(), clean());
   // On the halfway line outside the centre circle, and on the centre circle.
   for (const Eigen::Vector3d& p :
        {Eigen::Vector3d(0, 0.9, 0), Eigen::Vector3d(0, -1.0, 0),
@@ -112,7 +114,7 @@ TEST_F(CameraRendererTest, LinesAreWhiteAndTheCarpetGreen) {
 TEST_F(CameraRendererTest, NothingGreenWellAboveTheHorizon) {
   RenderScene scene;
   scene.field = &visiontest::standardField();
-  const Frame f = visiontest::render(renderer, scene, typicalView(), clean());
+  const RenderedFrame f = visiontest::render(renderer, scene, typicalView(), clean());
   const auto view = f.view();
   int green = 0, total = 0;
   for (int u = 0; u < view.width; u += 4) {
@@ -126,7 +128,7 @@ TEST_F(CameraRendererTest, NothingGreenWellAboveTheHorizon) {
 
 TEST_F(CameraRendererTest, BallShowsBlackAndWhitePrint) {
   const RenderScene scene = visiontest::sceneWithBall({0, 0});
-  const Frame f = visiontest::render(renderer, scene, typicalView(), clean());
+  const RenderedFrame f = visiontest::render(renderer, scene, typicalView(), clean());
   const auto centre = f.fieldCamera.pointToPixel(scene.balls[0].centre);
   ASSERT_TRUE(centre);
   EXPECT_FALSE(isGreen(pixelAt(f, *centre)));
@@ -150,16 +152,16 @@ TEST_F(CameraRendererTest, BallShowsBlackAndWhitePrint) {
 TEST_F(CameraRendererTest, BallRollingTurnsItsPrint) {
   RenderScene a = visiontest::sceneWithBall({0, 0}), b = a;
   b.balls[0].orientation = Eigen::AngleAxisd(0.6, Eigen::Vector3d::UnitY()).toRotationMatrix();
-  const Frame fa = visiontest::render(renderer, a, typicalView(), clean());
-  const Frame fb = visiontest::render(renderer, b, typicalView(), clean());
+  const RenderedFrame fa = visiontest::render(renderer, a, typicalView(), clean());
+  const RenderedFrame fb = visiontest::render(renderer, b, typicalView(), clean());
   EXPECT_NE(fa.yuyv, fb.yuyv);
 }
 
 TEST_F(CameraRendererTest, RobotHidesTheBallBehindIt) {
   RenderScene scene = visiontest::sceneWithBall({0, 0});
-  const Frame open = visiontest::render(renderer, scene, typicalView(), clean());
+  const RenderedFrame open = visiontest::render(renderer, scene, typicalView(), clean());
   scene.robots.push_back(robotAt(-1.0, 0.0, M_PI, vision::JerseyColour::Red));
-  const Frame hidden = visiontest::render(renderer, scene, typicalView(), clean());
+  const RenderedFrame hidden = visiontest::render(renderer, scene, typicalView(), clean());
   const Yuv seen = pixelOfPoint(open, scene.balls[0].centre);
   const Yuv behind = pixelOfPoint(hidden, scene.balls[0].centre);
   EXPECT_LT(seen.v, 150);
@@ -167,7 +169,7 @@ TEST_F(CameraRendererTest, RobotHidesTheBallBehindIt) {
   // And the ball in front of a robot covers it.
   RenderScene front = visiontest::sceneWithBall({-0.5, 0.0});
   front.robots.push_back(robotAt(0.5, 0.0, M_PI, vision::JerseyColour::Blue));
-  const Frame f = visiontest::render(renderer, front, typicalView(), clean());
+  const RenderedFrame f = visiontest::render(renderer, front, typicalView(), clean());
   const Yuv c = pixelOfPoint(f, front.balls[0].centre);
   EXPECT_NEAR(c.u, 128, 15);
   EXPECT_NEAR(c.v, 128, 15);
@@ -178,7 +180,7 @@ TEST_F(CameraRendererTest, JerseyColoursShowOnTheTorso) {
   scene.field = &visiontest::standardField();
   scene.robots.push_back(robotAt(0.0, 0.4, M_PI, vision::JerseyColour::Blue));
   scene.robots.push_back(robotAt(0.0, -0.4, M_PI, vision::JerseyColour::Yellow));
-  const Frame f = visiontest::render(renderer, scene, typicalView(), clean());
+  const RenderedFrame f = visiontest::render(renderer, scene, typicalView(), clean());
   const Yuv blue = pixelOfPoint(f, {0.0, 0.4, 0.36});
   const Yuv yellow = pixelOfPoint(f, {0.0, -0.4, 0.36});
   EXPECT_GT(blue.u, 160);
@@ -197,7 +199,7 @@ TEST_F(CameraRendererTest, LyingRobotFollowsItsTorso) {
   r.torsoToField.translation().z() = 0.06;
   r.torsoToField.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
   scene.robots.push_back(r);
-  const Frame f = visiontest::render(renderer, scene, typicalView(), clean());
+  const RenderedFrame f = visiontest::render(renderer, scene, typicalView(), clean());
   // Torso lies on its front with the legs pointing towards -x: the jersey is near the ground at the
   // torso origin, and nothing stands up at the standing torso height.
   EXPECT_GT(pixelOfPoint(f, {0.0, 0.0, 0.1}).v, 165);
@@ -209,7 +211,7 @@ TEST_F(CameraRendererTest, GoalPostIsWhiteAndAboveTheHorizon) {
   scene.field = &visiontest::standardField();
   View view;
   view.robot = Eigen::Vector3d(2.5, 0.5, 0.0);
-  const Frame f = visiontest::render(renderer, scene, view, clean());
+  const RenderedFrame f = visiontest::render(renderer, scene, view, clean());
   const auto& field = visiontest::standardField();
   const double r = field.goal.postDiameter / 2;
   const Eigen::Vector3d post(field.length / 2 + r, field.goal.innerWidth / 2 + r, 0.7);
@@ -236,14 +238,14 @@ TEST_F(CameraRendererTest, SameSeedSameBytesOtherSeedOtherNoise) {
   scene.robots.push_back(robotAt(1.0, 0.8, M_PI, vision::JerseyColour::Red));
   ImagingSettings im;
   im.seed = 7;
-  const Frame a = visiontest::render(renderer, scene, typicalView(), im);
-  const Frame b = visiontest::render(renderer, scene, typicalView(), im);
+  const RenderedFrame a = visiontest::render(renderer, scene, typicalView(), im);
+  const RenderedFrame b = visiontest::render(renderer, scene, typicalView(), im);
   EXPECT_EQ(a.yuyv, b.yuyv);
   im.seed = 8;
-  const Frame c = visiontest::render(renderer, scene, typicalView(), im);
+  const RenderedFrame c = visiontest::render(renderer, scene, typicalView(), im);
   EXPECT_NE(a.yuyv, c.yuyv);
   // The noise has about the configured sigma on Y.
-  const Frame d = visiontest::render(renderer, scene, typicalView(), clean());
+  const RenderedFrame d = visiontest::render(renderer, scene, typicalView(), clean());
   double sum2 = 0;
   int n = 0;
   for (std::size_t i = 0; i < a.yuyv.size(); i += 2) {
@@ -255,8 +257,8 @@ TEST_F(CameraRendererTest, SameSeedSameBytesOtherSeedOtherNoise) {
 
 TEST_F(CameraRendererTest, RendersFromSeveralThreadsAlike) {
   const RenderScene scene = visiontest::sceneWithBall({0, 0});
-  const Frame reference = visiontest::render(renderer, scene, typicalView());
-  Frame a, b;
+  const RenderedFrame reference = visiontest::render(renderer, scene, typicalView());
+  RenderedFrame a, b;
   std::thread ta([&] { a = visiontest::render(renderer, scene, typicalView()); });
   std::thread tb([&] { b = visiontest::render(renderer, scene, typicalView()); });
   ta.join();
@@ -277,11 +279,11 @@ TEST_F(CameraRendererTest, ExposureScalesTheLight) {
 TEST_F(CameraRendererTest, ColourTemperatureShiftsChroma) {
   const RenderScene scene = visiontest::sceneWithBall({0, 0});
   ImagingSettings im = clean();
-  const Frame neutral = visiontest::render(renderer, scene, typicalView(), im);
+  const RenderedFrame neutral = visiontest::render(renderer, scene, typicalView(), im);
   im.colourTemperature = 3000;
-  const Frame warm = visiontest::render(renderer, scene, typicalView(), im);
+  const RenderedFrame warm = visiontest::render(renderer, scene, typicalView(), im);
   im.colourTemperature = 9000;
-  const Frame cool = visiontest::render(renderer, scene, typicalView(), im);
+  const RenderedFrame cool = visiontest::render(renderer, scene, typicalView(), im);
   EXPECT_LT(meanOf(warm, 1), meanOf(neutral, 1) - 5);  // less blue
   EXPECT_GT(meanOf(warm, 2), meanOf(neutral, 2) + 5);  // more red
   EXPECT_GT(meanOf(cool, 1), meanOf(neutral, 1) + 3);
@@ -292,7 +294,7 @@ TEST_F(CameraRendererTest, ColourTemperatureShiftsChroma) {
 TEST_F(CameraRendererTest, BlurSoftensEdges) {
   const RenderScene scene = visiontest::sceneWithBall({0, 0});
   ImagingSettings im = clean();
-  auto roughness = [](const Frame& f) {
+  auto roughness = [](const RenderedFrame& f) {
     const auto view = f.view();
     double sum = 0;
     for (int v = 0; v < view.height; ++v)
@@ -300,9 +302,9 @@ TEST_F(CameraRendererTest, BlurSoftensEdges) {
         sum += std::abs(view.y(u, v) - view.y(u - 1, v));
     return sum;
   };
-  const Frame sharp = visiontest::render(renderer, scene, typicalView(), im);
+  const RenderedFrame sharp = visiontest::render(renderer, scene, typicalView(), im);
   im.blur = 1.0;
-  const Frame soft = visiontest::render(renderer, scene, typicalView(), im);
+  const RenderedFrame soft = visiontest::render(renderer, scene, typicalView(), im);
   EXPECT_LT(roughness(soft), 0.8 * roughness(sharp));
   EXPECT_NEAR(meanOf(soft, 0), meanOf(sharp, 0), 1.0);
 }
@@ -350,7 +352,7 @@ TEST_F(CameraRendererTest, CameraInsideARobotOrLookingUpDoesNotCrash) {
   scene.robots.push_back(robotAt(-2.0, 0.0, 0.0, vision::JerseyColour::Black));
   View view = typicalView();
   view.headPitch = -0.67;
-  const Frame f = visiontest::render(renderer, scene, view);
+  const RenderedFrame f = visiontest::render(renderer, scene, view);
   EXPECT_EQ(f.yuyv.size(), 640u * 480 * 2);
   vision::CameraModel up(vision::cameraIntrinsics(320, 240),
                          Eigen::Isometry3d(Eigen::Translation3d(0, 0, 0.5) *

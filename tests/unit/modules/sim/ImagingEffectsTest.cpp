@@ -15,7 +15,9 @@
 namespace splkit {
 namespace {
 
-using visiontest::Frame;
+// Not `Frame`: a unity batch of this binary meets framework/Memory.h after this file, and its
+// splkit::Frame must stay unambiguous.
+using RenderedFrame = visiontest::Frame;
 
 std::uint64_t fnv1a(const std::vector<std::uint8_t>& bytes) {
   std::uint64_t h = 0xcbf29ce484222325ull;
@@ -43,7 +45,7 @@ visiontest::View effectsView(vision::Camera camera = vision::Camera::Top, int w 
   return view;
 }
 
-Frame renderWith(const ImagingSettings& im, const visiontest::View& view = effectsView()) {
+RenderedFrame renderWith(const ImagingSettings& im, const visiontest::View& view = effectsView()) {
   return visiontest::render(effectsRenderer(), effectsScene(), view, im);
 }
 
@@ -55,7 +57,7 @@ ImagingSettings quiet() {
 
 // Mean of a channel (0 Y, 1 U, 2 V) over the pixels where `keep(u, v)`.
 template <class Keep>
-double meanWhere(const Frame& f, int channel, Keep keep) {
+double meanWhere(const RenderedFrame& f, int channel, Keep keep) {
   const auto view = f.view();
   double sum = 0;
   int n = 0;
@@ -68,12 +70,12 @@ double meanWhere(const Frame& f, int channel, Keep keep) {
   return n > 0 ? sum / n : -1;
 }
 
-double channelMean(const Frame& f, int channel) {
+double channelMean(const RenderedFrame& f, int channel) {
   return meanWhere(f, channel, [](int, int) { return true; });
 }
 
 // Sum of |Y differences| between neighbours along the rows (du = 1) or the columns (dv = 1).
-double roughness(const Frame& f, int du, int dv) {
+double roughness(const RenderedFrame& f, int du, int dv) {
   const auto view = f.view();
   double sum = 0;
   for (int v = dv; v < view.height; ++v)
@@ -97,12 +99,12 @@ TEST(ImagingEffects, DefaultsRenderTheOriginalBytes) {
 }
 
 TEST(ImagingEffects, MotionBlurSmearsAlongItsDirection) {
-  const Frame sharp = renderWith(quiet());
+  const RenderedFrame sharp = renderWith(quiet());
   ImagingSettings im = quiet();
   im.motionBlurLength = 30;
-  const Frame along = renderWith(im);
+  const RenderedFrame along = renderWith(im);
   im.motionBlurAngle = M_PI / 2;
-  const Frame down = renderWith(im);
+  const RenderedFrame down = renderWith(im);
   const double rowSharp = roughness(sharp, 1, 0), colSharp = roughness(sharp, 0, 1);
   // Along the rows, vertical edges go soft while horizontal ones keep much more of their contrast.
   EXPECT_LT(roughness(along, 1, 0), 0.4 * rowSharp);
@@ -112,10 +114,10 @@ TEST(ImagingEffects, MotionBlurSmearsAlongItsDirection) {
 }
 
 TEST(ImagingEffects, GaussianBlurSoftensAndKeepsTheLevel) {
-  const Frame sharp = renderWith(quiet());
+  const RenderedFrame sharp = renderWith(quiet());
   ImagingSettings im = quiet();
   im.blurSigma = 2;
-  const Frame soft = renderWith(im);
+  const RenderedFrame soft = renderWith(im);
   EXPECT_LT(roughness(soft, 1, 0), 0.6 * roughness(sharp, 1, 0));
   EXPECT_LT(roughness(soft, 0, 1), 0.6 * roughness(sharp, 0, 1));
   EXPECT_NEAR(channelMean(soft, 0), channelMean(sharp, 0), 1.0);
@@ -124,8 +126,8 @@ TEST(ImagingEffects, GaussianBlurSoftensAndKeepsTheLevel) {
 
 TEST(ImagingEffects, CarpetHueSaturationAndBrightness) {
   // A carpet point between lines, and a line point.
-  const Frame plain = renderWith(quiet());
-  const auto at = [](const Frame& f, const Eigen::Vector3d& p, int channel) {
+  const RenderedFrame plain = renderWith(quiet());
+  const auto at = [](const RenderedFrame& f, const Eigen::Vector3d& p, int channel) {
     const auto px = f.fieldCamera.pointToPixel(p);
     EXPECT_TRUE(px && f.fieldCamera.inImage(*px));
     const int u = static_cast<int>(px->x()), v = static_cast<int>(px->y());
@@ -134,9 +136,9 @@ TEST(ImagingEffects, CarpetHueSaturationAndBrightness) {
   const Eigen::Vector3d carpet(1.0, 1.3, 0), line(0, 1.2, 0);
   ImagingSettings im = quiet();
   im.carpetHueShift = 0.3;
-  const Frame bluer = renderWith(im);
+  const RenderedFrame bluer = renderWith(im);
   im.carpetHueShift = -0.3;
-  const Frame yellower = renderWith(im);
+  const RenderedFrame yellower = renderWith(im);
   EXPECT_GT(at(bluer, carpet, 1), at(plain, carpet, 1) + 8);
   // Our green lies near the -U axis: turned towards yellow it gains red (V) and no blue.
   EXPECT_GT(at(yellower, carpet, 2), at(plain, carpet, 2) + 5);
@@ -145,7 +147,7 @@ TEST(ImagingEffects, CarpetHueSaturationAndBrightness) {
   im = quiet();
   im.carpetBrightness = 0.6;
   im.carpetSaturation = 0.5;
-  const Frame dull = renderWith(im);
+  const RenderedFrame dull = renderWith(im);
   EXPECT_LT(at(dull, carpet, 0), 0.7 * at(plain, carpet, 0));
   EXPECT_LT(std::abs(at(dull, carpet, 1) - 128), 0.6 * std::abs(at(plain, carpet, 1) - 128));
   // The lines stay white (what dims is the green blended into a far line's pixels).
@@ -153,7 +155,7 @@ TEST(ImagingEffects, CarpetHueSaturationAndBrightness) {
 }
 
 TEST(ImagingEffects, BackgroundsChangeWhatIsAboveTheHorizon) {
-  const auto aboveHorizon = [](const Frame& f) {
+  const auto aboveHorizon = [](const RenderedFrame& f) {
     return meanWhere(f, 0, [&](int u, int v) { return v < f.fieldCamera.horizonV(u + 0.5) - 10; });
   };
   ImagingSettings im = quiet();
@@ -169,47 +171,47 @@ TEST(ImagingEffects, BackgroundsChangeWhatIsAboveTheHorizon) {
   // Cluttered walls follow the look seed, and the carpet below is untouched.
   im.background = RenderBackground::Cluttered;
   im.lookSeed = 3;
-  const Frame a = renderWith(im), b = renderWith(im);
+  const RenderedFrame a = renderWith(im), b = renderWith(im);
   im.lookSeed = 4;
-  const Frame c = renderWith(im);
+  const RenderedFrame c = renderWith(im);
   EXPECT_EQ(a.yuyv, b.yuyv);
   EXPECT_NE(a.yuyv, c.yuyv);
-  const Frame plain = renderWith(quiet());
-  const auto below = [](const Frame& f) {
+  const RenderedFrame plain = renderWith(quiet());
+  const auto below = [](const RenderedFrame& f) {
     return meanWhere(f, 0, [&](int u, int v) { return v > f.fieldCamera.horizonV(u + 0.5) + 60; });
   };
   EXPECT_NEAR(below(a), below(plain), 0.5);
 }
 
 TEST(ImagingEffects, WhiteBalanceGainsShiftChroma) {
-  const Frame plain = renderWith(quiet());
+  const RenderedFrame plain = renderWith(quiet());
   ImagingSettings im = quiet();
   im.whiteBalanceBlue = 1.25;
-  const Frame blue = renderWith(im);
+  const RenderedFrame blue = renderWith(im);
   im.whiteBalanceBlue = 1.0;
   im.whiteBalanceRed = 1.25;
-  const Frame red = renderWith(im);
+  const RenderedFrame red = renderWith(im);
   EXPECT_GT(channelMean(blue, 1), channelMean(plain, 1) + 3);
   EXPECT_GT(channelMean(red, 2), channelMean(plain, 2) + 3);
 }
 
 TEST(ImagingEffects, UnevenLight) {
-  const Frame plain = renderWith(quiet());
-  const auto half = [](const Frame& f, bool right) {
+  const RenderedFrame plain = renderWith(quiet());
+  const auto half = [](const RenderedFrame& f, bool right) {
     return meanWhere(f, 0, [&](int u, int) { return (u >= 320) == right; });
   };
   ImagingSettings im = quiet();
   im.illuminationGradient = 0.4;  // brighter to the right
-  const Frame graded = renderWith(im);
+  const RenderedFrame graded = renderWith(im);
   EXPECT_GT(half(graded, true) - half(plain, true), 10);
   EXPECT_LT(half(graded, false) - half(plain, false), -10);
   im = quiet();
   im.vignetting = 0.5;
-  const Frame vignetted = renderWith(im);
-  const auto corner = [](const Frame& f) {
+  const RenderedFrame vignetted = renderWith(im);
+  const auto corner = [](const RenderedFrame& f) {
     return meanWhere(f, 0, [](int u, int v) { return u < 40 && v > 440; });
   };
-  const auto centre = [](const Frame& f) {
+  const auto centre = [](const RenderedFrame& f) {
     return meanWhere(f, 0, [](int u, int v) { return std::abs(u - 320) < 20 && std::abs(v - 240) < 20; });
   };
   EXPECT_LT(corner(vignetted), 0.7 * corner(plain));
@@ -218,7 +220,7 @@ TEST(ImagingEffects, UnevenLight) {
   im = quiet();
   im.shadowBands = 2;
   im.shadowDepth = 0.5;
-  const Frame shaded = renderWith(im);
+  const RenderedFrame shaded = renderWith(im);
   im.seed = 12345;
   EXPECT_EQ(renderWith(im).yuyv, shaded.yuyv);
   int darker = 0, same = 0;
