@@ -31,7 +31,7 @@ class Hasher {
       u64(w);
     }
     std::uint64_t tail = 0;
-    std::memcpy(&tail, p + i, size - i);
+    if (size > i) std::memcpy(&tail, p + i, size - i);  // an empty vector's data() may be null
     u64(tail ^ (static_cast<std::uint64_t>(size) << 56));
   }
   void string(const std::string& s) { bytes(s.data(), s.size()); }
