@@ -36,15 +36,30 @@ Params initialParams(int in, int hid, Random& rng) {
   return P;
 }
 
-// Adds one sample's gradient to P.g; returns its loss.
-double accumulate(Params& P, const float* x, double y, double weight, std::vector<double>& h) {
+// The first layer's weights input-major (wT[i * hid + j] = w1[j][i]), refreshed after each step: the
+// hidden sums then run side by side, each still adding its terms in input order, so the bits are those
+// of one dot product at a time (which waits on every add: 3-4 times slower on 210 inputs).
+void transposeFirstLayer(const Params& P, std::vector<double>& wT) {
+  wT.resize(static_cast<std::size_t>(P.in) * P.hid);
+  for (int j = 0; j < P.hid; ++j)
+    for (int i = 0; i < P.in; ++i)
+      wT[static_cast<std::size_t>(i) * P.hid + j] = P.p[P.w1() + static_cast<std::size_t>(j) * P.in + i];
+}
+
+// Adds one sample's gradient to P.g; returns its loss. h holds the hidden sums, then their activations.
+double accumulate(Params& P, const std::vector<double>& wT, const float* x, double y, double weight,
+                  std::vector<double>& h) {
+  for (int j = 0; j < P.hid; ++j)
+    h[j] = P.p[P.b1() + j];
+  for (int i = 0; i < P.in; ++i) {
+    const double xi = x[i];
+    const double* w = &wT[static_cast<std::size_t>(i) * P.hid];
+    for (int j = 0; j < P.hid; ++j)
+      h[j] += w[j] * xi;
+  }
   double z = P.p[P.b2()];
   for (int j = 0; j < P.hid; ++j) {
-    const double* w = &P.p[P.w1() + static_cast<std::size_t>(j) * P.in];
-    double a = P.p[P.b1() + j];
-    for (int i = 0; i < P.in; ++i)
-      a += w[i] * x[i];
-    h[j] = std::tanh(a);
+    h[j] = std::tanh(h[j]);
     z += P.p[P.w2() + j] * h[j];
   }
   const double prob = 1.0 / (1.0 + std::exp(-z));
@@ -102,16 +117,17 @@ Mlp trainMlp(const std::vector<float>& samples, const std::vector<std::uint8_t>&
   Params P = initialParams(inputs, o.hidden, rng);
   std::vector<std::size_t> order(n);
   std::iota(order.begin(), order.end(), 0);
-  std::vector<double> h(o.hidden);
+  std::vector<double> h(o.hidden), wT;
   long t = 0;
   for (int e = 0; e < o.epochs; ++e) {
     for (std::size_t i = n - 1; i > 0; --i)
       std::swap(order[i], order[rng.next() % (i + 1)]);  // Fisher-Yates
     for (std::size_t s = 0; s < n; s += o.batch) {
       const std::size_t end = std::min(n, s + o.batch);
+      transposeFirstLayer(P, wT);
       for (std::size_t k = s; k < end; ++k) {
         const std::size_t i = order[k];
-        accumulate(P, &samples[i * inputs], labels[i], weights[i], h);
+        accumulate(P, wT, &samples[i * inputs], labels[i], weights[i], h);
       }
       adamStep(P, o.learningRate, o.weightDecay, 1.0 / static_cast<double>(end - s), ++t);
     }
