@@ -19,32 +19,92 @@ RouteWalk::RouteWalk(const FieldDescription& field, std::uint64_t seed, double s
   if (!(half_.x() >= kMinimumLeg && half_.y() >= kMinimumLeg / 2))
     throw std::invalid_argument("RouteWalk: the field is too small for a margin of " +
                                 std::to_string(margin) + " m");
-  waypoint_ = draw();
+  waypoint_ = draw({});
 }
 
-Eigen::Vector2d RouteWalk::draw() {
+Eigen::Vector2d RouteWalk::draw(const std::vector<Eigen::Vector2d>& others) {
   // Rejection sampling; the box is at least 2 m by 1 m, so a point a leg away from any other exists and
-  // is drawn within a few tries. The bound keeps it finite whatever the seed.
+  // is drawn within a few tries (and seven robots cover little of it). The bound keeps it finite
+  // whatever the seed and the others.
   Eigen::Vector2d p = Eigen::Vector2d::Zero();
   for (int attempt = 0; attempt < 64; ++attempt) {
     p = {random_.uniform(-half_.x(), half_.x()), random_.uniform(-half_.y(), half_.y())};
-    if (reached_ == 0 && attempt == 0) break;
+    const bool free = std::none_of(others.begin(), others.end(),
+                                   [&](const Eigen::Vector2d& o) { return (o - p).norm() < kOccupied; });
+    if (!free) continue;
+    if (reached_ + givenUp_ == 0 && attempt == 0) break;
     if ((p - waypoint_).norm() >= kMinimumLeg) break;
   }
   return p;
 }
 
-Eigen::Vector3d RouteWalk::velocity(const Eigen::Vector3d& pose) {
-  if (!pose.allFinite()) return Eigen::Vector3d::Zero();
-  if ((waypoint_ - pose.head<2>()).norm() < kArriveRadius) {
+void RouteWalk::next(const std::vector<Eigen::Vector2d>& others, double now) {
+  waypoint_ = draw(others);
+  closest_ = INFINITY;
+  since_ = now;
+}
+
+// False when the waypoint is reached (counted), taken by another robot or not approached for kPatience
+// (given up, counted).
+bool RouteWalk::keepsWaypoint(const Eigen::Vector2d& position, const std::vector<Eigen::Vector2d>& others,
+                              double now) {
+  const double distance = (waypoint_ - position).norm();
+  if (distance < kArriveRadius) {
     ++reached_;
-    waypoint_ = draw();
+    return false;
   }
+  if (distance < closest_ - kProgress) {  // true the first time: closest_ starts infinite
+    closest_ = distance;
+    since_ = now;
+  }
+  const bool taken = std::any_of(others.begin(), others.end(), [&](const Eigen::Vector2d& o) {
+    return (o - waypoint_).norm() < kOccupied;
+  });
+  if (taken || now - since_ > kPatience) {
+    ++givenUp_;
+    return false;
+  }
+  return true;
+}
+
+// The direction to walk (field frame, unit or zero): toward the waypoint, bent away from and to the
+// right of each robot within kInfluence, the more the nearer.
+Eigen::Vector2d RouteWalk::heading(const Eigen::Vector2d& position,
+                                   const std::vector<Eigen::Vector2d>& others) const {
+  const Eigen::Vector2d goal = (waypoint_ - position).normalized();
+  Eigen::Vector2d d = goal;
+  for (const Eigen::Vector2d& o : others) {
+    const Eigen::Vector2d toOther = o - position;
+    const double distance = toOther.norm();
+    if (!(distance < kInfluence) || distance < 1e-6) continue;
+    const Eigen::Vector2d u = toOther / distance;
+    const double w = (kInfluence - distance) / (kInfluence - kContact);  // 0 at the edge, 1 at contact
+    d -= 1.5 * w * u;
+    if (u.dot(goal) > 0) d += w * Eigen::Vector2d(u.y(), -u.x());  // pass it on its right-hand side
+  }
+  return d.norm() > 1e-9 ? Eigen::Vector2d(d.normalized()) : Eigen::Vector2d::Zero();
+}
+
+Eigen::Vector3d RouteWalk::velocity(const Eigen::Vector3d& pose, const std::vector<Eigen::Vector2d>& all,
+                                    double now) {
+  if (!pose.allFinite()) return Eigen::Vector3d::Zero();
+  std::vector<Eigen::Vector2d> others;
+  for (const Eigen::Vector2d& o : all)
+    if (o.allFinite()) others.push_back(o);
+  if (!keepsWaypoint(pose.head<2>(), others, now)) next(others, now);
   const localisation::Pose2 robot = localisation::Pose2::from(pose);
-  const Eigen::Vector2d local = robot.toLocal(waypoint_);
-  const double bearing = std::atan2(local.y(), local.x());
+  const Eigen::Vector2d direction = heading(pose.head<2>(), others);
+  const Eigen::Vector2d local = robot.toLocal(pose.head<2>() + direction);
+  const double bearing = direction.isZero() ? 0.0 : std::atan2(local.y(), local.x());
   const double turn = std::clamp(kTurnGain * bearing, -kMaxTurn, kMaxTurn);
-  const double forward = std::abs(bearing) > kTurnInPlace ? 0.0 : speed_ * std::cos(bearing);
+  // Slower as a robot comes near in front, still at contact: the corridor is the body's width.
+  double clearance = 1.0;
+  for (const Eigen::Vector2d& o : others) {
+    const Eigen::Vector2d l = robot.toLocal(o);
+    if (l.x() > 0 && std::abs(l.y()) < kContact)
+      clearance = std::min(clearance, std::clamp((l.norm() - kContact) / (kInfluence - kContact), 0.0, 1.0));
+  }
+  const double forward = std::abs(bearing) > kTurnInPlace ? 0.0 : speed_ * std::cos(bearing) * clearance;
   return {forward, 0.0, turn};
 }
 
@@ -83,8 +143,12 @@ void RouteWalker::cycle() {
   const SimTruth* t = truth_().get();
   motion::MotionRequest r;
   if (t != nullptr && walks_ && !t->fallen && playing()) {
+    std::vector<Eigen::Vector2d> others;
+    if (const SimRobotsTruth* all = robots_().get())
+      for (const SimRobotTruth& o : all->robots)
+        others.push_back(o.torsoToField.block<2, 1>(0, 3));
     r.walk = true;
-    r.walkVelocity = route_->velocity(t->groundPose).cast<float>();
+    r.walkVelocity = route_->velocity(t->groundPose, others, toSeconds(t->time)).cast<float>();
   } else {
     r.pose = "stand";
     r.duration = 0.5;

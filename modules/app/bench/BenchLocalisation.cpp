@@ -102,8 +102,13 @@ double figure(const nlohmann::json& j, const char* a, const char* b = nullptr) {
   return v.is_number() ? v.get<double>() : std::nan("");
 }
 
-// Robot 1 on a route with six occluders walking routes of their own, the ball rolled with a velocity
-// every 10 s: pose and heading error, the filter's modes, the own ball at 1-4 m, the team ball.
+// Robot 1 on a route among six others, the ball rolled with a velocity every 10 s: pose and heading
+// error, the filter's modes, the own ball at 1-4 m, the team ball. Five of the others walk routes of
+// their own; the goalkeeper keeps its goal, as in a game (localisation holds a goalkeeper to its own
+// half). The routes give way to each other (RouteWalk): nothing the robots run steers round other
+// robots yet (issue 24), and blind routes through six walkers measure collisions and falls more than
+// localisation. A keeper that stands is no inactive robot here: the referee's inactivity call is
+// stretched beyond the run.
 void benchRoutePhase(const BenchOptions& options, const std::filesystem::path& configDir,
                      const std::filesystem::path& tmp, const std::string& perception,
                      const std::string& suffix, nlohmann::json& out) {
@@ -111,14 +116,14 @@ void benchRoutePhase(const BenchOptions& options, const std::filesystem::path& c
   s.name = "localisation_route_" + perception;
   s.duration = options.quick ? 20.0 : 300.0;
   s.seed = 11;
-  s.game = "{state: playing, half_seconds: 3600}";
-  s.walkers = "[1, 2, 3, 4, 5, 6, 7]";
+  s.game = "{state: playing, half_seconds: 3600, inactive_seconds: 600}";
+  s.walkers = "[2, 3, 4, 5, 6, 7]";
   Random random(s.seed);
-  // The measured robot is listed first (index 0) and is player 2: player 1 keeps goal, and localisation
-  // holds a goalkeeper to its own half.
+  // The measured robot is listed first (index 0) and is player 2: player 1 keeps goal.
   // They start in their own half, as a game does (localisation starts there), and walk the whole field.
   for (int p : {2, 1, 3, 4, 5, 6, 7})
-    s.robots += robotEntry(p, -4.0 + 0.5 * p, p % 2 == 0 ? 1.5 : -1.5, 0.0);
+    s.robots +=
+        p == 1 ? robotEntry(1, -4.2, 0.0, 0.0) : robotEntry(p, -4.0 + 0.5 * p, p % 2 == 0 ? 1.5 : -1.5, 0.0);
   s.events = ballEvents(random, s.duration);
   const nlohmann::json summary =
       runLocalisationScenario(configDir, writeLocalisationScenario(tmp, s), perception);

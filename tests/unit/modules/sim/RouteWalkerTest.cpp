@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -54,6 +55,83 @@ TEST(RouteWalk, TurnsTowardTheWaypointAndWalksWhenFacingIt) {
   EXPECT_GT(v.z(), 0.0);
   EXPECT_EQ(r.reached(), 0);
   EXPECT_EQ(r.velocity({NAN, 0.0, 0.0}), Eigen::Vector3d::Zero());
+}
+
+TEST(RouteWalk, GivesWayToARobotInFrontAndPassesItOnTheRight) {
+  const FieldDescription field;
+  RouteWalk r(field, 3, 0.25);
+  const Eigen::Vector2d w = r.waypoint();
+  const Eigen::Vector2d from = w - Eigen::Vector2d(2.5, 0.0);
+  const Eigen::Vector3d pose{from.x(), from.y(), 0.0};
+  const Eigen::Vector3d free = r.velocity(pose);
+  // A robot 0.7 m ahead on the line: slower, and turning right (negative), to pass it on its right.
+  const Eigen::Vector3d near = r.velocity(pose, {from + Eigen::Vector2d(0.7, 0.0)});
+  EXPECT_LT(near.x(), free.x());
+  EXPECT_LT(near.z(), -0.1);
+  // At contact in front: no step toward it.
+  EXPECT_EQ(r.velocity(pose, {from + Eigen::Vector2d(RouteWalk::kContact, 0.05)}).x(), 0.0);
+  // Behind, or beyond the influence: the free velocity.
+  EXPECT_EQ(r.velocity(pose, {from - Eigen::Vector2d(1.5, 0.0)}), free);
+  EXPECT_EQ(r.velocity(pose, {from + Eigen::Vector2d(RouteWalk::kInfluence + 0.01, 0.0)}), free);
+  // Not finite: ignored.
+  EXPECT_EQ(r.velocity(pose, {Eigen::Vector2d(NAN, 0.0)}), free);
+  EXPECT_EQ(r.reached() + r.givenUp(), 0);
+}
+
+TEST(RouteWalk, GivesUpAWaypointThatIsTakenOrNotApproached) {
+  const FieldDescription field;
+  RouteWalk r(field, 5, 0.2);
+  // Another robot on the waypoint: a new one, clear of it.
+  const Eigen::Vector2d taken = r.waypoint();
+  r.velocity({0.0, 0.0, 0.0}, {taken});
+  EXPECT_EQ(r.givenUp(), 1);
+  EXPECT_GE((r.waypoint() - taken).norm(), RouteWalk::kOccupied);
+  // Standing still (held by something the route cannot see) longer than the patience: given up.
+  const Eigen::Vector2d w = r.waypoint();
+  const Eigen::Vector3d stuck{w.x() - 2.0, w.y(), 0.0};
+  for (double t = 0; t <= RouteWalk::kPatience; t += 1.0)
+    r.velocity(stuck, {}, t);
+  EXPECT_EQ(r.givenUp(), 1);
+  r.velocity(stuck, {}, RouteWalk::kPatience + 1.5);
+  EXPECT_EQ(r.givenUp(), 2);
+  EXPECT_EQ(r.reached(), 0);
+}
+
+// Seven robots on routes of their own, moved as the velocities say (no dynamics): two minutes with
+// every pair kept apart, where the same routes without giving way meet.
+double closestApproach(bool giveWay) {
+  const FieldDescription field;
+  std::vector<RouteWalk> routes;
+  std::vector<Eigen::Vector3d> poses;
+  for (int i = 0; i < 7; ++i) {
+    routes.emplace_back(field, 40 + static_cast<std::uint64_t>(i), 0.25);
+    poses.emplace_back(-3.5 + i, i % 2 == 0 ? 1.5 : -1.5, 0.0);
+  }
+  double closest = INFINITY;
+  constexpr double dt = 1.0 / 30;
+  for (double t = 0; t < 120; t += dt) {
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+      std::vector<Eigen::Vector2d> others;
+      for (std::size_t j = 0; j < poses.size(); ++j)
+        if (j != i) {
+          others.push_back(poses[j].head<2>());
+          closest = std::min(closest, (poses[j] - poses[i]).head<2>().norm());
+        }
+      const Eigen::Vector3d v =
+          routes[i].velocity(poses[i], giveWay ? others : std::vector<Eigen::Vector2d>{}, t);
+      const double c = std::cos(poses[i].z()), s = std::sin(poses[i].z());
+      poses[i] += dt * Eigen::Vector3d(c * v.x() - s * v.y(), s * v.x() + c * v.y(), v.z());
+    }
+  }
+  return closest;
+}
+
+TEST(RouteWalk, SevenRobotsOnRoutesKeepApart) {
+  const double blind = closestApproach(false), giving = closestApproach(true);
+  RecordProperty("closest_blind_m", std::to_string(blind));
+  RecordProperty("closest_giving_way_m", std::to_string(giving));
+  EXPECT_LT(blind, 0.3);
+  EXPECT_GT(giving, 0.3);
 }
 
 TEST(RouteWalk, RejectsBadSpeedAndMargin) {
