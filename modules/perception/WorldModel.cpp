@@ -13,8 +13,10 @@ void WorldModel::init() {
   const Services* services = environment().services;
   worldmodel::BallFilterParameters ball = ballParameters_();
   // The ball's rolling deceleration is the field's (config/fields/*.yaml), not a tunable of the filter.
-  if (const auto* field = services ? services->find<const FieldDescription>() : nullptr)
+  if (const auto* field = services ? services->find<const FieldDescription>() : nullptr) {
     ball.rollingDeceleration = field->ball.rollingDeceleration;
+    ballRadius_ = field->ball.radius;
+  }
   filter_.emplace(ball);
   obstacles_.emplace(robotParameters_());
   if (const auto* id = services ? services->find<const RobotIdentity>() : nullptr) identity_ = *id;
@@ -81,11 +83,51 @@ void WorldModel::takeFrame(const vision::CameraPercepts& frame, bool usable) {
   advanceTo(t);
   if (!usable) return;
   // The best ball the filter takes (best first); the others are refused and counted by it.
+  bool taken = false;
   for (const vision::BallPercept& b : frame.balls)
-    if (filter_->update(b, t)) break;
+    if (filter_->update(b, t)) {
+      taken = true;
+      break;
+    }
+  if (!taken && ballExpected(frame, t)) filter_->missed(t);
   if (!lastPose_) return;
   for (const vision::RobotPercept& r : frame.robots)
     obstacles_->seen(r, *lastPose_, ownColours(), t);
+}
+
+// Whether this frame should have shown the known ball (see the header): a ball near the image's border,
+// far away or uncertain may be missed by a detector that works.
+bool WorldModel::ballExpected(const vision::CameraPercepts& frame, double t) const {
+  constexpr double kCertainVariance = 0.05;  // m^2 over both axes: about 0.15 m per axis
+  constexpr double kBorderPixels = 4;
+  if (!filter_->confirmed()) return false;
+  const std::optional<vision::CameraModel> view = vision::viewOf(frame);
+  if (!view) return false;
+  const worldmodel::BallEstimate b = filter_->estimate(localisation::Pose2{}, t);
+  if (!b.known || b.positionInRobot.norm() > ballParameters_().expectWithin ||
+      !(b.positionCovariance.trace() <= kCertainVariance))
+    return false;
+  const auto pixel = view->pointToPixel({b.positionInRobot.x(), b.positionInRobot.y(), ballRadius_});
+  if (!pixel ||
+      !view->inImage(*pixel, view->sphereRadiusPixels(b.positionInRobot, ballRadius_) + kBorderPixels))
+    return false;
+  return !hiddenByRobot(b.positionInRobot, t);
+}
+
+// A robot the model knows nearer than the ball and within a body's half width of the line of sight.
+bool WorldModel::hiddenByRobot(const Eigen::Vector2d& ball, double t) const {
+  constexpr double kHalfWidth = 0.3;  // m: a NAO's shoulders, with the model's slack
+  if (!lastPose_) return false;
+  const double range = ball.norm();
+  if (range < 1e-6) return false;
+  const Eigen::Vector2d along = ball / range;
+  for (const worldmodel::Obstacle& o : obstacles_->list(t).obstacles) {
+    const Eigen::Vector2d r = lastPose_->toLocal(o.positionOnField);
+    const double ahead = r.dot(along);
+    if (ahead > 0 && ahead < range && std::abs(along.x() * r.y() - along.y() * r.x()) < kHalfWidth)
+      return true;
+  }
+  return false;
 }
 
 void WorldModel::cycle() {

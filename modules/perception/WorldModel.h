@@ -10,6 +10,9 @@
 // While the robot falls or lies (motion.status) its cameras' percepts are not used: their camera pose is
 // unknown. The rolling deceleration is the field model's ball (the FieldDescription service). Own robots
 // are told from opponents by the jerseys of our team in gamecontroller.data (RobotIdentity's team).
+// A frame whose camera (its recorded view) should have shown the known ball and did not tells the filter
+// so (BallFilter::missed): the ball's predicted centre in the image clear of the border, within the
+// filter's expectWithin, its place certain to a few decimetres, and no robot the model knows in between.
 
 #include <array>
 #include <optional>
@@ -43,6 +46,8 @@ class WorldModel final : public Module {
   void takePose();
   void takeFrame(const vision::CameraPercepts& frame, bool camerasUsable);
   void advanceTo(double t);
+  bool ballExpected(const vision::CameraPercepts& frame, double t) const;
+  bool hiddenByRobot(const Eigen::Vector2d& ballInRobot, double t) const;
   bool camerasUsable() const;
   std::array<vision::JerseyColour, 2> ownColours() const;
 
@@ -72,6 +77,7 @@ class WorldModel final : public Module {
   std::array<std::optional<std::uint64_t>, 2> lastFrame_;  // the sequence of the last frame taken
   std::uint64_t framesTaken_ = 0;
   std::optional<localisation::Pose2> lastPose_;  // the last valid localisation.pose
+  double ballRadius_ = 0.05;                     // m, the field model's ball
 };
 
 }  // namespace splkit

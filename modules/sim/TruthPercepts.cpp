@@ -128,8 +128,7 @@ vision::CameraPercepts TruthPerceiver::perceive(vision::Camera camera, const Tru
   }
   vision::CameraPercepts out;
   out.camera = static_cast<std::uint8_t>(camera);
-  out.width = model.intrinsics().width;
-  out.height = model.intrinsics().height;
+  recordView(out, model);
   seeBalls(sight, view, out);
   seeLines(sight, out);
   seeJunctions(sight, out);

@@ -2,6 +2,29 @@
 
 namespace splkit::vision {
 
+void recordView(CameraPercepts& percepts, const CameraModel& camera) {
+  const CameraIntrinsics& k = camera.intrinsics();
+  percepts.width = k.width;
+  percepts.height = k.height;
+  percepts.intrinsics = {k.fx, k.fy, k.cx, k.cy};
+  percepts.cameraToRobot = camera.cameraToGround().matrix();
+}
+
+std::optional<CameraModel> viewOf(const CameraPercepts& p) {
+  if (!(p.intrinsics.allFinite() && p.cameraToRobot.allFinite())) return std::nullopt;
+  CameraIntrinsics k;
+  k.width = p.width, k.height = p.height;
+  k.fx = p.intrinsics[0], k.fy = p.intrinsics[1], k.cx = p.intrinsics[2], k.cy = p.intrinsics[3];
+  if (!k.valid()) return std::nullopt;
+  const Eigen::Matrix3d r = p.cameraToRobot.topLeftCorner<3, 3>();
+  const bool rigid = (r * r.transpose() - Eigen::Matrix3d::Identity()).norm() < 1e-6 && r.determinant() > 0 &&
+                     p.cameraToRobot.row(3).isApprox(Eigen::RowVector4d(0, 0, 0, 1));
+  if (!rigid) return std::nullopt;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.matrix() = p.cameraToRobot;
+  return CameraModel(k, pose);
+}
+
 const char* intersectionTypeName(IntersectionType t) {
   switch (t) {
     case IntersectionType::L:

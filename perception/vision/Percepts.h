@@ -7,9 +7,11 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "field/FieldDescription.h"
+#include "perception/vision/CameraModel.h"
 
 namespace splkit::vision {
 
@@ -148,14 +150,25 @@ struct CameraPercepts {
   std::vector<GoalPostPercept> goalPosts;
   std::vector<RobotPercept> robots;
   FieldBoundaryPercept fieldBoundary;
+  // The camera that took the image, so that a reader can ask what it should have seen (a ball in view
+  // and not found is news too): focal lengths and optical centre in pixels (fx, fy, cx, cy; zero when
+  // not recorded) and the camera's pose in the robot frame. recordView() and viewOf() below.
+  Eigen::Vector4d intrinsics = Eigen::Vector4d::Zero();
+  Eigen::Matrix4d cameraToRobot = Eigen::Matrix4d::Identity();
 
   template <class V>
   void visit(V&& v) const {
     v("camera", camera), v("time", time), v("sequence", sequence), v("width", width), v("height", height);
     v("balls", balls), v("lines", lines), v("intersections", intersections), v("centreCircle", centreCircle);
     v("penaltyMarks", penaltyMarks), v("goalPosts", goalPosts), v("robots", robots);
-    v("fieldBoundary", fieldBoundary);
+    v("fieldBoundary", fieldBoundary), v("intrinsics", intrinsics), v("cameraToRobot", cameraToRobot);
   }
 };
+
+// Writes the camera (its model with the robot frame as ground) into the percepts, size included.
+void recordView(CameraPercepts& percepts, const CameraModel& camera);
+// The camera the percepts recorded; nothing when none was, or what was recorded is no camera (sizes or
+// focal lengths not positive, non-finite values, a pose that is no rigid motion).
+std::optional<CameraModel> viewOf(const CameraPercepts& percepts);
 
 }  // namespace splkit::vision

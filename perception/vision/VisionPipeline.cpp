@@ -36,8 +36,7 @@ CameraPercepts VisionPipeline::process(const YuyvView& image, const CameraModel&
   }
   if (debug) debug->bodyMask = bodyMask ? *bodyMask : BodyMask();
   CameraPercepts out;
-  out.width = image.width;
-  out.height = image.height;
+  recordView(out, camera);
   const FieldColour colour =
       estimateFieldColour(image, camera, params_.colour, colour_ ? &*colour_ : nullptr);
   colour_ = colour;

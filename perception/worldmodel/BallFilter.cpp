@@ -29,30 +29,41 @@ BallFilter::BallFilter(const BallFilterParameters& parameters) : parameters_(par
 }
 
 void BallFilter::reset() {
-  tracking_ = false;
-  state_.setZero();
-  covariance_.setIdentity();
-  gatedInARow_ = 0;
+  main_ = Track{};
+  candidate_ = Track{};
 }
 
 // The ball's mean moves exactly as a ball decelerating at a constant rate does (so many small steps
 // land where one long one does); the covariance follows the constant-velocity model.
-void BallFilter::roll(double dt) {
-  const Eigen::Vector2d v = state_.tail<2>();
+void BallFilter::roll(Track& track, double dt) const {
+  const Eigen::Vector2d v = track.state.tail<2>();
   const double speed = v.norm(), a = parameters_.rollingDeceleration;
   if (speed > 0) {
     const double moving = a > 0 ? std::min(dt, speed / a) : dt;
     const Eigen::Vector2d direction = v / speed;
-    state_.head<2>() += v * moving - 0.5 * a * moving * moving * direction;
+    track.state.head<2>() += v * moving - 0.5 * a * moving * moving * direction;
     const double newSpeed = moving < dt || a * moving >= speed ? 0.0 : speed - a * moving;
-    state_.tail<2>() = direction * newSpeed;
+    track.state.tail<2>() = direction * newSpeed;
   }
   Matrix4 f = Matrix4::Identity();
   f.topRightCorner<2, 2>() = dt * Eigen::Matrix2d::Identity();
-  covariance_ = f * covariance_ * f.transpose();
+  track.covariance = f * track.covariance * f.transpose();
   const double qp = parameters_.positionNoise * parameters_.positionNoise * dt;
   const double qv = parameters_.velocityNoise * parameters_.velocityNoise * dt;
-  covariance_.diagonal() += Vector4(qp, qp, qv, qv);
+  track.covariance.diagonal() += Vector4(qp, qp, qv, qv);
+}
+
+// The robot moved by `step`: what was at p in the old frame is at step^-1 p in the new one, and the
+// velocity turns by -theta.
+void BallFilter::carry(Track& track, const localisation::Pose2& step) const {
+  const Eigen::Matrix2d r = ballPlaneRotation(-step.theta);
+  track.state.head<2>() = step.toLocal(track.state.head<2>());
+  track.anchor = step.toLocal(track.anchor);
+  track.state.tail<2>() = r * track.state.tail<2>();
+  Matrix4 rr = Matrix4::Zero();
+  rr.topLeftCorner<2, 2>() = r;
+  rr.bottomRightCorner<2, 2>() = r;
+  track.covariance = rr * track.covariance * rr.transpose();
 }
 
 bool BallFilter::predict(double dt, const localisation::Pose2& step) {
@@ -65,32 +76,63 @@ bool BallFilter::predict(double dt, const localisation::Pose2& step) {
                       std::abs(step.theta) <= parameters_.maxOdometryTurn;
   ok = ok && stepOk;
   if (!ok) ++badPredictions_;
-  if (!tracking_) return ok;
-  if (dt > 0) roll(dt);
-  if (stepOk) {
-    // The robot moved by `step`: what was at p in the old frame is at step^-1 p in the new one, and
-    // the velocity turns by -theta.
-    const Eigen::Vector2d p = step.toLocal(state_.head<2>());
-    const Eigen::Matrix2d r = ballPlaneRotation(-step.theta);
-    state_.head<2>() = p;
-    state_.tail<2>() = r * state_.tail<2>();
-    Matrix4 rr = Matrix4::Zero();
-    rr.topLeftCorner<2, 2>() = r;
-    rr.bottomRightCorner<2, 2>() = r;
-    covariance_ = rr * covariance_ * rr.transpose();
+  for (Track* track : {&main_, &candidate_}) {
+    if (!track->live) continue;
+    if (dt > 0) roll(*track, dt);
+    if (stepOk) carry(*track, step);
   }
   return ok;
 }
 
-void BallFilter::start(const vision::BallPercept& percept, double time) {
-  tracking_ = true;
-  state_ << percept.position.x(), percept.position.y(), 0.0, 0.0;
-  covariance_.setZero();
-  covariance_.topLeftCorner<2, 2>() = 0.5 * (percept.covariance + percept.covariance.transpose());
+void BallFilter::start(Track& track, const vision::BallPercept& percept, double time) const {
+  track.live = true;
+  track.state << percept.position.x(), percept.position.y(), 0.0, 0.0;
+  track.covariance.setZero();
+  track.covariance.topLeftCorner<2, 2>() = 0.5 * (percept.covariance + percept.covariance.transpose());
   const double s2 = parameters_.initialSpeedSigma * parameters_.initialSpeedSigma;
-  covariance_(2, 2) = covariance_(3, 3) = s2;
-  lastSeen_ = time;
-  gatedInARow_ = 0;
+  track.covariance(2, 2) = track.covariance(3, 3) = s2;
+  track.lastSeen = time;
+  track.restSince = time;
+  track.anchor = percept.position;
+  track.hits = 1;
+  track.misses = 0;
+  track.dismissed = false;
+}
+
+bool BallFilter::correct(Track& track, const vision::BallPercept& percept, const Eigen::Matrix2d& r,
+                         double time) const {
+  const Eigen::Matrix2d s = track.covariance.topLeftCorner<2, 2>() + r;
+  const Eigen::Vector2d innovation = percept.position - track.state.head<2>();
+  const Eigen::Matrix2d sInverse = s.inverse();
+  const double d2 = innovation.dot(sInverse * innovation);
+  if (!(d2 <= parameters_.gateChi2)) return false;
+  const Eigen::Matrix<double, 4, 2> gain = track.covariance.leftCols<2>() * sInverse;
+  track.state += gain * innovation;
+  Eigen::Matrix<double, 2, 4> h = Eigen::Matrix<double, 2, 4>::Zero();
+  h.leftCols<2>().setIdentity();
+  const Matrix4 ikh = Matrix4::Identity() - gain * h;
+  track.covariance = ikh * track.covariance * ikh.transpose() + gain * r * gain.transpose();  // Joseph form
+  const double speed = track.state.tail<2>().norm();
+  if (speed > parameters_.maxSpeed) track.state.tail<2>() *= parameters_.maxSpeed / speed;
+  ++track.hits;
+  track.misses = 0;
+  track.lastSeen = std::max(track.lastSeen, time);
+  if ((track.state.head<2>() - track.anchor).norm() > parameters_.restRadius) {
+    track.anchor = track.state.head<2>();
+    track.restSince = track.lastSeen;
+  }
+  return true;
+}
+
+// A percept the ball's confirmed track cannot explain: it extends the candidate (or starts a new one), and
+// a candidate confirmed becomes the ball. True when it did.
+bool BallFilter::feedCandidate(const vision::BallPercept& percept, const Eigen::Matrix2d& r, double time) {
+  const bool fresh = candidate_.live && time - candidate_.lastSeen <= parameters_.candidateWindow;
+  if (!fresh || !correct(candidate_, percept, r, time)) start(candidate_, percept, time);
+  if (candidate_.hits < parameters_.confirmAfter) return false;
+  main_ = candidate_;  // the ball was moved: its old track is of no use
+  candidate_ = Track{};
+  return true;
 }
 
 bool BallFilter::update(const vision::BallPercept& percept, double time) {
@@ -102,54 +144,58 @@ bool BallFilter::update(const vision::BallPercept& percept, double time) {
     ++rejected_;
     return false;
   }
-  if (!tracking_ || time - lastSeen_ > parameters_.lostAfter) {
-    start(percept, time);
+  // A track lost, or one never confirmed and not seen for the candidate window, is no hypothesis any more:
+  // the percept starts a new one.
+  const double unseen = time - main_.lastSeen;
+  const bool confirmed = main_.hits >= parameters_.confirmAfter;
+  if (!main_.live || main_.dismissed || unseen > parameters_.lostAfter ||
+      (!confirmed && unseen > parameters_.candidateWindow)) {
+    start(main_, percept, time);
+    candidate_ = Track{};
     return true;
   }
-  const Eigen::Matrix2d s = covariance_.topLeftCorner<2, 2>() + r;
-  const Eigen::Vector2d innovation = percept.position - state_.head<2>();
-  const Eigen::Matrix2d sInverse = s.inverse();
-  const double d2 = innovation.dot(sInverse * innovation);
-  if (!(d2 <= parameters_.gateChi2)) {
-    if (++gatedInARow_ >= parameters_.resetAfterGated) {
-      start(percept, time);  // the ball was moved: its old track is of no use
-      return true;
-    }
-    ++gated_;
-    ++rejected_;
-    return false;
+  if (correct(main_, percept, r, time)) return true;
+  if (!confirmed) {  // an unconfirmed track is no better than the percept: the newest wins
+    start(main_, percept, time);
+    return true;
   }
-  const Eigen::Matrix<double, 4, 2> gain = covariance_.leftCols<2>() * sInverse;
-  state_ += gain * innovation;
-  Eigen::Matrix<double, 2, 4> h = Eigen::Matrix<double, 2, 4>::Zero();
-  h.leftCols<2>().setIdentity();
-  const Matrix4 ikh = Matrix4::Identity() - gain * h;
-  covariance_ = ikh * covariance_ * ikh.transpose() + gain * r * gain.transpose();  // Joseph form
-  const double speed = state_.tail<2>().norm();
-  if (speed > parameters_.maxSpeed) state_.tail<2>() *= parameters_.maxSpeed / speed;
-  gatedInARow_ = 0;
-  lastSeen_ = std::max(lastSeen_, time);
-  return true;
+  if (feedCandidate(percept, r, time)) return true;
+  ++gated_;
+  ++rejected_;
+  return false;
+}
+
+void BallFilter::missed(double time) {
+  if (!confirmed() || main_.dismissed || !std::isfinite(time) ||
+      time - main_.lastSeen > parameters_.lostAfter)
+    return;
+  if (++main_.misses >= parameters_.missesToLose) {
+    main_.dismissed = true;
+    ++dismissals_;
+  }
 }
 
 BallEstimate BallFilter::estimate(const localisation::Pose2& robotOnField, double now) const {
   BallEstimate e;
   e.rejected = rejected_;
   e.time = std::isfinite(now) ? static_cast<std::int64_t>(std::llround(now * 1e9)) : 0;
-  if (!tracking_) {
+  // Until a track is confirmed the ball is as unknown as one never seen (its age says since when).
+  if (!main_.live || main_.hits < parameters_.confirmAfter) {
     e.age = kBallNeverSeenAge;
     return e;
   }
-  const double age = std::isfinite(now) ? std::max(0.0, now - lastSeen_) : kBallNeverSeenAge;
+  const double age = std::isfinite(now) ? std::max(0.0, now - main_.lastSeen) : kBallNeverSeenAge;
   const localisation::Pose2 pose = robotOnField.finite() ? robotOnField : localisation::Pose2{};
-  e.known = age <= parameters_.lostAfter;
+  e.known = age <= parameters_.lostAfter && !main_.dismissed;
   e.age = age;
-  e.positionInRobot = state_.head<2>();
-  e.velocityInRobot = state_.tail<2>();
-  e.positionCovariance = covariance_.topLeftCorner<2, 2>();
+  e.positionInRobot = main_.state.head<2>();
+  e.velocityInRobot = main_.state.tail<2>();
+  e.positionCovariance = main_.covariance.topLeftCorner<2, 2>();
   e.positionOnField = pose.apply(e.positionInRobot);
   e.velocityOnField = ballPlaneRotation(pose.theta) * e.velocityInRobot;
   e.moving = e.velocityInRobot.norm() > parameters_.movingSpeed;
+  const bool away = (main_.state.head<2>() - main_.anchor).norm() > parameters_.restRadius;  // rolled since
+  e.restingFor = away || !std::isfinite(now) ? 0.0 : std::max(0.0, now - main_.restSince);
   return e;
 }
 

@@ -97,6 +97,7 @@ TeamBallEstimate fuseTeamBall(std::span<const TeammateBall> teammates, const std
     sum += r.weight * r.onField;
     weights += r.weight;
     e.age = std::min(e.age, r.age);
+    e.oldestAge = std::max(e.oldestAge, r.age);
     ++e.contributors;
     if (r.own) e.velocity = own->velocityOnField.allFinite() ? own->velocityOnField : Eigen::Vector2d::Zero();
   }

@@ -7,10 +7,13 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
+#include <vector>
 
 #include "framework/ControllerSpec.h"
 #include "modules/assembly/RobotController.h"
 #include "modules/assembly/RobotModules.h"
+#include "perception/vision/CameraMounts.h"
 
 namespace splkit {
 namespace {
@@ -23,8 +26,11 @@ ControllerSpec worldModelThread() {
           .root());
 }
 
+// A ball filter that takes one percept for the ball (confirm_after 1) unless told otherwise: most tests
+// here are about frames, poses and odometry, and confirmation has its own (here and in BallFilterTest).
 struct WorldModelRobot {
-  WorldModelRobot() : robot(factory(), nullptr, Config::fromString("modules: {}\n", "empty.yaml")) {
+  explicit WorldModelRobot(const std::string& modules = "{WorldModel: {ball: {confirm_after: 1}}}")
+      : robot(factory(), nullptr, Config::fromString("modules: " + modules + "\n", "modules.yaml")) {
     robot.configure(worldModelThread());
     robot.controller().start();
   }
@@ -39,15 +45,21 @@ struct WorldModelRobot {
   }
   Memory& memory() { return robot.memory(); }
   void frame(std::uint64_t sequence, Time time, double ballX, double ballY) {
-    vision::CameraPercepts p;
-    p.camera = 0;
-    p.sequence = sequence;
-    p.time = time;
     vision::BallPercept b;
     b.position = {ballX, ballY};
     b.covariance = 0.02 * 0.02 * Eigen::Matrix2d::Identity();
     b.confidence = 1;
-    p.balls.push_back(b);
+    frameWith(sequence, time, {b}, nullptr);
+  }
+  // A top camera frame with these balls, recording the camera's view when there is one.
+  void frameWith(std::uint64_t sequence, Time time, std::vector<vision::BallPercept> balls,
+                 const vision::CameraModel* view) {
+    vision::CameraPercepts p;
+    p.camera = 0;
+    p.sequence = sequence;
+    p.time = time;
+    p.balls = std::move(balls);
+    if (view) vision::recordView(p, *view);
     memory().insertData(memory().key(keys::visionTop), p);
   }
   void pose(double x, double y, double theta) {
@@ -117,6 +129,58 @@ TEST(WorldModel, TheOdometryStepCarriesTheBall) {
   r.robot.controller().stepTo(fromSeconds(2 / 30.0));
   EXPECT_NEAR(r.ball().positionInRobot.x(), 1.6, 1e-5);
   EXPECT_TRUE(r.ball().positionInRobot.allFinite());
+}
+
+// A top camera 0.5 m up, looking ahead and 0.3 rad down: a ball 2 m ahead lies well inside its image.
+vision::CameraModel forwardCamera() {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translate(Eigen::Vector3d(0, 0, 0.5));
+  pose.rotate(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitY()));
+  return vision::CameraModel(vision::cameraIntrinsics(640, 480), pose);
+}
+
+TEST(WorldModel, ABallIsKnownOnlyOnceThreePerceptsAgree) {
+  WorldModelRobot r("{}");
+  r.frame(1, 0, 2.0, 0.0);
+  r.robot.controller().stepTo(0);
+  EXPECT_FALSE(r.ball().known);
+  for (std::uint64_t i = 2; i <= 3; ++i) {
+    r.frame(i, fromSeconds((i - 1) / 30.0), 2.0, 0.0);
+    r.robot.controller().stepTo(fromSeconds((i - 1) / 30.0));
+  }
+  EXPECT_TRUE(r.ball().known);
+}
+
+// The ball taken away while the camera looks at where it was: lost after the filter's misses (10
+// frames), not after lost_after (3 s). Frames that could not have shown it (no recorded view, or the
+// ball outside the image) leave it known.
+TEST(WorldModel, ABallInViewAndNotFoundIsLost) {
+  const vision::CameraModel camera = forwardCamera();
+  for (const char* what : {"in view", "no view", "behind"}) {
+    WorldModelRobot r("{}");
+    const double x = std::string(what) == "behind" ? -2.0 : 2.0;
+    std::uint64_t sequence = 1;
+    Time t = 0;
+    auto step = [&](std::vector<vision::BallPercept> balls) {
+      r.frameWith(sequence, t, std::move(balls), std::string(what) == "no view" ? nullptr : &camera);
+      r.robot.controller().stepTo(t);
+      ++sequence;
+      t += fromSeconds(1 / 30.0);
+    };
+    vision::BallPercept b;
+    b.position = {x, 0.0};
+    b.covariance = 0.02 * 0.02 * Eigen::Matrix2d::Identity();
+    b.confidence = 1;
+    for (int i = 0; i < 5; ++i)
+      step({b});
+    ASSERT_TRUE(r.ball().known) << what;
+    for (int i = 0; i < 9; ++i)
+      step({});
+    EXPECT_TRUE(r.ball().known) << what << ": nine misses are not yet ten";
+    step({});
+    EXPECT_EQ(r.ball().known, std::string(what) != "in view") << what;
+    EXPECT_LT(r.ball().age, 1.0) << what;
+  }
 }
 
 TEST(WorldModel, RobotsSeenArePlacedByThePose) {

@@ -73,8 +73,13 @@ std::uint64_t perceptsDigest(const TruthPerceptionParameters& params, std::uint6
   Hasher h;
   for (int frame = 0; frame < 40; ++frame) {
     const TruthView& view = views[static_cast<std::size_t>(frame) % views.size()];
-    for (auto c : {vision::Camera::Top, vision::Camera::Bottom})
-      hashRounded(h, valueToJson(perceiver.perceive(c, view, random)));
+    for (auto c : {vision::Camera::Top, vision::Camera::Bottom}) {
+      // The percepts only: the camera's view they record came later and is no percept.
+      nlohmann::json j = valueToJson(perceiver.perceive(c, view, random));
+      j.erase("intrinsics");
+      j.erase("cameraToRobot");
+      hashRounded(h, j);
+    }
   }
   return h.digest();
 }

@@ -6,6 +6,7 @@
 
 #include "perception/vision/CameraModel.h"
 #include "perception/vision/CameraMounts.h"
+#include "perception/vision/Percepts.h"
 
 namespace splkit::vision {
 namespace {
@@ -148,6 +149,27 @@ TEST(CameraModelTest, StandingNaoCameras) {
   const auto gl = left.pixelToGround({320, 240});
   ASSERT_TRUE(gl);
   EXPECT_NEAR(std::atan2(gl->y(), gl->x()), 0.5, 0.05);
+}
+
+// Percepts record the camera that took them (recordView), and viewOf() gives it back; what was never
+// recorded, or is no camera, gives nothing.
+TEST(CameraModelTest, PerceptsRecordTheirCamera) {
+  const CameraModel camera = levelCamera(0.3);
+  CameraPercepts p;
+  EXPECT_FALSE(viewOf(p).has_value());  // nothing recorded
+  recordView(p, camera);
+  EXPECT_EQ(p.width, 640);
+  const std::optional<CameraModel> back = viewOf(p);
+  ASSERT_TRUE(back.has_value());
+  const auto a = camera.pointToPixel({2.0, 0.3, 0.05}), b = back->pointToPixel({2.0, 0.3, 0.05});
+  ASSERT_TRUE(a && b);
+  EXPECT_NEAR((*a - *b).norm(), 0.0, 1e-9);
+  CameraPercepts scaled = p, nan = p, negative = p;
+  scaled.cameraToRobot(0, 0) = 2.0;  // no rotation
+  nan.cameraToRobot(1, 3) = std::nan("");
+  negative.intrinsics[0] = -500;
+  for (const CameraPercepts* bad : {&scaled, &nan, &negative})
+    EXPECT_FALSE(viewOf(*bad).has_value());
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 // The ball filter: rolling to rest as worked out by hand, the robot frame carried by odometry, the
-// ball-lost age, and refused percepts (NaN, absurd, outside the gate) counted.
+// ball-lost age, confirmation by agreeing percepts, false balls that neither become the ball nor move it,
+// and refused percepts (NaN, absurd, outside the gate) counted.
 
 #include "perception/worldmodel/BallFilter.h"
 
@@ -18,6 +19,14 @@ vision::BallPercept ballAt(double x, double y, double sigma = 0.02) {
   p.position = {x, y};
   p.covariance = sigma * sigma * Eigen::Matrix2d::Identity();
   p.confidence = 1;
+  return p;
+}
+
+// A filter that takes one percept for the ball, for the tests of what it does with a track (rolling,
+// odometry, the lost age, refusals); confirmation has tests of its own.
+BallFilterParameters believesOne() {
+  BallFilterParameters p;
+  p.confirmAfter = 1;
   return p;
 }
 
@@ -43,6 +52,7 @@ TEST(BallFilter, RollsToRestWhereTheDecelerationSays) {
   const double v = before.velocityInRobot.x();
   EXPECT_NEAR(v, 1.5 - a * 29.0 / 30, 0.05);  // the filter learnt the speed
   EXPECT_TRUE(before.moving);
+  EXPECT_LE(before.restingFor, 0.25 / v + 1e-9);  // rolling: never longer than it takes to leave rest
   const double x = before.positionInRobot.x();
   double t = 29.0 / 30;
   for (int i = 0; i < 200; ++i) {  // 6.7 s in 30 Hz steps: longer than v / a = 3.5 s
@@ -54,6 +64,18 @@ TEST(BallFilter, RollsToRestWhereTheDecelerationSays) {
   EXPECT_NEAR(after.positionInRobot.y(), before.positionInRobot.y(), 1e-9);
   EXPECT_DOUBLE_EQ(after.velocityInRobot.norm(), 0.0);
   EXPECT_FALSE(after.moving);
+  // Rolled away from its rest (it rolls on v^2 / 2a = 1.8 m after the last sighting): not resting.
+  EXPECT_EQ(after.restingFor, 0.0);
+  // Sightings of it lying there: at rest from the first of them that found it away from the old place,
+  // however the velocity estimate wobbles.
+  BallFilter g = rollingBall(0.5, 1.5, 30, a);
+  const double rest = after.positionInRobot.x();
+  for (int i = 0; i < 60; ++i) {
+    g.predict(1.0 / 30, Pose2{});
+    g.update(ballAt(rest + (i % 2 == 0 ? 0.04 : -0.04), 0.0), (30.0 + i) / 30);
+  }
+  const BallEstimate lying = g.estimate(Pose2{}, 89.0 / 30);
+  EXPECT_NEAR(lying.restingFor, 1.9, 0.25);
 }
 
 TEST(BallFilter, OneLongStepLandsWhereManyShortOnesDo) {
@@ -75,7 +97,7 @@ TEST(BallFilter, OneLongStepLandsWhereManyShortOnesDo) {
 TEST(BallFilter, OdometryCarriesTheRobotFrame) {
   // A ball at rest 2 m ahead; the robot walks 0.5 m forward and turns left by 90 degrees: the ball is
   // then 1.5 m to its right.
-  BallFilter f{BallFilterParameters{}};
+  BallFilter f{believesOne()};
   ASSERT_TRUE(f.update(ballAt(2, 0), 0));
   ASSERT_TRUE(f.predict(0.05, Pose2{0.5, 0, M_PI / 4}));  // in two steps: one turn is at most 1.5 rad
   ASSERT_TRUE(f.predict(0.05, Pose2{0, 0, M_PI / 4}));
@@ -94,7 +116,7 @@ TEST(BallFilter, OdometryCarriesTheRobotFrame) {
 }
 
 TEST(BallFilter, AbsurdOdometryIsRefusedAndCounted) {
-  BallFilter f{BallFilterParameters{}};
+  BallFilter f{believesOne()};
   ASSERT_TRUE(f.update(ballAt(1, 0), 0));
   EXPECT_FALSE(f.predict(0.03, Pose2{std::nan(""), 0, 0}));
   EXPECT_FALSE(f.predict(0.03, Pose2{3.0, 0, 0}));  // an odometry reset, not a step
@@ -106,7 +128,7 @@ TEST(BallFilter, AbsurdOdometryIsRefusedAndCounted) {
 }
 
 TEST(BallFilter, BallLostAge) {
-  BallFilterParameters p;
+  BallFilterParameters p = believesOne();
   p.lostAfter = 3;
   BallFilter f(p);
   EXPECT_FALSE(f.estimate(Pose2{}, 0).known);
@@ -126,7 +148,7 @@ TEST(BallFilter, BallLostAge) {
 }
 
 TEST(BallFilter, NanAndAbsurdPerceptsAreRefusedAndCounted) {
-  BallFilter f{BallFilterParameters{}};
+  BallFilter f{believesOne()};
   ASSERT_TRUE(f.update(ballAt(1, 0), 0));
   const double nan = std::numeric_limits<double>::quiet_NaN();
   EXPECT_FALSE(f.update(ballAt(nan, 0), 0.03));
@@ -146,24 +168,87 @@ TEST(BallFilter, NanAndAbsurdPerceptsAreRefusedAndCounted) {
   EXPECT_NEAR(e.positionInRobot.x(), 1.0, 1e-9);
 }
 
-TEST(BallFilter, APerceptOutsideTheGateIsRefusedUntilARunRestartsTheTrack) {
-  BallFilterParameters p;
-  p.resetAfterGated = 3;
-  BallFilter f(p);
-  for (int i = 0; i < 10; ++i) {
+// Percepts of a ball at rest at (x, y), one per 30 Hz frame from frame `first` on: the number taken.
+int seenAt(BallFilter& f, double x, double y, int first, int frames) {
+  int taken = 0;
+  for (int i = first; i < first + frames; ++i) {
     if (i > 0) f.predict(1.0 / 30, Pose2{});
-    ASSERT_TRUE(f.update(ballAt(1, 0), i / 30.0));
+    taken += f.update(ballAt(x, y), i / 30.0) ? 1 : 0;
   }
-  // A false ball 2 m away once: refused, the track stays.
-  f.predict(1.0 / 30, Pose2{});
-  EXPECT_FALSE(f.update(ballAt(3, 0), 10 / 30.0));
-  EXPECT_NEAR(f.estimate(Pose2{}, 10 / 30.0).positionInRobot.x(), 1.0, 0.01);
-  // The ball was moved: the third percept in a row there restarts the track there.
-  EXPECT_FALSE(f.update(ballAt(3, 0), 11 / 30.0));
-  EXPECT_TRUE(f.update(ballAt(3, 0), 12 / 30.0));
-  EXPECT_EQ(f.gated(), 2u);
-  EXPECT_EQ(f.rejected(), 2u);
-  EXPECT_NEAR(f.estimate(Pose2{}, 12 / 30.0).positionInRobot.x(), 3.0, 1e-12);
+  return taken;
+}
+
+TEST(BallFilter, OnePerceptIsNotABallThreeThatAgreeAre) {
+  BallFilter f{BallFilterParameters{}};
+  ASSERT_EQ(BallFilterParameters{}.confirmAfter, 3);
+  // A lone false ball: a hypothesis, not a known ball.
+  EXPECT_TRUE(f.update(ballAt(0.3, 0.1), 0));
+  EXPECT_TRUE(f.tracking());
+  EXPECT_FALSE(f.confirmed());
+  EXPECT_FALSE(f.estimate(Pose2{}, 0).known);
+  // Two more that disagree with it and with each other: each is a new hypothesis, none confirmed.
+  seenAt(f, 2.0, -1.0, 1, 1);
+  seenAt(f, -1.0, 2.0, 2, 1);
+  EXPECT_FALSE(f.estimate(Pose2{}, 2 / 30.0).known);
+  // Three that agree: the ball, where they say.
+  EXPECT_EQ(seenAt(f, 1.5, 0.5, 3, 3), 3);
+  const BallEstimate e = f.estimate(Pose2{}, 5 / 30.0);
+  EXPECT_TRUE(f.confirmed());
+  EXPECT_TRUE(e.known);
+  EXPECT_NEAR(e.positionInRobot.x(), 1.5, 0.01);
+  EXPECT_NEAR(e.positionInRobot.y(), 0.5, 0.01);
+  // A hypothesis not seen again within the window is dropped: the next percept starts afresh.
+  BallFilter g{BallFilterParameters{}};
+  seenAt(g, 1.0, 0.0, 0, 2);
+  for (int i = 0; i < 30; ++i)
+    g.predict(1.0 / 30, Pose2{});
+  seenAt(g, 1.0, 0.0, 31, 1);
+  EXPECT_FALSE(g.confirmed());
+}
+
+TEST(BallFilter, FalseBallsNeitherMoveTheBallNorReplaceIt) {
+  BallFilter f{BallFilterParameters{}};
+  ASSERT_EQ(seenAt(f, 1, 0, 0, 10), 10);
+  // False balls at scattered places, between sightings of the ball: refused (gated), the ball stays.
+  const double falseBalls[][2] = {{3, 0}, {-1, 2}, {2, -2}, {0.2, 1.5}};
+  int frame = 10;
+  for (const auto& b : falseBalls) {
+    f.predict(1.0 / 30, Pose2{});
+    EXPECT_FALSE(f.update(ballAt(b[0], b[1]), frame / 30.0));
+    ++frame;
+    EXPECT_EQ(seenAt(f, 1, 0, frame, 1), 1);
+    ++frame;
+  }
+  EXPECT_EQ(f.gated(), 4u);
+  EXPECT_EQ(f.rejected(), 4u);
+  EXPECT_NEAR(f.estimate(Pose2{}, frame / 30.0).positionInRobot.x(), 1.0, 0.01);
+  // The ball was moved: the third percept that agrees at the new place replaces the track there.
+  EXPECT_EQ(seenAt(f, 3, 0, frame, 3), 1);
+  EXPECT_EQ(f.gated(), 6u);
+  EXPECT_NEAR(f.estimate(Pose2{}, (frame + 2) / 30.0).positionInRobot.x(), 3.0, 0.01);
+  EXPECT_TRUE(f.estimate(Pose2{}, (frame + 2) / 30.0).known);
+}
+
+TEST(BallFilter, MissesLoseTheBallASightingForgivesThem) {
+  BallFilter f{BallFilterParameters{}};
+  ASSERT_EQ(BallFilterParameters{}.missesToLose, 10);
+  f.missed(0);  // nothing known: no effect
+  ASSERT_EQ(seenAt(f, 1.5, 0, 0, 5), 5);
+  for (int i = 0; i < 9; ++i)
+    f.missed(5 / 30.0);
+  EXPECT_TRUE(f.estimate(Pose2{}, 5 / 30.0).known);
+  ASSERT_EQ(seenAt(f, 1.5, 0, 5, 1), 1);  // seen again: the misses start over
+  for (int i = 0; i < 9; ++i)
+    f.missed(6 / 30.0);
+  EXPECT_TRUE(f.estimate(Pose2{}, 6 / 30.0).known);
+  f.missed(6 / 30.0);
+  const BallEstimate lost = f.estimate(Pose2{}, 7 / 30.0);
+  EXPECT_FALSE(lost.known);
+  EXPECT_NEAR(lost.age, 2 / 30.0, 1e-9);  // its age goes on
+  EXPECT_EQ(f.dismissals(), 1u);
+  // Seen elsewhere afterwards: a new track from the first percept (not one gated against the old).
+  EXPECT_TRUE(f.update(ballAt(-1, 2), 8 / 30.0));
+  EXPECT_EQ(f.gated(), 0u);
 }
 
 TEST(BallFilter, ParametersOutsideTheirRangeAreRefused) {

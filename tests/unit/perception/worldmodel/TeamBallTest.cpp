@@ -37,6 +37,7 @@ TEST(TeamBall, WeightsAreConfidenceTimesTheAgeDecay) {
   EXPECT_NEAR(e.position.x(), 1.0 + 0.5 * 0.25 / 1.25, 1e-12);
   EXPECT_NEAR(e.position.y(), 0.0, 1e-12);
   EXPECT_DOUBLE_EQ(e.age, 0.0);
+  EXPECT_DOUBLE_EQ(e.oldestAge, 1.5);
   EXPECT_TRUE(e.outliers.empty());
 }
 
