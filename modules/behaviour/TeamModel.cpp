@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
+#include <vector>
 
 #include "motion/fall/FallDetector.h"
 
@@ -52,6 +54,14 @@ std::optional<worldmodel::TeammateBall> TeamModel::ownBall(double now) const {
   b.fallen = fallen();
   if (!b.onField.allFinite() || !std::isfinite(b.age)) return std::nullopt;
   return b;
+}
+
+// How long the own ball has lain still by now (s); 0 when it rolls or is not known.
+double TeamModel::ownBallRestingFor(double now) const {
+  const Ref<worldmodel::BallEstimate> ball = ball_();
+  if (!ball.written() || !ball->known || !std::isfinite(ball->restingFor) || ball->restingFor <= 0)
+    return 0.0;
+  return ball->restingFor + std::max(0.0, now - toSeconds(ball->time));
 }
 
 std::vector<worldmodel::TeammateBall> TeamModel::teammateBalls(double now) const {
@@ -119,13 +129,22 @@ void TeamModel::cycle() {
   const double t = toSeconds(now());
   self_.set(selfMessage(t));
   const std::vector<worldmodel::TeammateBall> mates = teammateBalls(t);
+  // What teammates reported since the own ball came to rest shows the ball this robot sees; what they
+  // reported before may show where it lay before a kick or a placement.
+  const double resting = ownBallRestingFor(t);
+  std::vector<worldmodel::TeammateBall> since;
+  std::copy_if(mates.begin(), mates.end(), std::back_inserter(since),
+               [&](const worldmodel::TeammateBall& b) { return b.age < resting; });
   worldmodel::TeamBallEstimate team = worldmodel::fuseTeamBall(mates, ownBall(t), teamBallParameters_());
+  // The teammates' own consensus, for localisation's symmetry check, of the reports since the rest only
+  // (docs/localisation.md, "Symmetry").
   const worldmodel::TeamBallEstimate others =
-      worldmodel::fuseTeamBall(mates, std::nullopt, teamBallParameters_());
+      worldmodel::fuseTeamBall(since, std::nullopt, teamBallParameters_());
   team.othersKnown = others.known;
   team.othersPosition = others.position;
   team.othersContributors = others.contributors;
   team.othersAge = others.age;
+  team.othersOldestAge = others.oldestAge;
   teamBall_.set(team);
   obstacles_.set(obstacles(t));
 }

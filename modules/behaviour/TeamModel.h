@@ -47,6 +47,7 @@ class TeamModel final : public Module {
   RobotStateMessage selfMessage(double now);
   std::optional<worldmodel::TeammateBall> ownBall(double now) const;
   std::vector<worldmodel::TeammateBall> teammateBalls(double now) const;
+  double ownBallRestingFor(double now) const;
   worldmodel::ObstacleList obstacles(double now);
 
   Input<localisation::PoseEstimate> pose_{this, keys::localisationPose, Need::Optional};

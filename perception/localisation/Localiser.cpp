@@ -280,13 +280,16 @@ void Localiser::teamBall(const worldmodel::TeamBallEstimate& team, const worldmo
   const HandOverParameters& h = p_.handOver;
   // Only a converged pose is worth flipping (a wrong particle cloud is the particle filter's business),
   // only the teammates' ball is evidence (the fused one leans on the own), and only a fresh report (one
-  // message per 7 s each: an old report may show where the ball was). One teammate may be the one that
+  // message per 7 s each: an old report may show where the ball was; the own sighting fresher still,
+  // since it is the robot's own view that is on trial). Every report must be younger than the own ball's
+  // rest: a report from before the ball was kicked or placed shows it elsewhere, and the mirror of that
+  // place may happen to be where the ball now lies. One teammate may be the one that
   // is mirrored, so it takes two, unless this robot's side is itself a guess (re-localised since it last
   // agreed with the team).
   const int needed = sideConfirmed_ ? 2 : 1;
   const bool usable = mode_ == FilterMode::Kalman && team.othersKnown && team.othersContributors >= needed &&
-                      team.othersAge <= h.mirrorMaxAge && own.known && own.age <= h.mirrorMaxAge &&
-                      !inOwnHalfByRule(game_.phase);
+                      team.othersAge <= h.mirrorMaxAge && own.known && own.age <= h.mirrorOwnMaxAge &&
+                      team.othersOldestAge < own.restingFor && !inOwnHalfByRule(game_.phase);
   if (!usable) {
     mirrorVotes_ = 0;
     return;

@@ -34,7 +34,8 @@ struct HandOverParameters {
   double reseedSigma = 0.3;         // m (and rad / 2): the cloud re-seeded around the Kalman filter's pose
   double mirrorTolerance = 0.5;     // m: the mirrored own ball lies this near the teammates' ball ...
   double mirrorMargin = 2.0;        // m: ... and the own ball at least this far from it
-  double mirrorMaxAge = 2.0;        // s: the teammates' newest report and the own sighting at most this old
+  double mirrorMaxAge = 2.0;        // s: the teammates' newest report at most this old ...
+  double mirrorOwnMaxAge = 0.5;     // s: ... and the own ball's last sighting
   int mirrorFrames = 30;            // consecutive updates that must prefer the mirror before it flips
   double minFit = 0.6;              // share of a frame's observations the cluster must explain to hand over
   double lostFit = 0.5;             // the Kalman filter is lost in a frame explaining less than this share
@@ -49,7 +50,8 @@ struct HandOverParameters {
     v("reseed_sigma", reseedSigma, within(0.01, 3.0, "m, spread of the cloud re-seeded at hand-back"));
     v("mirror_tolerance", mirrorTolerance, within(0.05, 5.0, "m, the mirrored own ball near the team's"));
     v("mirror_margin", mirrorMargin, within(0.1, 10.0, "m, the own ball at least this far from the team's"));
-    v("mirror_max_age", mirrorMaxAge, within(0.0, 60.0, "s, the newest reports a flip rests on"));
+    v("mirror_max_age", mirrorMaxAge, within(0.0, 60.0, "s, the newest teammate's report a flip rests on"));
+    v("mirror_own_max_age", mirrorOwnMaxAge, within(0.0, 60.0, "s, the own sighting a flip rests on"));
     v("mirror_frames", mirrorFrames, within(1, 1000, "updates preferring the mirror before it flips"));
     v("min_fit", minFit, within(0.0, 1.0, "share of observations explained to hand to the Kalman filter"));
     v("lost_fit", lostFit, within(0.0, 1.0, "share of observations explained below which Kalman is lost"));

@@ -45,9 +45,10 @@ struct TeamModelRobot {
     e.confidence = confidence;
     memory().insertData(memory().key(keys::localisationPose), e);
   }
-  void ball(double x, double y, double age, Time time) {
+  void ball(double x, double y, double age, Time time, double restingFor = 0) {
     worldmodel::BallEstimate b;
     b.known = true;
+    b.restingFor = restingFor;
     b.positionOnField = {x, y};
     b.velocityOnField = {0.5, 0.0};
     b.age = age;
@@ -165,6 +166,30 @@ TEST(TeamModel, TeamBallAndObstaclesFromTheTeammates) {
   }
   EXPECT_EQ(named, 1);
   EXPECT_EQ(r.robot.controller().stats().front().errors, 0u);
+}
+
+// The teammates' consensus that localisation weighs against the own view (othersPosition) holds only
+// what they reported since the own ball came to rest: a report from before shows where it lay then.
+TEST(TeamModel, TheOthersConsensusHoldsOnlyReportsSinceTheOwnBallCameToRest) {
+  for (const double resting : {0.0, 2.0, 10.0}) {
+    TeamModelRobot r;
+    r.pose(0.0, 0.0, 0.0, 0.8);
+    r.ball(1.0, 1.0, 0.0, 0, resting);
+    Teammates mates;
+    mates.robots.push_back(mate(2, -2.0, 0.0, 1.1, 0.9, 0.0));
+    mates.robots.push_back(mate(3, 2.0, -2.0, 1.0, 1.1, 0.0));
+    mates.robots[1].state.ballAge = 4.0;  // seen 4 s ago: before a rest of 2 s began
+    r.memory().insertData(r.memory().key(keys::teammates), mates);
+    r.robot.controller().stepTo(0);
+    r.robot.controller().stepTo(fromSeconds(1 / 30.0));
+    const auto team = r.memory().getData(keys::teamBall);
+    EXPECT_EQ(team->contributors, 3) << resting;  // the team ball itself takes every report
+    EXPECT_EQ(team->othersContributors, resting == 0.0 ? 0 : resting == 2.0 ? 1 : 2) << resting;
+    EXPECT_EQ(team->othersKnown, resting > 0) << resting;
+    if (resting == 10.0) {
+      EXPECT_NEAR(team->othersOldestAge, 4.0 + 1 / 30.0, 1e-6);
+    }
+  }
 }
 
 }  // namespace

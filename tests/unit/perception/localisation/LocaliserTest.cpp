@@ -141,6 +141,7 @@ TEST(Localiser, ATeammatesBallFlipsAMirroredBelief) {
   for (int i = 0; i < 60; ++i) {
     w.step(l, field, rng, {0.0, 0, 0});
     own.known = true;
+    own.restingFor = 10;  // at rest since long before the teammates' reports
     own.positionInRobot = w.truth().toLocal(ball);
     l.teamBall(team, own);
   }
@@ -204,8 +205,9 @@ TEST(Localiser, DeadReckonsOnOdometryAloneFromAKnownStart) {
 namespace splkit::localisation {
 namespace {
 
-// A stale report, a single teammate or a ball near the centre (where the mirror lies close by) is no
-// reason to turn a good pose round.
+// A stale report, a single teammate, a ball near the centre (where the mirror lies close by) or reports
+// from before the ball came to rest (it was kicked or placed since) are no reason to turn a good pose
+// round; the same evidence without those flaws does turn it (the control).
 TEST(Localiser, WeakTeamBallEvidenceFlipsNothing) {
   const FieldDescription field;
   const Pose2 truth{-2.0, 1.0, 0.3};
@@ -214,11 +216,16 @@ TEST(Localiser, WeakTeamBallEvidenceFlipsNothing) {
   good.contributors = good.othersContributors = 3;
   const Eigen::Vector2d ball{-2.5, 0.5};
   good.othersPosition = -ball;  // where the mirror of the truth would see it
-  auto stale = good, single = good, central = good;
+  auto stale = good, single = good, central = good, moved = good;
   stale.othersAge = 5.0;
   single.othersContributors = 1;
   central.othersPosition = Eigen::Vector2d(-0.3, -0.2);
-  for (const auto& [name, team] : {std::pair{"stale", stale}, {"single", single}, {"central", central}}) {
+  moved.othersOldestAge = 4.0;  // the own ball has rested 3 s (below)
+  for (const auto& [name, team] : {std::pair{"stale", stale},
+                                   {"single", single},
+                                   {"central", central},
+                                   {"moved", moved},
+                                   {"control", good}}) {
     Localiser l(field, {}, 29);
     l.game(phase(GameContext::Phase::Playing));
     l.resetTo(truth, Eigen::Vector3d(0.01, 0.01, 0.01).asDiagonal());
@@ -226,13 +233,14 @@ TEST(Localiser, WeakTeamBallEvidenceFlipsNothing) {
     Walker w(truth);
     worldmodel::BallEstimate own;
     own.known = true;
+    own.restingFor = 3.0;
     for (int i = 0; i < 90; ++i) {
       w.step(l, field, rng, {0.0, 0, 0});
       own.positionInRobot =
           w.truth().toLocal(std::string(name) == "central" ? Eigen::Vector2d(0.3, 0.2) : ball);
       l.teamBall(team, own);
     }
-    EXPECT_EQ(l.estimate().symmetryFlips, 0u) << name;
+    EXPECT_EQ(l.estimate().symmetryFlips, std::string(name) == "control" ? 1u : 0u) << name;
   }
 }
 
