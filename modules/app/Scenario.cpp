@@ -107,19 +107,22 @@ void parseGame(const ConfigNode& g, Scenario& s) {
 }
 
 ScenarioEvent parseEvent(const ConfigNode& e, std::size_t robotCount) {
-  e.checkKeys(
-      {"at", "robot", "pause", "resume", "silent", "fall", "kidnap", "touch", "seconds", "penalize", "ball"});
+  e.checkKeys({"at", "robot", "pause", "resume", "silent", "fall", "kidnap", "touch", "seconds", "penalize",
+               "ball", "kick", "kick_to"});
   ScenarioEvent ev;
   ev.node = e;
   ev.at = e.required<double>("at");
   if (!(ev.at >= 0.0 && ev.at <= limits::kSimSeconds))
     e["at"].fail(fmt::format("an event's time is within 0..{:g} s", limits::kSimSeconds));
   int kinds = 0;
-  for (const char* k : {"pause", "resume", "silent", "fall", "kidnap", "touch", "penalize", "ball"})
+  for (const char* k :
+       {"pause", "resume", "silent", "fall", "kidnap", "touch", "penalize", "ball", "kick", "kick_to"})
     kinds += e.has(k) ? 1 : 0;
   if (kinds != 1)
-    e.fail("an event needs exactly one of pause, resume, silent, fall, kidnap, touch, penalize, ball");
-  const bool needsRobot = !e.has("ball");
+    e.fail(
+        "an event needs exactly one of pause, resume, silent, fall, kidnap, touch, penalize, ball, kick, "
+        "kick_to");
+  const bool needsRobot = !e.has("ball") && !e.has("kick") && !e.has("kick_to");
   ev.robot = -1;
   if (needsRobot) {
     const int r = e.required<int>("robot");
@@ -128,7 +131,7 @@ ScenarioEvent parseEvent(const ConfigNode& e, std::size_t robotCount) {
                       std::to_string(robotCount) + ", numbered from 1)");
     ev.robot = r - 1;
   } else if (e.has("robot")) {
-    e["robot"].fail("a ball event is for no robot");
+    e["robot"].fail("a ball or kick event is for no robot");
   }
   if (e.has("pause") || e.has("resume")) {
     ev.kind = e.has("pause") ? ScenarioEvent::Kind::Pause : ScenarioEvent::Kind::Resume;
@@ -162,10 +165,19 @@ ScenarioEvent parseEvent(const ConfigNode& e, std::size_t robotCount) {
   } else if (e.has("penalize")) {
     ev.kind = ScenarioEvent::Kind::Penalize;
     ev.penalty = parsePenalty(e["penalize"]);
-  } else {
+  } else if (e.has("ball")) {
     ev.kind = ScenarioEvent::Kind::Ball;
     ev.values = scenarioNumbers<4>(e["ball"], "[x, y, vx, vy]");
     checkBallSpeed(e["ball"], ev.values[2], ev.values[3]);
+  } else if (e.has("kick")) {
+    // The ball given a velocity where it lies, as a kick gives it: the ball moves, it does not jump.
+    ev.kind = ScenarioEvent::Kind::Kick;
+    ev.values.head<2>() = scenarioNumbers<2>(e["kick"], "[vx, vy]");
+    checkBallSpeed(e["kick"], ev.values[0], ev.values[1]);
+  } else {
+    // Kicked where it lies just hard enough to come to rest at (x, y): a pass to a place.
+    ev.kind = ScenarioEvent::Kind::KickTo;
+    ev.values.head<2>() = scenarioNumbers<2>(e["kick_to"], "[x, y]");
   }
   if (e.has("seconds") && ev.kind != ScenarioEvent::Kind::Touch) e["seconds"].fail("only a touch lasts");
   return ev;
@@ -331,8 +343,8 @@ Scenario parseScenario(const Config& config, const fs::path& file) {
 }
 
 std::string ScenarioEvent::describe() const {
-  static const char* names[] = {"pause",  "resume", "silent",   "talk", "fall",
-                                "kidnap", "touch",  "penalize", "ball"};
+  static const char* names[] = {"pause", "resume",   "silent", "talk", "fall",   "kidnap",
+                                "touch", "penalize", "ball",   "kick", "kick_to"};
   std::ostringstream out;
   out << names[static_cast<int>(kind)];
   if (robot >= 0) out << " robot " << robot + 1;

@@ -67,12 +67,13 @@ struct ScenarioRobot {
 };
 
 struct ScenarioEvent {
-  enum class Kind { Pause, Resume, Silent, Talk, Fall, Kidnap, Touch, Penalize, Ball };
+  enum class Kind { Pause, Resume, Silent, Talk, Fall, Kidnap, Touch, Penalize, Ball, Kick, KickTo };
   double at = 0.0;
   Kind kind = Kind::Pause;
   int robot = 0;                                     // index into Scenario::robots (0-based here), -1: none
   std::string thread;                                // pause, resume
-  Eigen::Vector4d values = Eigen::Vector4d::Zero();  // fall: direction (x, y); kidnap: x, y, yaw; ball
+  Eigen::Vector4d values = Eigen::Vector4d::Zero();  // fall: direction (x, y); kidnap: x, y, yaw; ball; kick:
+                                                     // vx, vy; kick_to: x, y
   Touch touch = Touch::ChestButton;
   double seconds = 0.5;
   Penalty penalty = Penalty::None;

@@ -167,6 +167,8 @@ void checkScenarioAgainstModels(const Scenario& s, const RobotDescription& robot
       checkKidnap(s, e, where);
     } else if (e.kind == ScenarioEvent::Kind::Ball) {
       checkOnCarpet(e.node["ball"], e.values.head<2>(), field, "the ball at");
+    } else if (e.kind == ScenarioEvent::Kind::KickTo) {
+      checkOnCarpet(e.node["kick_to"], e.values.head<2>(), field, "a kick to");
     }
   }
 }

@@ -2,6 +2,9 @@
 // what the run measures of every robot against the ground truth.
 
 #include "modules/app/SimRunner.h"
+
+#include <cmath>
+
 #include "modules/behaviour/BehaviourKeys.h"
 #include "modules/behaviour/TeamAllocator.h"
 #include "modules/motion/MotionKeys.h"
@@ -10,6 +13,15 @@
 #include "motion/MotionRequest.h"
 
 namespace splkit {
+
+// The velocity that rolls the ball from where it lies to rest at `target`: v^2 = 2 a d at the field's
+// rolling deceleration (the simulator's ball is calibrated to it, bench sim's ball_roll_error_pct).
+Eigen::Vector2d SimRunner::kickToward(const Eigen::Vector2d& target) const {
+  const Eigen::Vector2d along = target - world_->ball().position.head<2>();
+  const double distance = along.norm();
+  if (distance < 1e-9) return Eigen::Vector2d::Zero();
+  return along / distance * std::sqrt(2.0 * world_->field().ball.rollingDeceleration * distance);
+}
 
 void SimRunner::applyEvent(Time t, const ScenarioEvent& e) {
   RobotRun* r = e.robot >= 0 ? robots_[static_cast<std::size_t>(e.robot)].get() : nullptr;
@@ -50,6 +62,12 @@ void SimRunner::applyEvent(Time t, const ScenarioEvent& e) {
       break;
     case ScenarioEvent::Kind::Ball:
       world_->rollBall(e.values.head<2>(), e.values.tail<2>());
+      break;
+    case ScenarioEvent::Kind::Kick:
+      world_->rollBall(world_->ball().position.head<2>(), e.values.head<2>());
+      break;
+    case ScenarioEvent::Kind::KickTo:
+      world_->rollBall(world_->ball().position.head<2>(), kickToward(e.values.head<2>()));
       break;
   }
   logEvent(t, j);

@@ -97,6 +97,7 @@ class SimRunner {
   void start();
   void step(Time t);
   void applyEvent(Time t, const ScenarioEvent& e);
+  Eigen::Vector2d kickToward(const Eigen::Vector2d& target) const;
   void checkFinite(Time t) const;
   void refereeStep(Time t);
   void applyRefereeEvent(const RefereeEvent& re);

@@ -463,10 +463,11 @@ SimWorld::SimWorld(const FieldDescription& field, const SimWorldOptions& options
                                                 btVector3(inertia, inertia, inertia));
   info.m_friction = b.friction;
   info.m_restitution = b.restitution;
-  // Bullet combines rolling friction as ball.rolling * ground.friction (the ground's own is 0).
+  // The carpet's resistance to rolling and spinning is applied in resistRolling(), not by Bullet's
+  // rolling friction (see there). Its coefficient: mu_r = tau / (m g) for tau = 1.4 m r a.
   rollingFriction_ = 7.0 * b.radius * b.rollingDeceleration / (5.0 * options_.gravity);
-  info.m_rollingFriction = field_.carpetFriction > 0 ? rollingFriction_ / field_.carpetFriction : 0.0;
-  info.m_spinningFriction = info.m_rollingFriction;
+  info.m_rollingFriction = 0.0;
+  info.m_spinningFriction = 0.0;
   auto body = std::make_unique<btRigidBody>(info);
   // A slowly rolling ball must not be put to sleep: its last centimetres count.
   body->setActivationState(DISABLE_DEACTIVATION);
@@ -512,11 +513,51 @@ void SimWorld::step() {
     });
     i = end;
   }
+  resistRolling(dt);
   const btVector3 before = ball_->getWorldTransform().getOrigin();
   bullet_->world.stepSimulation(toSeconds(stepTime_), 0, toSeconds(stepTime_));
   const btVector3 after = ball_->getWorldTransform().getOrigin();
   ballDistance_ += std::hypot(after.x() - before.x(), after.y() - before.y());
   time_ += stepTime_;
+}
+
+// The carpet slows a ball that rolls on it at the field's rolling deceleration a, whatever the direction:
+// one torque against the ball's rolling, tau = 1.4 m r a (a solid sphere: a = tau / (r (m + I / r^2))),
+// and one against its spin about the vertical at the same coefficient. Bullet's own rolling friction
+// acts on two fixed axes of the contact plane, each limited on its own, so a ball rolling diagonally
+// slowed up to sqrt(2) times faster and curved toward an axis: kicked to stop 2.5 m away toward (2, -1.5)
+// it stopped after 1.86 m, 8 degrees off its line. A ball the resistance would stop within the step is
+// stopped, and the spin's torque is capped likewise, so a ball comes to rest instead of rocking.
+void SimWorld::resistRolling(double dt) {
+  const BallDescription& b = field_.ball;
+  constexpr double kOnCarpet = 0.002;  // m above resting height still counts as touching the carpet
+  if (ball_->getWorldTransform().getOrigin().z() > b.radius + kOnCarpet || !(dt > 0)) return;
+  const btVector3 w = ball_->getAngularVelocity();
+  const btVector3 rolling(w.x(), w.y(), 0.0);
+  const double rollRate = rolling.length(), spinRate = std::abs(w.z());
+  btVector3 torque(0, 0, 0);
+  if (rollRate > 1e-12) {
+    const double aboutContact = 1.4 * b.mass * b.radius * b.radius;  // I + m r^2
+    const double resist = 1.4 * b.mass * b.radius * b.rollingDeceleration;
+    const btVector3 v = ball_->getLinearVelocity();
+    const double speed = std::hypot(v.x(), v.y());
+    constexpr double kCreep = 0.005;  // m/s: slower than this with its spin all but gone, a ball rests
+    if (rollRate * aboutContact <= resist * dt && speed <= kCreep) {
+      // The carpet stops its rolling within this step (a dt of spin, 0.7 mm/s at 500 Hz): it rests, as a
+      // static friction holds it, instead of creeping on what the contact solver leaves. A ball that
+      // slides faster without spin is not resting: the carpet's friction spins it up first.
+      ball_->setLinearVelocity(btVector3(0, 0, v.z()));
+      ball_->setAngularVelocity(btVector3(0, 0, w.z()));
+    } else {
+      torque -= rolling / rollRate * resist;
+    }
+  }
+  if (spinRate > 1e-12) {
+    const double inertia = 0.4 * b.mass * b.radius * b.radius;
+    const double resist = std::min(rollingFriction_ * b.mass * options_.gravity, spinRate * inertia / dt);
+    torque.setZ(torque.z() - std::copysign(resist, w.z()));
+  }
+  ball_->applyTorque(torque);
 }
 
 void SimWorld::advanceTo(Time t) {

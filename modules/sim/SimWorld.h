@@ -82,6 +82,7 @@ class SimWorld {
 
  private:
   struct Bullet;
+  void resistRolling(double dt);
   FieldDescription field_;
   SimWorldOptions options_;
   std::unique_ptr<Bullet> bullet_;

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -337,4 +338,37 @@ TEST(SimRun, PhysicsThreadsDoNotChangeADynamicRun) {
     EXPECT_EQ(run["physics_threads"], threads);
     EXPECT_EQ(run["log_digest"], reference["log_digest"]) << threads << " threads";
   }
+}
+
+TEST(SimRun, AKickEventRollsTheBallFromWhereItLies) {
+  // Two kicks of 1 m/s: each rolls the ball about v^2 / (2 * 0.33 m/s^2) = 1.5 m on from where the last
+  // one left it, first along x, then along y. A ball event would have put it somewhere instead.
+  const auto file = writeTemp("kick.yaml",
+                              "name: kick\n"
+                              "fidelity: kinematic\n"
+                              "ball: {at: [1, 0]}\n"
+                              "teams: [{robots: [{player: 2, at: [-3, 2, 0]}]}]\n"
+                              "events: [{at: 1, kick: [1.0, 0]}, {at: 7, kick: [0, 1.0]}]\n");
+  auto o = simOptions(file.string());
+  o.duration = 14.0;
+  const auto s = runSimulation(o);
+  const auto end = s["ball_final"];
+  EXPECT_NEAR(end[0].get<double>(), 2.5, 0.3);
+  EXPECT_NEAR(end[1].get<double>(), 1.5, 0.3);
+  EXPECT_NEAR(s["ball_distance_m"].get<double>(), 3.0, 0.5);
+}
+
+TEST(SimRun, AKickToAPlaceRollsTheBallToRestThere) {
+  const auto file = writeTemp("kickto.yaml",
+                              "name: kickto\n"
+                              "fidelity: kinematic\n"
+                              "ball: {at: [1, 0]}\n"
+                              "teams: [{robots: [{player: 2, at: [-3, 2, 0]}]}]\n"
+                              "events: [{at: 1, kick_to: [3, -1.5]}, {at: 9, kick_to: [0, -2]}]\n");
+  auto o = simOptions(file.string());
+  o.duration = 16.0;
+  const auto s = runSimulation(o);
+  EXPECT_NEAR(s["ball_final"][0].get<double>(), 0.0, 0.15);
+  EXPECT_NEAR(s["ball_final"][1].get<double>(), -2.0, 0.15);
+  EXPECT_NEAR(s["ball_distance_m"].get<double>(), std::hypot(2.0, 1.5) + std::hypot(3.0, 0.5), 0.3);
 }

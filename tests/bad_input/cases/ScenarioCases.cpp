@@ -74,6 +74,7 @@ std::vector<KeyCase> topLevel() {
       {"event_kidnap_off_carpet", "events: [{at: 1, robot: 1, kidnap: [50, 0, 0]}]\n", "kidnap"},
       {"event_kidnap_nan", "events: [{at: 1, robot: 1, kidnap: [.nan, 0, 0]}]\n", "kidnap"},
       {"event_ball_too_fast", "events: [{at: 1, ball: [0, 0, 200, 0]}]\n", "ball"},
+      {"event_kick_nan", "events: [{at: 1, kick: [.nan, 0]}]\n", "kick"},
   };
 }
 

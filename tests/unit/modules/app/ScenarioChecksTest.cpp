@@ -84,6 +84,8 @@ TEST(ScenarioChecks, PlacesAreOnTheCarpet) {
   expectRefused("kidnapfar", kTeam + "events: [{at: 1, robot: 1, kidnap: [9, 0, 0]}]\n",
                 ":2:", "a kidnap to (9, 0) " + carpet);
   expectRefused("ballevent", kTeam + "events: [{at: 1, ball: [0, 4, 0, 0]}]\n", ":2:", carpet);
+  expectRefused("kickto", kTeam + "events: [{at: 1, kick_to: [8, 0]}]\n",
+                ":2:", "a kick to (8, 0) " + carpet);
   // The border is carpet too.
   EXPECT_EQ(loadError("edge", kTeam + "ball: {at: [5.1, -3.6]}\n"), "");
 }
@@ -101,6 +103,9 @@ TEST(ScenarioChecks, BallSpeedIsBounded) {
   expectRefused("ballfast", kTeam + "ball: {velocity: [100, 100]}\n",
                 ":2:", "a ball at 141.421 m/s is faster than any kick (at most 15 m/s");
   expectRefused("balleventfast", kTeam + "events: [{at: 1, ball: [0, 0, 30, 0]}]\n", ":2:", "30 m/s");
+  expectRefused("kickfast", kTeam + "events: [{at: 1, kick: [0, 30]}]\n", ":2:", "30 m/s");
+  expectRefused("kickrobot", kTeam + "events: [{at: 1, robot: 1, kick: [1, 0]}]\n", ":2:", "for no robot");
+  expectRefused("kickone", kTeam + "events: [{at: 1, kick: [1]}]\n", ":2:", "[vx, vy]");
   // Unusual but legal: a warning only.
   EXPECT_EQ(loadError("ballquick", kTeam + "ball: {velocity: [8, 0]}\n"), "");
 }

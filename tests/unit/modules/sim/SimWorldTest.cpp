@@ -76,6 +76,37 @@ TEST(SimWorld, BallRollsTheDistanceItsDecelerationPredicts) {
   }
 }
 
+// The carpet slows the ball alike in every direction: rolled diagonally, it stops v^2 / 2a away on the
+// line it was sent along (Bullet's own rolling friction, two fixed axes each limited on its own, stopped
+// such a ball after 0.74 of the distance, bent toward an axis).
+TEST(SimWorld, ABallRollsAsFarAndAsStraightInEveryDirection) {
+  const auto field = test::spl2025Field();
+  const double v = 1.5, expected = v * v / (2.0 * field.ball.rollingDeceleration);
+  for (const double degrees : {0.0, 30.0, 45.0, 135.0, -60.0}) {
+    SimWorld world(field);
+    const double a = degrees * M_PI / 180.0;
+    const Eigen::Vector2d start(0.0, 0.0), direction(std::cos(a), std::sin(a));
+    world.rollBall(start, v * direction);
+    world.advanceTo(fromSeconds(8.0));
+    const Eigen::Vector2d moved = world.ball().position.head<2>() - start;
+    EXPECT_NEAR(moved.norm(), expected, 0.02 * expected) << degrees;
+    EXPECT_NEAR(std::abs(direction.x() * moved.y() - direction.y() * moved.x()), 0.0, 0.01) << degrees;
+    EXPECT_LT(world.ball().velocity.norm(), 1e-3) << degrees;
+  }
+}
+
+// A ball that slides without spin (a toe poke) is not taken for one at rest: the carpet's friction
+// spins it up to rolling at 5/7 of its speed, and it rolls on (5/7 v)^2 / 2a.
+TEST(SimWorld, ABallSlidingWithoutSpinRollsOn) {
+  const auto field = test::spl2025Field();
+  SimWorld world(field);
+  world.placeBall({0.0, 0.0, field.ball.radius}, {1.4, 0.0, 0.0});
+  world.advanceTo(fromSeconds(8.0));
+  const double rolling = 1.4 * 5.0 / 7.0,
+               expected = rolling * rolling / (2.0 * field.ball.rollingDeceleration);
+  EXPECT_NEAR(world.ball().position.x(), expected, 0.1 * expected);
+}
+
 TEST(SimWorld, ADroppedBallComesToRestOnTheCarpet) {
   SimWorld world(test::spl2025Field());
   world.placeBall({1.0, 1.0, 0.5});
