@@ -78,6 +78,8 @@ void Localiser::game(const GameContext& g) {
   using P = GameContext::Phase;
   const GameContext before = game_;
   game_ = g;
+  if (g.phase == P::Initial || g.phase == P::Standby) playedSinceSideline_ = false;
+  if (g.phase == P::Playing) playedSinceSideline_ = true;
   // A robot switched on, or a game (re)started: it stands at a side line of its own half.
   if (g.phase == P::Initial && before.phase != P::Initial) {
     if (start_)
@@ -131,7 +133,7 @@ void Localiser::percepts(const vision::CameraPercepts& frame) {
     updateParticles(obs);
   else
     updateKalman(obs);
-  if (inOwnHalfByRule(game_.phase) || game_.goalkeeper) enforceOwnHalf();
+  if (inOwnHalfByRule(game_.phase, playedSinceSideline_) || game_.goalkeeper) enforceOwnHalf();
   updated_ = true;
 }
 
@@ -182,8 +184,8 @@ void Localiser::injectCandidates(const ObservationSet& obs, std::optional<double
   // A view fits a pose and its mirror alike, so of each pair the one on the belief's side is taken: the
   // rules' own half where they apply, else the side the robot believed it was on (after a kidnap a guess
   // that the team ball corrects, teamBall()).
-  const bool byRule = inOwnHalfByRule(game_.phase) || game_.goalkeeper;
-  const double margin = inOwnHalfByRule(game_.phase) ? 0.5 : kKeeperMargin;
+  const bool byRule = inOwnHalfByRule(game_.phase, playedSinceSideline_) || game_.goalkeeper;
+  const double margin = inOwnHalfByRule(game_.phase, playedSinceSideline_) ? 0.5 : kKeeperMargin;
   const Pose2 reference = estimatePose();
   for (Pose2& c : candidates) {
     const Pose2 m = mirrored(c);
@@ -263,7 +265,7 @@ void Localiser::toParticles(const ObservationSet* obs) {
 void Localiser::enforceOwnHalf() {
   // m: the kick-off robot stands at the centre circle's edge, so a belief just past the halfway line is
   // noise, not the mirror.
-  const double margin = inOwnHalfByRule(game_.phase) ? 0.5 : kKeeperMargin;
+  const double margin = inOwnHalfByRule(game_.phase, playedSinceSideline_) ? 0.5 : kKeeperMargin;
   if (estimatePose().x > margin) mirrorBelief();
 }
 
@@ -289,7 +291,8 @@ void Localiser::teamBall(const worldmodel::TeamBallEstimate& team, const worldmo
   const int needed = sideConfirmed_ ? 2 : 1;
   const bool usable = mode_ == FilterMode::Kalman && team.othersKnown && team.othersContributors >= needed &&
                       team.othersAge <= h.mirrorMaxAge && own.known && own.age <= h.mirrorOwnMaxAge &&
-                      team.othersOldestAge < own.restingFor && !inOwnHalfByRule(game_.phase);
+                      team.othersOldestAge < own.restingFor &&
+                      !inOwnHalfByRule(game_.phase, playedSinceSideline_);
   if (!usable) {
     mirrorVotes_ = 0;
     return;

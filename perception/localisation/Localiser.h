@@ -126,6 +126,9 @@ class Localiser {
   FilterMode mode_ = FilterMode::Particles;
   BodyState body_ = BodyState::Upright;
   GameContext game_;
+  // PLAYING came since the last INITIAL or STANDBY: a READY now follows a goal (inOwnHalfByRule). False
+  // at the start: a run that begins in READY begins with the robots entering, as a game does.
+  bool playedSinceSideline_ = false;
   std::optional<Eigen::Vector3d> lastOdometry_;
   std::optional<std::pair<Pose2, Eigen::Matrix3d>> start_;
   std::vector<double> logLikelihood_;  // scratch, one per particle

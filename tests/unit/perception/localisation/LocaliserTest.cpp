@@ -101,6 +101,31 @@ TEST(Localiser, KeepsTheOwnHalfAtTheStartOfAGame) {
   }
 }
 
+// After a goal the READY begins with robots wherever play left them: a robot in the opponent half stays
+// there, where a READY entered from the side lines would have taken that belief for the mirror.
+TEST(Localiser, TheReadyAfterAGoalKeepsARobotInTheOpponentHalf) {
+  const FieldDescription field;
+  for (const bool played : {true, false}) {
+    Localiser l(field, {}, 5);
+    l.game(phase(played ? GameContext::Phase::Playing : GameContext::Phase::Initial));
+    l.resetTo({2.0, 1.0, 2.5}, Eigen::Vector3d(0.01, 0.01, 0.01).asDiagonal());
+    Random rng(4);
+    Walker w({2.0, 1.0, 2.5});
+    for (int i = 0; i < 30; ++i)
+      w.step(l, field, rng);
+    l.game(phase(GameContext::Phase::Ready));
+    for (int i = 0; i < 30; ++i)
+      w.step(l, field, rng);
+    const PoseEstimate e = l.estimate();
+    if (played) {
+      EXPECT_LT(positionError(e, w.truth()), 0.3);
+      EXPECT_EQ(e.symmetryFlips, 0u);
+    } else {
+      EXPECT_LT(e.pose.x(), 0.0) << "a READY from the side lines: the own half by the rules";
+    }
+  }
+}
+
 TEST(Localiser, ComesBackFromAPenaltyAtTheOwnSideLine) {
   const FieldDescription field;
   Localiser l(field, {}, 13);
