@@ -26,6 +26,10 @@ constexpr int kThetaBits = 10;
 constexpr int kConfidenceBits = 6;
 constexpr int kAgeBits = 8;  // 0.1 s, the top code for "this old or older"
 constexpr double kAgeStep = 0.1;
+// Ball velocity per axis: a signed step with zero on the grid (a resting ball is sent as resting);
+// +-7.65 m/s, beyond the hardest SPL kicks.
+constexpr int kSpeedBits = 9;
+constexpr double kSpeedStep = 0.03;
 constexpr int kProgressBits = 7;
 constexpr int kPlayerBits = 5;  // player numbers 1..kMaxPlayers (20)
 constexpr int kSerialBits = 8;
@@ -92,6 +96,18 @@ void writeStep(BitWriter& w, double v, double step, int bits) {
 double readStep(BitReader& r, double step, int bits) {
   return static_cast<double>(r.read(bits)) * step;
 }
+// Codes 0..2^bits - 2 for -top..top steps around zero (the highest code is unused: a decoded value is
+// always one the encoder makes).
+void writeSignedStep(BitWriter& w, double v, double step, int bits) {
+  const double top = static_cast<double>((1u << (bits - 1)) - 1);
+  const double code = std::clamp(std::round(v / step), -top, top) + top;
+  w.write(static_cast<std::uint32_t>(code), bits);
+}
+double readSignedStep(BitReader& r, double step, int bits) {
+  const std::uint32_t top = (1u << (bits - 1)) - 1, code = r.read(bits);
+  if (code > 2 * top) r.fail();
+  return (static_cast<double>(code) - static_cast<double>(top)) * step;
+}
 void writeHalf(BitWriter& w, float v) {
   w.write(floatToHalf(v), kHalfBits);
 }
@@ -111,6 +127,8 @@ struct Encoder {
       writeX(w, m.ballX);
       writeY(w, m.ballY);
       writeStep(w, m.ballAge, kAgeStep, kAgeBits);
+      writeSignedStep(w, m.ballVX, kSpeedStep, kSpeedBits);
+      writeSignedStep(w, m.ballVY, kSpeedStep, kSpeedBits);
     }
     w.writeBool(m.fallen);
     w.write(static_cast<std::uint32_t>(m.role), kRoleBits);
@@ -167,7 +185,8 @@ struct Validator {
     // A ball age of +infinity means "long ago" and encodes as the top code; NaN is nobody's answer.
     return std::isfinite(m.x) && std::isfinite(m.y) && std::isfinite(m.theta) &&
            std::isfinite(m.poseConfidence) &&
-           (!m.ballKnown || (std::isfinite(m.ballX) && std::isfinite(m.ballY) && !std::isnan(m.ballAge))) &&
+           (!m.ballKnown || (std::isfinite(m.ballX) && std::isfinite(m.ballY) && !std::isnan(m.ballAge) &&
+                             std::isfinite(m.ballVX) && std::isfinite(m.ballVY))) &&
            m.role <= Role::Other && task;
   }
   static bool task(const TaskId& t) { return t.origin >= 1 && t.origin <= kMaxPlayers; }
@@ -196,7 +215,8 @@ struct Validator {
 struct Sizer {
   std::size_t operator()(const RobotStateMessage& m) const {
     return kXBits + kYBits + kThetaBits + kConfidenceBits + 1 +
-           (m.ballKnown ? kXBits + kYBits + kAgeBits : 0) + 1 + 3 + 1 + (m.task.valid() ? kTaskBits : 0);
+           (m.ballKnown ? kXBits + kYBits + kAgeBits + 2 * kSpeedBits : 0) + 1 + 3 + 1 +
+           (m.task.valid() ? kTaskBits : 0);
   }
   std::size_t operator()(const TaskAnnouncement& m) const {
     return kTaskBits + kRoundBits + 6 + 3 + 1 + (m.hasTarget ? kXBits + kYBits : 0) + kBiddingBits;
@@ -227,6 +247,8 @@ bool readRobotState(BitReader& r, TeamMessage& out, std::string& why) {
     m.ballX = readX(r);
     m.ballY = readY(r);
     m.ballAge = readStep(r, kAgeStep, kAgeBits);
+    m.ballVX = readSignedStep(r, kSpeedStep, kSpeedBits);
+    m.ballVY = readSignedStep(r, kSpeedStep, kSpeedBits);
   }
   m.fallen = r.readBool();
   const std::uint32_t role = r.read(kRoleBits);

@@ -10,9 +10,9 @@
 //   crc      CRC-16/CCITT-FALSE over everything before it (2 bytes)
 //
 // Field widths and ranges are chosen for the SPL field: positions on a 12 m x 9 m grid at 3-4 mm,
-// headings at 0.35 degrees, ages at 0.1 s, costs as half floats (three significant digits; a missing
-// cost is NaN and stays distinguishable from zero, SPEC.md 7.1). A packet with only the robot's state
-// (ball seen, no task) is 18 bytes.
+// headings at 0.35 degrees, ages at 0.1 s, ball velocities at 0.03 m/s (zero exactly), costs as half
+// floats (three significant digits; a missing cost is NaN and stays distinguishable from zero, SPEC.md
+// 7.1). A packet with only the robot's state (ball seen, no task) is 21 bytes.
 
 #include <array>
 #include <cstdint>
@@ -25,7 +25,8 @@
 namespace splkit {
 
 inline constexpr std::size_t kTeamPacketMaxBytes = 128;
-inline constexpr std::uint8_t kTeamMessageVersion = 2;  // 2: heartbeats carry the round
+// 2: heartbeats carry the round; 3: the robot state carries the ball's velocity
+inline constexpr std::uint8_t kTeamMessageVersion = 3;
 inline constexpr std::size_t kMaxMessagesPerPacket = 15;
 inline constexpr std::size_t kMaxCosts = 7;
 inline constexpr std::uint16_t kTeamPortBase = 10000;
@@ -52,6 +53,9 @@ struct RobotStateMessage {
   bool ballKnown = false;
   double ballX = 0, ballY = 0;  // on the field (m)
   double ballAge = 0;           // s since the ball was last seen, at the time of sending
+  // m/s on the field, at the time of sending: a teammate rolls the ball on from the report with the
+  // field's rolling deceleration instead of taking a rolling ball for one that stopped where it was sent.
+  double ballVX = 0, ballVY = 0;
   bool fallen = false;
   Role role = Role::None;
   TaskId task;  // the task being performed, if any
@@ -59,7 +63,8 @@ struct RobotStateMessage {
   template <class V>
   void visit(V&& v) const {
     v("x", x), v("y", y), v("theta", theta), v("poseConfidence", poseConfidence), v("ballKnown", ballKnown);
-    v("ballX", ballX), v("ballY", ballY), v("ballAge", ballAge), v("fallen", fallen), v("role", role);
+    v("ballX", ballX), v("ballY", ballY), v("ballAge", ballAge), v("ballVX", ballVX), v("ballVY", ballVY);
+    v("fallen", fallen), v("role", role);
     v("task", task);
   }
 };
@@ -155,7 +160,7 @@ const char* messageKindName(const TeamMessage& m);
 // Allocation traffic (everything but the routine state) has priority in the budget.
 bool isAllocationMessage(const TeamMessage& m);
 // Whether the encoder takes it: task ids 1..20, rounds 0..15, 1-7 costs, finite positions, progress and
-// times (a ball age may be +infinity: long ago).
+// times and ball velocities (a ball age may be +infinity: long ago).
 bool isValid(const TeamMessage& m);
 // Encoded size of one message, in bits.
 std::size_t messageBits(const TeamMessage& m);

@@ -5,6 +5,8 @@
 #include <iterator>
 #include <vector>
 
+#include "field/BallRoll.h"
+#include "field/FieldDescription.h"
 #include "motion/fall/FallDetector.h"
 
 namespace splkit {
@@ -14,6 +16,9 @@ TeamModel::TeamModel() : Module(kName, kDescription) {}
 void TeamModel::init() {
   const Services* services = environment().services;
   if (const auto* id = services ? services->find<const RobotIdentity>() : nullptr) identity_ = *id;
+  // Reports are rolled on as the field's ball rolls (config/fields/*.yaml), as the ball filter does.
+  if (const auto* field = services ? services->find<const FieldDescription>() : nullptr)
+    rollingDeceleration_ = field->ball.rollingDeceleration;
   model_.emplace(obstacleParameters_());
   // Checks the team ball's parameters now rather than on the first cycle.
   const std::string problem = outOfRange(teamBallParameters_());
@@ -46,10 +51,13 @@ std::optional<worldmodel::TeammateBall> TeamModel::ownBall(double now) const {
   if (!poseUsable() || !ball.written() || !ball->known) return std::nullopt;
   worldmodel::TeammateBall b;
   b.player = identity_ ? identity_->playerNumber : 0;
-  b.onField = ball->positionOnField;
-  b.velocityOnField = ball->velocityOnField;
-  // Its age when world.ball was written, plus the time since.
-  b.age = ball->age + std::max(0.0, now - toSeconds(ball->time));
+  // Where it has rolled since world.ball was written; its age then, plus the time since.
+  const double since = std::max(0.0, now - toSeconds(ball->time));
+  const RolledBall rolled =
+      rollBall(ball->positionOnField, ball->velocityOnField, since, rollingDeceleration_);
+  b.onField = rolled.position;
+  b.velocityOnField = rolled.velocity;
+  b.age = ball->age + since;
   b.poseConfidence = std::clamp(pose_()->confidence, 0.0, 1.0);
   b.fallen = fallen();
   if (!b.onField.allFinite() || !std::isfinite(b.age)) return std::nullopt;
@@ -73,9 +81,13 @@ std::vector<worldmodel::TeammateBall> TeamModel::teammateBalls(double now) const
     if (!e.hasState || !e.state.ballKnown || e.player == self || penalised(e.player)) continue;
     worldmodel::TeammateBall b;
     b.player = e.player;
-    b.onField = {e.state.ballX, e.state.ballY};
-    // The age it had when sent, plus the time since it was heard.
-    b.age = e.state.ballAge + std::max(0.0, now - e.lastHeard);
+    // Where the ball has rolled since it was heard of; the age it had when sent, plus the time since.
+    const double since = std::max(0.0, now - e.lastHeard);
+    const RolledBall rolled = rollBall({e.state.ballX, e.state.ballY}, {e.state.ballVX, e.state.ballVY},
+                                       since, rollingDeceleration_);
+    b.onField = rolled.position;
+    b.velocityOnField = rolled.velocity;
+    b.age = e.state.ballAge + since;
     b.poseConfidence = e.state.poseConfidence;
     b.fallen = e.state.fallen;
     balls.push_back(b);
@@ -120,6 +132,10 @@ RobotStateMessage TeamModel::selfMessage(double now) {
     m.ballX = own->onField.x();
     m.ballY = own->onField.y();
     m.ballAge = own->age;
+    if (own->velocityOnField.allFinite()) {
+      m.ballVX = own->velocityOnField.x();
+      m.ballVY = own->velocityOnField.y();
+    }
   }
   m.fallen = fallen();
   return m;

@@ -2,12 +2,13 @@
 
 // The team's view in the planning thread, and what this robot tells its team:
 // - teamcomm.self (RobotStateMessage): the pose estimate (localisation.pose) and its confidence, the own
-//   ball on the field with its age (world.ball, only while the pose is valid), fallen from motion.status.
-//   An invalid or non-finite pose is never sent: the last good pose goes out at confidence 0 (the origin
-//   before there was one), without a ball, so teammates give it no weight.
+//   ball on the field with its age and velocity (world.ball, only while the pose is valid), fallen from
+//   motion.status. An invalid or non-finite pose is never sent: the last good pose goes out at confidence
+//   0 (the origin before there was one), without a ball, so teammates give it no weight.
 // - world.team_ball: worldmodel::fuseTeamBall of the own ball and the teammates' last reported balls
-//   (teamcomm.teammates; the ball's age grows by the time since it was heard). Penalised teammates
-//   (gamecontroller.data) are off the field and left out.
+//   (teamcomm.teammates), each rolled on by its velocity and the field's rolling deceleration to now (the
+//   ball's age grows by the time since it was heard). Penalised teammates (gamecontroller.data) are off
+//   the field and left out.
 // - world.obstacles: the robots seen (world.robots_seen) merged with the teammates' reported poses by
 //   worldmodel::ObstacleModel.
 // The team message types (teamcomm/) are turned into the world model's here: perception may not include
@@ -69,6 +70,7 @@ class TeamModel final : public Module {
   std::optional<RobotIdentity> identity_;
   std::optional<worldmodel::ObstacleModel> model_;  // made once, cleared every cycle
   std::optional<Eigen::Vector3d> lastGoodPose_;
+  double rollingDeceleration_ = 0.33;  // m/s^2, the field's (FieldDescription) when the run has one
   std::uint64_t posesWithheld_ = 0;
 };
 

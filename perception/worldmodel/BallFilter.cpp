@@ -5,6 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "field/BallRoll.h"
+
 namespace splkit::worldmodel {
 namespace {
 
@@ -36,15 +38,10 @@ void BallFilter::reset() {
 // The ball's mean moves exactly as a ball decelerating at a constant rate does (so many small steps
 // land where one long one does); the covariance follows the constant-velocity model.
 void BallFilter::roll(Track& track, double dt) const {
-  const Eigen::Vector2d v = track.state.tail<2>();
-  const double speed = v.norm(), a = parameters_.rollingDeceleration;
-  if (speed > 0) {
-    const double moving = a > 0 ? std::min(dt, speed / a) : dt;
-    const Eigen::Vector2d direction = v / speed;
-    track.state.head<2>() += v * moving - 0.5 * a * moving * moving * direction;
-    const double newSpeed = moving < dt || a * moving >= speed ? 0.0 : speed - a * moving;
-    track.state.tail<2>() = direction * newSpeed;
-  }
+  const RolledBall rolled =
+      rollBall(track.state.head<2>(), track.state.tail<2>(), dt, parameters_.rollingDeceleration);
+  track.state.head<2>() = rolled.position;
+  track.state.tail<2>() = rolled.velocity;
   Matrix4 f = Matrix4::Identity();
   f.topRightCorner<2, 2>() = dt * Eigen::Matrix2d::Identity();
   track.covariance = f * track.covariance * f.transpose();

@@ -15,8 +15,8 @@ constexpr double kTeamBallFieldLimit = 20.0;
 struct WeightedReport {
   bool own = false;
   int player = 0;
-  Eigen::Vector2d onField;
-  double age = 0, weight = 0;
+  Eigen::Vector2d onField, velocity;
+  double age = 0, weight = 0, confidence = 0;
 };
 
 std::optional<WeightedReport> weighTeamReport(const TeammateBall& b, bool own, const TeamBallParameters& p) {
@@ -27,7 +27,9 @@ std::optional<WeightedReport> weighTeamReport(const TeammateBall& b, bool own, c
   const double decay = std::exp(-std::log(2.0) * b.age / p.ageHalfLife);
   const double weight = std::min(b.poseConfidence, 1.0) * decay * (own ? p.ownWeight : 1.0);
   if (!(weight > 0)) return std::nullopt;
-  return WeightedReport{own, b.player, b.onField, b.age, weight};
+  const Eigen::Vector2d velocity =
+      b.velocityOnField.allFinite() ? b.velocityOnField : Eigen::Vector2d::Zero();
+  return WeightedReport{own, b.player, b.onField, velocity, b.age, weight, b.poseConfidence};
 }
 
 // The smallest value at which the weights at or below it reach half the total.
@@ -78,14 +80,19 @@ TeamBallEstimate fuseTeamBall(std::span<const TeammateBall> teammates, const std
     return std::make_tuple(!a.own, a.player, a.onField.x(), a.onField.y(), a.age) <
            std::make_tuple(!b.own, b.player, b.onField.x(), b.onField.y(), b.age);
   });
-  std::vector<bool> in = teamInliers(reports, teamConsensus(reports), parameters.outlierDistance);
+  // Own first: the sort put a usable own ball at the front.
+  const WeightedReport& first = reports.front();
+  const bool ownFresh =
+      first.own && first.age <= parameters.ownFirstAge && first.confidence >= parameters.ownFirstConfidence;
+  const Eigen::Vector2d centre = ownFresh ? reports.front().onField : teamConsensus(reports);
+  std::vector<bool> in = teamInliers(reports, centre, parameters.outlierDistance);
   if (std::find(in.begin(), in.end(), true) == in.end()) {
     // The per-axis median fell between reports that all disagree: trust the heaviest one.
     const auto heaviest = std::max_element(reports.begin(), reports.end(),
                                            [](const auto& a, const auto& b) { return a.weight < b.weight; });
     in = teamInliers(reports, heaviest->onField, parameters.outlierDistance);
   }
-  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero(), velocities = Eigen::Vector2d::Zero();
   double weights = 0;
   e.age = parameters.maxAge;
   for (std::size_t i = 0; i < reports.size(); ++i) {
@@ -95,16 +102,17 @@ TeamBallEstimate fuseTeamBall(std::span<const TeammateBall> teammates, const std
       continue;
     }
     sum += r.weight * r.onField;
+    velocities += r.weight * r.velocity;
     weights += r.weight;
     e.age = std::min(e.age, r.age);
     e.oldestAge = std::max(e.oldestAge, r.age);
     ++e.contributors;
-    if (r.own) e.velocity = own->velocityOnField.allFinite() ? own->velocityOnField : Eigen::Vector2d::Zero();
   }
   std::sort(e.outliers.begin(), e.outliers.end());
   e.outliers.erase(std::unique(e.outliers.begin(), e.outliers.end()), e.outliers.end());
   e.known = e.contributors > 0;
   e.position = sum / weights;
+  e.velocity = velocities / weights;
   return e;
 }
 

@@ -3,13 +3,15 @@
 // The team's ball: the robot's own ball fused with the balls its teammates last reported. Each report
 // weighs its sender's pose confidence times exp(-ln 2 * age / half-life), the own ball ownWeight times
 // more; reports older than maxAge, from fallen robots (their pose is in doubt) or non-finite are left out.
-// The consensus is the weighted median (per axis): a report farther than outlierDistance from it is an
-// outlier, and the team ball is the weighted mean of the rest.
+// The consensus is the own ball while it is fresh and the robot sure of its pose (seen within ownFirstAge
+// at a pose confidence of at least ownFirstConfidence: this robot's eyes know where the ball is now,
+// better than any report made before it was kicked), otherwise the weighted median (per axis). A report
+// farther than outlierDistance from the consensus is an outlier, and the team ball is the weighted mean of
+// the rest, position and velocity.
 //
-// The team message carries no ball velocity, and a robot sends about one state every 7 s (1200 packets
-// per game among 7 robots), so teammates' balls are seconds old. With a moving ball the team ball rests on
-// the own ball (fresh, and weighted up): its velocity is the own ball's while the own ball is among the
-// inliers, and zero otherwise. Carrying velocity would need a new wire version.
+// A robot sends about one state every 7 s (1200 packets per game among 7 robots), so teammates' balls
+// are seconds old: the caller rolls each report on from when it was sent, by the velocity it carries and
+// the field's rolling deceleration (rollBall), before fusing.
 
 #include <Eigen/Core>
 #include <optional>
@@ -26,7 +28,6 @@ struct TeammateBall {
   double age = 0;                                     // s since the sender saw it, now
   double poseConfidence = 0;                          // the sender's, 0..1
   bool fallen = false;
-  // Only the own ball has one: the message has no velocity field.
   Eigen::Vector2d velocityOnField = Eigen::Vector2d::Zero();
 };
 
@@ -38,6 +39,10 @@ struct TeamBallParameters {
   double outlierDistance = 1;  // m from the consensus
   double ownWeight = 2;        // the own ball counts this many times a teammate's
   double ageHalfLife = 1.5;    // s: a report's weight halves with this much age
+  // s: an own ball seen this recently is the consensus the reports are judged against. Reports made
+  // before a kick agree with each other about a place the ball has left; the own camera does not.
+  double ownFirstAge = 0.5;
+  double ownFirstConfidence = 0.5;  // a pose this unsure may have the field mirrored: the team decides
 
   template <class V>
   void visit(V&& v) const {
@@ -46,6 +51,11 @@ struct TeamBallParameters {
       within(0.01, 20.0, "m from the consensus beyond which a ball is an outlier"));
     v("own_weight", ownWeight, within(0.0, 100.0, "the own ball's weight relative to a teammate's"));
     v("age_half_life", ageHalfLife, within(0.01, 600.0, "s of age that halve a report's weight"));
+    v("own_first_age", ownFirstAge,
+      within(0.0, 600.0,
+             "s: an own ball seen this recently is the consensus (0: the weighted median always)"));
+    v("own_first_confidence", ownFirstConfidence,
+      within(0.0, 1.0, "the pose confidence an own ball needs to be the consensus"));
   }
 };
 

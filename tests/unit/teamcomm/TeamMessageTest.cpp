@@ -5,7 +5,12 @@
 #include <array>
 #include <bit>
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <limits>
+#include <map>
 #include <numbers>
 #include <random>
 #include <set>
@@ -25,6 +30,7 @@ constexpr double kThetaStep = 2.0 * kPi / 1023.0;
 constexpr double kConfidenceStep = 1.0 / 63.0;
 constexpr double kProgressStep = 1.0 / 127.0;
 constexpr double kAgeStep = 0.1;
+constexpr double kSpeedStep = 0.03;  // signed, zero on the grid, +-255 steps
 constexpr double kBiddingStep = 0.02;
 constexpr double kSlack = 1e-9;
 const float kMissing = std::numeric_limits<float>::quiet_NaN();
@@ -124,6 +130,8 @@ RobotStateMessage fullState() {
   s.ballX = 4.4321;
   s.ballY = -1.111;
   s.ballAge = 3.46;
+  s.ballVX = 1.234;
+  s.ballVY = -0.456;
   s.fallen = true;
   s.role = Role::Striker;
   s.task = {5, 201};
@@ -177,6 +185,8 @@ TEST(TeamMessage, RobotStateWithBallAndTaskRoundTripsWithinTheSteps) {
   EXPECT_NEAR(back.ballX, s.ballX, kXStep / 2 + kSlack);
   EXPECT_NEAR(back.ballY, s.ballY, kYStep / 2 + kSlack);
   EXPECT_NEAR(back.ballAge, s.ballAge, kAgeStep / 2 + kSlack);
+  EXPECT_NEAR(back.ballVX, s.ballVX, kSpeedStep / 2 + kSlack);
+  EXPECT_NEAR(back.ballVY, s.ballVY, kSpeedStep / 2 + kSlack);
   EXPECT_TRUE(back.fallen);
   EXPECT_EQ(back.role, Role::Striker);
   EXPECT_EQ(back.task, (TaskId{5, 201}));
@@ -210,15 +220,15 @@ TEST(TeamMessage, RobotStateWithoutBallOrTaskCarriesNeither) {
   EXPECT_EQ(back.role, Role::Goalkeeper);
   EXPECT_FALSE(back.task.valid());
 
-  // The sizes: the header says a state with the ball and no task is 18 bytes.
+  // The sizes: the header says a state with the ball and no task is 21 bytes.
   RobotStateMessage withBall = s;
   withBall.ballKnown = true;
-  EXPECT_EQ(packetOf({withBall}).encodedBytes(), 18u);
-  EXPECT_EQ(encode(packetOf({withBall})).size(), 18u);
-  EXPECT_LT(encode(packetOf({s})).size(), 18u);
+  EXPECT_EQ(packetOf({withBall}).encodedBytes(), 21u);
+  EXPECT_EQ(encode(packetOf({withBall})).size(), 21u);
+  EXPECT_LT(encode(packetOf({s})).size(), 21u);
   RobotStateMessage withTask = withBall;
   withTask.task = {1, 0};
-  EXPECT_GT(encode(packetOf({withTask})).size(), 18u);
+  EXPECT_GT(encode(packetOf({withTask})).size(), 21u);
 }
 
 TEST(TeamMessage, PositionsAndAgesOutsideTheGridClampToItsEdge) {
@@ -239,6 +249,24 @@ TEST(TeamMessage, PositionsAndAgesOutsideTheGridClampToItsEdge) {
   EXPECT_NEAR(back.ballAge, 25.5, kSlack);  // the top code: "this old or older"
   s.ballAge = -1.0;
   EXPECT_EQ(roundTripOne(s).ballAge, 0.0);
+}
+
+TEST(TeamMessage, BallVelocityKeepsZeroAndClampsBeyondTheHardestKick) {
+  RobotStateMessage s;
+  s.ballKnown = true;
+  s.ballVX = 0.0;
+  s.ballVY = -0.0;
+  RobotStateMessage back = roundTripOne(s);
+  EXPECT_EQ(back.ballVX, 0.0);  // a resting ball is sent as resting, not at half a step
+  EXPECT_EQ(back.ballVY, 0.0);
+  s.ballVX = 20.0;
+  s.ballVY = -20.0;
+  back = roundTripOne(s);
+  EXPECT_NEAR(back.ballVX, 255 * kSpeedStep, kSlack);
+  EXPECT_NEAR(back.ballVY, -255 * kSpeedStep, kSlack);
+  // A non-finite velocity is the sender's bug: the state is not encodable.
+  s.ballVX = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(isValid(TeamMessage{s}));
 }
 
 TEST(TeamMessage, AnglesWrapIntoMinusPiToPi) {
@@ -272,6 +300,8 @@ TEST(TeamMessage, EveryGridPointIsAFixedPointOfTheCodec) {
     s.ballX = dequantise(4095 - c, -6.0, 6.0, 12);
     s.ballY = dequantise((c * 7) % 2048, -4.5, 4.5, 11);
     s.ballAge = (c % 256) * 0.1;
+    s.ballVX = (static_cast<double>(c % 511) - 255.0) * kSpeedStep;
+    s.ballVY = (static_cast<double>((c * 3) % 511) - 255.0) * kSpeedStep;
     const TeamPacket p = packetOf({s});
     const std::vector<std::uint8_t> bytes = encode(p);
     const TeamPacketResult r = decodeTeamPacket(bytes);
@@ -284,6 +314,8 @@ TEST(TeamMessage, EveryGridPointIsAFixedPointOfTheCodec) {
     ASSERT_EQ(back.ballX, s.ballX) << c;
     ASSERT_EQ(back.ballY, s.ballY) << c;
     ASSERT_NEAR(back.ballAge, s.ballAge, 1e-12) << c;
+    ASSERT_NEAR(back.ballVX, s.ballVX, 1e-12) << c;
+    ASSERT_NEAR(back.ballVY, s.ballVY, 1e-12) << c;
     ASSERT_EQ(encode(r.packet), bytes) << c;
   }
 }
@@ -512,15 +544,18 @@ TEST(TeamMessage, RandomPacketsReencodeToTheSameBytes) {
 // Size limits
 
 TEST(TeamMessage, TheLargestPacketIsExactly128BytesAndAddRefusesMore) {
-  // 6 bids of 7 costs (140 bits each), a full state (92 bits) and an acknowledgement (27 bits) fill
-  // 49 + 959 = 1008 bits: 126 bytes and the CRC.
+  // 6 bids of 7 costs (140 bits each), a state with the ball and no task (97 bits) and a completion (21
+  // bits) fill 49 + 958 = 1007 bits: 126 bytes and the CRC.
   TeamPacket p = packetOf({});
   for (int i = 0; i < 6; ++i)
     ASSERT_TRUE(p.add(bidWith({1, 2, 3, 4, 5, 6, 7})));
-  ASSERT_TRUE(p.add(fullState()));
-  ASSERT_TRUE(p.add(Acknowledgement{{1, 1}, 1, 0.5}));
+  RobotStateMessage noTask = fullState();
+  noTask.task = {};
+  ASSERT_TRUE(p.add(noTask));
+  ASSERT_TRUE(p.add(Completion{{1, 1}, 1, true}));
   EXPECT_EQ(messageBits(bidWith({1, 2, 3, 4, 5, 6, 7})), 140u);
-  EXPECT_EQ(messageBits(fullState()), 92u);
+  EXPECT_EQ(messageBits(fullState()), 110u);  // with its task: 13 bits more
+  EXPECT_EQ(messageBits(noTask), 97u);
   EXPECT_EQ(messageBits(Acknowledgement{}), 27u);
   EXPECT_EQ(p.encodedBytes(), 128u);
   EXPECT_EQ(encode(p).size(), 128u);
@@ -536,7 +571,7 @@ TEST(TeamMessage, TheLargestPacketIsExactly128BytesAndAddRefusesMore) {
   // A packet forced past the limit is refused by the encoder.
   TeamPacket over = p;
   over.messages[over.count++] = Completion{{1, 1}, 0, true};
-  EXPECT_EQ(over.encodedBytes(), 131u);  // 1029 bits: 129 bytes and the CRC
+  EXPECT_EQ(over.encodedBytes(), 131u);  // 1028 bits: 129 bytes and the CRC
   EXPECT_EQ(encode(over).size(), 0u);
 }
 
@@ -646,11 +681,11 @@ TEST(TeamMessage, EncoderRefusesInvalidFields) {
 TEST(TeamMessage, HeaderBitsAreWhereTheLayoutCommentSays) {
   // team 0xA5, player 19 (10011), sequence 0xBEEF, one completion {origin 1, serial 2}, round 3.
   const std::vector<std::uint8_t> bytes = encode(packetOf({Completion{{1, 2}, 3, true}}, 0xA5, 19, 0xBEEF));
-  // magic 0101 1011 0001 | version 0010 | team 1010 0101 | player 10011 | sequence 1011 1110 1110 1111 |
+  // magic 0101 1011 0001 | version 0011 | team 1010 0101 | player 10011 | sequence 1011 1110 1110 1111 |
   // count 0001 | kind 101 | origin 00001 | serial 0000 0010 | round 0011 | success 1 | pad 00 | crc
-  // 0101 1011  0001 0010  1010 0101  1001 1101  1111 0111  0111 1000  1101 0000  1000 0001  0001 1100
+  // 0101 1011  0001 0011  1010 0101  1001 1101  1111 0111  0111 1000  1101 0000  1000 0001  0001 1100
   ASSERT_EQ(bytes.size(), 11u);
-  const std::vector<std::uint8_t> expected{0x5B, 0x12, 0xA5, 0x9D, 0xF7, 0x78, 0xD0, 0x81, 0x1C};
+  const std::vector<std::uint8_t> expected{0x5B, 0x13, 0xA5, 0x9D, 0xF7, 0x78, 0xD0, 0x81, 0x1C};
   EXPECT_EQ(std::vector<std::uint8_t>(bytes.begin(), bytes.begin() + 9), expected);
   const std::uint16_t crc = crc16(std::span<const std::uint8_t>(bytes.data(), 9));
   EXPECT_EQ(bytes[9], crc >> 8) << "the CRC is big-endian, over everything before it";
@@ -659,7 +694,7 @@ TEST(TeamMessage, HeaderBitsAreWhereTheLayoutCommentSays) {
   // And the decoder reads the same positions.
   BitReader r(bytes);
   EXPECT_EQ(r.read(12), 0x5B1u);
-  EXPECT_EQ(r.read(4), 2u);
+  EXPECT_EQ(r.read(4), 3u);
   EXPECT_EQ(r.read(8), 0xA5u);
   EXPECT_EQ(r.read(5), 19u);
   EXPECT_EQ(r.read(16), 0xBEEFu);
@@ -696,10 +731,15 @@ TEST(TeamMessage, DecoderRejectsBadMagicAndVersionEvenWithAValidChecksum) {
   EXPECT_EQ(r.error, TeamPacketError::BadMagic);
   EXPECT_NE(r.detail.find("0x5C1"), std::string::npos) << r.detail;
   b = valid;
-  b[1] = 0x13;  // version 3
+  b[1] = 0x14;  // version 4
   r = decodeTeamPacket(recrc(b));
   EXPECT_EQ(r.error, TeamPacketError::BadVersion);
-  EXPECT_NE(r.detail.find('3'), std::string::npos) << r.detail;
+  EXPECT_NE(r.detail.find('4'), std::string::npos) << r.detail;
+  b = valid;
+  b[1] = 0x12;  // version 2: robot states without the ball's velocity
+  r = decodeTeamPacket(recrc(b));
+  EXPECT_EQ(r.error, TeamPacketError::BadVersion);
+  EXPECT_NE(r.detail.find("format version 2, expected 3"), std::string::npos) << r.detail;
   b = valid;
   b[1] = 0x11;  // version 1: heartbeats without a round
   EXPECT_EQ(decodeTeamPacket(recrc(b)).error, TeamPacketError::BadVersion);
@@ -894,6 +934,69 @@ TEST(TeamMessage, NamesOfKindsRolesAndErrors) {
     roles.insert(roleName(static_cast<Role>(r)));
   EXPECT_EQ(roles.size(), 7u);
   EXPECT_EQ(roles.count("?"), 0u);
+}
+
+// The fuzzer's seeds (tests/fuzz/corpus/team_message) in the current format, each what its name says: a
+// format change that left them behind would start the fuzzer from packets refused at the version field.
+std::map<std::string, std::vector<std::uint8_t>> teamMessageFuzzSeeds() {
+  std::map<std::string, std::vector<std::uint8_t>> seeds;
+  TeamPacket every = packetOf({});
+  for (const TeamMessage& m : oneOfEach())
+    EXPECT_TRUE(every.add(m));
+  TeamPacket fifteen = packetOf({});
+  for (std::size_t i = 0; i < kMaxMessagesPerPacket; ++i)
+    EXPECT_TRUE(fifteen.add(Completion{{4, static_cast<std::uint8_t>(i)}, 1, i % 2 == 0}));
+  TeamPacket largest = packetOf({});
+  while (largest.add(bidWith({1, 2, 3, 4, 5, 6, 7}))) {
+  }
+  seeds["empty"] = encode(packetOf({}));
+  seeds["state"] = encode(packetOf({fullState()}));
+  seeds["every_kind"] = encode(every);
+  seeds["fifteen"] = encode(fifteen);
+  seeds["largest"] = encode(largest);
+  std::vector<std::uint8_t> body = seeds["every_kind"];
+  body.resize(body.size() - 2);
+  body.push_back(0x80);  // a byte after the padding, under a valid checksum
+  seeds["trailing"] = RawPacket::withCrc(body);
+  seeds["bad_crc"] = seeds["every_kind"];
+  seeds["bad_crc"].back() ^= 0xFF;
+  seeds["bad_magic"] = seeds["state"];
+  seeds["bad_magic"][0] = 0x5C;
+  seeds["bad_version"] = seeds["state"];
+  seeds["bad_version"][1] = 0x1F;  // the magic's last nibble, then version 15
+  seeds["bad_version"] = recrc(seeds["bad_version"]);
+  seeds["short"].assign(seeds["state"].begin(), seeds["state"].begin() + 8);
+  return seeds;
+}
+
+TEST(TeamMessage, TheFuzzSeedsAreTheCurrentFormat) {
+  const auto seeds = teamMessageFuzzSeeds();
+  const std::map<std::string, TeamPacketError> expected = {{"empty", TeamPacketError::None},
+                                                           {"state", TeamPacketError::None},
+                                                           {"every_kind", TeamPacketError::None},
+                                                           {"fifteen", TeamPacketError::None},
+                                                           {"largest", TeamPacketError::None},
+                                                           {"trailing", TeamPacketError::Malformed},
+                                                           {"bad_crc", TeamPacketError::BadChecksum},
+                                                           {"bad_magic", TeamPacketError::BadMagic},
+                                                           {"bad_version", TeamPacketError::BadVersion},
+                                                           {"short", TeamPacketError::TooShort}};
+  const std::filesystem::path dir =
+      std::filesystem::path(SPLKIT_TEST_DATA_DIR) / ".." / "fuzz" / "corpus" / "team_message";
+  // SPLKIT_WRITE_FUZZ_SEEDS=1 writes them anew (after a format change).
+  const bool write = std::getenv("SPLKIT_WRITE_FUZZ_SEEDS") != nullptr;
+  for (const auto& [name, bytes] : seeds) {
+    EXPECT_EQ(decodeTeamPacket(bytes).error, expected.at(name)) << name;
+    const auto file = dir / (name + ".bin");
+    if (write)
+      std::ofstream(file, std::ios::binary)
+          .write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+    std::ifstream in(file, std::ios::binary);
+    const std::vector<std::uint8_t> stored((std::istreambuf_iterator<char>(in)),
+                                           std::istreambuf_iterator<char>());
+    EXPECT_EQ(stored, bytes) << file << " is not the current format: SPLKIT_WRITE_FUZZ_SEEDS=1 writes it";
+  }
+  EXPECT_EQ(seeds.size(), expected.size());
 }
 
 }  // namespace

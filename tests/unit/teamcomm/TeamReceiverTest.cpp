@@ -143,7 +143,7 @@ TEST(TeamReceiver, CountsEveryRejectionByReasonAndKeepsTheLastValidPacket) {
   std::vector<std::uint8_t> badMagic = packet(3, 52);
   badMagic[0] = 0;
   std::vector<std::uint8_t> badVersion = packet(3, 53);
-  badVersion[1] = 0x13;
+  badVersion[1] = 0x14;
   const std::vector<std::uint8_t> shortOne(4, 0x5B);
   const std::vector<std::uint8_t> longOne(200, 0);
 

@@ -85,16 +85,21 @@ TEST(TeamModel, TeamcommSelfIsThePoseEstimate) {
   EXPECT_DOUBLE_EQ(m.theta, 0.3);
   EXPECT_DOUBLE_EQ(m.poseConfidence, 0.7);
   EXPECT_TRUE(m.ballKnown);
-  EXPECT_DOUBLE_EQ(m.ballX, 2.0);
+  // Written 0.1 s ago at 0.5 m/s along x: rolled on by 0.5 * 0.1 - 0.33 * 0.1^2 / 2 (0.33 m/s^2, the
+  // SPL field's deceleration), its speed down by 0.033.
+  const double rolledX = 2.0 + 0.05 - 0.5 * 0.33 * 0.01, rolledV = 0.5 - 0.033;
+  EXPECT_NEAR(m.ballX, rolledX, 1e-9);
   EXPECT_DOUBLE_EQ(m.ballY, 1.0);
+  EXPECT_NEAR(m.ballVX, rolledV, 1e-9);
+  EXPECT_DOUBLE_EQ(m.ballVY, 0.0);
   EXPECT_NEAR(m.ballAge, 0.3, 1e-9);  // 0.2 s when written, 0.1 s ago
   EXPECT_FALSE(m.fallen);
   // Alone, the team ball is the own ball, with its velocity.
   const auto team = r.memory().getData(keys::teamBall);
   ASSERT_TRUE(team->known);
   EXPECT_EQ(team->contributors, 1);
-  EXPECT_NEAR(team->position.x(), 2.0, 1e-12);
-  EXPECT_NEAR(team->velocity.x(), 0.5, 1e-12);
+  EXPECT_NEAR(team->position.x(), rolledX, 1e-9);
+  EXPECT_NEAR(team->velocity.x(), rolledV, 1e-9);
   EXPECT_EQ(r.robot.controller().stats().front().errors, 0u);
 }
 
@@ -166,6 +171,28 @@ TEST(TeamModel, TeamBallAndObstaclesFromTheTeammates) {
   }
   EXPECT_EQ(named, 1);
   EXPECT_EQ(r.robot.controller().stats().front().errors, 0u);
+}
+
+// A teammate's report of a rolling ball is rolled on from when it was heard, by the velocity it carries:
+// 1 m/s along x heard at t = 0 is, at t = 2 s, 1 * 2 - 0.33 * 2^2 / 2 = 1.34 m on at 0.34 m/s.
+TEST(TeamModel, ATeammatesRollingBallIsRolledOnFromWhenItWasHeard) {
+  TeamModelRobot r;
+  r.pose(0.0, 0.0, 0.0, 0.8);
+  Teammates mates;
+  mates.robots.push_back(mate(2, -2.0, 0.0, 0.5, -1.0, 0.0));
+  mates.robots[0].state.ballVX = 1.0;
+  r.memory().insertData(r.memory().key(keys::teammates), mates);
+  r.robot.controller().stepTo(fromSeconds(2.0));
+  const auto team = r.memory().getData(keys::teamBall);
+  ASSERT_TRUE(team->known);
+  EXPECT_NEAR(team->position.x(), 0.5 + 1.34, 1e-9);
+  EXPECT_NEAR(team->position.y(), -1.0, 1e-12);
+  EXPECT_NEAR(team->velocity.x(), 0.34, 1e-9);
+  EXPECT_NEAR(team->age, 0.5 + 2.0, 1e-9);
+  // Long after, it rests where it stopped: 1 / (2 * 0.33) m on.
+  r.robot.controller().stepTo(fromSeconds(5.0));
+  EXPECT_NEAR(r.memory().getData(keys::teamBall)->position.x(), 0.5 + 1.0 / 0.66, 1e-9);
+  EXPECT_EQ(r.memory().getData(keys::teamBall)->velocity, Eigen::Vector2d::Zero());
 }
 
 // The teammates' consensus that localisation weighs against the own view (othersPosition) holds only
