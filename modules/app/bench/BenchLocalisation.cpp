@@ -72,6 +72,21 @@ std::string ballEvents(Random& random, double duration) {
   return events;
 }
 
+// The ball kicked where it lies every 10 s, from 5 s on, to come to rest at a random place on the field
+// (inside the lines by 0.5 m), as a game moves it: it rolls, it does not jump, and it neither leaves the
+// field nor enters a goal unless a robot deflects it (the referee's placement would be a jump; a goal's
+// READY and SET, which the route game plays in no time, would stand the robots anywhere at SET).
+std::string kickEvents(Random& random, double duration) {
+  std::string events;
+  for (double at = 5; at < duration; at += 10) {
+    std::ostringstream e;
+    e << "  - {at: " << at << ", kick_to: [" << random.uniform(-kLocHalfLength, kLocHalfLength) << ", "
+      << random.uniform(-kLocHalfWidth, kLocHalfWidth) << "]}\n";
+    events += e.str();
+  }
+  return events;
+}
+
 std::string robotEntry(int player, double x, double y, double yaw) {
   std::ostringstream o;
   o << "      - {player: " << player << ", at: [" << x << ", " << y << ", " << yaw << "], pose: stand}\n";
@@ -102,7 +117,7 @@ double figure(const nlohmann::json& j, const char* a, const char* b = nullptr) {
   return v.is_number() ? v.get<double>() : std::nan("");
 }
 
-// Robot 1 on a route among six others, the ball rolled with a velocity every 10 s: pose and heading
+// Robot 1 on a route among six others, the ball kicked every 10 s: pose and heading
 // error, the filter's modes, the own ball at 1-4 m, the team ball. Five of the others walk routes of
 // their own; the goalkeeper keeps its goal, as in a game (localisation holds a goalkeeper to its own
 // half). The routes give way to each other (RouteWalk): nothing the robots run steers round other
@@ -124,7 +139,7 @@ void benchRoutePhase(const BenchOptions& options, const std::filesystem::path& c
   for (int p : {2, 1, 3, 4, 5, 6, 7})
     s.robots +=
         p == 1 ? robotEntry(1, -4.2, 0.0, 0.0) : robotEntry(p, -4.0 + 0.5 * p, p % 2 == 0 ? 1.5 : -1.5, 0.0);
-  s.events = ballEvents(random, s.duration);
+  s.events = kickEvents(random, s.duration);
   const nlohmann::json summary =
       runLocalisationScenario(configDir, writeLocalisationScenario(tmp, s), perception);
   const nlohmann::json loc = localisationOf(summary, 0);
