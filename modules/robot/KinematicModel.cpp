@@ -58,6 +58,7 @@ motion::BodyModel kinematicModel(const RobotDescription& robot) {
     b.axis = l.axis;
     b.com = l.com;
     b.mass = l.mass;
+    b.inertia = principalInertia(l);
     m.links.push_back(std::move(b));
   }
   for (std::size_t j = 0; j < kJointCount; ++j) {
@@ -73,6 +74,7 @@ motion::BodyModel kinematicModel(const RobotDescription& robot) {
         "kinematicModel: 'LAnkleRoll' needs a box shape (its bottom face is the sole)");
   }
   m.soleInFoot = sole.at - Eigen::Vector3d(0.0, 0.0, sole.size.z());
+  m.soleHalfSize = sole.size.head<2>();
   m.finalize();
   return m;
 }

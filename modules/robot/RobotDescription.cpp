@@ -247,6 +247,28 @@ Eigen::Isometry3d RobotDescription::linkPose(int link, const JointArray<float>& 
   return pose;
 }
 
+Eigen::Vector3d principalInertia(const LinkDescription& link) {
+  const double m = link.mass;
+  const auto box = [m](const Eigen::Vector3d& half) -> Eigen::Vector3d {
+    const Eigen::Vector3d l2 = (2.0 * half).cwiseAbs2();
+    return Eigen::Vector3d(l2.y() + l2.z(), l2.x() + l2.z(), l2.x() + l2.y()) * (m / 12.0);
+  };
+  const Eigen::Vector3d& size = link.shape.size;
+  switch (link.shape.kind) {
+    case ShapeDescription::Kind::Box:
+      return box(size);
+    case ShapeDescription::Kind::Sphere:
+      return Eigen::Vector3d::Constant(0.4 * m * size.x() * size.x());
+    case ShapeDescription::Kind::CapsuleX:
+      return box({size.x() + size.y(), size.x(), size.x()});
+    case ShapeDescription::Kind::CapsuleZ:
+      return box({size.x(), size.x(), size.x() + size.y()});
+    case ShapeDescription::Kind::None:
+      break;
+  }
+  return Eigen::Vector3d::Constant(0.4 * m * 0.02 * 0.02);
+}
+
 double RobotDescription::totalMass() const {
   double m = 0.0;
   for (const auto& l : links)

@@ -45,6 +45,11 @@ struct LinkDescription {
   ShapeDescription shape;
 };
 
+// Principal moments of inertia of a link (kg m^2, link axes): its shape's with the link's mass, as the
+// simulator's physics computes them (capsules as their bounding box, like Bullet), or a 2 cm sphere's
+// for a link without a shape.
+Eigen::Vector3d principalInertia(const LinkDescription& link);
+
 struct RobotDescription {
   std::string name;
   Time cycleTime = fromMilliseconds(12);

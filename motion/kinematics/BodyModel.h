@@ -30,6 +30,9 @@ struct BodyLink {
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();   // joint axis (finalize() normalises it)
   Eigen::Vector3d com = Eigen::Vector3d::Zero();     // centre of mass in the link frame
   double mass = 0.0;
+  // Principal moments of inertia about the centre of mass, along the link's axes (kg m^2); zero treats
+  // the link as a point mass.
+  Eigen::Vector3d inertia = Eigen::Vector3d::Zero();
 };
 
 // What the analytic leg solver needs, found by name and checked by BodyModel::finalize().
@@ -59,6 +62,9 @@ struct BodyModel {
   // Centre of the sole in the left AnkleRoll link frame (the right one mirrors y). NAO: FootHeight 45.19 mm
   // below the ankle, 20 mm ahead of it.
   Eigen::Vector3d soleInFoot{0.02, 0.0, -0.04519};
+  // Half length and half width of the sole (the foot box's top view, centred on soleInFoot): B-Human's
+  // 80 / 44.4 mm.
+  Eigen::Vector2d soleHalfSize{0.08, 0.0444};
   // The hand point in the left WristYaw link frame (right mirrors y): FACTS HandOffsetX / HandOffsetZ.
   Eigen::Vector3d handOffset{0.05775, 0.0, 0.01231};
 

@@ -1,6 +1,9 @@
 #include "modules/sim/SimRobot.h"
 
+#include <btBulletDynamicsCommon.h>
 #include <gtest/gtest.h>
+
+#include <memory>
 
 #include "tests/unit/modules/sim/SimRig.h"
 
@@ -55,4 +58,39 @@ TEST(SimRobot, JointLimitsHoldAndTheHipYawPitchPairMovesTogether) {
   // One motor drives both on the robot; the coupling row holds them within a tenth of a degree.
   EXPECT_NEAR(nao.linkJointPosition("RHipYawPitch"), nao.linkJointPosition("LHipYawPitch"), 2e-3);
   EXPECT_THROW(nao.linkJointPosition("torso"), std::out_of_range);
+}
+
+// The kinematics (virtual mass of the kicking foot) take their inertias from principalInertia; the
+// physics from Bullet's shapes. They must agree for every link of the model.
+TEST(SimRobot, PrincipalInertiasAreThePhysicsOnes) {
+  Rig rig;
+  for (const LinkDescription& l : rig.robot.links) {
+    const Eigen::Vector3d& s = l.shape.size;
+    std::unique_ptr<btCollisionShape> shape;
+    switch (l.shape.kind) {
+      case ShapeDescription::Kind::Box:
+        shape = std::make_unique<btBoxShape>(btVector3(s.x(), s.y(), s.z()));
+        break;
+      case ShapeDescription::Kind::Sphere:
+        shape = std::make_unique<btSphereShape>(s.x());
+        break;
+      case ShapeDescription::Kind::CapsuleX:
+        shape = std::make_unique<btCapsuleShapeX>(s.x(), 2 * s.y());
+        break;
+      case ShapeDescription::Kind::CapsuleZ:
+        shape = std::make_unique<btCapsuleShapeZ>(s.x(), 2 * s.y());
+        break;
+      case ShapeDescription::Kind::None:
+        break;
+    }
+    btVector3 bullet(0, 0, 0);
+    if (shape) {
+      shape->calculateLocalInertia(l.mass, bullet);
+    } else {
+      bullet.setValue(0.4 * l.mass * 0.02 * 0.02, 0.4 * l.mass * 0.02 * 0.02, 0.4 * l.mass * 0.02 * 0.02);
+    }
+    const Eigen::Vector3d ours = principalInertia(l);
+    for (int k = 0; k < 3; ++k)
+      EXPECT_NEAR(ours[k], bullet[k], 1e-9 + 1e-6 * bullet[k]) << l.name << " axis " << k;
+  }
 }
