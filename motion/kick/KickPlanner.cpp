@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "motion/kinematics/ForwardKinematics.h"
 #include "motion/kinematics/LegKinematics.h"
 
 namespace splkit::motion {
@@ -102,37 +103,19 @@ KickPlan KickPlanner::planFoot(const KickRequest& request, Side foot) const {
     return p;
   }
   p.ballSpeed = launchSpeed(params_.launch, p.distance);
-  // The contact knot: the outline's point touches the ball on the line of centres, at the height of the
-  // ball's centre (the striking face centred on it).
-  const Eigen::Matrix3d flat = stance_.ankleAtStand(foot).linear();
-  const double soleHeight = params_.ballRadius - params_.faceHeight;
-  const Eigen::Vector2d touch = request.ball - params_.ballRadius * p.direction - p.contact.point;
-  p.contactAnkle = Eigen::Vector3d(touch.x(), touch.y(), soleHeight - model_.soleInFoot.z());
-  const Eigen::Vector3d d3(p.direction.x(), p.direction.y(), 0.0);
-  const Eigen::Vector3d pointInFoot(p.contact.point.x(), p.contact.point.y(),
-                                    model_.soleInFoot.z() + params_.faceHeight);
   Eigen::Vector2d torso = stance_.standTorso();
-  p.atContact = stance_.stand();
-  if (!stance_.balancedWithFootAt(foot, ankleAt(flat, p.contactAnkle), p.atContact, torso)) {
+  if (!contactKnot(request, p, torso)) {
     p.refusal = "ball out of the kicking foot's reach";
     return p;
   }
   // Virtual mass and collision: the foot speed the ball speed needs (torso-frame direction).
+  const Eigen::Vector3d d3(p.direction.x(), p.direction.y(), 0.0);
   const Eigen::Vector3d dTorso = stance_.torsoAt(torso).linear().transpose() * d3;
-  p.footMass = virtualMass(model_, p.atContact, foot, pointInFoot, dTorso);
+  p.footMass = virtualMass(model_, p.atContact, foot, contactInFoot(p), dTorso);
   p.footSpeed = footSpeedFor(p.ballSpeed, p.footMass, params_.ballMass, params_.restitution);
   if (!fitSpeed(p)) return p;
-  p.contactVelocities = legJointVelocities(model_, p.atContact, foot, pointInFoot, p.footSpeed * dTorso);
-  // The retraction knot, on the circle round the contact whose radius grows with the speed.
-  p.retractionRadius = params_.retractionBase + params_.retractionPerSpeed * p.footSpeed;
-  // Toward the standing leg the circle shrinks to what clears it (down to retraction_base).
-  while (p.retractionRadius > params_.retractionBase &&
-         !strikeClear(foot, p.contactAnkle.head<2>(), p.direction, p.retractionRadius))
-    p.retractionRadius = std::max(params_.retractionBase, p.retractionRadius - 0.005);
-  p.retractionAnkle = p.contactAnkle - p.retractionRadius * d3;
-  p.atRetraction = stance_.stand();
-  Eigen::Vector2d torsoR = torso;
-  if (!stance_.balancedWithFootAt(foot, ankleAt(flat, p.retractionAnkle), p.atRetraction, torsoR)) {
+  p.contactVelocities = legJointVelocities(model_, p.atContact, foot, contactInFoot(p), p.footSpeed * dTorso);
+  if (!retractionKnot(p, torso)) {
     p.refusal = "retraction point out of the kicking foot's reach";
     return p;
   }
@@ -149,14 +132,64 @@ KickPlan KickPlanner::planFoot(const KickRequest& request, Side foot) const {
   return p;
 }
 
+Eigen::Vector3d KickPlanner::contactInFoot(const KickPlan& p) const {
+  return {p.contact.point.x(), p.contact.point.y(), model_.soleInFoot.z() + params_.faceHeight};
+}
+
+// The contact knot: the outline's point touches the ball on the line of centres, at the height of the
+// ball's centre (the striking face centred on it). Where the foot cannot be held quite flat (the ankle
+// roll at its limit), the tilt moves the point a few millimetres: the ankle target is corrected by what
+// the forward kinematics show until the point is where it must be.
+bool KickPlanner::contactKnot(const KickRequest& request, KickPlan& p, Eigen::Vector2d& torso) const {
+  const Eigen::Matrix3d flat = stance_.ankleAtStand(p.foot).linear();
+  const Eigen::Vector2d surface = request.ball - params_.ballRadius * p.direction;
+  const Eigen::Vector3d want(surface.x(), surface.y(), params_.ballRadius);
+  const Eigen::Vector3d inFoot = contactInFoot(p);
+  Eigen::Vector3d ankle = want - flat * inFoot;
+  bool reached = false;
+  for (int i = 0; i < 6; ++i) {
+    p.atContact = stance_.stand();
+    reached =
+        stance_.balancedWithFootAt(p.foot, ankleAt(flat, ankle), p.atContact, torso, params_.contactTilt);
+    const Eigen::Vector3d got =
+        stance_.torsoAt(torso) * linkPose(model_, p.atContact, model_.leg(p.foot).links[5]) * inFoot;
+    ankle += want - got;
+    if ((want - got).norm() < 2e-4) break;
+  }
+  p.contactAnkle = ankle;
+  const Eigen::Vector3d got =
+      stance_.torsoAt(torso) * linkPose(model_, p.atContact, model_.leg(p.foot).links[5]) * inFoot;
+  return reached && (want - got).norm() < 1e-3;
+}
+
+// The retraction knot, on the circle round the contact whose radius grows with the speed. Toward the
+// standing leg the circle shrinks to what clears it, and where the leg cannot reach it (outward, the
+// hip roll and ankle roll at their limits) to what it can reach, down to a third of retraction_base.
+bool KickPlanner::retractionKnot(KickPlan& p, const Eigen::Vector2d& torsoAtContact) const {
+  const Eigen::Matrix3d flat = stance_.ankleAtStand(p.foot).linear();
+  const Eigen::Vector3d d3(p.direction.x(), p.direction.y(), 0.0);
+  const double shortest = params_.retractionBase / 3.0;
+  p.retractionRadius = params_.retractionBase + params_.retractionPerSpeed * p.footSpeed;
+  while (p.retractionRadius > shortest &&
+         !strikeClear(p.foot, p.contactAnkle.head<2>(), p.direction, p.retractionRadius))
+    p.retractionRadius = std::max(shortest, p.retractionRadius - 0.005);
+  for (; p.retractionRadius >= shortest; p.retractionRadius -= 0.005) {
+    p.retractionAnkle = p.contactAnkle - p.retractionRadius * d3;
+    p.atRetraction = stance_.stand();
+    Eigen::Vector2d torso = torsoAtContact;
+    if (stance_.balancedWithFootAt(p.foot, ankleAt(flat, p.retractionAnkle), p.atRetraction, torso,
+                                   params_.airTilt))
+      return strikeClear(p.foot, p.contactAnkle.head<2>(), p.direction, p.retractionRadius);
+  }
+  return false;
+}
+
 // Caps the foot speed at the parameter and at what the joints can do at contact; a capped kick is
 // still made (the ball goes as far as it can), and says so.
 bool KickPlanner::fitSpeed(KickPlan& p) const {
   double scale = p.footSpeed > params_.maxFootSpeed ? params_.maxFootSpeed / p.footSpeed : 1.0;
   const Eigen::Vector3d d3(p.direction.x(), p.direction.y(), 0.0);
-  const Eigen::Vector3d pointInFoot(p.contact.point.x(), p.contact.point.y(),
-                                    model_.soleInFoot.z() + params_.faceHeight);
-  const LegVector qd = legJointVelocities(model_, p.atContact, p.foot, pointInFoot, d3);  // per m/s
+  const LegVector qd = legJointVelocities(model_, p.atContact, p.foot, contactInFoot(p), d3);  // per m/s
   const LegChain& leg = model_.leg(p.foot);
   for (int k = 0; k < 5; ++k) {
     const double limit =
@@ -231,12 +264,12 @@ void KickPlanner::buildTrajectory(KickPlan& p) const {
   lifted.translation().z() = p.contactAnkle.z();
   JointAngles up = shifted;
   Eigen::Vector2d t = torso;
-  stance_.balancedWithFootAt(p.foot, lifted, up, t);
+  stance_.balancedWithFootAt(p.foot, lifted, up, t, params_.airTilt);
   Eigen::Isometry3d follow = standAnkle;
   follow.translation() =
       p.contactAnkle + params_.followThrough * Eigen::Vector3d(p.direction.x(), p.direction.y(), 0);
   JointAngles through = p.atContact;
-  stance_.balancedWithFootAt(p.foot, follow, through, t);
+  stance_.balancedWithFootAt(p.foot, follow, through, t, params_.airTilt);
 
   const double strike = std::clamp(2.0 * p.retractionRadius / p.footSpeed, 0.05, 0.4);
   const double settle = std::clamp(2.0 * params_.followThrough / p.footSpeed, 0.04, 0.3);

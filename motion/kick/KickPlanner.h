@@ -35,6 +35,8 @@ struct KickParameters {
   double followThrough = 0.03;       // m past the contact point
   double maxFootSpeed = 2.0;         // m/s; a longer kick is made at this speed (plan.clipped)
   double clearance = 0.012;          // m, kept between the kicking foot and the standing leg
+  double contactTilt = 0.15;         // rad, most the striking foot may miss flat (the ankle roll's limit)
+  double airTilt = 0.4;              // rad, and elsewhere in the air
   double shinRadius = 0.035;         // m, the shin as a post round the ankle (the model's tibia capsule)
   double forwardReach = 0.05;        // m, the kicking foot's nominal place ahead of where it stands
   double inwardReach = 0.0;          // m, and toward the standing foot (its inner edge clears the shin)
@@ -60,6 +62,8 @@ struct KickParameters {
     v("follow_through", followThrough, within(0.0, 0.1, "m past the contact"));
     v("max_foot_speed", maxFootSpeed, within(0.1, 5.0, "m/s"));
     v("clearance", clearance, within(0.0, 0.05, "m, kicking foot to standing leg"));
+    v("contact_tilt", contactTilt, within(0.0, 0.5, "rad, most the striking foot may miss flat"));
+    v("air_tilt", airTilt, within(0.0, 1.0, "rad, most the raised foot may miss flat elsewhere"));
     v("shin_radius", shinRadius, within(0.0, 0.1, "m, the shin as a post round the ankle"));
     v("inward_reach", inwardReach, within(-0.05, 0.1, "m, nominal kicking foot inward of its place"));
     v("forward_reach", forwardReach, within(-0.05, 0.15, "m, nominal kicking foot ahead of its place"));
@@ -128,6 +132,9 @@ class KickPlanner {
  private:
   KickPlan planFoot(const KickRequest& request, Side foot) const;
   bool clearOfSupport(const KickPlan& p) const;
+  bool contactKnot(const KickRequest& request, KickPlan& p, Eigen::Vector2d& torso) const;
+  bool retractionKnot(KickPlan& p, const Eigen::Vector2d& torsoAtContact) const;
+  Eigen::Vector3d contactInFoot(const KickPlan& p) const;  // the contact point in the ankle frame
   // The ball (ground frame) clear of the standing foot's sole.
   bool ballClear(Side foot, const Eigen::Vector2d& ball) const;
   Eigen::Vector2d ankleSole(Side s) const;

@@ -10,8 +10,8 @@ namespace {
 // With the hip yaw held, a leg meets the position and the sole's normal exactly when it can; the small
 // turn about the normal left over (up to about two degrees with the torso over the standing foot) does not
 // matter to a foot in the air or flat on the carpet, so reachability is judged by the position alone.
-bool met(const LegIk& ik) {
-  return ik.positionError < 1e-4 && ik.rotationError < 0.06;
+bool met(const LegIk& ik, double tilt = 0.06) {
+  return ik.positionError < 1e-4 && ik.rotationError < tilt;
 }
 
 }  // namespace
@@ -80,17 +80,17 @@ bool KickStance::balance(Side support, JointAngles& q, Eigen::Vector2d& torsoXy)
 }
 
 bool KickStance::balancedWithFootAt(Side kick, const Eigen::Isometry3d& kickAnkle, JointAngles& q,
-                                    Eigen::Vector2d& torsoXy) const {
+                                    Eigen::Vector2d& torsoXy, double tilt) const {
   bool ok = false;
   for (int i = 0; i < 4; ++i) {
     const LegIk ik = solveLegWithHipYaw(model_, kick, torsoAt(torsoXy).inverse() * kickAnkle, hipYaw());
     setLegAngles(model_, kick, ik.angles, q);
     const bool standing = balance(other(kick), q, torsoXy);
-    ok = met(ik) && standing;
+    ok = met(ik, tilt) && standing;
   }
   const LegIk ik = solveLegWithHipYaw(model_, kick, torsoAt(torsoXy).inverse() * kickAnkle, hipYaw());
   setLegAngles(model_, kick, ik.angles, q);
-  return ok && met(ik);
+  return ok && met(ik, tilt);
 }
 
 }  // namespace splkit::motion

@@ -35,9 +35,10 @@ class KickStance {
   // reach (then q holds the nearest it found).
   bool balance(Side support, JointAngles& q, Eigen::Vector2d& torsoXy) const;
   // The kicking foot's ankle at `kickAnkle` (ground frame) and the body balanced on the other: both legs,
-  // iterated since each leg's angles move the torso the other hangs from.
+  // iterated since each leg's angles move the torso the other hangs from. The kicking foot's orientation
+  // may miss by up to `tilt` rad (a foot in the air need not be flat; the ankle roll's range ends first).
   bool balancedWithFootAt(Side kick, const Eigen::Isometry3d& kickAnkle, JointAngles& q,
-                          Eigen::Vector2d& torsoXy) const;
+                          Eigen::Vector2d& torsoXy, double tilt = 0.06) const;
   // Centre of mass in the ground frame.
   Eigen::Vector3d comInGround(const JointAngles& q, const Eigen::Vector2d& torsoXy) const;
 

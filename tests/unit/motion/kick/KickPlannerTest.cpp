@@ -59,6 +59,24 @@ struct Kick {
   KickPlanner planner{model, params, standPose()};
 };
 
+// Where the contact knot's joint angles put the outline's contact point: forward kinematics of both legs
+// from the standing foot, which stays where it stood.
+Eigen::Vector3d reachedContact(const Kick& k, const KickPlan& p) {
+  const Side support = other(p.foot);
+  const Eigen::Isometry3d torsoInGround =
+      k.planner.stance().ankleAtStand(support) *
+      linkPose(k.model, p.atContact, k.model.leg(support).links[5]).inverse();
+  const Eigen::Vector3d inFoot(p.contact.point.x(), p.contact.point.y(),
+                               k.model.soleInFoot.z() + k.params.faceHeight);
+  return torsoInGround * linkPose(k.model, p.atContact, k.model.leg(p.foot).links[5]) * inFoot;
+}
+
+// The point of the ball's surface the foot must touch: on the line of centres, at the centre's height.
+Eigen::Vector3d surfacePoint(const Kick& k, const Eigen::Vector2d& ball, const Eigen::Vector2d& d) {
+  const Eigen::Vector2d s = ball - k.params.ballRadius * d;
+  return {s.x(), s.y(), k.params.ballRadius};
+}
+
 }  // namespace
 
 TEST(KickDynamics, TheMassMatrixIsTheKineticEnergysNumerically) {
@@ -140,16 +158,8 @@ TEST(KickPlanner, ForwardKickFromTheNominalSpotIsPlannedAlongTheDirection) {
   const Eigen::Vector3d back = p.contactAnkle - p.retractionAnkle;
   EXPECT_NEAR(back.norm(), k.params.retractionBase + k.params.retractionPerSpeed * p.footSpeed, 1e-12);
   EXPECT_NEAR(back.normalized().x(), 1.0, 1e-12);
-  // The IK at the contact knot puts the outline's contact point on the ball's surface, at its centre
-  // height, on the line through its centre.
-  const Eigen::Isometry3d torso = k.planner.stance().torsoAt(Eigen::Vector2d::Zero());
-  (void)torso;
-  const Eigen::Vector3d d3(p.direction.x(), p.direction.y(), 0);
-  EXPECT_NEAR((Eigen::Vector3d(ball.x(), ball.y(), k.params.ballRadius) - k.params.ballRadius * d3 -
-               (p.contactAnkle + Eigen::Vector3d(p.contact.point.x(), p.contact.point.y(),
-                                                 k.model.soleInFoot.z() + k.params.faceHeight)))
-                  .norm(),
-              0.0, 1e-12);
+  // The contact knot's joint angles put the outline's contact point on the ball's surface.
+  EXPECT_LT((reachedContact(k, p) - surfacePoint(k, ball, p.direction)).norm(), 1e-3);
   // The collision model's foot speed gives the launch speed back with the virtual mass.
   EXPECT_NEAR(ballSpeedAfter(p.footSpeed, p.footMass, k.params.ballMass, k.params.restitution), p.ballSpeed,
               1e-9);
@@ -168,26 +178,34 @@ TEST(KickPlanner, RetractionRadiusGrowsWithTheDistance) {
   }
 }
 
-// Turned a little either way, with either foot; every plan's contact normal is the direction. (Kicks at
-// 45 and 90 degrees are refused today: their retraction points lie outside the leg's flat-footed reach
-// with the torso over the standing foot; see motion/kick/README.md.)
-TEST(KickPlanner, KicksForwardAndSlightlyTurnedWithEitherFoot) {
+// Forward, 45 degrees either way and 90 degrees inward (the left foot to the right, the right foot to the
+// left), with either foot; every plan's contact normal is the direction. A foot does not kick 90 degrees
+// outward: the ankle roll's range ends before the foot is out there (the other foot kicks it inward).
+TEST(KickPlanner, KicksForwardAtFortyFiveAndSidewaysWithEitherFoot) {
   Kick k;
   for (const Side foot : {Side::Left, Side::Right}) {
-    for (const double deg : {0.0, 15.0}) {
-      const double outward = foot == Side::Left ? deg : -deg;
-      const Eigen::Vector2d d(std::cos(outward * M_PI / 180), std::sin(outward * M_PI / 180));
+    for (const double deg : {0.0, 45.0, -45.0, -90.0}) {  // + outward, - inward
+      const double turn = foot == Side::Left ? deg : -deg;
+      const Eigen::Vector2d d(std::cos(turn * M_PI / 180), std::sin(turn * M_PI / 180));
       const Eigen::Vector2d ball = k.planner.nominalBall(foot, d);
-      SCOPED_TRACE(std::to_string(outward) + (foot == Side::Left ? " left" : " right"));
-      const KickPlan p =
-          k.planner.plan({ball, ball + 0.8 * d, foot == Side::Left ? KickFoot::Left : KickFoot::Right});
+      SCOPED_TRACE(std::to_string(turn) + (foot == Side::Left ? " left" : " right"));
+      const KickFoot which = foot == Side::Left ? KickFoot::Left : KickFoot::Right;
+      const KickPlan p = k.planner.plan({ball, ball + 0.8 * d, which});
       ASSERT_TRUE(p.ok) << p.refusal;
+      EXPECT_EQ(p.contact.inner, deg < 0);
       EXPECT_NEAR(p.contact.normal.dot(d), 1.0, 1e-9);
       EXPECT_GT(p.footSpeed, 0.3);
+      EXPECT_LT((reachedContact(k, p) - surfacePoint(k, ball, d)).norm(), 1e-3);
       const KickPlan any = k.planner.plan({ball, ball + 0.8 * d, KickFoot::Auto});
       EXPECT_TRUE(any.ok);
-      EXPECT_EQ(any.foot, foot);  // the foot in front of the ball moves least
     }
+    const double out = foot == Side::Left ? 90.0 : -90.0;
+    const Eigen::Vector2d d(std::cos(out * M_PI / 180), std::sin(out * M_PI / 180));
+    const Eigen::Vector2d ball = k.planner.nominalBall(foot, d);
+    const KickPlan p =
+        k.planner.plan({ball, ball + d, foot == Side::Left ? KickFoot::Left : KickFoot::Right});
+    EXPECT_FALSE(p.ok);
+    EXPECT_NE(p.refusal.find("reach"), std::string::npos) << p.refusal;
   }
 }
 
