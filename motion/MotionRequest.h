@@ -25,9 +25,25 @@ struct HeadRequest {
   }
 };
 
-// What behaviour asks of motion: a named key pose (stand, sit, ...), or walking at a velocity (the walk
+// A kick (motion/kick): the ball and where it should stop, robot frame (m); foot 0 either (the engine
+// picks), 1 left, 2 right. A kick is an event: the engine plays each id once, so behaviour may hold the
+// request while the kick runs and asks for the next kick with a new id.
+struct KickCommand {
+  bool kick = false;
+  std::uint32_t id = 0;
+  Eigen::Vector2f ball = Eigen::Vector2f::Zero();
+  Eigen::Vector2f target = Eigen::Vector2f::Zero();
+  std::uint8_t foot = 0;
+
+  template <class V>
+  void visit(V&& v) const {
+    v("kick", kick), v("id", id), v("ball", ball), v("target", target), v("foot", foot);
+  }
+};
+
+// What behaviour asks of motion: a named key pose (stand, sit, ...), walking at a velocity (the walk
 // engine on a body moved by its joints, or the body itself where it walks by velocity, like the
-// simulator's kinematic mode). Kick requests join with the kick engine.
+// simulator's kinematic mode), or a kick from the walk's stand (a walking robot stops first).
 struct MotionRequest {
   std::string pose;
   double duration = 0.0;  // s, at least; motion lengthens it to respect joint speed limits
@@ -36,11 +52,12 @@ struct MotionRequest {
   // Where behaviour wants the head, over the head control's standing request ("motion.head_request")
   // when it is not Auto.
   HeadRequest head;
+  KickCommand kick;
 
   template <class V>
   void visit(V&& v) const {
     v("pose", pose), v("duration", duration), v("walk", walk), v("walkVelocity", walkVelocity);
-    v("head", head);
+    v("head", head), v("kick", kick);
   }
 };
 
@@ -54,12 +71,20 @@ struct MotionStatus {
   bool leftSupport = true;
   int falls = 0;  // falls detected since the start
   std::string fallState;
+  // The kick: the last kick id answered, whether it is being played (or was), and if not why not with the
+  // move (dx, dy m, dtheta rad, robot frame) that would make it possible.
+  std::uint32_t kickId = 0;
+  bool kicking = false;
+  std::uint32_t kicks = 0;  // kicks played to the end since the start
+  std::string kickRefusal;
+  Eigen::Vector3f kickAlignment = Eigen::Vector3f::Zero();
 
   template <class V>
   void visit(V&& v) const {
     v("mode", mode), v("pose", pose), v("progress", progress), v("safeStance", safeStance);
     v("walking", walking), v("walkVelocity", walkVelocity), v("leftSupport", leftSupport), v("falls", falls);
-    v("fallState", fallState);
+    v("fallState", fallState), v("kickId", kickId), v("kicking", kicking), v("kicks", kicks);
+    v("kickRefusal", kickRefusal), v("kickAlignment", kickAlignment);
   }
 };
 

@@ -6,6 +6,30 @@ MotionScript::MotionScript() : Module(kName, kDescription) {
   bindMethod("stepCount", "Number of scripted steps", {}, &MotionScript::stepCount);
 }
 
+namespace {
+
+Eigen::Vector2f point(const ConfigNode& n, const char* what) {
+  if (!n.isSequence() || n.elements().size() != 2) n.fail(std::string(what) + " is [x, y] (m, robot frame)");
+  return {n.elements()[0].asInRange<float>(-20.0f, 20.0f), n.elements()[1].asInRange<float>(-20.0f, 20.0f)};
+}
+
+}  // namespace
+
+// {kick: {ball: [x, y], target: [x, y], foot: auto|left|right}}: one kick, its id the step's number.
+motion::MotionRequest MotionScript::kickStep(const ConfigNode& k, std::uint32_t id) {
+  k.checkKeys({"ball", "target", "foot"});
+  motion::MotionRequest r;
+  r.pose = "stand";
+  r.kick.kick = true;
+  r.kick.id = id;
+  r.kick.ball = point(k["ball"], "ball");
+  r.kick.target = point(k["target"], "target");
+  const std::string foot = k.has("foot") ? k["foot"].as<std::string>() : "auto";
+  if (foot != "auto" && foot != "left" && foot != "right") k["foot"].fail("foot is auto, left or right");
+  r.kick.foot = foot == "left" ? 1 : foot == "right" ? 2 : 0;
+  return r;
+}
+
 void MotionScript::configureExtra(const ConfigNode& section) {
   steps_.clear();
   if (!section.isDefined() || !section.has("steps")) return;
@@ -14,12 +38,18 @@ void MotionScript::configureExtra(const ConfigNode& section) {
     steps.fail("expected a list of {at, pose, duration} or {at, walk: [vx, vy, vtheta]}");
   double previous = -1.0;
   for (const auto& s : steps.elements()) {
-    s.checkKeys({"at", "pose", "duration", "walk"});
+    s.checkKeys({"at", "pose", "duration", "walk", "kick"});
     Step step;
     step.at = s["at"].asInRange<double>(0.0, 1e6);
     if (step.at < previous) s["at"].fail("steps must be in time order");
     previous = step.at;
-    if (s.has("walk") == s.has("pose")) s.fail("a step needs exactly one of 'pose' or 'walk'");
+    if (int(s.has("walk")) + int(s.has("pose")) + int(s.has("kick")) != 1)
+      s.fail("a step needs exactly one of 'pose', 'walk' or 'kick'");
+    if (s.has("kick")) {
+      step.request = kickStep(s["kick"], static_cast<std::uint32_t>(steps_.size() + 1));
+      steps_.push_back(step);
+      continue;
+    }
     if (s.has("walk")) {
       const ConfigNode w = s["walk"];
       if (!w.isSequence() || w.elements().size() != 3) w.fail("walk is [vx, vy, vtheta] (m/s, m/s, rad/s)");

@@ -24,6 +24,8 @@ const char* MotionEngine::modeName(Mode m) {
       return "to_walk";
     case Mode::Walk:
       return "walk";
+    case Mode::Kick:
+      return "kick";
     case Mode::Fall:
       return "fall";
     case Mode::Lying:
@@ -58,6 +60,7 @@ void MotionEngine::init() {
     p.cycleTime = toSeconds(robot.cycleTime);
     p.minFootSeparation = std::min(p.minFootSeparation, p.footSeparation);
     walk_.emplace(kinematicModel(robot), p, joints::toAngles(robot.pose("stand")));
+    kick_.emplace(kinematicModel(robot), kickParameters_(), walk_->standAngles());
   }
   fall_.emplace(robot, fallSettings_());
   const bool hasHead = !robot.links.empty() && kinematicModel(robot).headYawLink >= 0;
@@ -108,6 +111,7 @@ void MotionEngine::fallCycle(const Cycle& c) {
       log().warn("falling ({}): protective fall", motion::fallDirectionName(fall_->status().direction));
       stopBodyWalking();
       if (walk_) walk_->reset(c.from);
+      if (kick_) kick_->stop();
       playing_ = fall_->playing();
       break;
     case FallMotion::Event::GettingUp:
@@ -155,6 +159,7 @@ void MotionEngine::learnGyroBias(const SensorFrame& sensed) {
 void MotionEngine::safeCycle(const Cycle& c) {
   stopBodyWalking();
   if (mode_ == Mode::Safe) return;
+  if (kick_) kick_->stop();
   log().warn("watchdog tripped: taking the safe pose '{}'", safePose_());
   if (mode_ == Mode::Walk && walk_) walk_->reset(c.from);
   mode_ = Mode::Safe;
@@ -163,6 +168,7 @@ void MotionEngine::safeCycle(const Cycle& c) {
 
 void MotionEngine::requestCycle(const Cycle& c, const motion::MotionRequest* req) {
   if (mode_ == Mode::Safe) mode_ = Mode::Pose;
+  if (kickCycle(c, req)) return;
   walkCycle(c, req);
   // While the walk engine walks it holds its own stand; a body that walks by velocity takes the pose.
   if (mode_ != Mode::Pose || req == nullptr || req->pose == playing_) return;
@@ -237,6 +243,68 @@ void MotionEngine::walkStep(const Cycle& c, bool wantWalk, const motion::MotionR
   }
 }
 
+// A kick owns the joints while it plays. A new kick id waits for the walk to stop and the walk's stand to
+// be reached, then is started or refused (once: the id is answered either way).
+bool MotionEngine::kickCycle(const Cycle& c, const motion::MotionRequest* req) {
+  if (mode_ == Mode::Kick) {
+    kickStep(c);
+    return true;
+  }
+  if (req == nullptr || !req->kick.kick || req->kick.id == answeredKick_ || !kick_) return false;
+  if (bodyWalksByVelocity_) {
+    answeredKick_ = req->kick.id;
+    log().warn("kick {} refused: this body walks by velocity and has no kick", req->kick.id);
+    return false;
+  }
+  if (!kickReady(c, *req)) return true;
+  answeredKick_ = req->kick.id;
+  KickMotion::Check check;
+  check.upright = fall_->status().state == motion::FallState::Upright;
+  check.tilt = c.sensed.torsoAngle.cast<double>().norm();
+  check.rotation = (c.sensed.gyroscope.cast<double>() - gyroBias_).norm();
+  if (!kick_->start(req->kick, check)) {
+    motion::MotionStatus s;
+    kick_->report(s);
+    log().info("kick {} refused: {}", req->kick.id, s.kickRefusal);
+    return false;
+  }
+  mode_ = Mode::Kick;
+  playing_ = "kick";
+  lastKickCycle_ = now();
+  kickStep(c);
+  return true;
+}
+
+// Brings the robot to the walk's stand, standing still: true once it is there.
+bool MotionEngine::kickReady(const Cycle& c, const motion::MotionRequest& req) {
+  if (mode_ == Mode::Walk) {
+    walkStep(c, false, &req);  // stops, then holds the stand as a pose
+    return false;
+  }
+  if (mode_ == Mode::ToWalk) mode_ = Mode::Pose;
+  if (playing_ != kWalkStand) {
+    playTo(walk_->standAngles(), kWalkStand, toWalkDuration_(), c.from);
+    return false;
+  }
+  return pose_.done(now());
+}
+
+void MotionEngine::kickStep(const Cycle&) {
+  const double dt = std::min(toSeconds(now() - lastKickCycle_), 0.1);
+  lastKickCycle_ = now();
+  const motion::JointAngles q = kick_->cycle(dt);
+  ActuatorFrame& cmd = command_.edit();
+  for (std::size_t i = 0; i < kJointCount; ++i) {
+    cmd.position[i] = static_cast<float>(q[i]);
+    cmd.stiffness[i] = joints::isLegJoint(i) ? walkStiffness_() : armStiffness_();
+  }
+  if (!kick_->active()) {
+    kick_->finished();
+    mode_ = Mode::Pose;
+    playTo(walk_->standAngles(), kWalkStand, 0.05, cmd.position);
+  }
+}
+
 void MotionEngine::writePose() {
   if (!(mode_ == Mode::Pose || mode_ == Mode::ToWalk || mode_ == Mode::Safe) || !pose_.planned()) return;
   ActuatorFrame& cmd = command_.edit();
@@ -260,6 +328,8 @@ void MotionEngine::writeStatus(double t) {
     status.progress = static_cast<float>(fall_->progress(t));
   else if (mode_ == Mode::Walk)
     status.progress = static_cast<float>(walk_->output().phase);
+  else if (mode_ == Mode::Kick)
+    status.progress = static_cast<float>(kick_->progress());
   else if (pose_.planned())
     status.progress = static_cast<float>(pose_.progress(now()));
   status.safeStance = mode_ == Mode::Safe;
@@ -272,6 +342,7 @@ void MotionEngine::writeStatus(double t) {
   }
   status.falls = fall_->falls();
   status.fallState = motion::fallStateName(fall_->status().state);
+  if (kick_) kick_->report(status);
   status_.set(status);
 }
 

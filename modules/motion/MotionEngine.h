@@ -5,12 +5,13 @@
 //
 //   PoseMotion  key poses (stand, sit, crouch, ...) and the walk's stand, within joint speed limits
 //   WalkMotion  motion/walk's WalkEngine on (vx, vy, vtheta) requests; entered through the walk's stand
+//   KickMotion  motion/kick's kick engine on kick requests; from the walk's stand (a walk stops first)
 //   FallMotion  watches the IMU every cycle; protective fall, lying still, get-up (front or back)
 //   safe        the controller's watchdog reports a stalled thread: stop walking, take the safe pose,
 //               then soften the joints (safe_stiffness)
 //
-// Priority: the fall engine whenever it is busy, then the safe stance, then what is requested (a pose or
-// the walk). A kick engine is one more engine chosen from the request beside the walk. The head
+// Priority: the fall engine whenever it is busy, then the safe stance, then what is requested (a kick, a
+// pose or the walk). The head
 // (HeadMotion, motion/head) owns the two head joints, laid over whichever engine drives the body after it
 // has written its command, except during a fall, lying, a get-up and the safe stance: the motion request's
 // own head when it is not Auto, else motion.head_request; with neither, the body's engine keeps the head.
@@ -25,6 +26,7 @@
 #include "modules/body/BodyKeys.h"
 #include "modules/motion/FallMotion.h"
 #include "modules/motion/HeadMotion.h"
+#include "modules/motion/KickMotion.h"
 #include "modules/motion/MotionKeys.h"
 #include "modules/motion/PoseMotion.h"
 #include "modules/motion/WalkMotion.h"
@@ -44,7 +46,7 @@ class MotionEngine final : public Module {
   void init() override;
   void cycle() override;
 
-  enum class Mode { Pose, ToWalk, Walk, Fall, Lying, GetUp, Safe };
+  enum class Mode { Pose, ToWalk, Walk, Kick, Fall, Lying, GetUp, Safe };
   static const char* modeName(Mode m);
 
  private:
@@ -66,6 +68,9 @@ class MotionEngine final : public Module {
   void stopBodyWalking();
   void headCycle(const Cycle& c, const motion::MotionRequest* req, bool bodyBusy);
   void walkCycle(const Cycle& c, const motion::MotionRequest* req);
+  bool kickCycle(const Cycle& c, const motion::MotionRequest* req);
+  bool kickReady(const Cycle& c, const motion::MotionRequest& req);
+  void kickStep(const Cycle& c);
   void walkStep(const Cycle& c, bool wantWalk, const motion::MotionRequest* req);
   void writePose();
   void writeStatus(double t);
@@ -92,6 +97,8 @@ class MotionEngine final : public Module {
   Parameter<FallSettings> fallSettings_{this, "fall", {}, "Fall protection and get-ups"};
   Parameter<motion::WalkParameters> walkParameters_{
       this, "walk", {}, "The walk (motion/walk/WalkParameters.h); its cycle is the robot's"};
+  Parameter<motion::KickParameters> kickParameters_{
+      this, "kick", {}, "The kick (motion/kick/KickPlanner.h): ball model, retraction, timing, balance"};
   Parameter<motion::HeadEngineParameters> head_{
       this, "head", {}, "The head over the body (motion/head/HeadEngine.h): speed and acceleration limits"};
   Parameter<double> standingHeight_{
@@ -109,6 +116,9 @@ class MotionEngine final : public Module {
   bool bodyWalksByVelocity_ = false;
   std::optional<WalkMotion> walk_;
   std::optional<FallMotion> fall_;
+  std::optional<KickMotion> kick_;
+  std::uint32_t answeredKick_ = 0;  // the last kick id started or refused
+  Time lastKickCycle_ = 0;
   std::optional<HeadMotion> headMotion_;
   PoseMotion pose_;
   Mode mode_ = Mode::Pose;

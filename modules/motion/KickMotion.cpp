@@ -1,0 +1,62 @@
+#include "modules/motion/KickMotion.h"
+
+#include <cstdio>
+
+namespace splkit {
+
+namespace {
+
+// The most a robot may lean or turn and still start a kick: one leg will carry it, and a robot already
+// swaying would be pushed over by the swing.
+constexpr double kMaxTilt = 0.15;     // rad
+constexpr double kMaxRotation = 0.5;  // rad/s
+
+}  // namespace
+
+KickMotion::KickMotion(motion::BodyModel model, const motion::KickParameters& params,
+                       const motion::JointAngles& stand)
+    : model_(std::move(model)), engine_(model_, params, stand) {}
+
+void KickMotion::refuse(std::uint32_t id, std::string why, const Eigen::Vector3d& alignment) {
+  answered_ = id;
+  refusal_ = std::move(why);
+  alignment_ = alignment.cast<float>();
+}
+
+bool KickMotion::start(const motion::KickCommand& kick, const Check& check) {
+  char buf[96];
+  if (!check.upright) {
+    refuse(kick.id, "not upright");
+    return false;
+  }
+  if (!(check.tilt <= kMaxTilt) || !(check.rotation <= kMaxRotation)) {
+    std::snprintf(buf, sizeof buf, "not stable (tilt %.2f rad, turning %.2f rad/s)", check.tilt,
+                  check.rotation);
+    refuse(kick.id, buf);
+    return false;
+  }
+  motion::KickRequest r;
+  r.ball = kick.ball.cast<double>();
+  r.target = kick.target.cast<double>();
+  r.foot = kick.foot == 1   ? motion::KickFoot::Left
+           : kick.foot == 2 ? motion::KickFoot::Right
+                            : motion::KickFoot::Auto;
+  const motion::KickPlan plan = engine_.plan(r);
+  if (!plan.ok) {
+    refuse(kick.id, plan.refusal, plan.alignment);
+    return false;
+  }
+  engine_.start(plan);
+  refuse(kick.id, "");
+  return true;
+}
+
+void KickMotion::report(motion::MotionStatus& status) const {
+  status.kickId = answered_;
+  status.kicking = engine_.active();
+  status.kicks = kicks_;
+  status.kickRefusal = refusal_;
+  status.kickAlignment = alignment_;
+}
+
+}  // namespace splkit

@@ -1,0 +1,102 @@
+// The kick engine on the dynamic simulated NAO, through the whole program (MotionScript's kick request,
+// MotionEngine, KickMotion, the physics): the ball goes toward the target, a kick out of reach is refused
+// with the alignment, and a walking robot stops before it kicks.
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <utility>
+#include <vector>
+
+#include "framework/Config.h"
+#include "modules/app/SimRun.h"
+
+using namespace splkit;
+namespace fs = std::filesystem;
+
+namespace {
+
+// One NAO at (-1, 0) facing +x, the ball at `ball` in its robot frame, one scripted step after standing.
+nlohmann::json run(const std::string& name, const Eigen::Vector2d& ball, const std::string& step) {
+  const fs::path dir = fs::temp_directory_path() / "splkit-kick-test";
+  fs::create_directories(dir);
+  const fs::path file = dir / (name + ".yaml");
+  std::ofstream(file)
+      << "name: " << name << "\nduration: 8\nseed: 5\nfidelity: dynamic\ngame: {referee: false}\n"
+      << "ball: {at: [" << ball.x() - 1.0 << ", " << ball.y() << "]}\n"
+      << "teams:\n  - number: 5\n    robots: [{player: 1, at: [-1.0, 0.0, 0.0], pose: stand}]\n"
+      << "modules:\n  MotionScript:\n    steps:\n      - {at: 0.3, pose: stand, duration: 0.5}\n"
+      << step;
+  SimOptions o;
+  o.configDir = SPLKIT_CONFIG_DIR;
+  o.scenario = file.string();
+  o.perception = "truth";
+  return runSimulation(o);
+}
+
+// Where the ball went from `from` (robot frame of the robot at (-1, 0)): distance and direction.
+Eigen::Vector2d moved(const nlohmann::json& s, const Eigen::Vector2d& from) {
+  const Eigen::Vector2d end(s["ball_final"][0].get<double>() + 1.0, s["ball_final"][1].get<double>());
+  return end - from;
+}
+
+}  // namespace
+
+TEST(Kick, AForwardKickSendsTheBallTowardItsTarget) {
+  const Eigen::Vector2d ball(0.199, 0.05);  // in front of the left foot
+  const auto s =
+      run("kick_forward", ball, "      - {at: 2.0, kick: {ball: [0.199, 0.05], target: [1.2, 0.05]}}\n");
+  const auto& m = s["robots"][0]["final_motion"];
+  EXPECT_EQ(s["falls"], 0);
+  EXPECT_EQ(m["kicks"], 1);
+  EXPECT_EQ(m["kickRefusal"], "");
+  const Eigen::Vector2d d = moved(s, ball);
+  // Asked for 1 m; the bench (splkit bench kick) measures how close: here, that it went and where.
+  EXPECT_GT(d.norm(), 0.5) << d.transpose();
+  EXPECT_LT(d.norm(), 2.5) << d.transpose();
+  EXPECT_LT(std::abs(std::atan2(d.y(), d.x())), 8.0 * M_PI / 180) << d.transpose();
+}
+
+TEST(Kick, ABallOutOfReachIsRefusedWithTheAlignmentAndStaysPut) {
+  const Eigen::Vector2d ball(0.6, 0.05);
+  const auto s = run("kick_far", ball, "      - {at: 2.0, kick: {ball: [0.6, 0.05], target: [2.0, 0.05]}}\n");
+  const auto& m = s["robots"][0]["final_motion"];
+  EXPECT_EQ(m["kicks"], 0);
+  EXPECT_EQ(m["kickId"], 2);
+  EXPECT_NE(m["kickRefusal"].get<std::string>().find("reach"), std::string::npos) << m["kickRefusal"];
+  EXPECT_GT(m["kickAlignment"][0].get<double>(), 0.3);  // walk about 40 cm forward first
+  EXPECT_LT(s["ball_distance_m"].get<double>(), 0.01);
+  EXPECT_EQ(s["falls"], 0);
+}
+
+TEST(Kick, AWalkingRobotStopsAndThenKicks) {
+  // Walking on the spot turning a little, then the kick request: the walk comes to a stop, the kick plays.
+  const Eigen::Vector2d ball(0.199, 0.05);
+  const auto s = run("kick_walking", ball,
+                     "      - {at: 1.0, walk: [0.0, 0.0, 0.0]}\n"
+                     "      - {at: 3.0, kick: {ball: [0.199, 0.05], target: [1.2, 0.05], foot: left}}\n");
+  const auto& m = s["robots"][0]["final_motion"];
+  EXPECT_EQ(s["falls"], 0);
+  EXPECT_EQ(m["kicks"], 1) << m;
+  EXPECT_GT(s["ball_distance_m"].get<double>(), 0.3);
+}
+
+TEST(Kick, ABadKickStepNamesItsLine) {
+  for (const auto& [step, what] : std::vector<std::pair<std::string, std::string>>{
+           {"{at: 2.0, kick: {ball: [0.2, 0.05], target: [1, 0], foot: middle}}",
+            "foot is auto, left or right"},
+           {"{at: 2.0, kick: {ball: [0.2], target: [1, 0]}}", "ball is [x, y]"},
+           {"{at: 2.0, kick: {ball: [0.2, 0.0], target: [1, 0]}, pose: stand}", "exactly one of"}}) {
+    try {
+      run("kick_bad", {0.2, 0.05}, "      - " + step + "\n");
+      ADD_FAILURE() << "accepted " << step;
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("kick_bad.yaml:"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+    }
+  }
+}
