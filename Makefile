@@ -103,6 +103,7 @@ bench: build
 	./build/bin/splkit bench teamcomm --json build/bench_teamcomm.json
 	./build/bin/splkit bench allocation --json build/bench_allocation.json
 	./build/bin/splkit bench walk --json build/bench_walk.json
+	./build/bin/splkit bench kick --json build/bench_kick.json
 	./build/bin/splkit bench vision --json build/bench_vision.json
 	./build/bin/splkit bench lola --json build/bench_lola.json
 	./build/bin/splkit bench localisation --json build/bench_localisation.json

@@ -75,7 +75,8 @@ struct MotionStatus {
   // move (dx, dy m, dtheta rad, robot frame) that would make it possible.
   std::uint32_t kickId = 0;
   bool kicking = false;
-  std::uint32_t kicks = 0;  // kicks played to the end since the start
+  std::uint32_t kicks = 0;   // kicks played to the end since the start
+  float kickSeconds = 0.0f;  // how long the last of them took, start to standing again
   std::string kickRefusal;
   Eigen::Vector3f kickAlignment = Eigen::Vector3f::Zero();
 
@@ -84,7 +85,7 @@ struct MotionStatus {
     v("mode", mode), v("pose", pose), v("progress", progress), v("safeStance", safeStance);
     v("walking", walking), v("walkVelocity", walkVelocity), v("leftSupport", leftSupport), v("falls", falls);
     v("fallState", fallState), v("kickId", kickId), v("kicking", kicking), v("kicks", kicks);
-    v("kickRefusal", kickRefusal), v("kickAlignment", kickAlignment);
+    v("kickSeconds", kickSeconds), v("kickRefusal", kickRefusal), v("kickAlignment", kickAlignment);
   }
 };
 

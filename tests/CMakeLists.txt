@@ -213,6 +213,11 @@ add_test(NAME cli.bench_walk_quick COMMAND splkit --config ${SPLKIT_ROOT}/config
 set_tests_properties(cli.bench_walk_quick PROPERTIES
   PASS_REGULAR_EXPRESSION "ik_roundtrip_max_error_m .*walk_cycle_us .*max_forward_mps .*max_sideways_mps .*max_turn_dps .*falls_per_10min .*odometry_drift_pct .*get up from the back"
   ENVIRONMENT "${SPLKIT_TEST_ENV}" LABELS long)
+# bench kick (quick: 12 kicks, a few seconds): every series and the chart, beside the JSON.
+add_test(NAME cli.bench_kick_quick COMMAND splkit --config ${SPLKIT_ROOT}/config bench kick --quick --json ${CMAKE_CURRENT_BINARY_DIR}/bench_kick.json)
+set_tests_properties(cli.bench_kick_quick PROPERTIES
+  PASS_REGULAR_EXPRESSION "d1 +asked 1.0 m: reached [0-9].*d3 .*left45 .*right90 .*direction_rms_deg .*falls .*kick_s .*wrote .*kick_accuracy.png"
+  ENVIRONMENT "${SPLKIT_TEST_ENV}")
 # bench localisation (quick: every phase short, about a minute): every figure printed, in both modes.
 add_test(NAME cli.bench_localisation_quick COMMAND splkit --config ${SPLKIT_ROOT}/config bench localisation --quick --json ${CMAKE_CURRENT_BINARY_DIR}/bench_localisation.json)
 set_tests_properties(cli.bench_localisation_quick PROPERTIES

@@ -55,6 +55,7 @@ void KickMotion::report(motion::MotionStatus& status) const {
   status.kickId = answered_;
   status.kicking = engine_.active();
   status.kicks = kicks_;
+  status.kickSeconds = static_cast<float>(lastSeconds_);
   status.kickRefusal = refusal_;
   status.kickAlignment = alignment_;
 }

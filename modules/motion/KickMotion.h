@@ -36,7 +36,8 @@ class KickMotion {
 
   // Fills the kick fields of the motion status.
   void report(motion::MotionStatus& status) const;
-  void finished() { ++kicks_; }
+  // A kick has played to its end, `seconds` after it started.
+  void finished(double seconds) { ++kicks_, lastSeconds_ = seconds; }
 
  private:
   void refuse(std::uint32_t id, std::string why, const Eigen::Vector3d& alignment = Eigen::Vector3d::Zero());
@@ -47,6 +48,7 @@ class KickMotion {
   std::string refusal_;
   Eigen::Vector3f alignment_ = Eigen::Vector3f::Zero();
   std::uint32_t kicks_ = 0;
+  double lastSeconds_ = 0.0;
 };
 
 }  // namespace splkit

@@ -270,7 +270,7 @@ bool MotionEngine::kickCycle(const Cycle& c, const motion::MotionRequest* req) {
   }
   mode_ = Mode::Kick;
   playing_ = "kick";
-  lastKickCycle_ = now();
+  lastKickCycle_ = kickStarted_ = now();
   kickStep(c);
   return true;
 }
@@ -299,7 +299,7 @@ void MotionEngine::kickStep(const Cycle&) {
     cmd.stiffness[i] = joints::isLegJoint(i) ? walkStiffness_() : armStiffness_();
   }
   if (!kick_->active()) {
-    kick_->finished();
+    kick_->finished(toSeconds(now() - kickStarted_));
     mode_ = Mode::Pose;
     playTo(walk_->standAngles(), kWalkStand, 0.05, cmd.position);
   }

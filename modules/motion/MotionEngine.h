@@ -119,6 +119,7 @@ class MotionEngine final : public Module {
   std::optional<KickMotion> kick_;
   std::uint32_t answeredKick_ = 0;  // the last kick id started or refused
   Time lastKickCycle_ = 0;
+  Time kickStarted_ = 0;
   std::optional<HeadMotion> headMotion_;
   PoseMotion pose_;
   Mode mode_ = Mode::Pose;

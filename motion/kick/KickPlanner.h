@@ -26,28 +26,34 @@ namespace splkit::motion {
 
 struct KickParameters {
   BallLaunchModel launch;
-  double ballRadius = 0.05;          // m
-  double ballMass = 0.044;           // kg
-  double restitution = 0.0;          // foot on ball (the simulator's: the robot's links have none)
+  double ballRadius = 0.05;  // m
+  double ballMass = 0.044;   // kg
+  // Foot on ball, effective: the simulator's contact has none (its links have no restitution), but the
+  // leg its servos hold on course pushes on through the follow-through; 0.4 puts the 1 and 2 m kicks of
+  // bench kick within a few percent. A real NAO needs its own value from the same bench on a real field.
+  double restitution = 0.4;
   double faceHeight = 0.01;          // m, the foot's striking face centre above the sole
   double retractionBase = 0.05;      // m, the retraction circle's radius for a slow kick
   double retractionPerSpeed = 0.04;  // m per m/s of foot speed
-  double followThrough = 0.03;       // m past the contact point
-  double maxFootSpeed = 2.0;         // m/s; a longer kick is made at this speed (plan.clipped)
-  double clearance = 0.012;          // m, kept between the kicking foot and the standing leg
-  double contactTilt = 0.15;         // rad, most the striking foot may miss flat (the ankle roll's limit)
-  double airTilt = 0.4;              // rad, and elsewhere in the air
-  double shinRadius = 0.035;         // m, the shin as a post round the ankle (the model's tibia capsule)
-  double forwardReach = 0.05;        // m, the kicking foot's nominal place ahead of where it stands
-  double inwardReach = 0.0;          // m, and toward the standing foot (its inner edge clears the shin)
-  double comOffsetX = 0.0;           // m, centre of mass ahead of the standing sole centre
-  double comOffsetY = 0.01;          // m, and toward the kicking foot
-  double shiftTime = 0.35;           // s, weight onto the standing foot
-  double liftTime = 0.15;            // s, kicking foot up to the ball's height
-  double retractTime = 0.18;         // s, to the retraction point
-  double returnTime = 0.2;           // s, from the follow-through back over its place
-  double lowerTime = 0.12;           // s, foot down
-  double unshiftTime = 0.3;          // s, weight back on both feet
+  // m past the contact point: long enough that a foot lagging its command still meets the ball at speed
+  double followThrough = 0.09;
+  double maxFootSpeed = 2.0;  // m/s; a longer kick is made at this speed (plan.clipped)
+  double clearance = 0.008;   // m, kept between the kicking foot and the standing leg
+  double contactTilt = 0.15;  // rad, most the striking foot may miss flat (the ankle roll's limit)
+  double airTilt = 0.4;       // rad, and elsewhere in the air
+  // m, the shin as a post round the ankle: the NAO model's tibia capsule (r 35 mm) is 30 mm wide where
+  // a foot raised to the ball's centre passes under its rounded end.
+  double shinRadius = 0.03;
+  double forwardReach = 0.05;  // m, the kicking foot's nominal place ahead of where it stands
+  double inwardReach = 0.0;    // m, and toward the standing foot (its inner edge clears the shin)
+  double comOffsetX = 0.0;     // m, centre of mass ahead of the standing sole centre
+  double comOffsetY = 0.01;    // m, and toward the kicking foot
+  double shiftTime = 0.35;     // s, weight onto the standing foot
+  double liftTime = 0.15;      // s, kicking foot up to the ball's height
+  double retractTime = 0.18;   // s, to the retraction point
+  double returnTime = 0.2;     // s, from the follow-through back over its place
+  double lowerTime = 0.12;     // s, foot down
+  double unshiftTime = 0.3;    // s, weight back on both feet
 
   template <class V>
   void visit(V&& v) const {

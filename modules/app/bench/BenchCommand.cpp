@@ -17,12 +17,14 @@ class BenchCommand : public Command {
   CLI::App* add(CLI::App& app) override {
     auto* c = app.add_subcommand(
         "bench",
-        "Run a benchmark (memory, controller, sim, teamcomm, allocation, walk, vision, lola, localisation)");
-    c->add_option("name", name_,
-                  "memory | controller | sim | teamcomm | allocation | walk | vision | lola | localisation")
+        "Run a benchmark (memory, controller, sim, teamcomm, allocation, walk, kick, vision, lola, "
+        "localisation)");
+    c->add_option(
+         "name", name_,
+         "memory | controller | sim | teamcomm | allocation | walk | kick | vision | lola | localisation")
         ->required()
-        ->check(oneOf({"memory", "controller", "sim", "teamcomm", "allocation", "walk", "vision", "lola",
-                       "localisation"}));
+        ->check(oneOf({"memory", "controller", "sim", "teamcomm", "allocation", "walk", "kick", "vision",
+                       "lola", "localisation"}));
     c->add_option("--json", json_, "Write the figures as JSON to this file")->check(nonEmptyPath());
     seconds_ = c->add_option("--seconds", options_.seconds, "Seconds per timed phase (controller, lola)")
                    ->check(finiteWithin(0.5, 3600.0, "s"));
@@ -69,6 +71,12 @@ class BenchCommand : public Command {
     const auto config = findConfigDir(globals.configDir);
     if (name_ == "teamcomm") return benchTeamComm(options_, config);
     if (name_ == "walk") return benchWalk(options_, config);
+    if (name_ == "kick") {
+      BenchOptions o = options_;
+      o.pictures = json_.empty() ? std::filesystem::path(".") : std::filesystem::path(json_).parent_path();
+      if (o.pictures.empty()) o.pictures = ".";
+      return benchKick(o, config);
+    }
     if (name_ == "vision") return benchVision(options_, config);
     if (name_ == "lola") return benchLola(options_, config);
     if (name_ == "localisation") return benchLocalisation(options_, config);

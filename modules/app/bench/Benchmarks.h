@@ -11,9 +11,10 @@
 namespace splkit {
 
 struct BenchOptions {
-  double seconds = 10.0;              // per measured phase, where a phase is timed on the wall clock
-  bool quick = false;                 // fewer iterations (smoke runs)
-  std::vector<std::string> settings;  // vision: only these imaging settings (empty: all)
+  double seconds = 10.0;                 // per measured phase, where a phase is timed on the wall clock
+  bool quick = false;                    // fewer iterations (smoke runs)
+  std::vector<std::string> settings;     // vision: only these imaging settings (empty: all)
+  std::filesystem::path pictures = ".";  // where a benchmark's charts go (beside --json)
 };
 
 // The q-quantile (q in [0, 1]) of the samples, linear between neighbouring order statistics; NaN when
@@ -33,6 +34,10 @@ nlohmann::json benchAllocation(const BenchOptions& options);
 // Kinematics and the walk in full dynamics: IK round trips, the highest speeds walked without a fall,
 // falls in ten minutes of random requests, odometry drift, get-ups, compute per cycle.
 nlohmann::json benchWalk(const BenchOptions& options, const std::filesystem::path& configDir);
+
+// The kick engine in full dynamics: straight kicks of 1-6 m and angled kicks of 2 m from varied ball
+// placements, reached distance (mean, sem, error), direction, falls, duration; kick_accuracy.png.
+nlohmann::json benchKick(const BenchOptions& options, const std::filesystem::path& configDir);
 
 // Rendered frames with ground truth through the vision pipeline: ball recall, errors and false
 // positives, lines, intersections, goal posts, robots, under noise and lighting sweeps; render and vision

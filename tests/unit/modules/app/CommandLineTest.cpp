@@ -80,7 +80,7 @@ TEST(CommandLine, BadValuesNameTheFlagAndTheBound) {
   expectCliError(
       {"bench", "frob"},
       "splkit bench: NAME: 'frob' is not one of memory, controller, sim, teamcomm, allocation, walk, "
-      "vision, lola, localisation");
+      "kick, vision, lola, localisation");
   expectCliError({"gc", "decode", "--version", "abc", "x"},
                  "splkit gc decode: --version: 'abc' is not a whole number (0..255)");
 }
@@ -89,7 +89,7 @@ TEST(CommandLine, MissingArgumentIsNamed) {
   expectCliError(
       {"bench"},
       "splkit bench: missing argument NAME (memory | controller | sim | teamcomm | allocation | walk | "
-      "vision | lola | localisation)");
+      "kick | vision | lola | localisation)");
   const CliResult r = cliRun({"gc", "decode"});
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.err.rfind("splkit gc decode: missing argument FILE (", 0), 0u) << r.err;

@@ -178,13 +178,12 @@ TEST(KickPlanner, RetractionRadiusGrowsWithTheDistance) {
   }
 }
 
-// Forward, 45 degrees either way and 90 degrees inward (the left foot to the right, the right foot to the
-// left), with either foot; every plan's contact normal is the direction. A foot does not kick 90 degrees
-// outward: the ankle roll's range ends before the foot is out there (the other foot kicks it inward).
-TEST(KickPlanner, KicksForwardAtFortyFiveAndSidewaysWithEitherFoot) {
+// Forward, 45 and 90 degrees either way (inward: the left foot to the right), with either foot; every
+// plan's contact normal is the direction, and its contact knot's joints put that point on the ball.
+TEST(KickPlanner, KicksForwardAtFortyFiveAndNinetyDegreesWithEitherFoot) {
   Kick k;
   for (const Side foot : {Side::Left, Side::Right}) {
-    for (const double deg : {0.0, 45.0, -45.0, -90.0}) {  // + outward, - inward
+    for (const double deg : {0.0, 45.0, -45.0, 90.0, -90.0}) {  // + outward, - inward
       const double turn = foot == Side::Left ? deg : -deg;
       const Eigen::Vector2d d(std::cos(turn * M_PI / 180), std::sin(turn * M_PI / 180));
       const Eigen::Vector2d ball = k.planner.nominalBall(foot, d);
@@ -199,13 +198,6 @@ TEST(KickPlanner, KicksForwardAtFortyFiveAndSidewaysWithEitherFoot) {
       const KickPlan any = k.planner.plan({ball, ball + 0.8 * d, KickFoot::Auto});
       EXPECT_TRUE(any.ok);
     }
-    const double out = foot == Side::Left ? 90.0 : -90.0;
-    const Eigen::Vector2d d(std::cos(out * M_PI / 180), std::sin(out * M_PI / 180));
-    const Eigen::Vector2d ball = k.planner.nominalBall(foot, d);
-    const KickPlan p =
-        k.planner.plan({ball, ball + d, foot == Side::Left ? KickFoot::Left : KickFoot::Right});
-    EXPECT_FALSE(p.ok);
-    EXPECT_NE(p.refusal.find("reach"), std::string::npos) << p.refusal;
   }
 }
 

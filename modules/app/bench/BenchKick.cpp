@@ -1,0 +1,234 @@
+// `splkit bench kick`: the kick engine in full dynamics. Every kick is a run of the whole program (a
+// MotionScript kick request, MotionEngine, the simulated NAO and ball); every figure is measured from the
+// simulator's ground truth (where the ball stopped, whether the robot fell), never from the plan.
+
+#include <unistd.h>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "framework/Config.h"
+#include "modules/app/SimRun.h"
+#include "modules/app/bench/Benchmarks.h"
+#include "modules/app/plot/Plot.h"
+#include "modules/robot/KinematicModel.h"
+#include "modules/robot/RobotDescription.h"
+#include "motion/kick/KickPlanner.h"
+#include "motion/walk/WalkEngine.h"
+
+namespace splkit {
+
+namespace {
+
+struct KickResult {
+  double reached = 0.0;       // m, from where the ball lay to where it stopped
+  double directionErr = 0.0;  // rad, reached direction against the asked one
+  double turn = 0.0;          // rad, the robot's heading change over the kick (its standing foot slipping)
+  double seconds = 0.0;       // the kick's own duration, from the motion status
+  bool fell = false;
+  bool refused = false;
+  std::string refusal;
+};
+
+// One kick: the robot at `at` facing +x, the ball at `ball` in its robot frame, kicked toward `target`.
+KickResult kickOnce(const std::filesystem::path& configDir, const std::filesystem::path& dir, int index,
+                    const Eigen::Vector2d& at, const Eigen::Vector2d& ball, const Eigen::Vector2d& target,
+                    double rollSeconds) {
+  const auto file = dir / ("kick_" + std::to_string(index) + ".yaml");
+  std::ofstream out(file);
+  out.precision(9);
+  out << "name: bench_kick\nduration: " << 4.0 + rollSeconds << "\nseed: " << 100 + index
+      << "\nfidelity: dynamic\ngame: {referee: false}\nball: {at: [" << at.x() + ball.x() << ", "
+      << at.y() + ball.y() << "]}\nteams:\n  - number: 5\n    robots: [{player: 1, at: [" << at.x() << ", "
+      << at.y() << ", 0.0], pose: stand}]\nmodules:\n  MotionScript:\n    steps:\n"
+      << "      - {at: 0.3, pose: stand, duration: 0.5}\n"
+      << "      - {at: 1.5, kick: {ball: [" << ball.x() << ", " << ball.y() << "], target: [" << target.x()
+      << ", " << target.y() << "]}}\n";
+  out.close();
+  SimOptions sim;
+  sim.configDir = configDir;
+  sim.scenario = file.string();
+  sim.perception = "truth";
+  sim.parallel = false;
+  const nlohmann::json s = runSimulation(sim);
+  const auto& robot = s.at("robots").at(0);
+  const auto& m = robot.at("final_motion");
+  KickResult r;
+  r.fell = s.at("falls").get<int>() > 0 || robot.at("fallen_at_end").get<bool>();
+  r.refused = m.at("kicks").get<int>() == 0;
+  r.refusal = m.value("kickRefusal", "");
+  r.seconds = m.value("kickSeconds", 0.0);
+  const Eigen::Vector2d end(s.at("ball_final")[0].get<double>(), s.at("ball_final")[1].get<double>());
+  const Eigen::Vector2d moved = end - (at + ball), asked = target - ball;
+  r.reached = moved.norm();
+  r.directionErr =
+      std::remainder(std::atan2(moved.y(), moved.x()) - std::atan2(asked.y(), asked.x()), 2 * M_PI);
+  r.turn = robot.at("final_pose")[2].get<double>();
+  return r;
+}
+
+struct Series {
+  std::vector<double> reached, direction, turn, seconds;
+  int falls = 0, refused = 0;
+};
+
+double mean(const std::vector<double>& v) {
+  double s = 0.0;
+  for (const double x : v)
+    s += x;
+  return v.empty() ? NAN : s / static_cast<double>(v.size());
+}
+
+double stddev(const std::vector<double>& v) {
+  if (v.size() < 2) return NAN;
+  const double m = mean(v);
+  double s = 0.0;
+  for (const double x : v)
+    s += (x - m) * (x - m);
+  return std::sqrt(s / static_cast<double>(v.size() - 1));
+}
+
+double rms(const std::vector<double>& v) {
+  double s = 0.0;
+  for (const double x : v)
+    s += x * x;
+  return v.empty() ? NAN : std::sqrt(s / static_cast<double>(v.size()));
+}
+
+// The kicks of one distance and direction (deg, robot frame; + to the left), from varied placements of
+// the ball in front of either foot.
+Series kickSeries(const std::filesystem::path& configDir, const std::filesystem::path& dir,
+                  const motion::KickPlanner& planner, double distance, double deg, int count, int& index) {
+  std::mt19937_64 rng(static_cast<std::uint64_t>(1000 * distance + deg + 7));
+  std::uniform_real_distribution<double> jitter(-0.015, 0.015);
+  const Eigen::Vector2d d(std::cos(deg * M_PI / 180), std::sin(deg * M_PI / 180));
+  // Room to roll: straight kicks start from the own goal area, angled ones from mid-field.
+  const Eigen::Vector2d at = deg == 0.0 ? Eigen::Vector2d(-4.0, 0.0) : Eigen::Vector2d(-1.0, 0.0);
+  const double speed = motion::launchSpeed(planner.parameters().launch, distance);
+  Series s;
+  for (int k = 0; k < count; ++k) {
+    // Alternate the feet (inward angled kicks: the foot that kicks inward toward d).
+    motion::Side foot = k % 2 == 0 ? motion::Side::Left : motion::Side::Right;
+    if (deg > 60) foot = motion::Side::Right;
+    if (deg < -60) foot = motion::Side::Left;
+    const Eigen::Vector2d ball = planner.nominalBall(foot, d) + Eigen::Vector2d(jitter(rng), jitter(rng));
+    const KickResult r = kickOnce(configDir, dir, index++, at, ball, ball + distance * d, speed / 0.33 + 2.0);
+    s.falls += r.fell ? 1 : 0;
+    if (std::getenv("SPLKIT_BENCH_KICK_EACH") != nullptr)
+      std::printf(
+          "    kick %d: %s foot, ball (%.3f, %.3f): reached %.2f m, direction %+.1f deg, turned %+.1f "
+          "deg%s%s\n",
+          index - 1, foot == motion::Side::Left ? "left" : "right", ball.x(), ball.y(), r.reached,
+          r.directionErr * 180 / M_PI, r.turn * 180 / M_PI, r.fell ? ", fell" : "",
+          r.refused ? (", refused: " + r.refusal).c_str() : "");
+    if (r.refused) {
+      ++s.refused;
+      continue;
+    }
+    s.reached.push_back(r.reached);
+    s.direction.push_back(r.directionErr * 180 / M_PI);
+    s.turn.push_back(r.turn * 180 / M_PI);
+    s.seconds.push_back(r.seconds);
+  }
+  return s;
+}
+
+void report(const std::string& key, double distance, const Series& s, nlohmann::json& out) {
+  const double m = mean(s.reached);
+  const double sem = stddev(s.reached) / std::sqrt(static_cast<double>(s.reached.size()));
+  out[key + "_mean_m"] = m;
+  out[key + "_sem_pct"] = 100.0 * sem / m;
+  out[key + "_abs_err_pct"] = 100.0 * std::abs(m - distance) / distance;
+  out[key + "_sd_m"] = stddev(s.reached);
+  out[key + "_kicks"] = s.reached.size();
+  out[key + "_refused"] = s.refused;
+  out[key + "_direction_rms_deg"] = rms(s.direction);
+  std::printf(
+      "  %-4s asked %.1f m: reached %.2f m (sd %.2f, sem %.1f %%, error %.1f %%), direction rms %.1f deg, "
+      "%zu kicks, %d refused, %d falls\n",
+      key.c_str(), distance, m, stddev(s.reached), 100.0 * sem / m, 100.0 * std::abs(m - distance) / distance,
+      rms(s.direction), s.reached.size(), s.refused, s.falls);
+}
+
+void drawAccuracy(const std::filesystem::path& png, const std::vector<double>& asked,
+                  const std::vector<Series>& straight) {
+  plot::Chart c;
+  c.title = "Straight kicks: reached against asked distance (mean, +-1 sd)";
+  c.xLabel = "asked distance (m)";
+  c.yLabel = "reached distance (m)";
+  plot::Series ideal{"reached = asked", {0.0, 7.0}, {0.0, 7.0}};
+  plot::Series means{"mean reached", {}, {}};
+  plot::Series bars{"+-1 sd", {}, {}};
+  for (std::size_t i = 0; i < asked.size(); ++i) {
+    const double m = mean(straight[i].reached), sd = stddev(straight[i].reached);
+    means.x.push_back(asked[i]), means.y.push_back(m);
+    for (const double y : {m - sd, m + sd, std::nan("")})
+      bars.x.push_back(asked[i]), bars.y.push_back(y);
+  }
+  c.series = {ideal, means, bars};
+  plot::writeChart(png, c);
+}
+
+}  // namespace
+
+nlohmann::json benchKick(const BenchOptions& options, const std::filesystem::path& configDir) {
+  nlohmann::json out;
+  const RobotDescription robot = RobotDescription::fromConfig(
+      Config::loadFile((configDir / "robots" / "nao_v6.yaml").string()).root()["robot"]);
+  const motion::BodyModel model = kinematicModel(robot);
+  // The kick starts from the walk's stand, as MotionEngine plays it (default parameters: the bench's
+  // scenarios set none).
+  motion::JointAngles stand{};
+  for (std::size_t i = 0; i < kJointCount; ++i)
+    stand[i] = robot.pose("stand")[i];
+  const motion::WalkEngine walk(model, motion::WalkParameters{}, stand);
+  const motion::KickPlanner planner(model, motion::KickParameters{}, walk.standAngles());
+  const auto tmp =
+      std::filesystem::temp_directory_path() / ("splkit_bench_kick_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(tmp);
+  const int count = options.quick ? 2 : 20;
+  const std::vector<double> asked =
+      options.quick ? std::vector<double>{1, 3} : std::vector<double>{1, 2, 3, 4, 5, 6};
+  std::printf("kick benchmark (%d kicks per series, dynamic fidelity, measured from the ground truth)\n",
+              count);
+  int index = 0, falls = 0;
+  std::vector<Series> straight;
+  std::vector<double> directions, seconds;
+  for (const double d : asked) {
+    straight.push_back(kickSeries(configDir, tmp, planner, d, 0.0, count, index));
+    const Series& s = straight.back();
+    report("d" + std::to_string(static_cast<int>(d)), d, s, out);
+    falls += s.falls;
+    directions.insert(directions.end(), s.direction.begin(), s.direction.end());
+    seconds.insert(seconds.end(), s.seconds.begin(), s.seconds.end());
+  }
+  for (const double deg : {45.0, -45.0, 90.0, -90.0}) {
+    const Series s = kickSeries(configDir, tmp, planner, 2.0, deg, options.quick ? 1 : count / 2, index);
+    const std::string key =
+        std::string(deg > 0 ? "left" : "right") + std::to_string(static_cast<int>(std::abs(deg)));
+    report(key, 2.0, s, out);
+    falls += s.falls;
+    directions.insert(directions.end(), s.direction.begin(), s.direction.end());
+    seconds.insert(seconds.end(), s.seconds.begin(), s.seconds.end());
+  }
+  out["direction_rms_deg"] = rms(directions);
+  out["falls"] = falls;
+  out["kicks"] = index;
+  out["kick_s"] = mean(seconds);
+  out["kick_s_max"] = seconds.empty() ? NAN : *std::max_element(seconds.begin(), seconds.end());
+  out["walk_kick"] = "not implemented yet";
+  std::printf("  direction_rms_deg %.2f over all kicks, falls %d of %d, kick_s %.2f (max %.2f)\n",
+              rms(directions), falls, index, mean(seconds), out["kick_s_max"].get<double>());
+  std::printf("  walk_kick_*: in-walk kicks are not implemented yet\n");
+  const auto png = options.pictures / "kick_accuracy.png";
+  drawAccuracy(png, asked, straight);
+  std::printf("  wrote %s\n", png.string().c_str());
+  std::filesystem::remove_all(tmp);
+  return out;
+}
+
+}  // namespace splkit
