@@ -16,14 +16,7 @@ using namespace splkit::motion;
 namespace {
 
 JointAngles standPose() {
-  JointAngles q{};
-  q[joint::LShoulderPitch] = q[joint::RShoulderPitch] = 1.5708;
-  q[joint::LShoulderRoll] = 0.15;
-  q[joint::RShoulderRoll] = -0.15;
-  q[joint::LHipPitch] = q[joint::RHipPitch] = -0.436;
-  q[joint::LKneePitch] = q[joint::RKneePitch] = 0.873;
-  q[joint::LAnklePitch] = q[joint::RAnklePitch] = -0.436;
-  return q;
+  return test::naoStandPose();
 }
 
 // The NAO model with made-up but plausible link inertias, so the rotational terms count.

@@ -83,6 +83,19 @@ inline motion::BodyModel naoModel() {
   return m;
 }
 
+// The walk's starting pose: knees bent, feet under the hips (config/robots/nao_v6.yaml's stand).
+inline motion::JointAngles naoStandPose() {
+  namespace j = motion::joint;
+  motion::JointAngles q{};
+  q[j::LShoulderPitch] = q[j::RShoulderPitch] = 1.5708;
+  q[j::LShoulderRoll] = 0.15;
+  q[j::RShoulderRoll] = -0.15;
+  q[j::LHipPitch] = q[j::RHipPitch] = -0.436;
+  q[j::LKneePitch] = q[j::RKneePitch] = 0.873;
+  q[j::LAnklePitch] = q[j::RAnklePitch] = -0.436;
+  return q;
+}
+
 // One model shared by a test binary's tests (building it is cheap, but it never changes).
 inline const motion::BodyModel& nao() {
   static const motion::BodyModel m = naoModel();

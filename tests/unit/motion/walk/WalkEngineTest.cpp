@@ -12,16 +12,8 @@ using namespace splkit::motion;
 
 namespace {
 
-// The walk's starting pose: knees bent, feet under the hips (config/robots/nao_v6.yaml's stand).
 JointAngles standPose() {
-  JointAngles q{};
-  q[joint::LShoulderPitch] = q[joint::RShoulderPitch] = 1.5708;
-  q[joint::LShoulderRoll] = 0.15;
-  q[joint::RShoulderRoll] = -0.15;
-  q[joint::LHipPitch] = q[joint::RHipPitch] = -0.436;
-  q[joint::LKneePitch] = q[joint::RKneePitch] = 0.873;
-  q[joint::LAnklePitch] = q[joint::RAnklePitch] = -0.436;
-  return q;
+  return test::naoStandPose();
 }
 
 // Drives the engine with FSRs that behave like an ideal body: the support foot carries the weight and the
