@@ -44,6 +44,12 @@ Eigen::Vector2d KickPlanner::nominalBall(Side foot, const Eigen::Vector2d& direc
   return ankle + c.point + params_.ballRadius * d;
 }
 
+Side KickPlanner::preferredFoot(const Eigen::Vector2d& ball, const Eigen::Vector2d& direction) const {
+  const double angle = std::atan2(direction.y(), direction.x());
+  if (std::abs(angle) >= M_PI / 6) return angle > 0 ? Side::Right : Side::Left;  // the inward kick
+  return ball.y() >= 0 ? Side::Left : Side::Right;
+}
+
 KickPlan KickPlanner::plan(const KickRequest& request) const {
   KickPlan refused;
   const Eigen::Vector2d toTarget = request.target - request.ball;
@@ -75,7 +81,9 @@ KickPlan KickPlanner::plan(const KickRequest& request) const {
       if (firstRefusal.refusal.empty()) firstRefusal = p;
       continue;
     }
-    double cost = 0.0;  // how far the leg moves from the stand, over both knots
+    // How far the leg moves from the stand over both knots, and how far the striking foot tilts (an
+    // outward angled kick strikes with the ankle roll at its limit: weaker, less true, and it falls more).
+    double cost = 10.0 * p.contactTilt;
     for (int j = 0; j < joint::Count; ++j) {
       const auto k = static_cast<std::size_t>(j);
       cost +=
@@ -84,8 +92,8 @@ KickPlan KickPlanner::plan(const KickRequest& request) const {
     if (cost < bestCost) bestCost = cost, best = std::move(p);
   }
   if (best) return *best;
-  // Neither foot: ask for the alignment that brings the ball to the nominal place of the foot nearer to it.
-  const Side nearer = feet.size() == 1 ? feet[0] : (request.ball.y() >= 0 ? Side::Left : Side::Right);
+  // Neither foot: ask for the alignment that brings the ball to the nominal place of the foot to use.
+  const Side nearer = feet.size() == 1 ? feet[0] : preferredFoot(request.ball, d);
   firstRefusal.alignment.head<2>() = request.ball - nominalBall(nearer, d);
   firstRefusal.foot = nearer;
   return firstRefusal;
@@ -157,9 +165,10 @@ bool KickPlanner::contactKnot(const KickRequest& request, KickPlan& p, Eigen::Ve
     if ((want - got).norm() < 2e-4) break;
   }
   p.contactAnkle = ankle;
-  const Eigen::Vector3d got =
-      stance_.torsoAt(torso) * linkPose(model_, p.atContact, model_.leg(p.foot).links[5]) * inFoot;
-  return reached && (want - got).norm() < 1e-3;
+  const Eigen::Isometry3d foot =
+      stance_.torsoAt(torso) * linkPose(model_, p.atContact, model_.leg(p.foot).links[5]);
+  p.contactTilt = std::acos(std::clamp(foot.linear()(2, 2), -1.0, 1.0));
+  return reached && (want - foot * inFoot).norm() < 1e-3;
 }
 
 // The retraction knot, on the circle round the contact whose radius grows with the speed. Toward the

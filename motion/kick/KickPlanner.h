@@ -117,7 +117,8 @@ struct KickPlan {
   double footSpeed = 0.0;  // m/s at contact along the direction
   double footMass = 0.0;   // kg, virtual mass along the direction at contact
   double retractionRadius = 0.0;
-  FootContact contact;                                        // on the foot's outline (ankle frame)
+  double contactTilt = 0.0;  // rad, the striking foot's sole from level at contact
+  FootContact contact;       // on the foot's outline (ankle frame)
   Eigen::Vector3d contactAnkle = Eigen::Vector3d::Zero();     // kicking ankle at contact, ground frame
   Eigen::Vector3d retractionAnkle = Eigen::Vector3d::Zero();  // and at the retraction point
   JointAngles atContact{}, atRetraction{};
@@ -132,6 +133,9 @@ class KickPlanner {
   const KickStance& stance() const { return stance_; }
   const FootOutline& outline() const { return outline_; }
   const KickParameters& parameters() const { return params_; }
+  // The foot to align for: for a kick 30 degrees or more to a side the inward one (the other foot's
+  // outward kick strikes with its ankle roll at the limit), else the one on the ball's side.
+  Side preferredFoot(const Eigen::Vector2d& ball, const Eigen::Vector2d& direction) const;
   // Where the ball must lie for this foot to kick in `direction` from its nominal place, robot frame.
   Eigen::Vector2d nominalBall(Side foot, const Eigen::Vector2d& direction) const;
 

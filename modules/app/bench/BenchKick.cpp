@@ -30,7 +30,7 @@ struct KickResult {
   double turn = 0.0;          // rad, the robot's heading change over the kick (its standing foot slipping)
   double seconds = 0.0;       // the kick's own duration, from the motion status
   bool fell = false;
-  bool refused = false;
+  bool refused = false;  // the engine said no (a kick cut short by a fall is a fall, not a refusal)
   std::string refusal;
 };
 
@@ -59,8 +59,8 @@ KickResult kickOnce(const std::filesystem::path& configDir, const std::filesyste
   const auto& m = robot.at("final_motion");
   KickResult r;
   r.fell = s.at("falls").get<int>() > 0 || robot.at("fallen_at_end").get<bool>();
-  r.refused = m.at("kicks").get<int>() == 0;
   r.refusal = m.value("kickRefusal", "");
+  r.refused = m.at("kicks").get<int>() == 0 && !r.refusal.empty();
   r.seconds = m.value("kickSeconds", 0.0);
   const Eigen::Vector2d end(s.at("ball_final")[0].get<double>(), s.at("ball_final")[1].get<double>());
   const Eigen::Vector2d moved = end - (at + ball), asked = target - ball;
@@ -111,10 +111,10 @@ Series kickSeries(const std::filesystem::path& configDir, const std::filesystem:
   const double speed = motion::launchSpeed(planner.parameters().launch, distance);
   Series s;
   for (int k = 0; k < count; ++k) {
-    // Alternate the feet (inward angled kicks: the foot that kicks inward toward d).
+    // Straight kicks alternate the feet; angled ones are placed for the foot the planner aligns for (the
+    // inward one).
     motion::Side foot = k % 2 == 0 ? motion::Side::Left : motion::Side::Right;
-    if (deg > 60) foot = motion::Side::Right;
-    if (deg < -60) foot = motion::Side::Left;
+    if (deg != 0.0) foot = planner.preferredFoot(Eigen::Vector2d::Zero(), d);
     const Eigen::Vector2d ball = planner.nominalBall(foot, d) + Eigen::Vector2d(jitter(rng), jitter(rng));
     const KickResult r = kickOnce(configDir, dir, index++, at, ball, ball + distance * d, speed / 0.33 + 2.0);
     s.falls += r.fell ? 1 : 0;
@@ -129,6 +129,7 @@ Series kickSeries(const std::filesystem::path& configDir, const std::filesystem:
       ++s.refused;
       continue;
     }
+    if (r.fell) continue;  // counted as a fall; where the ball went is no kick's distance
     s.reached.push_back(r.reached);
     s.direction.push_back(r.directionErr * 180 / M_PI);
     s.turn.push_back(r.turn * 180 / M_PI);

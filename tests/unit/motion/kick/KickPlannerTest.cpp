@@ -265,3 +265,23 @@ TEST(KickEngine, KeepsTheCentreOfMassOverTheStandingFootAndPassesTheContactKnot)
   for (int j = 0; j < joint::Count; ++j)
     EXPECT_NEAR(end[static_cast<std::size_t>(j)], standPose()[static_cast<std::size_t>(j)], 0.02) << j;
 }
+
+TEST(KickPlanner, AnAngledKickIsAlignedForAndMadeWithTheInwardFoot) {
+  Kick k;
+  const Eigen::Vector2d left45(std::sqrt(0.5), std::sqrt(0.5));
+  EXPECT_EQ(k.planner.preferredFoot({0.2, 0.05}, left45), Side::Right);
+  EXPECT_EQ(k.planner.preferredFoot({0.2, -0.05}, {left45.x(), -left45.y()}), Side::Left);
+  EXPECT_EQ(k.planner.preferredFoot({0.2, 0.05}, {1.0, 0.1}),
+            Side::Left);  // nearly straight: the ball's side
+  const Eigen::Vector2d ball = k.planner.nominalBall(Side::Right, left45);
+  const KickPlan p = k.planner.plan({ball, ball + 2.0 * left45, KickFoot::Auto});
+  ASSERT_TRUE(p.ok) << p.refusal;
+  EXPECT_EQ(p.foot, Side::Right);
+  EXPECT_TRUE(p.contact.inner);
+  EXPECT_LT(p.contactTilt, 0.06);  // the inward strike keeps the foot level
+  // Out of reach: the alignment is toward the inward foot's spot.
+  const KickPlan far = k.planner.plan({{0.7, 0.0}, Eigen::Vector2d(0.7, 0.0) + 2.0 * left45, KickFoot::Auto});
+  ASSERT_FALSE(far.ok);
+  EXPECT_EQ(far.foot, Side::Right);
+  EXPECT_TRUE(far.alignment.head<2>().isApprox(Eigen::Vector2d(0.7, 0.0) - ball, 1e-12));
+}
