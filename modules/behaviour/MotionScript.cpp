@@ -8,7 +8,7 @@ MotionScript::MotionScript() : Module(kName, kDescription) {
 
 namespace {
 
-Eigen::Vector2f point(const ConfigNode& n, const char* what) {
+Eigen::Vector2f scriptPoint(const ConfigNode& n, const char* what) {
   if (!n.isSequence() || n.elements().size() != 2) n.fail(std::string(what) + " is [x, y] (m, robot frame)");
   return {n.elements()[0].asInRange<float>(-20.0f, 20.0f), n.elements()[1].asInRange<float>(-20.0f, 20.0f)};
 }
@@ -22,8 +22,8 @@ motion::MotionRequest MotionScript::kickStep(const ConfigNode& k, std::uint32_t 
   r.pose = "stand";
   r.kick.kick = true;
   r.kick.id = id;
-  r.kick.ball = point(k["ball"], "ball");
-  r.kick.target = point(k["target"], "target");
+  r.kick.ball = scriptPoint(k["ball"], "ball");
+  r.kick.target = scriptPoint(k["target"], "target");
   const std::string foot = k.has("foot") ? k["foot"].as<std::string>() : "auto";
   if (foot != "auto" && foot != "left" && foot != "right") k["foot"].fail("foot is auto, left or right");
   r.kick.foot = foot == "left" ? 1 : foot == "right" ? 2 : 0;

@@ -8,8 +8,8 @@ namespace {
 
 // The most a robot may lean or turn and still start a kick: one leg will carry it, and a robot already
 // swaying would be pushed over by the swing.
-constexpr double kMaxTilt = 0.15;     // rad
-constexpr double kMaxRotation = 0.5;  // rad/s
+constexpr double kKickMaxTilt = 0.15;     // rad
+constexpr double kKickMaxRotation = 0.5;  // rad/s
 
 }  // namespace
 
@@ -29,7 +29,7 @@ bool KickMotion::start(const motion::KickCommand& kick, const Check& check) {
     refuse(kick.id, "not upright");
     return false;
   }
-  if (!(check.tilt <= kMaxTilt) || !(check.rotation <= kMaxRotation)) {
+  if (!(check.tilt <= kKickMaxTilt) || !(check.rotation <= kKickMaxRotation)) {
     std::snprintf(buf, sizeof buf, "not stable (tilt %.2f rad, turning %.2f rad/s)", check.tilt,
                   check.rotation);
     refuse(kick.id, buf);

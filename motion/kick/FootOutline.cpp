@@ -36,7 +36,7 @@ FootOutline FootOutline::fromModel(const BodyModel& model) {
 namespace {
 
 // Angle of a normal, measured from +x toward +y.
-double angleOf(const Eigen::Vector2d& v) {
+double normalAngle(const Eigen::Vector2d& v) {
   return std::atan2(v.y(), v.x());
 }
 
@@ -44,10 +44,10 @@ double angleOf(const Eigen::Vector2d& v) {
 // has the wanted angle (bisection: 50 halvings are far below a micrometre on a foot).
 double solveNormal(const Bezier3& c, double wanted) {
   double lo = 0.0, hi = 1.0;
-  const bool rising = angleOf(c.normal(1.0)) > angleOf(c.normal(0.0));
+  const bool rising = normalAngle(c.normal(1.0)) > normalAngle(c.normal(0.0));
   for (int i = 0; i < 50; ++i) {
     const double mid = 0.5 * (lo + hi);
-    const bool below = angleOf(c.normal(mid)) < wanted;
+    const bool below = normalAngle(c.normal(mid)) < wanted;
     if (below == rising) {
       lo = mid;
     } else {
@@ -64,7 +64,7 @@ FootContact FootOutline::contactFor(Side side, const Eigen::Vector2d& direction)
   Eigen::Vector2d d = direction;
   if (side == Side::Right) d.y() = -d.y();  // solve on the left foot
   if (!(d.norm() > 0) || d.x() < -1e-9 * d.norm()) return c;
-  const double wanted = std::clamp(angleOf(d), -M_PI / 2, M_PI / 2);
+  const double wanted = std::clamp(normalAngle(d), -M_PI / 2, M_PI / 2);
   c.valid = true;
   c.inner = wanted < 0;
   const Bezier3& curve = c.inner ? inner_ : outer_;

@@ -10,7 +10,7 @@ namespace splkit::motion {
 
 namespace {
 
-Eigen::Isometry3d ankleAt(const Eigen::Matrix3d& rotation, const Eigen::Vector3d& position) {
+Eigen::Isometry3d flatAnkleAt(const Eigen::Matrix3d& rotation, const Eigen::Vector3d& position) {
   Eigen::Isometry3d a = Eigen::Isometry3d::Identity();
   a.linear() = rotation;
   a.translation() = position;
@@ -158,7 +158,7 @@ bool KickPlanner::contactKnot(const KickRequest& request, KickPlan& p, Eigen::Ve
   for (int i = 0; i < 6; ++i) {
     p.atContact = stance_.stand();
     reached =
-        stance_.balancedWithFootAt(p.foot, ankleAt(flat, ankle), p.atContact, torso, params_.contactTilt);
+        stance_.balancedWithFootAt(p.foot, flatAnkleAt(flat, ankle), p.atContact, torso, params_.contactTilt);
     const Eigen::Vector3d got =
         stance_.torsoAt(torso) * linkPose(model_, p.atContact, model_.leg(p.foot).links[5]) * inFoot;
     ankle += want - got;
@@ -186,7 +186,7 @@ bool KickPlanner::retractionKnot(KickPlan& p, const Eigen::Vector2d& torsoAtCont
     p.retractionAnkle = p.contactAnkle - p.retractionRadius * d3;
     p.atRetraction = stance_.stand();
     Eigen::Vector2d torso = torsoAtContact;
-    if (stance_.balancedWithFootAt(p.foot, ankleAt(flat, p.retractionAnkle), p.atRetraction, torso,
+    if (stance_.balancedWithFootAt(p.foot, flatAnkleAt(flat, p.retractionAnkle), p.atRetraction, torso,
                                    params_.airTilt))
       return strikeClear(p.foot, p.contactAnkle.head<2>(), p.direction, p.retractionRadius);
   }

@@ -10,7 +10,7 @@ namespace {
 // With the hip yaw held, a leg meets the position and the sole's normal exactly when it can; the small
 // turn about the normal left over (up to about two degrees with the torso over the standing foot) does not
 // matter to a foot in the air or flat on the carpet, so reachability is judged by the position alone.
-bool met(const LegIk& ik, double tilt = 0.06) {
+bool legMet(const LegIk& ik, double tilt = 0.06) {
   return ik.positionError < 1e-4 && ik.rotationError < tilt;
 }
 
@@ -52,7 +52,7 @@ bool KickStance::placeLegs(const Eigen::Vector2d& torsoXy, JointAngles& q) const
   for (const Side s : {Side::Left, Side::Right}) {
     const LegIk ik = solveLegWithHipYaw(model_, s, toTorso * ankleAtStand(s), hipYaw());
     setLegAngles(model_, s, ik.angles, q);
-    ok = ok && met(ik);
+    ok = ok && legMet(ik);
   }
   return ok;
 }
@@ -70,13 +70,13 @@ bool KickStance::balance(Side support, JointAngles& q, Eigen::Vector2d& torsoXy)
     const LegIk ik =
         solveLegWithHipYaw(model_, support, torsoAt(torsoXy).inverse() * ankleAtStand(support), hipYaw());
     setLegAngles(model_, support, ik.angles, q);
-    reachable = met(ik);
+    reachable = legMet(ik);
     torsoXy += goal - comInGround(q, torsoXy).head<2>();
   }
   const LegIk ik =
       solveLegWithHipYaw(model_, support, torsoAt(torsoXy).inverse() * ankleAtStand(support), hipYaw());
   setLegAngles(model_, support, ik.angles, q);
-  return reachable && met(ik);
+  return reachable && legMet(ik);
 }
 
 bool KickStance::balancedWithFootAt(Side kick, const Eigen::Isometry3d& kickAnkle, JointAngles& q,
@@ -86,11 +86,11 @@ bool KickStance::balancedWithFootAt(Side kick, const Eigen::Isometry3d& kickAnkl
     const LegIk ik = solveLegWithHipYaw(model_, kick, torsoAt(torsoXy).inverse() * kickAnkle, hipYaw());
     setLegAngles(model_, kick, ik.angles, q);
     const bool standing = balance(other(kick), q, torsoXy);
-    ok = met(ik, tilt) && standing;
+    ok = legMet(ik, tilt) && standing;
   }
   const LegIk ik = solveLegWithHipYaw(model_, kick, torsoAt(torsoXy).inverse() * kickAnkle, hipYaw());
   setLegAngles(model_, kick, ik.angles, q);
-  return ok && met(ik, tilt);
+  return ok && legMet(ik, tilt);
 }
 
 }  // namespace splkit::motion

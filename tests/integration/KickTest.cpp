@@ -21,7 +21,7 @@ namespace fs = std::filesystem;
 namespace {
 
 // One NAO at (-1, 0) facing +x, the ball at `ball` in its robot frame, one scripted step after standing.
-nlohmann::json run(const std::string& name, const Eigen::Vector2d& ball, const std::string& step) {
+nlohmann::json kickRun(const std::string& name, const Eigen::Vector2d& ball, const std::string& step) {
   const fs::path dir = fs::temp_directory_path() / "splkit-kick-test";
   fs::create_directories(dir);
   const fs::path file = dir / (name + ".yaml");
@@ -39,7 +39,7 @@ nlohmann::json run(const std::string& name, const Eigen::Vector2d& ball, const s
 }
 
 // Where the ball went from `from` (robot frame of the robot at (-1, 0)): distance and direction.
-Eigen::Vector2d moved(const nlohmann::json& s, const Eigen::Vector2d& from) {
+Eigen::Vector2d ballMoved(const nlohmann::json& s, const Eigen::Vector2d& from) {
   const Eigen::Vector2d end(s["ball_final"][0].get<double>() + 1.0, s["ball_final"][1].get<double>());
   return end - from;
 }
@@ -49,12 +49,12 @@ Eigen::Vector2d moved(const nlohmann::json& s, const Eigen::Vector2d& from) {
 TEST(Kick, AForwardKickSendsTheBallTowardItsTarget) {
   const Eigen::Vector2d ball(0.199, 0.05);  // in front of the left foot
   const auto s =
-      run("kick_forward", ball, "      - {at: 2.0, kick: {ball: [0.199, 0.05], target: [1.2, 0.05]}}\n");
+      kickRun("kick_forward", ball, "      - {at: 2.0, kick: {ball: [0.199, 0.05], target: [1.2, 0.05]}}\n");
   const auto& m = s["robots"][0]["final_motion"];
   EXPECT_EQ(s["falls"], 0);
   EXPECT_EQ(m["kicks"], 1);
   EXPECT_EQ(m["kickRefusal"], "");
-  const Eigen::Vector2d d = moved(s, ball);
+  const Eigen::Vector2d d = ballMoved(s, ball);
   // Asked for 1 m; the bench (splkit bench kick) measures how close: here, that it went and where.
   EXPECT_GT(d.norm(), 0.5) << d.transpose();
   EXPECT_LT(d.norm(), 2.5) << d.transpose();
@@ -63,7 +63,8 @@ TEST(Kick, AForwardKickSendsTheBallTowardItsTarget) {
 
 TEST(Kick, ABallOutOfReachIsRefusedWithTheAlignmentAndStaysPut) {
   const Eigen::Vector2d ball(0.6, 0.05);
-  const auto s = run("kick_far", ball, "      - {at: 2.0, kick: {ball: [0.6, 0.05], target: [2.0, 0.05]}}\n");
+  const auto s =
+      kickRun("kick_far", ball, "      - {at: 2.0, kick: {ball: [0.6, 0.05], target: [2.0, 0.05]}}\n");
   const auto& m = s["robots"][0]["final_motion"];
   EXPECT_EQ(m["kicks"], 0);
   EXPECT_EQ(m["kickId"], 2);
@@ -76,9 +77,9 @@ TEST(Kick, ABallOutOfReachIsRefusedWithTheAlignmentAndStaysPut) {
 TEST(Kick, AWalkingRobotStopsAndThenKicks) {
   // Walking on the spot turning a little, then the kick request: the walk comes to a stop, the kick plays.
   const Eigen::Vector2d ball(0.199, 0.05);
-  const auto s = run("kick_walking", ball,
-                     "      - {at: 1.0, walk: [0.0, 0.0, 0.0]}\n"
-                     "      - {at: 3.0, kick: {ball: [0.199, 0.05], target: [1.2, 0.05], foot: left}}\n");
+  const auto s = kickRun("kick_walking", ball,
+                         "      - {at: 1.0, walk: [0.0, 0.0, 0.0]}\n"
+                         "      - {at: 3.0, kick: {ball: [0.199, 0.05], target: [1.2, 0.05], foot: left}}\n");
   const auto& m = s["robots"][0]["final_motion"];
   EXPECT_EQ(s["falls"], 0);
   EXPECT_EQ(m["kicks"], 1) << m;
@@ -92,7 +93,7 @@ TEST(Kick, ABadKickStepNamesItsLine) {
            {"{at: 2.0, kick: {ball: [0.2], target: [1, 0]}}", "ball is [x, y]"},
            {"{at: 2.0, kick: {ball: [0.2, 0.0], target: [1, 0]}, pose: stand}", "exactly one of"}}) {
     try {
-      run("kick_bad", {0.2, 0.05}, "      - " + step + "\n");
+      kickRun("kick_bad", {0.2, 0.05}, "      - " + step + "\n");
       ADD_FAILURE() << "accepted " << step;
     } catch (const ConfigError& e) {
       EXPECT_NE(std::string(e.what()).find("kick_bad.yaml:"), std::string::npos) << e.what();

@@ -71,28 +71,28 @@ KickResult kickOnce(const std::filesystem::path& configDir, const std::filesyste
   return r;
 }
 
-struct Series {
+struct KickSeries {
   std::vector<double> reached, direction, turn, seconds;
   int falls = 0, refused = 0;
 };
 
-double mean(const std::vector<double>& v) {
+double kickMean(const std::vector<double>& v) {
   double s = 0.0;
   for (const double x : v)
     s += x;
   return v.empty() ? NAN : s / static_cast<double>(v.size());
 }
 
-double stddev(const std::vector<double>& v) {
+double kickSd(const std::vector<double>& v) {
   if (v.size() < 2) return NAN;
-  const double m = mean(v);
+  const double m = kickMean(v);
   double s = 0.0;
   for (const double x : v)
     s += (x - m) * (x - m);
   return std::sqrt(s / static_cast<double>(v.size() - 1));
 }
 
-double rms(const std::vector<double>& v) {
+double kickRms(const std::vector<double>& v) {
   double s = 0.0;
   for (const double x : v)
     s += x * x;
@@ -101,15 +101,16 @@ double rms(const std::vector<double>& v) {
 
 // The kicks of one distance and direction (deg, robot frame; + to the left), from varied placements of
 // the ball in front of either foot.
-Series kickSeries(const std::filesystem::path& configDir, const std::filesystem::path& dir,
-                  const motion::KickPlanner& planner, double distance, double deg, int count, int& index) {
+KickSeries kickSeries(const std::filesystem::path& configDir, const std::filesystem::path& dir,
+                      const motion::KickPlanner& planner, double distance, double deg, int count,
+                      int& index) {
   std::mt19937_64 rng(static_cast<std::uint64_t>(1000 * distance + deg + 7));
   std::uniform_real_distribution<double> jitter(-0.015, 0.015);
   const Eigen::Vector2d d(std::cos(deg * M_PI / 180), std::sin(deg * M_PI / 180));
   // Room to roll: straight kicks start from the own goal area, angled ones from mid-field.
   const Eigen::Vector2d at = deg == 0.0 ? Eigen::Vector2d(-4.0, 0.0) : Eigen::Vector2d(-1.0, 0.0);
   const double speed = motion::launchSpeed(planner.parameters().launch, distance);
-  Series s;
+  KickSeries s;
   for (int k = 0; k < count; ++k) {
     // Straight kicks alternate the feet; angled ones are placed for the foot the planner aligns for (the
     // inward one).
@@ -138,25 +139,25 @@ Series kickSeries(const std::filesystem::path& configDir, const std::filesystem:
   return s;
 }
 
-void report(const std::string& key, double distance, const Series& s, nlohmann::json& out) {
-  const double m = mean(s.reached);
-  const double sem = stddev(s.reached) / std::sqrt(static_cast<double>(s.reached.size()));
+void reportSeries(const std::string& key, double distance, const KickSeries& s, nlohmann::json& out) {
+  const double m = kickMean(s.reached);
+  const double sem = kickSd(s.reached) / std::sqrt(static_cast<double>(s.reached.size()));
   out[key + "_mean_m"] = m;
   out[key + "_sem_pct"] = 100.0 * sem / m;
   out[key + "_abs_err_pct"] = 100.0 * std::abs(m - distance) / distance;
-  out[key + "_sd_m"] = stddev(s.reached);
+  out[key + "_sd_m"] = kickSd(s.reached);
   out[key + "_kicks"] = s.reached.size();
   out[key + "_refused"] = s.refused;
-  out[key + "_direction_rms_deg"] = rms(s.direction);
+  out[key + "_direction_rms_deg"] = kickRms(s.direction);
   std::printf(
       "  %-4s asked %.1f m: reached %.2f m (sd %.2f, sem %.1f %%, error %.1f %%), direction rms %.1f deg, "
       "%zu kicks, %d refused, %d falls\n",
-      key.c_str(), distance, m, stddev(s.reached), 100.0 * sem / m, 100.0 * std::abs(m - distance) / distance,
-      rms(s.direction), s.reached.size(), s.refused, s.falls);
+      key.c_str(), distance, m, kickSd(s.reached), 100.0 * sem / m, 100.0 * std::abs(m - distance) / distance,
+      kickRms(s.direction), s.reached.size(), s.refused, s.falls);
 }
 
 void drawAccuracy(const std::filesystem::path& png, const std::vector<double>& asked,
-                  const std::vector<Series>& straight) {
+                  const std::vector<KickSeries>& straight) {
   plot::Chart c;
   c.title = "Straight kicks: reached against asked distance (mean, +-1 sd)";
   c.xLabel = "asked distance (m)";
@@ -165,7 +166,7 @@ void drawAccuracy(const std::filesystem::path& png, const std::vector<double>& a
   plot::Series means{"mean reached", {}, {}};
   plot::Series bars{"+-1 sd", {}, {}};
   for (std::size_t i = 0; i < asked.size(); ++i) {
-    const double m = mean(straight[i].reached), sd = stddev(straight[i].reached);
+    const double m = kickMean(straight[i].reached), sd = kickSd(straight[i].reached);
     means.x.push_back(asked[i]), means.y.push_back(m);
     for (const double y : {m - sd, m + sd, std::nan("")})
       bars.x.push_back(asked[i]), bars.y.push_back(y);
@@ -197,33 +198,33 @@ nlohmann::json benchKick(const BenchOptions& options, const std::filesystem::pat
   std::printf("kick benchmark (%d kicks per series, dynamic fidelity, measured from the ground truth)\n",
               count);
   int index = 0, falls = 0;
-  std::vector<Series> straight;
+  std::vector<KickSeries> straight;
   std::vector<double> directions, seconds;
   for (const double d : asked) {
     straight.push_back(kickSeries(configDir, tmp, planner, d, 0.0, count, index));
-    const Series& s = straight.back();
-    report("d" + std::to_string(static_cast<int>(d)), d, s, out);
+    const KickSeries& s = straight.back();
+    reportSeries("d" + std::to_string(static_cast<int>(d)), d, s, out);
     falls += s.falls;
     directions.insert(directions.end(), s.direction.begin(), s.direction.end());
     seconds.insert(seconds.end(), s.seconds.begin(), s.seconds.end());
   }
   for (const double deg : {45.0, -45.0, 90.0, -90.0}) {
-    const Series s = kickSeries(configDir, tmp, planner, 2.0, deg, options.quick ? 1 : count / 2, index);
+    const KickSeries s = kickSeries(configDir, tmp, planner, 2.0, deg, options.quick ? 1 : count / 2, index);
     const std::string key =
         std::string(deg > 0 ? "left" : "right") + std::to_string(static_cast<int>(std::abs(deg)));
-    report(key, 2.0, s, out);
+    reportSeries(key, 2.0, s, out);
     falls += s.falls;
     directions.insert(directions.end(), s.direction.begin(), s.direction.end());
     seconds.insert(seconds.end(), s.seconds.begin(), s.seconds.end());
   }
-  out["direction_rms_deg"] = rms(directions);
+  out["direction_rms_deg"] = kickRms(directions);
   out["falls"] = falls;
   out["kicks"] = index;
-  out["kick_s"] = mean(seconds);
+  out["kick_s"] = kickMean(seconds);
   out["kick_s_max"] = seconds.empty() ? NAN : *std::max_element(seconds.begin(), seconds.end());
   out["walk_kick"] = "not implemented yet";
   std::printf("  direction_rms_deg %.2f over all kicks, falls %d of %d, kick_s %.2f (max %.2f)\n",
-              rms(directions), falls, index, mean(seconds), out["kick_s_max"].get<double>());
+              kickRms(directions), falls, index, kickMean(seconds), out["kick_s_max"].get<double>());
   std::printf("  walk_kick_*: in-walk kicks are not implemented yet\n");
   const auto png = options.pictures / "kick_accuracy.png";
   drawAccuracy(png, asked, straight);

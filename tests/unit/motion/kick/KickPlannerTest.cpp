@@ -15,10 +15,6 @@ using namespace splkit::motion;
 
 namespace {
 
-JointAngles standPose() {
-  return test::naoStandPose();
-}
-
 // The NAO model with made-up but plausible link inertias, so the rotational terms count.
 BodyModel modelWithInertia() {
   BodyModel m = test::naoModel();
@@ -49,7 +45,7 @@ double kineticEnergy(const BodyModel& m, const JointAngles& q, Side side, const 
 struct Kick {
   BodyModel model = modelWithInertia();
   KickParameters params;
-  KickPlanner planner{model, params, standPose()};
+  KickPlanner planner{model, params, test::naoStandPose()};
 };
 
 // Where the contact knot's joint angles put the outline's contact point: forward kinematics of both legs
@@ -74,7 +70,7 @@ Eigen::Vector3d surfacePoint(const Kick& k, const Eigen::Vector2d& ball, const E
 
 TEST(KickDynamics, TheMassMatrixIsTheKineticEnergysNumerically) {
   const BodyModel m = modelWithInertia();
-  JointAngles q = standPose();
+  JointAngles q = test::naoStandPose();
   q[joint::LHipRoll] = 0.1, q[joint::LHipPitch] = -0.7, q[joint::LKneePitch] = 1.1;
   const LegMatrix analytic = legMassMatrix(m, q, Side::Left);
   LegMatrix numeric;
@@ -93,7 +89,7 @@ TEST(KickDynamics, TheMassMatrixIsTheKineticEnergysNumerically) {
 
 TEST(KickDynamics, VirtualMassAgreesWithANumericalImpulse) {
   const BodyModel m = modelWithInertia();
-  const JointAngles q = standPose();
+  const JointAngles q = test::naoStandPose();
   const Eigen::Vector3d point(0.10, 0.0, -0.035);
   for (const Eigen::Vector3d& u :
        {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(1, -1, 0).normalized()}) {
@@ -114,7 +110,7 @@ TEST(KickDynamics, VirtualMassAgreesWithANumericalImpulse) {
 
 TEST(KickDynamics, JointVelocitiesMoveThePointAsAskedSharedByTheSpeedLimits) {
   const BodyModel m = modelWithInertia();
-  JointAngles q = standPose();
+  JointAngles q = test::naoStandPose();
   q[joint::LHipPitch] = -0.6, q[joint::LKneePitch] = 0.9, q[joint::LAnklePitch] = -0.3;
   const Eigen::Vector3d point(0.10, 0.0, -0.035), v(1.2, -0.3, 0.0);
   const LegVector qd = legJointVelocities(m, q, Side::Left, point, v, 1.0);
@@ -225,7 +221,7 @@ TEST(KickPlanner, AVeryLongKickIsClippedAndSaysHowFarItGoes) {
 
 TEST(KickEngine, KeepsTheCentreOfMassOverTheStandingFootAndPassesTheContactKnot) {
   Kick k;
-  KickEngine engine(k.model, k.params, standPose());
+  KickEngine engine(k.model, k.params, test::naoStandPose());
   const Eigen::Vector2d ball = engine.planner().nominalBall(Side::Left, {1, 0});
   const KickPlan plan = engine.plan({ball, ball + Eigen::Vector2d(2.0, 0.0), KickFoot::Auto});
   ASSERT_TRUE(engine.start(plan));
@@ -233,7 +229,7 @@ TEST(KickEngine, KeepsTheCentreOfMassOverTheStandingFootAndPassesTheContactKnot)
   const double dt = 0.012;
   int cycles = 0;
   bool passedContact = false;
-  JointAngles previous = standPose();
+  JointAngles previous = test::naoStandPose();
   while (engine.active() && cycles < 1000) {
     const KickPhase phase = engine.phase();
     const JointAngles q = engine.cycle(dt);
@@ -263,7 +259,8 @@ TEST(KickEngine, KeepsTheCentreOfMassOverTheStandingFootAndPassesTheContactKnot)
   // Back in the stand.
   const JointAngles end = engine.cycle(dt);
   for (int j = 0; j < joint::Count; ++j)
-    EXPECT_NEAR(end[static_cast<std::size_t>(j)], standPose()[static_cast<std::size_t>(j)], 0.02) << j;
+    EXPECT_NEAR(end[static_cast<std::size_t>(j)], test::naoStandPose()[static_cast<std::size_t>(j)], 0.02)
+        << j;
 }
 
 TEST(KickPlanner, AnAngledKickIsAlignedForAndMadeWithTheInwardFoot) {

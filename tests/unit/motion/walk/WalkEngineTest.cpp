@@ -12,19 +12,15 @@ using namespace splkit::motion;
 
 namespace {
 
-JointAngles standPose() {
-  return test::naoStandPose();
-}
-
 // Drives the engine with FSRs that behave like an ideal body: the support foot carries the weight and the
 // swing foot takes it once it is down (after the swing's planned landing).
 struct Rig {
   BodyModel model = test::naoModel();
   WalkParameters params;
-  WalkEngine engine{model, params, standPose()};
+  WalkEngine engine{model, params, test::naoStandPose()};
   double lastHeading = 0.0;
   Rig() = default;
-  explicit Rig(const WalkParameters& p) : params(p), engine(model, p, standPose()) {}
+  explicit Rig(const WalkParameters& p) : params(p), engine(model, p, test::naoStandPose()) {}
 
   const WalkOutput& step(const Eigen::Vector3d& request, bool walk = true) {
     WalkInput in;
@@ -63,12 +59,12 @@ TEST(WalkEngine, ParametersAreValidatedByName) {
   p = WalkParameters();
   p.minFootSeparation = 0.2;
   EXPECT_NE(p.validate().find("min_foot_separation"), std::string::npos);
-  EXPECT_THROW(WalkEngine(test::naoModel(), p, standPose()), std::invalid_argument);
+  EXPECT_THROW(WalkEngine(test::naoModel(), p, test::naoStandPose()), std::invalid_argument);
 }
 
 TEST(WalkEngine, StandsStillUntilAskedAndItsStandIsTheStandPose) {
   Rig rig;
-  const JointAngles stand = standPose();
+  const JointAngles stand = test::naoStandPose();
   // The walk's own stand is the key pose re-solved by IK: the same legs within a hundredth of a radian.
   for (int j = joint::LHipYawPitch; j <= joint::RAnkleRoll; ++j)
     EXPECT_NEAR(rig.engine.standAngles()[static_cast<std::size_t>(j)], stand[static_cast<std::size_t>(j)],
