@@ -72,10 +72,7 @@ LegVector legJointVelocities(const BodyModel& model, const JointAngles& q, Side 
   // In joint speeds scaled by their limits (x = qd / limit), the least effort sum x^2 that meets the
   // horizontal velocity, with the vertical velocity's deviation weighted in: a stacked least-squares
   // problem whose horizontal rows outweigh the rest by far.
-  const LegChain& leg = model.leg(side);
-  LegVector limit;
-  for (int k = 0; k < 5; ++k)
-    limit[k] = model.maxSpeed[static_cast<std::size_t>(leg.joints[static_cast<std::size_t>(k + 1)])];
+  const LegVector limit = legVector(model, side, model.maxSpeed);
   const Eigen::Matrix<double, 3, 5> scaled = jv * limit.asDiagonal();
   constexpr double kHard = 1e4;
   Eigen::Matrix<double, 8, 5> a;

@@ -188,7 +188,7 @@ bool KickPlanner::retractionKnot(KickPlan& p, const Eigen::Vector2d& torsoAtCont
     Eigen::Vector2d torso = torsoAtContact;
     if (stance_.balancedWithFootAt(p.foot, flatAnkleAt(flat, p.retractionAnkle), p.atRetraction, torso,
                                    params_.airTilt))
-      return strikeClear(p.foot, p.contactAnkle.head<2>(), p.direction, p.retractionRadius);
+      return true;  // whether that strike clears the standing leg is clearOfSupport's to say
   }
   return false;
 }
@@ -199,11 +199,10 @@ bool KickPlanner::fitSpeed(KickPlan& p) const {
   double scale = p.footSpeed > params_.maxFootSpeed ? params_.maxFootSpeed / p.footSpeed : 1.0;
   const Eigen::Vector3d d3(p.direction.x(), p.direction.y(), 0.0);
   const LegVector qd = legJointVelocities(model_, p.atContact, p.foot, contactInFoot(p), d3);  // per m/s
-  const LegChain& leg = model_.leg(p.foot);
+  const LegVector limits = 0.9 * legVector(model_, p.foot, model_.maxSpeed);
   for (int k = 0; k < 5; ++k) {
-    const double limit =
-        0.9 * model_.maxSpeed[static_cast<std::size_t>(leg.joints[static_cast<std::size_t>(k + 1)])];
-    if (std::abs(qd[k]) * p.footSpeed * scale > limit) scale = limit / (std::abs(qd[k]) * p.footSpeed);
+    if (std::abs(qd[k]) * p.footSpeed * scale > limits[k])
+      scale = limits[k] / (std::abs(qd[k]) * p.footSpeed);
   }
   if (!(p.footSpeed > 0) || !std::isfinite(p.footSpeed)) {
     p.refusal = "no foot speed for that kick";
@@ -219,26 +218,21 @@ bool KickPlanner::fitSpeed(KickPlan& p) const {
   return true;
 }
 
-// The strike from the retraction to the follow-through, against the standing leg: the kicking foot is
-// raised above the standing foot's plate, so what it can hit is the standing shin, a post round the
-// standing ankle (radius the sole's half width, conservative for the NAO's 35 mm shin); and the two shins
-// must pass each other.
 bool KickPlanner::clearOfSupport(const KickPlan& p) const {
   return strikeClear(p.foot, p.contactAnkle.head<2>(), p.direction, p.retractionRadius);
 }
 
 bool KickPlanner::ballClear(Side foot, const Eigen::Vector2d& ball) const {
   const Side support = other(foot);
-  const Eigen::Vector2d sole = ankleSole(support);
+  const Eigen::Vector2d sole = stance_.soleCentreAtStand(support);
   const Eigen::Vector2d h = model_.soleHalfSize;
   const Eigen::Vector2d nearest = sole + (ball - sole).cwiseMax(-h).cwiseMin(h);
   return (ball - nearest).norm() >= params_.ballRadius + params_.clearance;
 }
 
-Eigen::Vector2d KickPlanner::ankleSole(Side s) const {
-  return stance_.soleCentreAtStand(s);
-}
-
+// The strike from the retraction to the follow-through, against the standing leg: the kicking foot is
+// raised above the standing foot's plate, so what it can hit is the standing shin, a post of
+// shin_radius round the standing ankle; and the two shins must pass each other.
 bool KickPlanner::strikeClear(Side foot, const Eigen::Vector2d& contactAnkle, const Eigen::Vector2d& d,
                               double retraction) const {
   const Eigen::Vector2d shin = stance_.ankleAtStand(other(foot)).translation().head<2>();
@@ -253,6 +247,11 @@ bool KickPlanner::strikeClear(Side foot, const Eigen::Vector2d& contactAnkle, co
   }
   return true;
 }
+
+namespace {
+// The splines' knots: shifted, lifted, retraction, contact, follow-through, lifted, shifted.
+constexpr std::size_t kContactKnot = 3;
+}  // namespace
 
 void KickPlanner::buildTrajectory(KickPlan& p) const {
   KickTrajectory& tr = p.trajectory;
@@ -305,7 +304,7 @@ void KickPlanner::splines(KickPlan& p, const std::vector<const JointAngles*>& po
   for (const double d : durations)
     times.push_back(times.back() + d);
   tr.shiftEnd = times.front();
-  tr.contact = times[3];
+  tr.contact = times[kContactKnot];
   tr.singleEnd = times.back();
   tr.end = tr.singleEnd + params_.unshiftTime;
   tr.knots = times;
@@ -313,7 +312,7 @@ void KickPlanner::splines(KickPlan& p, const std::vector<const JointAngles*>& po
     std::vector<SplineKnot> js;
     for (std::size_t n = 0; n < poses.size(); ++n) {
       const double q = legVector(model_, p.foot, *poses[n])[k];
-      js.push_back({times[n], q, n == 3 ? p.contactVelocities[k] : 0.0, 0.0});
+      js.push_back({times[n], q, n == kContactKnot ? p.contactVelocities[k] : 0.0, 0.0});
     }
     tr.leg[static_cast<std::size_t>(k)] = QuinticSpline(js);
   }
@@ -321,15 +320,12 @@ void KickPlanner::splines(KickPlan& p, const std::vector<const JointAngles*>& po
 
 double KickPlanner::peakSpeedRatio(const KickPlan& p, std::size_t segment) const {
   const KickTrajectory& tr = p.trajectory;
-  const LegChain& leg = model_.leg(p.foot);
+  const LegVector limits = legVector(model_, p.foot, model_.maxSpeed);
   double worst = 0.0;
   for (int i = 0; i <= 24; ++i) {
     const double t = tr.knots[segment] + (tr.knots[segment + 1] - tr.knots[segment]) * i / 24.0;
-    for (int k = 0; k < 5; ++k) {
-      const double limit =
-          model_.maxSpeed[static_cast<std::size_t>(leg.joints[static_cast<std::size_t>(k + 1)])];
-      worst = std::max(worst, std::abs(tr.leg[static_cast<std::size_t>(k)].velocity(t)) / limit);
-    }
+    for (int k = 0; k < 5; ++k)
+      worst = std::max(worst, std::abs(tr.leg[static_cast<std::size_t>(k)].velocity(t)) / limits[k]);
   }
   return worst;
 }

@@ -147,7 +147,6 @@ class KickPlanner {
   Eigen::Vector3d contactInFoot(const KickPlan& p) const;  // the contact point in the ankle frame
   // The ball (ground frame) clear of the standing foot's sole.
   bool ballClear(Side foot, const Eigen::Vector2d& ball) const;
-  Eigen::Vector2d ankleSole(Side s) const;
   // The strike from the retraction to the follow-through clear of the standing leg (ground frame).
   bool strikeClear(Side foot, const Eigen::Vector2d& contactAnkle, const Eigen::Vector2d& direction,
                    double retraction) const;
