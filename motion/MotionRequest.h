@@ -41,9 +41,26 @@ struct KickCommand {
   }
 };
 
+// Walking to a pose (motion/walk/WalkToPose): the target (x, y m, heading rad) in the robot frame at the
+// cycle it is given. Motion holds it in its odometry frame and walks there, decelerating into it, then
+// stands. A new id or a changed target re-anchors it (behaviour may re-send what its localisation says,
+// or send a target once and let odometry carry it); maxSpeed (m/s) lowers the primitive's limit above 0.
+struct WalkTarget {
+  bool active = false;
+  std::uint32_t id = 0;
+  Eigen::Vector3f pose = Eigen::Vector3f::Zero();
+  float maxSpeed = 0.0f;
+
+  template <class V>
+  void visit(V&& v) const {
+    v("active", active), v("id", id), v("pose", pose), v("maxSpeed", maxSpeed);
+  }
+};
+
 // What behaviour asks of motion: a named key pose (stand, sit, ...), walking at a velocity (the walk
 // engine on a body moved by its joints, or the body itself where it walks by velocity, like the
-// simulator's kinematic mode), or a kick from the walk's stand (a walking robot stops first).
+// simulator's kinematic mode), walking to a pose (over `walk` and the velocity when active), or a kick
+// from the walk's stand (a walking robot stops first).
 struct MotionRequest {
   std::string pose;
   double duration = 0.0;  // s, at least; motion lengthens it to respect joint speed limits
@@ -53,11 +70,12 @@ struct MotionRequest {
   // when it is not Auto.
   HeadRequest head;
   KickCommand kick;
+  WalkTarget walkTo;
 
   template <class V>
   void visit(V&& v) const {
     v("pose", pose), v("duration", duration), v("walk", walk), v("walkVelocity", walkVelocity);
-    v("head", head), v("kick", kick);
+    v("head", head), v("kick", kick), v("walkTo", walkTo);
   }
 };
 
@@ -79,6 +97,11 @@ struct MotionStatus {
   float kickSeconds = 0.0f;  // how long the last of them took, start to standing again
   std::string kickRefusal;
   Eigen::Vector3f kickAlignment = Eigen::Vector3f::Zero();
+  // Walking to a pose: the target's id, whether the robot is there (standing within the tolerances),
+  // and where the target still is in the robot frame by the odometry.
+  std::uint32_t walkToId = 0;
+  bool walkToArrived = false;
+  Eigen::Vector3f walkToRemaining = Eigen::Vector3f::Zero();
 
   template <class V>
   void visit(V&& v) const {
@@ -86,6 +109,7 @@ struct MotionStatus {
     v("walking", walking), v("walkVelocity", walkVelocity), v("leftSupport", leftSupport), v("falls", falls);
     v("fallState", fallState), v("kickId", kickId), v("kicking", kicking), v("kicks", kicks);
     v("kickSeconds", kickSeconds), v("kickRefusal", kickRefusal), v("kickAlignment", kickAlignment);
+    v("walkToId", walkToId), v("walkToArrived", walkToArrived), v("walkToRemaining", walkToRemaining);
   }
 };
 

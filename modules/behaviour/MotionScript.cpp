@@ -30,6 +30,20 @@ motion::MotionRequest MotionScript::kickStep(const ConfigNode& k, std::uint32_t 
   return r;
 }
 
+// {walk_to: [x, y, theta]}: walk to that pose (m, m, rad; robot frame when the step starts), then stand.
+motion::MotionRequest MotionScript::walkToStep(const ConfigNode& w, std::uint32_t id) {
+  if (!w.isSequence() || w.elements().size() != 3)
+    w.fail("walk_to is [x, y, theta] (m, m, rad, robot frame)");
+  motion::MotionRequest r;
+  r.pose = "stand";
+  r.walkTo.active = true;
+  r.walkTo.id = id;
+  for (int i = 0; i < 3; ++i)
+    r.walkTo.pose[i] = w.elements()[static_cast<std::size_t>(i)].asInRange<float>(i < 2 ? -20.0f : -3.2f,
+                                                                                  i < 2 ? 20.0f : 3.2f);
+  return r;
+}
+
 void MotionScript::configureExtra(const ConfigNode& section) {
   steps_.clear();
   if (!section.isDefined() || !section.has("steps")) return;
@@ -38,13 +52,18 @@ void MotionScript::configureExtra(const ConfigNode& section) {
     steps.fail("expected a list of {at, pose, duration} or {at, walk: [vx, vy, vtheta]}");
   double previous = -1.0;
   for (const auto& s : steps.elements()) {
-    s.checkKeys({"at", "pose", "duration", "walk", "kick"});
+    s.checkKeys({"at", "pose", "duration", "walk", "kick", "walk_to"});
     Step step;
     step.at = s["at"].asInRange<double>(0.0, 1e6);
     if (step.at < previous) s["at"].fail("steps must be in time order");
     previous = step.at;
-    if (int(s.has("walk")) + int(s.has("pose")) + int(s.has("kick")) != 1)
-      s.fail("a step needs exactly one of 'pose', 'walk' or 'kick'");
+    if (int(s.has("walk")) + int(s.has("pose")) + int(s.has("kick")) + int(s.has("walk_to")) != 1)
+      s.fail("a step needs exactly one of 'pose', 'walk', 'walk_to' or 'kick'");
+    if (s.has("walk_to")) {
+      step.request = walkToStep(s["walk_to"], static_cast<std::uint32_t>(steps_.size() + 1));
+      steps_.push_back(step);
+      continue;
+    }
     if (s.has("kick")) {
       step.request = kickStep(s["kick"], static_cast<std::uint32_t>(steps_.size() + 1));
       steps_.push_back(step);

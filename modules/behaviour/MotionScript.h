@@ -2,7 +2,8 @@
 
 // Scripted behaviour for scenarios and tests: requests key poses, walks and kicks at given times, e.g.
 //   MotionScript: {steps: [{at: 0.5, pose: stand, duration: 2.0}, {at: 6, pose: crouch},
-//                          {at: 8, walk: [0.1, 0, 0]}, {at: 12, kick: {ball: [0.2, 0.05], target: [2, 0]}}]}
+//                          {at: 8, walk: [0.1, 0, 0]}, {at: 10, walk_to: [0.5, 0.2, 1.57]},
+//                          {at: 20, kick: {ball: [0.2, 0.05], target: [2, 0]}}]}
 // The real behaviour layer (state machines, roles, allocation) replaces it in game scenarios.
 
 #include <vector>
@@ -33,6 +34,7 @@ class MotionScript final : public Module {
   void configureExtra(const ConfigNode& section) override;
   std::size_t stepCount() const { return steps_.size(); }
   static motion::MotionRequest kickStep(const ConfigNode& kick, std::uint32_t id);
+  static motion::MotionRequest walkToStep(const ConfigNode& walkTo, std::uint32_t id);
 
   Output<motion::MotionRequest> request_{this, keys::motionRequest};
   std::vector<Step> steps_;

@@ -63,6 +63,7 @@ void MotionEngine::init() {
     kick_.emplace(kinematicModel(robot), kickParameters_(), walk_->standAngles());
   }
   fall_.emplace(robot, fallSettings_());
+  walkTo_.emplace(walkToParameters_());
   const bool hasHead = !robot.links.empty() && kinematicModel(robot).headYawLink >= 0;
   if (hasHead) headMotion_.emplace(robot, head_(), standingHeight_());
 }
@@ -166,8 +167,18 @@ void MotionEngine::safeCycle(const Cycle& c) {
   play(safePose_(), safeDuration_(), c.from);
 }
 
+motion::Pose2D MotionEngine::odometryPose() const {
+  const motion::Odometry* o = odometry_.get().get();
+  return o != nullptr ? motion::Pose2D(o->pose.x(), o->pose.y(), o->pose.z()) : motion::Pose2D();
+}
+
 void MotionEngine::requestCycle(const Cycle& c, const motion::MotionRequest* req) {
   if (mode_ == Mode::Safe) mode_ = Mode::Pose;
+  motion::MotionRequest walkingTo;
+  if (req != nullptr) {
+    walkingTo = walkTo_->apply(*req, odometryPose());
+    if (req->walkTo.active) req = &walkingTo;
+  }
   if (kickCycle(c, req)) return;
   walkCycle(c, req);
   // While the walk engine walks it holds its own stand; a body that walks by velocity takes the pose.
@@ -343,6 +354,7 @@ void MotionEngine::writeStatus(double t) {
   status.falls = fall_->falls();
   status.fallState = motion::fallStateName(fall_->status().state);
   if (kick_) kick_->report(status);
+  walkTo_->report(status, !status.walking);
   status_.set(status);
 }
 

@@ -6,6 +6,8 @@
 //   PoseMotion  key poses (stand, sit, crouch, ...) and the walk's stand, within joint speed limits
 //   WalkMotion  motion/walk's WalkEngine on (vx, vy, vtheta) requests; entered through the walk's stand
 //   KickMotion  motion/kick's kick engine on kick requests; from the walk's stand (a walk stops first)
+//   WalkToMotion walking to a target pose (motion/walk/WalkToPose) over the odometry: the walk request
+//               it answers replaces the request's own
 //   FallMotion  watches the IMU every cycle; protective fall, lying still, get-up (front or back)
 //   safe        the controller's watchdog reports a stalled thread: stop walking, take the safe pose,
 //               then soften the joints (safe_stiffness)
@@ -30,6 +32,7 @@
 #include "modules/motion/MotionKeys.h"
 #include "modules/motion/PoseMotion.h"
 #include "modules/motion/WalkMotion.h"
+#include "modules/motion/WalkToMotion.h"
 #include "modules/robot/RobotDescription.h"
 #include "motion/MotionRequest.h"
 #include "motion/walk/WalkParameters.h"
@@ -63,6 +66,7 @@ class MotionEngine final : public Module {
   void learnGyroBias(const SensorFrame& sensed);
   void safeCycle(const Cycle& c);
   void requestCycle(const Cycle& c, const motion::MotionRequest* req);
+  motion::Pose2D odometryPose() const;
   void bodyWalkCycle(const motion::MotionRequest* req);
   void integrateBodyWalk();
   void stopBodyWalking();
@@ -97,6 +101,8 @@ class MotionEngine final : public Module {
   Parameter<FallSettings> fallSettings_{this, "fall", {}, "Fall protection and get-ups"};
   Parameter<motion::WalkParameters> walkParameters_{
       this, "walk", {}, "The walk (motion/walk/WalkParameters.h); its cycle is the robot's"};
+  Parameter<motion::WalkToPoseParameters> walkToParameters_{
+      this, "walk_to", {}, "Walking to a pose (motion/walk/WalkToPose.h): tolerances, braking, turning"};
   Parameter<motion::KickParameters> kickParameters_{
       this, "kick", {}, "The kick (motion/kick/KickPlanner.h): ball model, retraction, timing, balance"};
   Parameter<motion::HeadEngineParameters> head_{
@@ -117,6 +123,7 @@ class MotionEngine final : public Module {
   std::optional<WalkMotion> walk_;
   std::optional<FallMotion> fall_;
   std::optional<KickMotion> kick_;
+  std::optional<WalkToMotion> walkTo_;
   std::uint32_t answeredKick_ = 0;  // the last kick id started or refused
   Time lastKickCycle_ = 0;
   Time kickStarted_ = 0;
