@@ -148,6 +148,13 @@ robot:
       - {duration: 1.5, stiffness: 0.3, joints: {}}
       - {duration: 0.6, symmetric: true, joints: {HeadYaw: 0.0, HeadPitch: -0.3, LShoulderRoll: 1.3, LElbowYaw: -1.57, LElbowRoll: -0.05, LHipYawPitch: 0.0, LHipRoll: 0.0, LHipPitch: 0.0, LKneePitch: 0.0, LAnklePitch: 0.0, LAnkleRoll: 0.0}}
       - {motion: getup_front}
+    # From a side: the arms swing back behind the torso, the head tips back and the legs stretch a
+    # little back, so the weight comes behind the torso and the robot rolls onto its back; the next
+    # attempt is the get-up from the back. (Rolling onto the belly with the arms forward and the legs
+    # tucked stopped on the side in one of eight simulated starts; this way, none.)
+    getup_side:
+      - {duration: 0.6, symmetric: true, joints: {HeadYaw: 0.0, HeadPitch: -0.6, LShoulderPitch: 1.9, LShoulderRoll: 0.3, LElbowYaw: 0.0, LElbowRoll: -0.05, LHipYawPitch: 0.0, LHipRoll: 0.0, LHipPitch: 0.4, LKneePitch: 0.0, LAnklePitch: 0.0, LAnkleRoll: 0.0}}
+      - {duration: 1.0, symmetric: true, joints: {}}
   # The body as a tree of links, each moved by the joint it is named after (FACTS.md 1: offsets from
   # Aldebaran's H25 docs, masses and centres of mass from qiBullet's nao.urdf). Every link frame is
   # parallel to the torso's at zero joint angles; `origin` is the joint's position in the parent link's

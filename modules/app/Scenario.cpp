@@ -218,8 +218,12 @@ ScenarioRobot parseRobot(const ConfigNode& r, int team, const std::vector<Scenar
       robot.lying = SimLying::Front;
     } else if (lying == "back") {
       robot.lying = SimLying::Back;
+    } else if (lying == "left") {
+      robot.lying = SimLying::Left;
+    } else if (lying == "right") {
+      robot.lying = SimLying::Right;
     } else {
-      r["lying"].fail("expected front or back, got '" + lying + "'");
+      r["lying"].fail("expected front, back, left or right, got '" + lying + "'");
     }
   }
   return robot;

@@ -20,8 +20,9 @@
 //             corrupt: 0, gamecontroller: {loss: 0}}   # the simulated radio (per receiver)
 //   teams:
 //     - number: 5
-//       robots: [{player: 1, at: [-4.2, 0, 0], pose: stand}, ...]   # lying: front | back starts it on the
-//                                    # ground (belly or back down, as if fallen from standing at `at`)
+//       robots: [{player: 1, at: [-4.2, 0, 0], pose: stand}, ...]   # lying: front | back | left | right
+//                                    # starts it on the ground (belly, back or that side down, as if
+//                                    # fallen from standing at `at`)
 //     - number: 12
 //       robots: [...]
 //   events:                        # robot: 1-based position in the list above (team 0's first)

@@ -148,6 +148,9 @@ void SimRunner::countFalls(Time t) {
     if (f && !r->wasFallen) {
       ++r->falls;
       logEvent(t, {{"event", "fallen"}, {"robot", &r - &robots_[0] + 1}});
+    } else if (!f && r->wasFallen) {
+      // Back within 60 degrees of upright (a get-up's time is from its fall to the last of these).
+      logEvent(t, {{"event", "stood_up"}, {"robot", &r - &robots_[0] + 1}});
     }
     r->wasFallen = f;
   }

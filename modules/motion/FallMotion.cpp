@@ -20,6 +20,14 @@ void FallMotion::play(const char* name, const JointArray<float>& from, double t)
   sequence_.start(robot_.motions.at(name), from, maxSpeed_, t);
 }
 
+// On a side the robot first rolls onto its belly (getup_side, where the robot has one), and the next
+// attempt gets up from there.
+const char* FallMotion::getUpFor(motion::LyingSide side) const {
+  if (side == motion::LyingSide::Back) return "getup_back";
+  if (side == motion::LyingSide::Side && robot_.motions.count("getup_side") != 0) return "getup_side";
+  return "getup_front";
+}
+
 FallMotion::Event FallMotion::startFalling(const motion::FallStatus& fall, const JointArray<float>& from,
                                            double t) {
   ++falls_;
@@ -47,7 +55,7 @@ FallMotion::Event FallMotion::update(const SensorFrame& sensed, const JointArray
     if (t - lyingSince_ >= settings_.getUpDelay && attempts_ < settings_.getUpAttempts) {
       ++attempts_;
       phase_ = Phase::GetUp;
-      play(fall.lying == motion::LyingSide::Back ? "getup_back" : "getup_front", from, t);
+      play(getUpFor(fall.lying), from, t);
       return Event::GettingUp;
     }
   } else if (sequence_.done(t)) {

@@ -52,6 +52,7 @@ class FallMotion {
 
  private:
   Event startFalling(const motion::FallStatus& fall, const JointArray<float>& from, double t);
+  const char* getUpFor(motion::LyingSide side) const;
   void play(const char* name, const JointArray<float>& from, double t);
 
   const RobotDescription& robot_;

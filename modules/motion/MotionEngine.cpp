@@ -116,8 +116,8 @@ void MotionEngine::fallCycle(const Cycle& c) {
       playing_ = fall_->playing();
       break;
     case FallMotion::Event::GettingUp:
-      log().info("lying on the {}: get-up attempt {}",
-                 fall_->status().lying == motion::LyingSide::Back ? "back" : "front", fall_->attempts());
+      log().info("lying ({}): get-up attempt {} ({})", motion::lyingSideName(fall_->status().lying),
+                 fall_->attempts(), fall_->playing());
       playing_ = fall_->playing();
       break;
     case FallMotion::Event::CaughtItself:

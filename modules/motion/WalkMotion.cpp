@@ -8,7 +8,7 @@ namespace splkit {
 
 WalkMotion::WalkMotion(const motion::BodyModel& model, const motion::WalkParameters& params,
                        const motion::JointAngles& stand)
-    : walk_(model, params, stand) {}
+    : walk_(model, params, stand), scaleX_(params.odometryScaleX), scaleY_(params.odometryScaleY) {}
 
 void WalkMotion::reset(const JointArray<float>& from) {
   walk_.reset(joints::toAngles(from));
@@ -19,7 +19,10 @@ const motion::WalkOutput& WalkMotion::cycle(const motion::WalkInput& in) {
   const int before = walk_.output().steps;
   const motion::WalkOutput& out = walk_.cycle(in);
   steps_ += static_cast<std::uint64_t>(std::max(0, out.steps - before));
-  odometryPose_ = odometryPose_ * (lastEnginePose_.inverse() * out.odometry);
+  motion::Pose2D moved = lastEnginePose_.inverse() * out.odometry;
+  moved.x *= scaleX_;
+  moved.y *= scaleY_;
+  odometryPose_ = odometryPose_ * moved;
   lastEnginePose_ = out.odometry;
   return out;
 }

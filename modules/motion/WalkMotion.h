@@ -1,7 +1,8 @@
 #pragma once
 
 // The walk engine as a motion: motion/walk's WalkEngine, started from the joints' last command, with the
-// step count and the odometry summed over its restarts (the engine restarts its frame when it is reset).
+// step count and the odometry summed over its restarts (the engine restarts its frame when it is reset),
+// each cycle's planned motion scaled by the odometry calibration.
 
 #include <cstdint>
 
@@ -26,6 +27,7 @@ class WalkMotion {
 
  private:
   motion::WalkEngine walk_;
+  double scaleX_ = 1.0, scaleY_ = 1.0;  // the odometry calibration (WalkParameters)
   motion::Pose2D lastEnginePose_;
   motion::Pose2D odometryPose_;
   std::uint64_t steps_ = 0;

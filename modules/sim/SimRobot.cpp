@@ -97,14 +97,17 @@ struct SimRobot::Parts {
 };
 
 void SimRobot::placeOnGround(const Eigen::Vector2d& position, double yaw, SimLying lying) {
-  // Upright (or lying: pitched a quarter turn forward or back) at (x, y, yaw) in its current joint angles,
+  // Upright (or lying: pitched a quarter turn forward or back, or rolled a quarter turn onto a side) at
+  // (x, y, yaw) in its current joint angles,
   // lowered until the lowest point is half a millimetre above z = 0 (so the first contact is gentle), at
   // rest.
   btMultiBody& mb = *parts_->body;
   btTransform base;
   base.setIdentity();
   const double pitch = lying == SimLying::Front ? M_PI / 2 : lying == SimLying::Back ? -M_PI / 2 : 0.0;
-  base.setRotation(btQuaternion(btVector3(0, 0, 1), yaw) * btQuaternion(btVector3(0, 1, 0), pitch));
+  const double roll = lying == SimLying::Right ? M_PI / 2 : lying == SimLying::Left ? -M_PI / 2 : 0.0;
+  base.setRotation(btQuaternion(btVector3(0, 0, 1), yaw) * btQuaternion(btVector3(0, 1, 0), pitch) *
+                   btQuaternion(btVector3(1, 0, 0), roll));
   base.setOrigin(btVector3(position.x(), position.y(), 1.0));
   mb.setBaseWorldTransform(base);
   mb.forwardKinematics(parts_->scratchQ, parts_->scratchM);

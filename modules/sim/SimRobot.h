@@ -21,8 +21,9 @@ class btMultiBody;
 namespace splkit {
 
 // How a robot starts: standing, or lying on the ground the way it would after falling from standing at
-// (position, yaw): on its front (belly down, the head toward yaw) or on its back (the head away from yaw).
-enum class SimLying { None, Front, Back };
+// (position, yaw): on its front (belly down, the head toward yaw), on its back (the head away from yaw),
+// or on its left or right side (that arm down, the head to the side).
+enum class SimLying { None, Front, Back, Left, Right };
 
 struct SimRobotPlacement {
   Eigen::Vector2d position = Eigen::Vector2d::Zero();  // field frame

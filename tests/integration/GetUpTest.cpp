@@ -356,13 +356,16 @@ TEST(LyingStart, TheRobotLiesOnTheGroundWithoutPenetratingIt) {
 TEST(LyingStart, ScenarioRobotsMayStartLying) {
   const Config ok = Config::fromString(
       "teams:\n  - number: 5\n    robots:\n      - {player: 1, at: [0, 0, 0], lying: front}\n"
-      "      - {player: 2, at: [1, 0, 0], lying: back}\n      - {player: 3, at: [2, 0, 0]}\n",
+      "      - {player: 2, at: [1, 0, 0], lying: back}\n      - {player: 3, at: [2, 0, 0]}\n"
+      "      - {player: 4, at: [3, 0, 0], lying: left}\n      - {player: 5, at: [4, 0, 0], lying: right}\n",
       "s.yaml");
   const Scenario s = parseScenario(ok, "s.yaml");
-  ASSERT_EQ(s.robots.size(), 3u);
+  ASSERT_EQ(s.robots.size(), 5u);
   EXPECT_EQ(s.robots[0].lying, SimLying::Front);
   EXPECT_EQ(s.robots[1].lying, SimLying::Back);
   EXPECT_EQ(s.robots[2].lying, SimLying::None);
+  EXPECT_EQ(s.robots[3].lying, SimLying::Left);
+  EXPECT_EQ(s.robots[4].lying, SimLying::Right);
   const Config bad = Config::fromString(
       "teams:\n  - number: 5\n    robots:\n      - {player: 1, at: [0, 0, 0], lying: sideways}\n", "s.yaml");
   try {
@@ -370,6 +373,6 @@ TEST(LyingStart, ScenarioRobotsMayStartLying) {
     ADD_FAILURE() << "lying: sideways accepted";
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("s.yaml:4:"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("front or back"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("front, back, left or right"), std::string::npos) << e.what();
   }
 }

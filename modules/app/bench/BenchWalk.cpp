@@ -11,6 +11,7 @@
 
 #include "framework/Config.h"
 #include "modules/app/SimRun.h"
+#include "modules/app/bench/BenchWalkRuns.h"
 #include "modules/app/bench/Benchmarks.h"
 #include "modules/robot/KinematicModel.h"
 #include "modules/robot/RobotDescription.h"
@@ -20,74 +21,8 @@
 
 namespace splkit {
 
+namespace benchwalk {
 namespace {
-
-struct WalkRun {
-  bool fell = false;
-  int falls = 0;
-  double walkedSpeed = 0.0;  // along the commanded axis, from the ground truth
-  double pathLength = 0.0;
-  double odometryError = 0.0;
-  std::string mode;
-  std::string fallState;
-  bool fallenAtEnd = false;
-};
-
-// A scenario with one dynamic NAO and scripted motion requests, written where runSimulation can read it.
-std::filesystem::path writeScenario(const std::filesystem::path& dir, const std::string& name,
-                                    const std::string& robot, double duration, std::uint64_t seed,
-                                    const std::string& steps, const std::string& moduleExtra) {
-  std::filesystem::create_directories(dir);
-  const auto file = dir / (name + ".yaml");
-  std::ofstream out(file);
-  out << "name: " << name << "\nduration: " << duration << "\nseed: " << seed
-      << "\nfidelity: dynamic\ngame: {referee: false}\nteams:\n  - number: 5\n    robots: [" << robot
-      << "]\nmodules:\n  MotionEngine: {walk: {max_forward: 0.6, max_sideways: 0.4, max_turn: 3.0}"
-      << moduleExtra << "}\n  MotionScript:\n    steps:\n"
-      << steps;
-  return file;
-}
-
-WalkRun run(const std::filesystem::path& configDir, const std::filesystem::path& scenario, double walkSeconds,
-            int axis) {
-  SimOptions sim;
-  sim.configDir = configDir;
-  sim.scenario = scenario.string();
-  sim.physicsThreads = 1;
-  sim.parallel = false;
-  const nlohmann::json summary = runSimulation(sim);
-  WalkRun r;
-  const auto& robot = summary.at("robots").at(0);
-  r.falls = robot.at("falls").get<int>();
-  r.fallenAtEnd = robot.at("fallen_at_end").get<bool>();
-  if (robot.contains("motion")) {
-    r.mode = robot["motion"].value("mode", "");
-    r.fallState = robot["motion"].value("fallState", "");
-    r.falls = std::max(r.falls, robot["motion"].value("falls", 0));
-  }
-  r.fell = r.falls > 0 || r.fallenAtEnd;
-  if (robot.contains("odometry")) {
-    const auto& o = robot["odometry"];
-    r.pathLength = o.at("path_length").get<double>();
-    r.odometryError = o.at("position_error").get<double>();
-    // Headings wrap: a turn is measured by what the robot turned, sampled once a second.
-    const double moved = axis == 2 ? o.at("turned").get<double>()
-                                   : o.at("truth").at(static_cast<std::size_t>(axis)).get<double>();
-    if (walkSeconds > 0.0) r.walkedSpeed = moved / walkSeconds;
-  }
-  return r;
-}
-
-std::string walkStep(double at, double vx, double vy, double vtheta) {
-  std::ostringstream s;
-  s << "      - {at: " << at << ", walk: [" << vx << ", " << vy << ", " << vtheta << "]}\n";
-  return s.str();
-}
-std::string poseStep(double at, const char* pose) {
-  std::ostringstream s;
-  s << "      - {at: " << at << ", pose: " << pose << ", duration: 0.5}\n";
-  return s.str();
-}
 
 struct Axis {
   const char* key;
@@ -263,37 +198,8 @@ bool benchRandomWalk(const BenchOptions& options, const std::filesystem::path& c
   return keep;
 }
 
-// Get-ups: lying on the front and on the back at seeded positions and headings; a success is a robot
-// standing (MotionEngine back in a pose, the fall detector upright, the ground truth not fallen) at the
-// end.
-void benchGetUps(const BenchOptions& options, const std::filesystem::path& configDir,
-                 const std::filesystem::path& tmp, nlohmann::json& out) {
-  const int trials = options.quick ? 2 : 10;
-  std::mt19937_64 grng(99);
-  std::uniform_real_distribution<double> yaw(-M_PI, M_PI), pos(-1.0, 1.0);
-  nlohmann::json getups;
-  int successes = 0;
-  for (const char* side : {"front", "back"}) {
-    int ok = 0;
-    for (int i = 0; i < trials; ++i) {
-      std::ostringstream robotSpec;
-      robotSpec << "{player: 1, at: [" << pos(grng) << ", " << pos(grng) << ", " << yaw(grng)
-                << "], lying: " << side << "}";
-      const auto file = writeScenario(tmp, std::string("getup_") + side, robotSpec.str(), 40.0,
-                                      200 + static_cast<std::uint64_t>(i), "      []\n", "");
-      const WalkRun r = run(configDir, file, 0.0, 0);
-      const bool success = !r.fallenAtEnd && r.mode == "pose" && r.fallState == "upright";
-      ok += success ? 1 : 0;
-    }
-    getups[side] = static_cast<double>(ok) / trials;
-    successes += ok;
-    std::printf("  get up from the %s: %d of %d\n", side, ok, trials);
-  }
-  out["getup_success_rate"] = static_cast<double>(successes) / (2.0 * trials);
-  out["getup_success_by_side"] = getups;
-}
-
 }  // namespace
+}  // namespace benchwalk
 
 nlohmann::json benchWalk(const BenchOptions& options, const std::filesystem::path& configDir) {
   nlohmann::json out;
@@ -302,11 +208,17 @@ nlohmann::json benchWalk(const BenchOptions& options, const std::filesystem::pat
   const motion::BodyModel model = kinematicModel(robot);
   const auto tmp =
       std::filesystem::temp_directory_path() / ("splkit_bench_walk_" + std::to_string(::getpid()));
-  benchIk(options, model, out);
-  benchCycleCost(options, robot, model, out);
-  const Eigen::Vector3d limits = benchMaxSpeeds(options, configDir, tmp, out);
-  const bool keep = benchRandomWalk(options, configDir, tmp, limits, out);
-  benchGetUps(options, configDir, tmp, out);
+  benchwalk::benchIk(options, model, out);
+  benchwalk::benchCycleCost(options, robot, model, out);
+  const Eigen::Vector3d limits = benchwalk::benchMaxSpeeds(options, configDir, tmp, out);
+  // The random requests stay within the walk's own limits as well, which a match uses: the ladder's top
+  // rung is where the walk begins to fail, and whether it passes changes with small changes anywhere.
+  const motion::WalkParameters walk;
+  const Eigen::Vector3d matchLimits =
+      limits.cwiseMin(Eigen::Vector3d(walk.maxForward, walk.maxSideways, walk.maxTurn));
+  out["random_walk_limits"] = {matchLimits.x(), matchLimits.y(), matchLimits.z()};
+  const bool keep = benchwalk::benchRandomWalk(options, configDir, tmp, matchLimits, out);
+  benchwalk::benchMatchWalk(options, configDir, tmp, out);
   if (keep) {
     std::printf("  scenarios of the runs that fell kept in %s\n", tmp.string().c_str());
   } else {

@@ -114,6 +114,37 @@ TEST(FallMotion, AGetUpThatWorksHandsTheJointsBack) {
   EXPECT_GT(cmd.stiffness[static_cast<std::size_t>(Joint::LKneePitch)], 0.0f);
 }
 
+TEST(FallMotion, OnASideTheRobotRollsOverFirstThenGetsUpFromThere) {
+  FallRig rig(FallSettings{});
+  rig.run(uprightFrame(), 0.5);
+  rig.fallForward();
+  // Lying on the left side: gravity along the torso's -y ("up" is its +y).
+  SensorFrame side = bellyFrame();
+  side.accelerometer = Eigen::Vector3f(0.0f, 9.81f, 0.0f);
+  side.torsoAngle = Eigen::Vector2f(static_cast<float>(-M_PI / 2), 0.0f);
+  ASSERT_TRUE(rig.runUntil(side, FallEvent::GettingUp, 3.0));
+  EXPECT_EQ(rig.fall.status().lying, motion::LyingSide::Side);
+  EXPECT_EQ(rig.fall.playing(), "getup_side");
+  // Rolled onto the back: the next attempt is the get-up from there.
+  SensorFrame back = tippingFrame(static_cast<float>(-M_PI / 2), 0.0f);
+  back.accelerometer = Eigen::Vector3f(9.81f, 0.0f, 0.0f);
+  ASSERT_TRUE(rig.runUntil(back, FallEvent::GettingUp, 10.0));
+  EXPECT_EQ(rig.fall.playing(), "getup_back");
+  EXPECT_EQ(rig.fall.attempts(), 2);
+  // A robot description without getup_side tries the get-up from the front on a side, as before.
+  RobotDescription plain = fallTestRobot();
+  plain.motions.erase("getup_side");
+  FallMotion fall(plain, FallSettings{});
+  double t = 0.0;
+  for (; t < 0.5; t += 0.012)
+    fall.update(uprightFrame(), uprightFrame().position, t);
+  for (float pitch = 0.0f; pitch < 1.5f; pitch += 0.036f, t += 0.012)
+    fall.update(tippingFrame(pitch, 3.0f), uprightFrame().position, t);
+  for (; t < 4.0 && fall.phase() != FallPhase::GetUp; t += 0.012)
+    fall.update(side, side.position, t);
+  EXPECT_EQ(fall.playing(), "getup_front");
+}
+
 TEST(FallMotion, WithoutProtectionItWatchesButNeverTakesTheJoints) {
   FallSettings off;
   off.protection = false;
