@@ -13,6 +13,7 @@
 
 #include "framework/Config.h"
 #include "modules/app/SimRun.h"
+#include "modules/app/bench/BenchKickCost.h"
 #include "modules/app/bench/Benchmarks.h"
 #include "modules/app/plot/Plot.h"
 #include "modules/robot/KinematicModel.h"
@@ -189,14 +190,15 @@ nlohmann::json benchKick(const BenchOptions& options, const std::filesystem::pat
     stand[i] = robot.pose("stand")[i];
   const motion::WalkEngine walk(model, motion::WalkParameters{}, stand);
   const motion::KickPlanner planner(model, motion::KickParameters{}, walk.standAngles());
+  std::printf("kick benchmark\n");
+  benchKickCost(options, model, walk.standAngles(), out);
   const auto tmp =
       std::filesystem::temp_directory_path() / ("splkit_bench_kick_" + std::to_string(::getpid()));
   std::filesystem::create_directories(tmp);
   const int count = options.quick ? 2 : 20;
   const std::vector<double> asked =
       options.quick ? std::vector<double>{1, 3} : std::vector<double>{1, 2, 3, 4, 5, 6};
-  std::printf("kick benchmark (%d kicks per series, dynamic fidelity, measured from the ground truth)\n",
-              count);
+  std::printf("  %d kicks per series, dynamic fidelity, measured from the ground truth\n", count);
   int index = 0, falls = 0;
   std::vector<KickSeries> straight;
   std::vector<double> directions, seconds;
