@@ -112,33 +112,35 @@ robot:
     fall_back:
       - {duration: 0.05, stiffness: 0.6, symmetric: true, joints: {HeadYaw: 0.0, HeadPitch: 0.5, LShoulderPitch: 0.8, LShoulderRoll: 0.3, LElbowYaw: -1.0, LElbowRoll: -0.4, LWristYaw: 0.0, LHipPitch: -1.2, LKneePitch: 2.1, LAnklePitch: -0.8}}
       - {duration: 1.0, stiffness: 0.2, joints: {}}
-    # From the belly (about 20 s): arms out and forearms forward, the hips lift the chest so the upper
-    # arms come under the shoulders (propped on the forearms), the knees come under the hips, the arms
-    # straighten (hands and knees), the toes tuck and the knees lift (a pike with the heels down), the
-    # legs swing forward spread wide with the hip yaw-pitch joint so the feet come under the hips (hands
-    # and feet, back flat), the legs close while the hands still carry part of the weight, the weight
-    # moves back onto the feet, the torso rises on straight legs, and the knees bend into the stand. The
-    # arms are too weak (1.3 N m at the shoulder) to lift the body; every phase loads them along their
-    # length and leaves the lifting to the hips and legs.
+    # From the belly (about 9 s in the simulator): arms out and forearms forward, the hips lift the chest so the
+    # upper arms come under the shoulders (propped on the forearms), the knees come under the hips, the arms
+    # straighten (hands and knees), the toes tuck and the knees lift (a pike with the heels down), the legs
+    # swing forward spread wide with the hip yaw-pitch joint so the feet come under the hips (hands and feet,
+    # back flat), the legs close while the hands still carry part of the weight, the weight moves back onto the
+    # feet, the torso rises on straight legs, and the knees bend into the stand. The arms are too weak (1.3 N m
+    # at the shoulder) to lift the body; every phase loads them along their length and leaves the lifting to the
+    # hips and legs. The frames' times are minimums, most stretched by the joints' speed limits: at 0.4 of their
+    # first times (those gave 18 s) every simulated get-up from the front, back and sides still succeeds (at 0.3
+    # too through MotionEngine, but a get-up trial from a perturbed pose on the back, without retries, fell).
     getup_front:
-      - {duration: 0.5, symmetric: true, joints: {HeadPitch: -0.6, LShoulderPitch: 1.57, LShoulderRoll: 1.3, LElbowYaw: -1.57, LElbowRoll: -0.05, LHipPitch: 0, LKneePitch: 0, LAnklePitch: 0}}
-      - {duration: 0.5, symmetric: true, joints: {LShoulderPitch: 0.3}}
-      - {duration: 0.5, symmetric: true, joints: {LElbowRoll: -1.5}}
-      - {duration: 0.8, symmetric: true, joints: {LHipPitch: 0.48}}
-      - {duration: 1.0, symmetric: true, joints: {LShoulderRoll: 0.1}}
-      - {duration: 1.0, symmetric: true, joints: {LHipPitch: -1.53, LKneePitch: 1.6, LAnklePitch: 0.9}}
-      - {duration: 1.0, symmetric: true, joints: {LElbowRoll: -0.05, LShoulderPitch: -0.2}}
-      - {duration: 0.8, symmetric: true, joints: {LAnklePitch: -1.18}}
-      - {duration: 1.0, symmetric: true, joints: {LKneePitch: 0.3}}
-      - {duration: 1.0, symmetric: true, joints: {LKneePitch: 0.0, LAnklePitch: -0.7}}
-      - {duration: 2.5, symmetric: true, joints: {LHipYawPitch: -0.57, LHipRoll: -0.375, LHipPitch: -1.529, LKneePitch: -0.09, LAnklePitch: 0.741, LAnkleRoll: -0.142, LShoulderPitch: -1.2}}
-      - {duration: 1.0, symmetric: true, joints: {}}
-      - {duration: 1.5, symmetric: true, joints: {LAnklePitch: 0.2, LShoulderPitch: 0.0}}
-      - {duration: 2.0, symmetric: true, joints: {LHipYawPitch: 0.0, LHipRoll: 0.0, LAnkleRoll: 0.0, LAnklePitch: 0.1}}
-      - {duration: 1.0, symmetric: true, joints: {LAnklePitch: 0.4, LShoulderPitch: -0.4}}
-      - {duration: 2.0, symmetric: true, pose: stand, joints: {LHipPitch: -0.1, LKneePitch: 0.2, LAnklePitch: -0.1}}
-      - {duration: 1.0, symmetric: true, joints: {}}
-      - {duration: 1.0, pose: stand}
+      - {duration: 0.2, symmetric: true, joints: {HeadPitch: -0.6, LShoulderPitch: 1.57, LShoulderRoll: 1.3, LElbowYaw: -1.57, LElbowRoll: -0.05, LHipPitch: 0, LKneePitch: 0, LAnklePitch: 0}}
+      - {duration: 0.2, symmetric: true, joints: {LShoulderPitch: 0.3}}
+      - {duration: 0.2, symmetric: true, joints: {LElbowRoll: -1.5}}
+      - {duration: 0.32, symmetric: true, joints: {LHipPitch: 0.48}}
+      - {duration: 0.4, symmetric: true, joints: {LShoulderRoll: 0.1}}
+      - {duration: 0.4, symmetric: true, joints: {LHipPitch: -1.53, LKneePitch: 1.6, LAnklePitch: 0.9}}
+      - {duration: 0.4, symmetric: true, joints: {LElbowRoll: -0.05, LShoulderPitch: -0.2}}
+      - {duration: 0.32, symmetric: true, joints: {LAnklePitch: -1.18}}
+      - {duration: 0.4, symmetric: true, joints: {LKneePitch: 0.3}}
+      - {duration: 0.4, symmetric: true, joints: {LKneePitch: 0.0, LAnklePitch: -0.7}}
+      - {duration: 1, symmetric: true, joints: {LHipYawPitch: -0.57, LHipRoll: -0.375, LHipPitch: -1.529, LKneePitch: -0.09, LAnklePitch: 0.741, LAnkleRoll: -0.142, LShoulderPitch: -1.2}}
+      - {duration: 0.4, symmetric: true, joints: {}}
+      - {duration: 0.6, symmetric: true, joints: {LAnklePitch: 0.2, LShoulderPitch: 0.0}}
+      - {duration: 0.8, symmetric: true, joints: {LHipYawPitch: 0.0, LHipRoll: 0.0, LAnkleRoll: 0.0, LAnklePitch: 0.1}}
+      - {duration: 0.4, symmetric: true, joints: {LAnklePitch: 0.4, LShoulderPitch: -0.4}}
+      - {duration: 0.8, symmetric: true, pose: stand, joints: {LHipPitch: -0.1, LKneePitch: 0.2, LAnklePitch: -0.1}}
+      - {duration: 0.4, symmetric: true, joints: {}}
+      - {duration: 0.4, pose: stand}
     # From the back: a twisting roll onto the belly (tuned in the simulator with CMA-ES from several
     # starting poses and headings), the limbs laid out flat, then the get-up from the front.
     getup_back:
