@@ -20,7 +20,7 @@ void FallMotion::play(const char* name, const JointArray<float>& from, double t)
   sequence_.start(robot_.motions.at(name), from, maxSpeed_, t);
 }
 
-// On a side the robot first rolls onto its belly (getup_side, where the robot has one), and the next
+// On a side the robot first rolls onto its back (getup_side, where the robot has one), and the next
 // attempt gets up from there.
 const char* FallMotion::getUpFor(motion::LyingSide side) const {
   if (side == motion::LyingSide::Back) return "getup_back";

@@ -174,10 +174,12 @@ motion::Pose2D MotionEngine::odometryPose() const {
 
 void MotionEngine::requestCycle(const Cycle& c, const motion::MotionRequest* req) {
   if (mode_ == Mode::Safe) mode_ = Mode::Pose;
-  motion::MotionRequest walkingTo;
-  if (req != nullptr) {
+  motion::MotionRequest walkingTo;  // only a request that walks to a pose is copied and rewritten
+  if (req != nullptr && req->walkTo.active) {
     walkingTo = walkTo_->apply(*req, odometryPose());
-    if (req->walkTo.active) req = &walkingTo;
+    req = &walkingTo;
+  } else {
+    walkTo_->clear();
   }
   if (kickCycle(c, req)) return;
   walkCycle(c, req);

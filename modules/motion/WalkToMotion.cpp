@@ -5,7 +5,7 @@ namespace splkit {
 motion::MotionRequest WalkToMotion::apply(const motion::MotionRequest& req, const motion::Pose2D& odometry) {
   const motion::WalkTarget& target = req.walkTo;
   if (!target.active || !target.pose.allFinite()) {
-    active_ = arrived_ = false;
+    clear();
     return req;
   }
   if (!active_ || target.id != id_ || target.pose != given_) {

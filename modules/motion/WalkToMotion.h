@@ -15,9 +15,11 @@ class WalkToMotion {
  public:
   explicit WalkToMotion(const motion::WalkToPoseParameters& params) : controller_(params) {}
   // The request with its walk (and velocity) replaced by what takes the robot to its walkTo target,
-  // `odometry` being where the robot is now in the odometry frame. A request without an active target
-  // passes unchanged (and forgets the target).
+  // `odometry` being where the robot is now in the odometry frame. A request without an active, finite
+  // target passes unchanged (and forgets the target).
   motion::MotionRequest apply(const motion::MotionRequest& req, const motion::Pose2D& odometry);
+  // No target any more (the request does not walk to a pose).
+  void clear() { active_ = arrived_ = false; }
   // The walk-to fields of the status; `standing`: the robot is not walking.
   void report(motion::MotionStatus& status, bool standing) const;
 
