@@ -27,17 +27,19 @@ struct HeadRequest {
 
 // A kick (motion/kick): the ball and where it should stop, robot frame (m); foot 0 either (the engine
 // picks), 1 left, 2 right. A kick is an event: the engine plays each id once, so behaviour may hold the
-// request while the kick runs and asks for the next kick with a new id.
+// request while the kick runs and asks for the next kick with a new id. inWalk: kicked inside the walk
+// (motion/walk/InWalkKick) without stopping, the request's walk going on around it; else from the stand.
 struct KickCommand {
   bool kick = false;
   std::uint32_t id = 0;
   Eigen::Vector2f ball = Eigen::Vector2f::Zero();
   Eigen::Vector2f target = Eigen::Vector2f::Zero();
   std::uint8_t foot = 0;
+  bool inWalk = false;
 
   template <class V>
   void visit(V&& v) const {
-    v("kick", kick), v("id", id), v("ball", ball), v("target", target), v("foot", foot);
+    v("kick", kick), v("id", id), v("ball", ball), v("target", target), v("foot", foot), v("inWalk", inWalk);
   }
 };
 
@@ -102,6 +104,14 @@ struct MotionStatus {
   std::uint32_t walkToId = 0;
   bool walkToArrived = false;
   Eigen::Vector3f walkToRemaining = Eigen::Vector3f::Zero();
+  // In-walk kicks: the last id answered, whether it is still to come (or in its steps), how many were
+  // made, the last one's kick step and pre-step (s), and why the last id was refused.
+  std::uint32_t walkKickId = 0;
+  bool walkKickPending = false;
+  std::uint32_t walkKicks = 0;
+  float walkKickSeconds = 0.0f;
+  float walkKickPreStepSeconds = 0.0f;
+  std::string walkKickRefusal;
 
   template <class V>
   void visit(V&& v) const {
@@ -110,6 +120,9 @@ struct MotionStatus {
     v("fallState", fallState), v("kickId", kickId), v("kicking", kicking), v("kicks", kicks);
     v("kickSeconds", kickSeconds), v("kickRefusal", kickRefusal), v("kickAlignment", kickAlignment);
     v("walkToId", walkToId), v("walkToArrived", walkToArrived), v("walkToRemaining", walkToRemaining);
+    v("walkKickId", walkKickId), v("walkKickPending", walkKickPending), v("walkKicks", walkKicks);
+    v("walkKickSeconds", walkKickSeconds), v("walkKickPreStepSeconds", walkKickPreStepSeconds);
+    v("walkKickRefusal", walkKickRefusal);
   }
 };
 

@@ -13,13 +13,26 @@ Eigen::Vector2f scriptPoint(const ConfigNode& n, const char* what) {
   return {n.elements()[0].asInRange<float>(-20.0f, 20.0f), n.elements()[1].asInRange<float>(-20.0f, 20.0f)};
 }
 
+Eigen::Vector3f scriptVelocity(const ConfigNode& w) {
+  if (!w.isSequence() || w.elements().size() != 3) w.fail("walk is [vx, vy, vtheta] (m/s, m/s, rad/s)");
+  Eigen::Vector3f v;
+  for (int i = 0; i < 3; ++i)
+    v[i] = w.elements()[static_cast<std::size_t>(i)].asInRange<float>(-2.0f, 2.0f);
+  return v;
+}
+
 }  // namespace
 
-// {kick: {ball: [x, y], target: [x, y], foot: auto|left|right}}: one kick, its id the step's number.
+// {kick: {ball: [x, y], target: [x, y], foot: auto|left|right, walk: [vx, vy, vtheta]}}: one kick, its
+// id the step's number; with `walk`, kicked inside the walk while walking at that velocity.
 motion::MotionRequest MotionScript::kickStep(const ConfigNode& k, std::uint32_t id) {
-  k.checkKeys({"ball", "target", "foot"});
+  k.checkKeys({"ball", "target", "foot", "walk"});
   motion::MotionRequest r;
   r.pose = "stand";
+  if (k.has("walk")) {
+    r.walk = r.kick.inWalk = true;
+    r.walkVelocity = scriptVelocity(k["walk"]);
+  }
   r.kick.kick = true;
   r.kick.id = id;
   r.kick.ball = scriptPoint(k["ball"], "ball");
@@ -70,12 +83,8 @@ void MotionScript::configureExtra(const ConfigNode& section) {
       continue;
     }
     if (s.has("walk")) {
-      const ConfigNode w = s["walk"];
-      if (!w.isSequence() || w.elements().size() != 3) w.fail("walk is [vx, vy, vtheta] (m/s, m/s, rad/s)");
       step.request.walk = true;
-      for (int i = 0; i < 3; ++i)
-        step.request.walkVelocity[i] =
-            w.elements()[static_cast<std::size_t>(i)].asInRange<float>(-2.0f, 2.0f);
+      step.request.walkVelocity = scriptVelocity(s["walk"]);
       step.request.pose = "stand";
       steps_.push_back(step);
       continue;

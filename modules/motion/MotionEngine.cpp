@@ -14,6 +14,15 @@ namespace splkit {
 
 namespace {
 constexpr const char* kWalkStand = "walk_stand";
+
+void reportWalkKick(const motion::WalkKickStatus& k, motion::MotionStatus& status) {
+  status.walkKickId = k.id;
+  status.walkKickPending = k.pending;
+  status.walkKicks = static_cast<std::uint32_t>(k.kicks);
+  status.walkKickSeconds = static_cast<float>(k.seconds);
+  status.walkKickPreStepSeconds = static_cast<float>(k.preStepSeconds);
+  status.walkKickRefusal = k.refusal;
+}
 }  // namespace
 
 const char* MotionEngine::modeName(Mode m) {
@@ -59,7 +68,7 @@ void MotionEngine::init() {
     motion::WalkParameters p = walkParameters_();
     p.cycleTime = toSeconds(robot.cycleTime);
     p.minFootSeparation = std::min(p.minFootSeparation, p.footSeparation);
-    walk_.emplace(kinematicModel(robot), p, joints::toAngles(robot.pose("stand")));
+    walk_.emplace(kinematicModel(robot), p, joints::toAngles(robot.pose("stand")), walkKickParameters_());
     kick_.emplace(kinematicModel(robot), kickParameters_(), walk_->standAngles());
   }
   fall_.emplace(robot, fallSettings_());
@@ -236,6 +245,13 @@ void MotionEngine::walkStep(const Cycle& c, bool wantWalk, const motion::MotionR
   motion::WalkInput in;
   in.walk = wantWalk;
   if (wantWalk) in.request = req->walkVelocity.cast<double>();
+  if (req != nullptr && req->kick.kick && req->kick.inWalk) {
+    in.kick.active = true;
+    in.kick.id = req->kick.id;
+    in.kick.ball = req->kick.ball.cast<double>();
+    in.kick.target = req->kick.target.cast<double>();
+    in.kick.foot = req->kick.foot;
+  }
   in.gyro = c.sensed.gyroscope.cast<double>() - gyroBias_;
   in.torsoAngle = c.sensed.torsoAngle.cast<double>();
   in.fsrLeft = footLoad(c.sensed.fsrLeft);
@@ -269,6 +285,7 @@ bool MotionEngine::kickCycle(const Cycle& c, const motion::MotionRequest* req) {
     log().warn("kick {} refused: this body walks by velocity and has no kick", req->kick.id);
     return false;
   }
+  if (req->kick.inWalk) return false;  // the walk kicks it (walkStep)
   if (!kickReady(c, *req)) return true;
   answeredKick_ = req->kick.id;
   KickMotion::Check check;
@@ -356,6 +373,7 @@ void MotionEngine::writeStatus(double t) {
   status.falls = fall_->falls();
   status.fallState = motion::fallStateName(fall_->status().state);
   if (kick_) kick_->report(status);
+  if (walk_) reportWalkKick(walk_->output().kick, status);
   walkTo_->report(status, !status.walking);
   status_.set(status);
 }

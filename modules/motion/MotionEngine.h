@@ -103,6 +103,8 @@ class MotionEngine final : public Module {
       this, "walk", {}, "The walk (motion/walk/WalkParameters.h); its cycle is the robot's"};
   Parameter<motion::WalkToPoseParameters> walkToParameters_{
       this, "walk_to", {}, "Walking to a pose (motion/walk/WalkToPose.h): tolerances, braking, turning"};
+  Parameter<motion::InWalkKickParameters> walkKickParameters_{
+      this, "walk_kick", {}, "In-walk kicks (motion/walk/InWalkKick.h): strike, timing, reach"};
   Parameter<motion::KickParameters> kickParameters_{
       this, "kick", {}, "The kick (motion/kick/KickPlanner.h): ball model, retraction, timing, balance"};
   Parameter<motion::HeadEngineParameters> head_{

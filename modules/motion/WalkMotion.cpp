@@ -7,8 +7,8 @@
 namespace splkit {
 
 WalkMotion::WalkMotion(const motion::BodyModel& model, const motion::WalkParameters& params,
-                       const motion::JointAngles& stand)
-    : walk_(model, params, stand), scaleX_(params.odometryScaleX), scaleY_(params.odometryScaleY) {}
+                       const motion::JointAngles& stand, const motion::InWalkKickParameters& kick)
+    : walk_(model, params, stand, kick), scaleX_(params.odometryScaleX), scaleY_(params.odometryScaleY) {}
 
 void WalkMotion::reset(const JointArray<float>& from) {
   walk_.reset(joints::toAngles(from));

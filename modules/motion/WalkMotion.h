@@ -16,7 +16,7 @@ namespace splkit {
 class WalkMotion {
  public:
   WalkMotion(const motion::BodyModel& model, const motion::WalkParameters& params,
-             const motion::JointAngles& stand);
+             const motion::JointAngles& stand, const motion::InWalkKickParameters& kick);
   // The pose the walk starts and stops in.
   const motion::JointAngles& standAngles() const { return walk_.standAngles(); }
   // Takes the joints standing, at `from` (into the walk, or out of it when something else takes over).

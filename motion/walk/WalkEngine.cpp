@@ -50,8 +50,9 @@ const char* walkStateName(WalkState s) {
   return "?";
 }
 
-WalkEngine::WalkEngine(const BodyModel& model, const WalkParameters& params, const JointAngles& stand)
-    : model_(model), p_(params) {
+WalkEngine::WalkEngine(const BodyModel& model, const WalkParameters& params, const JointAngles& stand,
+                       const InWalkKickParameters& kick)
+    : model_(model), p_(params), inWalkKick_(model, kick, params.footSeparation) {
   if (const std::string why = p_.validate(); !why.empty())
     throw std::invalid_argument("walk parameters: " + why);
   const int leftAnkle = model_.linkIndex("LAnkleRoll");
@@ -110,7 +111,14 @@ void WalkEngine::reset(const JointAngles& current) {
   stepTime_ = p_.stepDuration;
   heading_ = lastHeading_ = lastPlanHeading_ = desiredHeading_ = pendingPlanTurn_ = 0.0;
   stepEmpty_ = true;
+  stepT_ = p_.stepDuration;
+  stepZmp_ = p_.zmpFraction;
+  kickStep_ = false;
+  if (kick_.active) refuseKick(kick_.id, "the walk was reset before the kick was made");
+  kick_ = PendingKick();
+  torso_ = Pose2D(torsoBackX_ + p_.comOffsetX, 0.0, 0.0);
   out_ = WalkOutput();
+  out_.kick = kickStatus_;
   out_.q = base_;
   bool reachable = true;
   solve(left_, 0.0, right_, 0.0, Pose2D(torsoBackX_ + p_.comOffsetX, 0.0, 0.0), out_.q, reachable);
@@ -121,8 +129,8 @@ double WalkEngine::sway(double t) const {
   // The periodic solution of y'' = (y - p) / Tc^2 with the zero-moment point p at distance d toward the
   // support foot: the centre of mass crosses the midline at both step boundaries, with the same speed, and
   // comes closest to the support foot halfway.
-  const double T = p_.stepDuration;
-  const double d = p_.zmpFraction * p_.footSeparation / 2.0;
+  const double T = stepT_;
+  const double d = stepZmp_ * p_.footSeparation / 2.0;
   return d * (1.0 - std::cosh((t - T / 2.0) / pendulumTime_) / std::cosh(T / (2.0 * pendulumTime_)));
 }
 
@@ -174,6 +182,7 @@ void WalkEngine::startStep(bool walk, const Eigen::Vector3d& request) {
                      : std::min(rel.y + capture.y(), -p_.minFootSeparation);
     swingTarget_ = support * rel;
   }
+  planKickStep(support, moving);
   const Pose2D nominal = support * halfStance * halfStance;
   const Pose2D startOffset = nominal.inverse() * swingStart_;
   // A step in place, with the feet (nearly) side by side: the walk may stop after it. Nearly, because
@@ -201,6 +210,7 @@ struct WalkEngine::StepPose {
 
 const WalkOutput& WalkEngine::cycle(const WalkInput& in) {
   filterSensors(in);
+  takeKick(in.kick);
   if (!advanceState(in)) return out_;
   t_ += p_.cycleTime;
   if (out_.state == WalkState::Starting) {
@@ -208,6 +218,7 @@ const WalkOutput& WalkEngine::cycle(const WalkInput& in) {
     return out_;
   }
   const StepPose pose = planStep();
+  torso_ = pose.torso;
   out_.reachable = solveStep(pose);
   balance(pose);
   out_.leftSupport = !swingLeft_;
@@ -293,25 +304,35 @@ WalkEngine::StepPose WalkEngine::planStep() const {
   // The swing foot: lifted and carried over, landing after minStepFraction of the step (no swing while
   // settling: the last half step only brings the weight over before both feet share it again).
   const bool settling = pose.settling = out_.state == WalkState::Settling;
-  const double swingTime = pose.swingTime = p_.minStepFraction * T;
+  const double swingTime = pose.swingTime = kickStep_ ? stepT_ : p_.minStepFraction * T;
   const double u = std::clamp((t_ - stepStart_) / (swingTime - stepStart_), 0.0, 1.0);
   pose.swing = settling ? swingStart_ : Pose2D::lerp(swingStart_, swingTarget_, smoothstep5(u));
   const double s = std::sin(M_PI * u);
   // The first step starts half-way (see Starting): a lower lift keeps its foot as fast as any other.
   pose.lift = settling ? 0.0 : p_.stepHeight * s * s * (swingTime - stepStart_) / swingTime;
+  if (kickStep_) {
+    const Pose2D support = swingLeft_ ? right_ : left_;
+    Pose2D foot;
+    kick_.plan.swingAt(t_, support.inverse() * swingStart_, foot, pose.lift);
+    pose.swing = support * foot;
+  }
 
   // The walk frame and the sway; what an early or late switch left over fades out in half a step.
   const double fade = std::max(0.0, 1.0 - (t_ - stepStart_) / (0.5 * T));
   const Pose2D carried(carry_.x * fade, carry_.y * fade, carry_.theta * fade);
   pose.walk =
-      Pose2D::lerp(walkStart_, walkTarget_, std::min((t_ - stepStart_) / (T - stepStart_), 1.0)) * carried;
+      Pose2D::lerp(walkStart_, walkTarget_, std::min((t_ - stepStart_) / (stepT_ - stepStart_), 1.0)) *
+      carried;
+  // A kick step turns its foot early (to face the kick): the torso keeps halfway between the feet's
+  // headings, the one way the legs' shared hip yaw joint can turn them.
+  if (kickStep_) pose.walk.theta = Pose2D::midpoint(swingLeft_ ? right_ : left_, pose.swing).theta;
   const double supportSide = swingLeft_ ? -1.0 : 1.0;
   const double amplitude = sway(T / 2.0);
   if (settling && t_ > T / 2.0) {
     pose.swayY =
         supportSide * amplitude * (1.0 - smoothstep5(std::min((t_ - T / 2.0) / p_.startDuration, 1.0)));
   } else {
-    pose.swayY = supportSide * sway(std::min(t_, p_.maxStepFraction * T)) + swayCarry_ * fade;
+    pose.swayY = supportSide * sway(std::min(t_, latestStepEnd())) + swayCarry_ * fade;
   }
   pose.torso = pose.walk * Pose2D(torsoBackX_ + p_.comOffsetX, pose.swayY, 0.0);
   return pose;
@@ -365,16 +386,18 @@ void WalkEngine::finishSettling() {
 
 // The end of the step: the swing foot carries the weight, or it has taken too long.
 void WalkEngine::endStepIfLanded(const WalkInput& in, const StepPose& pose) {
-  const double T = p_.stepDuration;
   const double swingLoad = swingLeft_ ? in.fsrLeft : in.fsrRight;
   const double supportLoad = swingLeft_ ? in.fsrRight : in.fsrLeft;
   const bool landed = std::isfinite(swingLoad) && std::isfinite(supportLoad) && swingLoad > kLandedLoad &&
                       swingLoad > supportLoad;
-  if (!((t_ >= pose.swingTime && landed) || t_ >= p_.maxStepFraction * T - p_.cycleTime / 2.0)) return;
+  if (!((t_ >= pose.swingTime && landed) || t_ >= latestStepEnd() - p_.cycleTime / 2.0)) return;
   (swingLeft_ ? left_ : right_) = pose.swing;
   swayCarry_ = pose.swayY;
   ++out_.steps;
-  if (stepStart_ == 0.0) stepTime_ += 0.5 * (t_ - stepTime_);
+  // A kick step's time is its own: it says nothing of how long the walk's steps take.
+  if (stepStart_ == 0.0 && !kickStep_) stepTime_ += 0.5 * (t_ - stepTime_);
+  if (kickStep_) finishKick();
+  if (kick_.active && kick_.stage == PendingKick::Stage::PreStep) kickStatus_.preStepSeconds = t_;
   const bool stop = out_.state == WalkState::Stopping && stepEmpty_;
   swingLeft_ = !swingLeft_;
   t_ = 0.0;

@@ -18,13 +18,39 @@
 //
 // Odometry is the walk frame's planned motion, which is what the feet did if they did not slip.
 
+#include <cstdint>
 #include <string>
 
 #include "motion/kinematics/BodyModel.h"
+#include "motion/walk/InWalkKick.h"
 #include "motion/walk/Pose2D.h"
 #include "motion/walk/WalkParameters.h"
 
 namespace splkit::motion {
+
+// An in-walk kick (InWalkKick): the ball and where it should stop, robot frame at the cycle given (a
+// changed ball re-anchors a kick that has not started its steps); foot 0 either, 1 left, 2 right. Each
+// id is played (or refused) once; the walk must be walking for it.
+struct WalkKickRequest {
+  bool active = false;
+  std::uint32_t id = 0;
+  Eigen::Vector2d ball = Eigen::Vector2d::Zero();
+  Eigen::Vector2d target = Eigen::Vector2d::Zero();
+  int foot = 0;
+};
+
+// The in-walk kicks since the engine was made: the last id answered, whether it is still to come or in
+// its steps, and the last one's times.
+struct WalkKickStatus {
+  std::uint32_t id = 0;
+  bool pending = false;  // waiting for the ball to come within reach, or in its two steps
+  bool kicking = false;  // in the kick step
+  int kicks = 0;
+  double seconds = 0.0;         // the last kick step, start to landing
+  double preStepSeconds = 0.0;  // and the pre-step before it
+  bool clipped = false;         // the last kick needed a faster strike than max_foot_speed
+  std::string refusal;          // why the last id was refused (empty: it was not)
+};
 
 struct WalkInput {
   Eigen::Vector3d request = Eigen::Vector3d::Zero();     // vx, vy m/s, vtheta rad/s; non-finite: zero
@@ -33,6 +59,7 @@ struct WalkInput {
   Eigen::Vector2d torsoAngle = Eigen::Vector2d::Zero();  // rad: roll (> 0 leaning right), pitch (> 0 forward)
   double fsrLeft = 0.0;                                  // kg on each foot (sum of its FSRs)
   double fsrRight = 0.0;
+  WalkKickRequest kick;
 };
 
 // Standing -> Starting (the weight moves onto the first support foot) -> Walking -> Stopping (speeds ramp
@@ -49,13 +76,15 @@ struct WalkOutput {
   Pose2D odometry;                                  // the walk frame since reset (planned; no slip)
   Eigen::Vector3d speed = Eigen::Vector3d::Zero();  // the ramped velocity of the current step
   bool reachable = true;                            // the leg IK reached both feet this cycle
+  WalkKickStatus kick;
 };
 
 class WalkEngine {
  public:
   // `stand`: the joint angles the walk stands in and starts from (feet under the hips); the torso height
   // and the centre of mass position come from it. Throws std::invalid_argument for bad parameters.
-  WalkEngine(const BodyModel& model, const WalkParameters& params, const JointAngles& stand);
+  WalkEngine(const BodyModel& model, const WalkParameters& params, const JointAngles& stand,
+             const InWalkKickParameters& kick = InWalkKickParameters());
 
   // Standing still at the walk's stand, with the head, arms and hands of `current`.
   void reset(const JointAngles& current);
@@ -70,6 +99,23 @@ class WalkEngine {
 
  private:
   struct StepPose;
+  struct PendingKick {
+    enum class Stage { Waiting, PreStep, KickStep };
+    bool active = false;
+    std::uint32_t id = 0;
+    Eigen::Vector2d given = Eigen::Vector2d::Zero();  // the ball as given (robot frame)
+    Eigen::Vector2d ball = Eigen::Vector2d::Zero(), target = Eigen::Vector2d::Zero();  // odometry frame
+    Side foot = Side::Left;
+    Stage stage = Stage::Waiting;
+    double waited = 0.0;
+    WalkKickPlan plan;
+  };
+  void takeKick(const WalkKickRequest& r);
+  void refuseKick(std::uint32_t id, const std::string& why);
+  void planKickStep(const Pose2D& support, bool moving);
+  bool planPreStep(const Pose2D& support);
+  void finishKick();
+  double latestStepEnd() const;  // s into the step by which it ends, landed or not
   void filterSensors(const WalkInput& in);
   bool advanceState(const WalkInput& in);
   void shiftWeight(const WalkInput& in);
@@ -81,7 +127,7 @@ class WalkEngine {
   void startStep(bool walk, const Eigen::Vector3d& request);
   void solve(const Pose2D& leftFoot, double leftLift, const Pose2D& rightFoot, double rightLift,
              const Pose2D& torso, JointAngles& q, bool& reachable) const;
-  double sway(double t) const;
+  double sway(double t) const;  // for the current step's duration and zero-moment point
   void absorbSpin(const Pose2D& support);
 
   BodyModel model_;
@@ -110,6 +156,14 @@ class WalkEngine {
   Eigen::Vector2d gyro_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d tilt_ = Eigen::Vector2d::Zero();  // filtered torso roll, pitch
   bool stepEmpty_ = true;                           // this step moves nothing (stepping in place)
+  // The current step's timing: the nominal one, or a kick step's.
+  double stepT_ = 0.0;
+  double stepZmp_ = 0.0;
+  bool kickStep_ = false;
+  Pose2D torso_;  // the torso's projection (the robot frame) last cycle, odometry frame
+  InWalkKick inWalkKick_;
+  PendingKick kick_;
+  WalkKickStatus kickStatus_;
   WalkOutput out_;
 };
 

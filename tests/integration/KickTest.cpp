@@ -1,6 +1,7 @@
 // The kick engine on the dynamic simulated NAO, through the whole program (MotionScript's kick request,
 // MotionEngine, KickMotion, the physics): the ball goes toward the target, a kick out of reach is refused
-// with the alignment, and a walking robot stops before it kicks.
+// with the alignment, a walking robot stops before it kicks from the stand, and an in-walk kick is made
+// without stopping.
 
 #include <gtest/gtest.h>
 
@@ -86,11 +87,46 @@ TEST(Kick, AWalkingRobotStopsAndThenKicks) {
   EXPECT_GT(s["ball_distance_m"].get<double>(), 0.3);
 }
 
+TEST(Kick, AnInWalkKickIsMadeWithoutStoppingAndSendsTheBallAhead) {
+  // Walking toward the ball in front of the left foot's lane: the pre-step and the kick step, no stand.
+  const Eigen::Vector2d ball(0.4, 0.05);
+  const auto s =
+      kickRun("kick_in_walk", ball,
+              "      - {at: 1.5, kick: {ball: [0.4, 0.05], target: [2.4, 0.05], walk: [0.15, 0, 0]}}\n"
+              "      - {at: 5.5, pose: stand}\n");
+  const auto& m = s["robots"][0]["final_motion"];
+  EXPECT_EQ(s["falls"], 0);
+  EXPECT_EQ(m["walkKicks"], 1) << m;
+  EXPECT_EQ(m["kicks"], 0) << m;  // not the kick from the stand
+  EXPECT_EQ(m["walkKickRefusal"], "");
+  EXPECT_GT(m["walkKickSeconds"].get<double>(), 0.2);
+  EXPECT_LT(m["walkKickSeconds"].get<double>(), 0.6);
+  const Eigen::Vector2d d = ballMoved(s, ball);
+  EXPECT_GT(d.norm(), 0.5) << d.transpose();
+  EXPECT_LT(d.norm(), 3.5) << d.transpose();
+  EXPECT_LT(std::abs(std::atan2(d.y(), d.x())), 10.0 * M_PI / 180) << d.transpose();
+}
+
+TEST(Kick, AnInWalkKickAcrossTheStandingFootIsRefusedAndTheWalkGoesOn) {
+  const Eigen::Vector2d ball(0.4, 0.05);
+  const auto s = kickRun(
+      "kick_in_walk_inward", ball,
+      "      - {at: 1.5, kick: {ball: [0.4, 0.05], target: [0.4, -2.0], foot: left, walk: [0.1, 0, 0]}}\n");
+  const auto& m = s["robots"][0]["final_motion"];
+  EXPECT_EQ(m["walkKicks"], 0);
+  EXPECT_EQ(m["walkKickId"], 2);
+  EXPECT_NE(m["walkKickRefusal"].get<std::string>().find("outward"), std::string::npos) << m;
+  EXPECT_EQ(m["mode"], "walk");
+  EXPECT_EQ(s["falls"], 0);
+}
+
 TEST(Kick, ABadKickStepNamesItsLine) {
   for (const auto& [step, what] : std::vector<std::pair<std::string, std::string>>{
            {"{at: 2.0, kick: {ball: [0.2, 0.05], target: [1, 0], foot: middle}}",
             "foot is auto, left or right"},
            {"{at: 2.0, kick: {ball: [0.2], target: [1, 0]}}", "ball is [x, y]"},
+           {"{at: 2.0, kick: {ball: [0.2, 0.0], target: [1, 0], walk: [0.1, 0]}}",
+            "walk is [vx, vy, vtheta]"},
            {"{at: 2.0, kick: {ball: [0.2, 0.0], target: [1, 0]}, pose: stand}", "exactly one of"}}) {
     try {
       kickRun("kick_bad", {0.2, 0.05}, "      - " + step + "\n");

@@ -14,6 +14,7 @@
 #include "framework/Config.h"
 #include "modules/app/SimRun.h"
 #include "modules/app/bench/BenchKickCost.h"
+#include "modules/app/bench/BenchKickRuns.h"
 #include "modules/app/bench/Benchmarks.h"
 #include "modules/app/plot/Plot.h"
 #include "modules/robot/KinematicModel.h"
@@ -24,81 +25,6 @@
 namespace splkit {
 
 namespace {
-
-struct KickResult {
-  double reached = 0.0;       // m, from where the ball lay to where it stopped
-  double directionErr = 0.0;  // rad, reached direction against the asked one
-  double turn = 0.0;          // rad, the robot's heading change over the kick (its standing foot slipping)
-  double seconds = 0.0;       // the kick's own duration, from the motion status
-  bool fell = false;
-  bool refused = false;  // the engine said no (a kick cut short by a fall is a fall, not a refusal)
-  std::string refusal;
-};
-
-// One kick: the robot at `at` facing +x, the ball at `ball` in its robot frame, kicked toward `target`.
-KickResult kickOnce(const std::filesystem::path& configDir, const std::filesystem::path& dir, int index,
-                    const Eigen::Vector2d& at, const Eigen::Vector2d& ball, const Eigen::Vector2d& target,
-                    double rollSeconds) {
-  const auto file = dir / ("kick_" + std::to_string(index) + ".yaml");
-  std::ofstream out(file);
-  out.precision(9);
-  out << "name: bench_kick\nduration: " << 4.0 + rollSeconds << "\nseed: " << 100 + index
-      << "\nfidelity: dynamic\ngame: {referee: false}\nball: {at: [" << at.x() + ball.x() << ", "
-      << at.y() + ball.y() << "]}\nteams:\n  - number: 5\n    robots: [{player: 1, at: [" << at.x() << ", "
-      << at.y() << ", 0.0], pose: stand}]\nmodules:\n  MotionScript:\n    steps:\n"
-      << "      - {at: 0.3, pose: stand, duration: 0.5}\n"
-      << "      - {at: 1.5, kick: {ball: [" << ball.x() << ", " << ball.y() << "], target: [" << target.x()
-      << ", " << target.y() << "]}}\n";
-  out.close();
-  SimOptions sim;
-  sim.configDir = configDir;
-  sim.scenario = file.string();
-  sim.perception = "truth";
-  sim.parallel = false;
-  const nlohmann::json s = runSimulation(sim);
-  const auto& robot = s.at("robots").at(0);
-  const auto& m = robot.at("final_motion");
-  KickResult r;
-  r.fell = s.at("falls").get<int>() > 0 || robot.at("fallen_at_end").get<bool>();
-  r.refusal = m.value("kickRefusal", "");
-  r.refused = m.at("kicks").get<int>() == 0 && !r.refusal.empty();
-  r.seconds = m.value("kickSeconds", 0.0);
-  const Eigen::Vector2d end(s.at("ball_final")[0].get<double>(), s.at("ball_final")[1].get<double>());
-  const Eigen::Vector2d moved = end - (at + ball), asked = target - ball;
-  r.reached = moved.norm();
-  r.directionErr =
-      std::remainder(std::atan2(moved.y(), moved.x()) - std::atan2(asked.y(), asked.x()), 2 * M_PI);
-  r.turn = robot.at("final_pose")[2].get<double>();
-  return r;
-}
-
-struct KickSeries {
-  std::vector<double> reached, direction, turn, seconds;
-  int falls = 0, refused = 0;
-};
-
-double kickMean(const std::vector<double>& v) {
-  double s = 0.0;
-  for (const double x : v)
-    s += x;
-  return v.empty() ? NAN : s / static_cast<double>(v.size());
-}
-
-double kickSd(const std::vector<double>& v) {
-  if (v.size() < 2) return NAN;
-  const double m = kickMean(v);
-  double s = 0.0;
-  for (const double x : v)
-    s += (x - m) * (x - m);
-  return std::sqrt(s / static_cast<double>(v.size() - 1));
-}
-
-double kickRms(const std::vector<double>& v) {
-  double s = 0.0;
-  for (const double x : v)
-    s += x * x;
-  return v.empty() ? NAN : std::sqrt(s / static_cast<double>(v.size()));
-}
 
 // The kicks of one distance and direction (deg, robot frame; + to the left), from varied placements of
 // the ball in front of either foot.
@@ -118,8 +44,10 @@ KickSeries kickSeries(const std::filesystem::path& configDir, const std::filesys
     motion::Side foot = k % 2 == 0 ? motion::Side::Left : motion::Side::Right;
     if (deg != 0.0) foot = planner.preferredFoot(Eigen::Vector2d::Zero(), d);
     const Eigen::Vector2d ball = planner.nominalBall(foot, d) + Eigen::Vector2d(jitter(rng), jitter(rng));
-    const KickResult r = kickOnce(configDir, dir, index++, at, ball, ball + distance * d, speed / 0.33 + 2.0);
-    s.falls += r.fell ? 1 : 0;
+    KickRun run;
+    run.at = at, run.ball = ball, run.target = ball + distance * d, run.rollSeconds = speed / 0.33 + 2.0;
+    const KickResult r = kickOnce(configDir, dir, index++, run);
+    s.add(r);
     if (std::getenv("SPLKIT_BENCH_KICK_EACH") != nullptr)
       std::printf(
           "    kick %d: %s foot, ball (%.3f, %.3f): reached %.2f m, direction %+.1f deg, turned %+.1f "
@@ -127,34 +55,8 @@ KickSeries kickSeries(const std::filesystem::path& configDir, const std::filesys
           index - 1, foot == motion::Side::Left ? "left" : "right", ball.x(), ball.y(), r.reached,
           r.directionErr * 180 / M_PI, r.turn * 180 / M_PI, r.fell ? ", fell" : "",
           r.refused ? (", refused: " + r.refusal).c_str() : "");
-    if (r.refused) {
-      ++s.refused;
-      continue;
-    }
-    if (r.fell) continue;  // counted as a fall; where the ball went is no kick's distance
-    s.reached.push_back(r.reached);
-    s.direction.push_back(r.directionErr * 180 / M_PI);
-    s.turn.push_back(r.turn * 180 / M_PI);
-    s.seconds.push_back(r.seconds);
   }
   return s;
-}
-
-void reportSeries(const std::string& key, double distance, const KickSeries& s, nlohmann::json& out) {
-  const double m = kickMean(s.reached);
-  const double sem = kickSd(s.reached) / std::sqrt(static_cast<double>(s.reached.size()));
-  out[key + "_mean_m"] = m;
-  out[key + "_sem_pct"] = 100.0 * sem / m;
-  out[key + "_abs_err_pct"] = 100.0 * std::abs(m - distance) / distance;
-  out[key + "_sd_m"] = kickSd(s.reached);
-  out[key + "_kicks"] = s.reached.size();
-  out[key + "_refused"] = s.refused;
-  out[key + "_direction_rms_deg"] = kickRms(s.direction);
-  std::printf(
-      "  %-4s asked %.1f m: reached %.2f m (sd %.2f, sem %.1f %%, error %.1f %%), direction rms %.1f deg, "
-      "%zu kicks, %d refused, %d falls\n",
-      key.c_str(), distance, m, kickSd(s.reached), 100.0 * sem / m, 100.0 * std::abs(m - distance) / distance,
-      kickRms(s.direction), s.reached.size(), s.refused, s.falls);
 }
 
 void drawAccuracy(const std::filesystem::path& png, const std::vector<double>& asked,
@@ -224,10 +126,9 @@ nlohmann::json benchKick(const BenchOptions& options, const std::filesystem::pat
   out["kicks"] = index;
   out["kick_s"] = kickMean(seconds);
   out["kick_s_max"] = seconds.empty() ? NAN : *std::max_element(seconds.begin(), seconds.end());
-  out["walk_kick"] = "not implemented yet";
   std::printf("  direction_rms_deg %.2f over all kicks, falls %d of %d, kick_s %.2f (max %.2f)\n",
               kickRms(directions), falls, index, kickMean(seconds), out["kick_s_max"].get<double>());
-  std::printf("  walk_kick_*: in-walk kicks are not implemented yet\n");
+  benchWalkKick(options, configDir, model, tmp, asked, index, out);
   const auto png = options.pictures / "kick_accuracy.png";
   drawAccuracy(png, asked, straight);
   std::printf("  wrote %s\n", png.string().c_str());

@@ -12,7 +12,7 @@ namespace {
 // Walks `seconds` forward and to the left with ideal FSRs (the swing foot lands at the end) and a gyro that
 // sees no turn.
 motion::Odometry walkedOdometry(const motion::WalkParameters& p, double seconds) {
-  WalkMotion walk(test::naoModel(), p, test::naoStandPose());
+  WalkMotion walk(test::naoModel(), p, test::naoStandPose(), motion::InWalkKickParameters());
   JointArray<float> stand{};
   for (std::size_t i = 0; i < stand.size(); ++i)
     stand[i] = static_cast<float>(walk.standAngles()[i]);

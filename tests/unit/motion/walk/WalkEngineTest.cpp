@@ -19,6 +19,7 @@ struct Rig {
   WalkParameters params;
   WalkEngine engine{model, params, test::naoStandPose()};
   double lastHeading = 0.0;
+  WalkKickRequest kick;  // sent with every step()
   Rig() = default;
   explicit Rig(const WalkParameters& p) : params(p), engine(model, p, test::naoStandPose()) {}
 
@@ -26,6 +27,7 @@ struct Rig {
     WalkInput in;
     in.walk = walk;
     in.request = request;
+    in.kick = kick;
     const WalkOutput& o = engine.output();
     // The torso turns as planned (the gyro reports the plan's turn of the last cycle).
     in.gyro.z() = std::remainder(o.odometry.theta - lastHeading, 2 * M_PI) / params.cycleTime;
@@ -206,4 +208,72 @@ TEST(WalkEngine, TheSupportChangesWhenTheSwingFootTakesTheWeight) {
   for (int i = 0; i < n; ++i)
     ideal.step(Eigen::Vector3d::Zero());
   EXPECT_GT(ideal.engine.output().steps, switches + 3);
+}
+
+namespace {
+
+// Walks forward at 0.15 m/s for `seconds` with `rig`'s kick request: the most the left ankle leads the
+// right (torso frame, m) and rises above it, over the cycles of the kick step (or all cycles without one).
+struct KickWalk {
+  double lead = 0.0, rise = 0.0;
+};
+KickWalk walkWithKick(Rig& rig, double seconds) {
+  KickWalk w;
+  for (int i = 0; i < rig.cycles(seconds); ++i) {
+    const WalkOutput& o = rig.step(Eigen::Vector3d(0.15, 0.0, 0.0));
+    if (rig.kick.active && !o.kick.kicking) continue;
+    const Eigen::Vector3d l = rig.ankle(o.q, "LAnkleRoll").translation();
+    const Eigen::Vector3d r = rig.ankle(o.q, "RAnkleRoll").translation();
+    w.lead = std::max(w.lead, l.x() - r.x());
+    w.rise = std::max(w.rise, l.z() - r.z());
+  }
+  return w;
+}
+
+}  // namespace
+
+TEST(WalkEngine, AnInWalkKickIsAPreStepAndAKickStepWithoutStopping) {
+  Rig rig;
+  // The ball ahead in the left foot's lane, to go 2 m straight on.
+  rig.kick = {true, 7, {0.45, 0.05}, {2.45, 0.05}, 0};
+  const KickWalk w = walkWithKick(rig, 6.0);
+  const WalkOutput& o = rig.engine.output();
+  EXPECT_EQ(o.kick.id, 7u);
+  EXPECT_EQ(o.kick.kicks, 1);
+  EXPECT_EQ(o.kick.refusal, "");
+  EXPECT_FALSE(o.kick.pending);
+  EXPECT_EQ(o.state, WalkState::Walking);  // it never stopped
+  InWalkKick kicks(rig.model, InWalkKickParameters(), rig.params.footSeparation);
+  WalkKickPlan plan;
+  std::string why;
+  ASSERT_TRUE(kicks.plan(Side::Left, {1.0, 0.0}, 2.0, plan, why));
+  EXPECT_NEAR(o.kick.seconds, plan.duration(), 2 * rig.params.cycleTime);
+  EXPECT_NEAR(o.kick.preStepSeconds, rig.params.stepDuration, 0.1);
+  // The left foot swung through the ball and past it at the kick's lift; the walk alone does neither.
+  EXPECT_GT(w.lead, plan.follow.x() - 0.01);
+  EXPECT_GT(w.rise, 0.8 * plan.lift);
+  Rig plain;
+  const KickWalk none = walkWithKick(plain, 6.0);
+  EXPECT_LT(none.lead, 0.6 * w.lead);
+  EXPECT_LT(none.rise, 0.6 * w.rise);
+}
+
+TEST(WalkEngine, AnInWalkKickOutOfReachIsRefusedAndADroppedOneForgotten) {
+  Rig rig;
+  rig.kick = {true, 3, {-0.5, 0.05}, {1.5, 0.05}, 1};  // behind: never within a step's reach
+  walkWithKick(rig, InWalkKickParameters().waitTime + 1.0);
+  const WalkOutput& o = rig.engine.output();
+  EXPECT_EQ(o.kick.id, 3u);
+  EXPECT_EQ(o.kick.kicks, 0);
+  EXPECT_NE(o.kick.refusal.find("reach"), std::string::npos) << o.kick.refusal;
+  EXPECT_EQ(o.state, WalkState::Walking);
+  // Dropped while it waits: no kick, no refusal.
+  Rig dropped;
+  dropped.kick = {true, 4, {-0.5, 0.05}, {1.5, 0.05}, 0};
+  walkWithKick(dropped, 1.0);
+  EXPECT_TRUE(dropped.engine.output().kick.pending);
+  dropped.kick.active = false;
+  walkWithKick(dropped, 0.1);
+  EXPECT_FALSE(dropped.engine.output().kick.pending);
+  EXPECT_EQ(dropped.engine.output().kick.refusal, "");
 }
