@@ -102,10 +102,16 @@ bool InWalkKick::plan(Side foot, const Eigen::Vector2d& direction, double distan
   k.land = Eigen::Vector2d(p_.landAhead, s * separation_);
   // Near the foot's axis the foot turns to face the kick and strikes with the middle of its toe, the ball
   // on its axis; wider, the ball is met where the outline's normal is the kick.
+  // A turned kick's foot turns part of the way (the legs share one hip yaw joint).
   const bool facing = std::abs(angle) <= p_.faceAngle;
-  k.yaw = facing ? angle + s * p_.faceOutward : 0.0;
+  k.yaw = facing     ? angle + s * p_.faceOutward
+          : sideways ? 0.0
+                     : std::copysign(std::min(std::abs(angle), p_.turnedYaw), angle);
   const Eigen::Vector2d axis(std::cos(k.yaw), std::sin(k.yaw));
-  const Eigen::Vector2d normal = facing ? Eigen::Vector2d::UnitX() : d;  // foot frame (yaw 0 when not facing)
+  const Eigen::Vector2d normal = facing
+                                     ? Eigen::Vector2d::UnitX()
+                                     : Eigen::Vector2d(axis.x() * d.x() + axis.y() * d.y(),
+                                                       -axis.y() * d.x() + axis.x() * d.y());  // foot frame
   const FootContact c = outline_.contactFor(foot, normal);
   if (!c.valid) {
     why = "the foot's outline has no contact point for that direction";

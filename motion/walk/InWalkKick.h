@@ -57,7 +57,8 @@ struct InWalkKickParameters {
   // A turned kick's foot moves along this share of the kick's angle (its sideways speed is the slow one):
   // only the part of its speed along the contact normal pushes the ball, and the strike is sped up for it.
   double strikeTurn = 0.5;
-  double waitTime = 4.0;  // s a kick waits for the ball to come within reach before it is refused
+  double turnedYaw = 0.0;  // rad, most a turned kick's foot turns toward the kick
+  double waitTime = 4.0;   // s a kick waits for the ball to come within reach before it is refused
 
   template <class V>
   void visit(V&& v) const {
@@ -86,6 +87,7 @@ struct InWalkKickParameters {
     v("face_outward", faceOutward, within(-0.3, 0.3, "rad, the facing foot turned outward beyond the kick"));
     v("max_turned_angle", maxTurnedAngle, within(0.3, 1.5, "rad, widest turned kick"));
     v("strike_turn", strikeTurn, within(0.0, 1.0, "share of a turned kick's angle its foot moves along"));
+    v("turned_yaw", turnedYaw, within(0.0, 0.6, "rad, most a turned kick's foot turns toward it"));
     v("wait_time", waitTime, within(0.1, 60.0, "s, for the ball to come within reach"));
   }
   // Empty if every field is in range (and consistent), else what is wrong.

@@ -59,22 +59,30 @@ KickSeries kickSeries(const std::filesystem::path& configDir, const std::filesys
   return s;
 }
 
+// The mean reached distance of each series with +-1 sd bars (a NaN ends each bar's line).
+void addSeries(plot::Chart& c, const std::string& name, const std::vector<double>& asked,
+               const std::vector<KickSeries>& series, double offset) {
+  plot::Series means{name + ": mean reached", {}, {}};
+  plot::Series bars{name + ": +-1 sd", {}, {}};
+  for (std::size_t i = 0; i < asked.size(); ++i) {
+    const double m = kickMean(series[i].reached), sd = kickSd(series[i].reached);
+    means.x.push_back(asked[i] + offset), means.y.push_back(m);
+    for (const double y : {m - sd, m + sd, std::nan("")})
+      bars.x.push_back(asked[i] + offset), bars.y.push_back(y);
+  }
+  c.series.push_back(means);
+  c.series.push_back(bars);
+}
+
 void drawAccuracy(const std::filesystem::path& png, const std::vector<double>& asked,
-                  const std::vector<KickSeries>& straight) {
+                  const std::vector<KickSeries>& straight, const std::vector<KickSeries>& inWalk) {
   plot::Chart c;
   c.title = "Straight kicks: reached against asked distance (mean, +-1 sd)";
   c.xLabel = "asked distance (m)";
   c.yLabel = "reached distance (m)";
-  plot::Series ideal{"reached = asked", {0.0, 7.0}, {0.0, 7.0}};
-  plot::Series means{"mean reached", {}, {}};
-  plot::Series bars{"+-1 sd", {}, {}};
-  for (std::size_t i = 0; i < asked.size(); ++i) {
-    const double m = kickMean(straight[i].reached), sd = kickSd(straight[i].reached);
-    means.x.push_back(asked[i]), means.y.push_back(m);
-    for (const double y : {m - sd, m + sd, std::nan("")})
-      bars.x.push_back(asked[i]), bars.y.push_back(y);
-  }
-  c.series = {ideal, means, bars};
+  c.series = {plot::Series{"reached = asked", {0.0, 7.0}, {0.0, 7.0}}};
+  addSeries(c, "from the stand", asked, straight, -0.05);
+  addSeries(c, "in the walk", asked, inWalk, 0.05);
   plot::writeChart(png, c);
 }
 
@@ -128,9 +136,9 @@ nlohmann::json benchKick(const BenchOptions& options, const std::filesystem::pat
   out["kick_s_max"] = seconds.empty() ? NAN : *std::max_element(seconds.begin(), seconds.end());
   std::printf("  direction_rms_deg %.2f over all kicks, falls %d of %d, kick_s %.2f (max %.2f)\n",
               kickRms(directions), falls, index, kickMean(seconds), out["kick_s_max"].get<double>());
-  benchWalkKick(options, configDir, model, tmp, asked, index, out);
+  const std::vector<KickSeries> inWalk = benchWalkKick(options, configDir, model, tmp, asked, index, out);
   const auto png = options.pictures / "kick_accuracy.png";
-  drawAccuracy(png, asked, straight);
+  drawAccuracy(png, asked, straight, inWalk);
   std::printf("  wrote %s\n", png.string().c_str());
   std::filesystem::remove_all(tmp);
   return out;

@@ -52,9 +52,10 @@ namespace motion {
 struct BodyModel;
 }
 // The in-walk kicks (walk_kick_*): straight kicks at each of `asked` distances and turned and sideways
-// ones, kicked while walking up to the ball. Runs are numbered on from `index`.
-void benchWalkKick(const BenchOptions& options, const std::filesystem::path& configDir,
-                   const motion::BodyModel& model, const std::filesystem::path& dir,
-                   const std::vector<double>& asked, int& index, nlohmann::json& out);
+// ones, kicked while walking up to the ball. Runs are numbered on from `index`; returns the straight
+// series.
+std::vector<KickSeries> benchWalkKick(const BenchOptions& options, const std::filesystem::path& configDir,
+                                      const motion::BodyModel& model, const std::filesystem::path& dir,
+                                      const std::vector<double>& asked, int& index, nlohmann::json& out);
 
 }  // namespace splkit

@@ -56,12 +56,12 @@ KickSeries walkKickSeries(const std::filesystem::path& configDir, const std::fil
 
 }  // namespace
 
-void benchWalkKick(const BenchOptions& options, const std::filesystem::path& configDir,
-                   const motion::BodyModel& model, const std::filesystem::path& dir,
-                   const std::vector<double>& asked, int& index, nlohmann::json& out) {
+std::vector<KickSeries> benchWalkKick(const BenchOptions& options, const std::filesystem::path& configDir,
+                                      const motion::BodyModel& model, const std::filesystem::path& dir,
+                                      const std::vector<double>& asked, int& index, nlohmann::json& out) {
   const motion::InWalkKick kicks(model, motion::InWalkKickParameters{},
                                  motion::WalkParameters{}.footSeparation);
-  const int count = options.quick ? 2 : 10;
+  const int count = options.quick ? 2 : 20;
   std::printf("  in-walk kicks: %d per series, walking at 0.1-0.2 m/s toward the ball\n", count);
   int falls = 0, made = 0;
   std::vector<double> directions, seconds, preSteps;
@@ -72,10 +72,11 @@ void benchWalkKick(const BenchOptions& options, const std::filesystem::path& con
     seconds.insert(seconds.end(), s.seconds.begin(), s.seconds.end());
     preSteps.insert(preSteps.end(), s.preStep.begin(), s.preStep.end());
   };
+  std::vector<KickSeries> straight;
   for (const double d : asked) {
-    const KickSeries s = walkKickSeries(configDir, dir, kicks, d, 0.0, count, index);
-    reportSeries("walk_kick_d" + std::to_string(static_cast<int>(d)), d, s, out);
-    gather(s);
+    straight.push_back(walkKickSeries(configDir, dir, kicks, d, 0.0, count, index));
+    reportSeries("walk_kick_d" + std::to_string(static_cast<int>(d)), d, straight.back(), out);
+    gather(straight.back());
   }
   for (const auto& [deg, distance] : {std::pair{45.0, 2.0}, {-45.0, 2.0}, {90.0, 1.0}, {-90.0, 1.0}}) {
     const KickSeries s =
@@ -96,6 +97,7 @@ void benchWalkKick(const BenchOptions& options, const std::filesystem::path& con
       "it %.2f)\n",
       kickRms(directions), falls, made, kickMean(seconds), out["walk_kick_s_max"].get<double>(),
       kickMean(preSteps));
+  return straight;
 }
 
 }  // namespace splkit

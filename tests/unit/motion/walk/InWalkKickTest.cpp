@@ -81,10 +81,13 @@ TEST(InWalkKick, ATurnedKickMeetsTheBallWhereTheOutlinesNormalIsTheKick) {
   const Kicks k;
   const Eigen::Vector2d d(std::cos(M_PI / 4), std::sin(M_PI / 4));
   const WalkKickPlan p = k.plan(Side::Left, d, 2.0);
-  EXPECT_DOUBLE_EQ(p.yaw, 0.0);
-  const FootContact c = FootOutline::fromModel(k.model).contactFor(Side::Left, d);
+  // The foot turns part of the way; the rest is the outline's rounding, in the turned foot's frame.
+  EXPECT_NEAR(p.yaw, std::min(M_PI / 4, k.params.turnedYaw), 1e-12);
+  const Eigen::Rotation2Dd turn(p.yaw);
+  const FootContact c = FootOutline::fromModel(k.model).contactFor(Side::Left, turn.inverse() * d);
   ASSERT_TRUE(c.valid);
-  EXPECT_NEAR((p.ball - (p.contact + c.point + k.params.ballRadius * d)).norm(), 0.0, 1e-9);
+  EXPECT_NEAR((turn * c.normal - d).norm(), 0.0, 1e-6);
+  EXPECT_NEAR((p.ball - (p.contact + turn * c.point + k.params.ballRadius * d)).norm(), 0.0, 1e-9);
   // The foot moves along part of the kick's angle, faster for the part of its speed that pushes.
   const Eigen::Vector2d strike = (p.follow - p.retract).normalized();
   EXPECT_NEAR(std::atan2(strike.y(), strike.x()), k.params.strikeTurn * M_PI / 4, 1e-9);
