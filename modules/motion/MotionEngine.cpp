@@ -68,8 +68,14 @@ void MotionEngine::init() {
     motion::WalkParameters p = walkParameters_();
     p.cycleTime = toSeconds(robot.cycleTime);
     p.minFootSeparation = std::min(p.minFootSeparation, p.footSeparation);
-    walk_.emplace(kinematicModel(robot), p, joints::toAngles(robot.pose("stand")), walkKickParameters_());
-    kick_.emplace(kinematicModel(robot), kickParameters_(), walk_->standAngles());
+    // Both kicks share the kick engine's ball model.
+    motion::InWalkKickParameters inWalk = walkKickParameters_();
+    const motion::KickParameters& kick = kickParameters_();
+    inWalk.launch = kick.launch;
+    inWalk.ballRadius = kick.ballRadius, inWalk.ballMass = kick.ballMass,
+    inWalk.restitution = kick.restitution;
+    walk_.emplace(kinematicModel(robot), p, joints::toAngles(robot.pose("stand")), inWalk);
+    kick_.emplace(kinematicModel(robot), kick, walk_->standAngles());
   }
   fall_.emplace(robot, fallSettings_());
   walkTo_.emplace(walkToParameters_());

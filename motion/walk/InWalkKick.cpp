@@ -16,6 +16,10 @@ constexpr double kMaxStandingTurn = 0.3;  // rad, between the feet after the pre
 std::string InWalkKickParameters::validate() const {
   if (std::string why = outOfRange(*this); !why.empty()) return why;
   if (minFootSpeed > maxFootSpeed) return "min_foot_speed is above max_foot_speed";
+  if (!(ballRadius > 0.0) || !(ballMass > 0.0) || !(restitution >= 0.0 && restitution <= 1.0) ||
+      !(launch.rollingDeceleration > 0.0))
+    return "the ball model (from the kick's parameters) needs a radius, a mass, a restitution in [0, 1] "
+           "and a rolling deceleration";
   if (backswing + followThrough <= 0.0) return "backswing and follow_through are both 0: no strike";
   return "";
 }

@@ -28,10 +28,12 @@
 namespace splkit::motion {
 
 struct InWalkKickParameters {
-  BallLaunchModel launch;    // as the kick engine's (motion/kick/BallLaunch.h)
+  // The ball and the foot on it: the kick engine's (MotionEngine copies them from its `kick` section, so
+  // both kicks share one ball model; not tunables of their own).
+  BallLaunchModel launch;
   double ballRadius = 0.05;  // m
   double ballMass = 0.044;   // kg
-  double restitution = 0.4;  // foot on ball, effective (as the kick engine's)
+  double restitution = 0.4;  // foot on ball, effective
   double footMass = 0.5;     // kg, the swinging leg's virtual mass along the kick direction
   double minFootSpeed = 0.3;
   double maxFootSpeed = 1.4;  // m/s; a longer kick is made at this speed (clipped)
@@ -62,12 +64,6 @@ struct InWalkKickParameters {
 
   template <class V>
   void visit(V&& v) const {
-    v("rolling_deceleration", launch.rollingDeceleration, within(0.01, 5.0, "m/s^2, the ball on carpet"));
-    v("sliding_friction", launch.slidingFriction, within(0.0, 2.0, "ball on carpet while it slides"));
-    v("inertia_ratio", launch.inertiaRatio, within(0.1, 1.0, "I / (m r^2) of the ball"));
-    v("ball_radius", ballRadius, within(0.02, 0.2, "m"));
-    v("ball_mass", ballMass, within(0.001, 1.0, "kg"));
-    v("restitution", restitution, within(0.0, 1.0, "foot on ball"));
     v("foot_mass", footMass, within(0.05, 5.0, "kg, the leg's virtual mass along the kick"));
     v("min_foot_speed", minFootSpeed, within(0.05, 3.0, "m/s, slowest strike"));
     v("max_foot_speed", maxFootSpeed, within(0.1, 3.0, "m/s, fastest strike"));

@@ -196,4 +196,7 @@ TEST(InWalkKick, BadParametersAreNamed) {
   p.lift = 0.5;
   EXPECT_NE(p.validate().find("lift"), std::string::npos);
   EXPECT_THROW(InWalkKick(test::naoModel(), p, kSeparation), std::invalid_argument);
+  p = InWalkKickParameters();
+  p.ballMass = 0.0;
+  EXPECT_NE(p.validate().find("ball model"), std::string::npos);
 }
