@@ -291,7 +291,13 @@ bool MotionEngine::kickCycle(const Cycle& c, const motion::MotionRequest* req) {
     log().warn("kick {} refused: this body walks by velocity and has no kick", req->kick.id);
     return false;
   }
-  if (req->kick.inWalk) return false;  // the walk kicks it (walkStep)
+  if (req->kick.inWalk) {  // the walk kicks it (walkStep), if asked to walk
+    if (!req->walk && walk_ && walk_->output().kick.id != req->kick.id) {
+      walk_->refuseKick(req->kick.id, "an in-walk kick needs a request to walk with it");
+      log().info("in-walk kick {} refused: the request does not walk", req->kick.id);
+    }
+    return false;
+  }
   if (!kickReady(c, *req)) return true;
   answeredKick_ = req->kick.id;
   KickMotion::Check check;

@@ -23,6 +23,7 @@ class WalkMotion {
   void reset(const JointArray<float>& from);
   const motion::WalkOutput& cycle(const motion::WalkInput& in);
   const motion::WalkOutput& output() const { return walk_.output(); }
+  void refuseKick(std::uint32_t id, const std::string& why) { walk_.refuseKick(id, why); }
   motion::Odometry odometry() const;
 
  private:

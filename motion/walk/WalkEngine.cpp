@@ -222,7 +222,7 @@ const WalkOutput& WalkEngine::cycle(const WalkInput& in) {
   out_.reachable = solveStep(pose);
   balance(pose);
   out_.leftSupport = !swingLeft_;
-  out_.phase = t_ / p_.stepDuration;
+  out_.phase = t_ / stepT_;
   out_.odometry = pose.walk;
   out_.speed = speed_;
   absorbSpin(swingLeft_ ? right_ : left_);
@@ -283,7 +283,8 @@ void WalkEngine::shiftWeight(const WalkInput& in) {
   out_.q = base_;
   bool reachable = true;
   const Pose2D walk = out_.odometry;
-  solve(left_, 0.0, right_, 0.0, walk * Pose2D(torsoBackX_ + p_.comOffsetX, swayY, 0.0), out_.q, reachable);
+  torso_ = walk * Pose2D(torsoBackX_ + p_.comOffsetX, swayY, 0.0);
+  solve(left_, 0.0, right_, 0.0, torso_, out_.q, reachable);
   out_.reachable = reachable;
   absorbSpin(swingLeft_ ? right_ : left_);
   out_.leftSupport = !swingLeft_;
@@ -325,7 +326,9 @@ WalkEngine::StepPose WalkEngine::planStep() const {
       carried;
   // A kick step turns its foot early (to face the kick): the torso keeps halfway between the feet's
   // headings, the one way the legs' shared hip yaw joint can turn them.
-  if (kickStep_) pose.walk.theta = Pose2D::midpoint(swingLeft_ ? right_ : left_, pose.swing).theta;
+  if (kickStep_)
+    pose.walk.theta =
+        wrapAngle(Pose2D::midpoint(swingLeft_ ? right_ : left_, pose.swing).theta + carried.theta);
   const double supportSide = swingLeft_ ? -1.0 : 1.0;
   const double amplitude = sway(T / 2.0);
   if (settling && t_ > T / 2.0) {
@@ -369,6 +372,7 @@ void WalkEngine::balance(const StepPose& pose) {
 
 // Feet side by side and the weight on both: stand where the feet are.
 void WalkEngine::finishSettling() {
+  dropKick("the walk stopped before the ball came within reach");
   out_.state = WalkState::Standing;
   carry_ = Pose2D();
   swayCarry_ = 0.0;
@@ -404,6 +408,7 @@ void WalkEngine::endStepIfLanded(const WalkInput& in, const StepPose& pose) {
   stepStart_ = 0.0;
   startStep(in.walk, in.request);
   if (stop) {
+    dropKick("the walk stopped before the kick was made");  // its kick step would be cut off
     out_.state = WalkState::Settling;
     swingTarget_ = swingStart_;
     walkTarget_ = walkStart_;

@@ -30,7 +30,9 @@ namespace splkit::motion {
 
 // An in-walk kick (InWalkKick): the ball and where it should stop, robot frame at the cycle given (a
 // changed ball re-anchors a kick that has not started its steps); foot 0 either, 1 left, 2 right. Each
-// id is played (or refused) once; the walk must be walking for it.
+// id is answered once: played, refused with the reason (a new id refuses a waiting one), or, when the
+// request drops it before its steps, forgotten. The walk must be walking for it: one that stops refuses
+// the kick still to come.
 struct WalkKickRequest {
   bool active = false;
   std::uint32_t id = 0;
@@ -93,6 +95,8 @@ class WalkEngine {
   // The walk's own standing posture (what cycle() returns while standing).
   const JointAngles& standAngles() const { return standQ_; }
   bool standing() const { return out_.state == WalkState::Standing; }
+  // Answers an in-walk kick that cannot be made here (the caller's reason), if the walk has not yet.
+  void refuseKick(std::uint32_t id, const std::string& why);
   const WalkParameters& parameters() const { return p_; }
   // The request scaled onto the limits' ellipsoid (what the walk will actually try to walk).
   Eigen::Vector3d limit(const Eigen::Vector3d& request) const;
@@ -111,7 +115,7 @@ class WalkEngine {
     WalkKickPlan plan;
   };
   void takeKick(const WalkKickRequest& r);
-  void refuseKick(std::uint32_t id, const std::string& why);
+  void dropKick(const std::string& why);  // refuses the kick to come, if any, and its step
   void planKickStep(const Pose2D& support, bool moving);
   bool planPreStep(const Pose2D& support);
   void finishKick();

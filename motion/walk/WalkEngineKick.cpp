@@ -25,7 +25,18 @@ double WalkEngine::latestStepEnd() const {
                    : p_.maxStepFraction * p_.stepDuration;
 }
 
+void WalkEngine::dropKick(const std::string& why) {
+  if (!kick_.active) return;
+  const std::uint32_t id = kick_.id;
+  kick_ = PendingKick();
+  if (kickStep_) kickStep_ = false, stepT_ = p_.stepDuration, stepZmp_ = p_.zmpFraction;
+  refuseKick(id, why);
+}
+
 void WalkEngine::refuseKick(std::uint32_t id, const std::string& why) {
+  if (kick_.active && kick_.id != id) dropKick("superseded by kick " + std::to_string(id));
+  if (kick_.active)
+    kick_ = PendingKick(), kickStep_ = false, stepT_ = p_.stepDuration, stepZmp_ = p_.zmpFraction;
   kickStatus_.id = id;
   kickStatus_.pending = kickStatus_.kicking = false;
   kickStatus_.refusal = why;
@@ -35,11 +46,12 @@ void WalkEngine::refuseKick(std::uint32_t id, const std::string& why) {
 // A new id is anchored in the odometry frame (from the robot frame this cycle); a changed ball re-anchors
 // a kick still waiting; the request dropped while waiting drops the kick.
 void WalkEngine::takeKick(const WalkKickRequest& r) {
-  const bool known = r.id == kickStatus_.id;
   if (kick_.active && kick_.stage == PendingKick::Stage::Waiting) {
     if (!r.active) {
       kick_ = PendingKick();
       kickStatus_.pending = false;
+    } else if (r.id != kick_.id) {
+      dropKick("superseded by kick " + std::to_string(r.id));
     } else if (r.id == kick_.id && r.ball != kick_.given && r.ball.allFinite()) {
       kick_.given = r.ball, kick_.ball = outOfFrame(torso_, r.ball);
     }
@@ -51,7 +63,7 @@ void WalkEngine::takeKick(const WalkKickRequest& r) {
       refuseKick(kick_.id, "the ball did not come within reach of a step");
     }
   }
-  if (r.active && !known && !kick_.active) {
+  if (r.active && r.id != kickStatus_.id && !kick_.active) {
     kickStatus_.id = r.id;
     kickStatus_.refusal.clear();
     const Eigen::Vector2d direction = r.target - r.ball;

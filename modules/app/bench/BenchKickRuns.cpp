@@ -39,7 +39,7 @@ KickResult kickOnce(const std::filesystem::path& configDir, const std::filesyste
   r.fell = s.at("falls").get<int>() > 0 || robot.at("fallen_at_end").get<bool>();
   const std::string prefix = walking ? "walkKick" : "kick";
   r.refusal = m.value(prefix + "Refusal", "");
-  r.refused = m.at(prefix + "s").get<int>() == 0 && (walking || !r.refusal.empty());
+  r.refused = !r.fell && m.at(prefix + "s").get<int>() == 0 && (walking || !r.refusal.empty());
   if (r.refused && r.refusal.empty()) r.refusal = "still waiting at the end";
   r.seconds = m.value(prefix + "Seconds", 0.0);
   r.preStepSeconds = m.value("walkKickPreStepSeconds", 0.0);

@@ -1,6 +1,7 @@
 // MotionEngine with the head laid over the body: the head request (the motion request's own, else
 // motion.head_request) moves only the two head joints, in pose and walk mode, never during a fall, and
 // Auto changes nothing; on a body that walks by velocity the odometry is the clamped command integrated.
+// (And the one in-walk kick answer MotionEngine gives itself: refused when the request does not walk.)
 #include "modules/motion/MotionEngine.h"
 
 #include <gtest/gtest.h>
@@ -250,4 +251,28 @@ TEST(MotionEngineHead, KinematicOdometryIsTheClampedCommandIntegrated) {
 }
 
 }  // namespace
+}  // namespace splkit
+
+namespace splkit {
+
+TEST(MotionEngineKick, AnInWalkKickWithoutAWalkIsRefusedAndNotKickedFromTheStand) {
+  HeadRig rig;
+  motion::MotionRequest r = standRequest();
+  r.kick.kick = r.kick.inWalk = true;
+  r.kick.id = 9;
+  r.kick.ball = {0.2f, 0.05f};
+  r.kick.target = {1.2f, 0.05f};
+  rig.request(r);
+  for (int i = 0; i < 100; ++i)
+    rig.step();
+  const auto sample = rig.memory().getData(keys::motionStatus);
+  ASSERT_TRUE(sample);
+  const motion::MotionStatus s = *sample;
+  EXPECT_EQ(s.walkKickId, 9u);
+  EXPECT_FALSE(s.walkKickPending);
+  EXPECT_NE(s.walkKickRefusal.find("walk"), std::string::npos) << s.walkKickRefusal;
+  EXPECT_EQ(s.kicks, 0u);
+  EXPECT_NE(s.mode, "kick");
+}
+
 }  // namespace splkit

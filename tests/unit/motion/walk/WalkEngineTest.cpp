@@ -277,3 +277,43 @@ TEST(WalkEngine, AnInWalkKickOutOfReachIsRefusedAndADroppedOneForgotten) {
   EXPECT_FALSE(dropped.engine.output().kick.pending);
   EXPECT_EQ(dropped.engine.output().kick.refusal, "");
 }
+
+TEST(WalkEngine, AWalkThatStopsBeforeItsKickRefusesItAndTakesTheNextKick) {
+  Rig rig;
+  // Walking on the spot, the ball in reach at once: the pre-step starts, then the walk is stopped.
+  rig.kick = {true, 5, {0.20, 0.05}, {2.2, 0.05}, 0};
+  JointAngles last = rig.engine.output().q;
+  double biggestJump = 0.0;
+  for (int i = 0; i < rig.cycles(4.0); ++i) {
+    const WalkOutput& o = rig.step(Eigen::Vector3d::Zero(), i < 35);
+    for (std::size_t j = 0; j < o.q.size(); ++j)
+      biggestJump = std::max(biggestJump, std::abs(o.q[j] - last[j]));
+    last = o.q;
+  }
+  const WalkOutput& o = rig.engine.output();
+  EXPECT_EQ(o.state, WalkState::Standing);
+  EXPECT_EQ(o.kick.id, 5u);
+  EXPECT_FALSE(o.kick.pending);
+  EXPECT_FALSE(o.kick.kicking);
+  if (o.kick.kicks == 0) {
+    EXPECT_NE(o.kick.refusal.find("stopped"), std::string::npos) << o.kick.refusal;
+  }
+  EXPECT_LT(biggestJump, 0.1);  // no foot snapped back from mid-air
+  // The next id is taken and kicked.
+  rig.kick = {true, 6, {0.45, 0.05}, {2.45, 0.05}, 0};
+  walkWithKick(rig, 6.0);
+  EXPECT_EQ(rig.engine.output().kick.id, 6u);
+  EXPECT_EQ(rig.engine.output().kick.refusal, "");
+  EXPECT_GE(rig.engine.output().kick.kicks, 1);
+}
+
+TEST(WalkEngine, ANewKickIdSupersedesOneStillWaiting) {
+  Rig rig;
+  rig.kick = {true, 3, {-0.5, 0.05}, {1.5, 0.05}, 0};  // never within reach
+  walkWithKick(rig, 1.0);
+  EXPECT_TRUE(rig.engine.output().kick.pending);
+  rig.kick = {true, 4, {0.45, 0.05}, {2.45, 0.05}, 0};
+  walkWithKick(rig, InWalkKickParameters().waitTime - 1.0);  // before the first would have timed out
+  EXPECT_EQ(rig.engine.output().kick.id, 4u);
+  EXPECT_EQ(rig.engine.output().kick.kicks, 1);
+}
