@@ -114,7 +114,7 @@ void WalkEngine::reset(const JointAngles& current) {
   stepT_ = p_.stepDuration;
   stepZmp_ = p_.zmpFraction;
   kickStep_ = false;
-  if (kick_.active) refuseKick(kick_.id, "the walk was reset before the kick was made");
+  dropKick("the walk was reset before the kick was made");
   kick_ = PendingKick();
   torso_ = Pose2D(torsoBackX_ + p_.comOffsetX, 0.0, 0.0);
   out_ = WalkOutput();

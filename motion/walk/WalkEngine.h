@@ -95,7 +95,8 @@ class WalkEngine {
   // The walk's own standing posture (what cycle() returns while standing).
   const JointAngles& standAngles() const { return standQ_; }
   bool standing() const { return out_.state == WalkState::Standing; }
-  // Answers an in-walk kick that cannot be made here (the caller's reason), if the walk has not yet.
+  // Answers an in-walk kick id that cannot be made here (the caller's reason). A kick still to come is
+  // superseded by it; one in its kick step plays out.
   void refuseKick(std::uint32_t id, const std::string& why);
   const WalkParameters& parameters() const { return p_; }
   // The request scaled onto the limits' ellipsoid (what the walk will actually try to walk).
@@ -116,6 +117,7 @@ class WalkEngine {
   };
   void takeKick(const WalkKickRequest& r);
   void dropKick(const std::string& why);  // refuses the kick to come, if any, and its step
+  void answerRefused(std::uint32_t id, const std::string& why);  // the status only
   void planKickStep(const Pose2D& support, bool moving);
   bool planPreStep(const Pose2D& support);
   void finishKick();

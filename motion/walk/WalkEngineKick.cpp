@@ -30,15 +30,20 @@ void WalkEngine::dropKick(const std::string& why) {
   const std::uint32_t id = kick_.id;
   kick_ = PendingKick();
   if (kickStep_) kickStep_ = false, stepT_ = p_.stepDuration, stepZmp_ = p_.zmpFraction;
-  refuseKick(id, why);
+  answerRefused(id, why);
 }
 
 void WalkEngine::refuseKick(std::uint32_t id, const std::string& why) {
-  if (kick_.active && kick_.id != id) dropKick("superseded by kick " + std::to_string(id));
-  if (kick_.active)
-    kick_ = PendingKick(), kickStep_ = false, stepT_ = p_.stepDuration, stepZmp_ = p_.zmpFraction;
+  // A kick still to come is superseded; one in its kick step plays out (cut short, its foot would jump).
+  if (kick_.active && kick_.stage != PendingKick::Stage::KickStep)
+    dropKick("superseded by kick " + std::to_string(id));
+  answerRefused(id, why);
+}
+
+void WalkEngine::answerRefused(std::uint32_t id, const std::string& why) {
   kickStatus_.id = id;
-  kickStatus_.pending = kickStatus_.kicking = false;
+  kickStatus_.pending = kick_.active;  // only a kick step playing out
+  kickStatus_.kicking = kick_.active && kickStep_;
   kickStatus_.refusal = why;
   out_.kick = kickStatus_;
 }
@@ -52,22 +57,20 @@ void WalkEngine::takeKick(const WalkKickRequest& r) {
       kickStatus_.pending = false;
     } else if (r.id != kick_.id) {
       dropKick("superseded by kick " + std::to_string(r.id));
-    } else if (r.id == kick_.id && r.ball != kick_.given && r.ball.allFinite()) {
+    } else if (r.ball != kick_.given && r.ball.allFinite()) {
       kick_.given = r.ball, kick_.ball = outOfFrame(torso_, r.ball);
     }
   }
   if (kick_.active && kick_.stage == PendingKick::Stage::Waiting) {
     kick_.waited += p_.cycleTime;
-    if (kick_.waited > inWalkKick_.parameters().waitTime) {
-      kick_.active = false;
-      refuseKick(kick_.id, "the ball did not come within reach of a step");
-    }
+    if (kick_.waited > inWalkKick_.parameters().waitTime)
+      dropKick("the ball did not come within reach of a step");
   }
   if (r.active && r.id != kickStatus_.id && !kick_.active) {
     kickStatus_.id = r.id;
     kickStatus_.refusal.clear();
     const Eigen::Vector2d direction = r.target - r.ball;
-    if (!r.ball.allFinite() || !r.target.allFinite()) return refuseKick(r.id, "ball or target not finite");
+    if (!r.ball.allFinite() || !r.target.allFinite()) return answerRefused(r.id, "ball or target not finite");
     PendingKick k;
     k.active = true;
     k.id = r.id;
@@ -76,7 +79,7 @@ void WalkEngine::takeKick(const WalkKickRequest& r) {
     k.target = outOfFrame(torso_, r.target);
     k.foot = r.foot == 1 ? Side::Left : r.foot == 2 ? Side::Right : InWalkKick::footFor(r.ball, direction);
     std::string why;
-    if (!inWalkKick_.plan(k.foot, direction, direction.norm(), k.plan, why)) return refuseKick(r.id, why);
+    if (!inWalkKick_.plan(k.foot, direction, direction.norm(), k.plan, why)) return answerRefused(r.id, why);
     kick_ = k;
     kickStatus_.pending = true;
   }

@@ -317,3 +317,27 @@ TEST(WalkEngine, ANewKickIdSupersedesOneStillWaiting) {
   EXPECT_EQ(rig.engine.output().kick.id, 4u);
   EXPECT_EQ(rig.engine.output().kick.kicks, 1);
 }
+
+TEST(WalkEngine, ARefusalOfAnotherIdPlaysOutAKickStepUnderWay) {
+  // Two walks in lockstep into the same kick; one is told mid-strike that another id is refused.
+  Rig rig, same;
+  rig.kick = same.kick = {true, 5, {0.45, 0.05}, {2.45, 0.05}, 0};
+  const Eigen::Vector3d v(0.15, 0.0, 0.0);
+  int i = 0;
+  while (!rig.engine.output().kick.kicking && i++ < rig.cycles(6.0))
+    rig.step(v), same.step(v);
+  ASSERT_TRUE(rig.engine.output().kick.kicking);
+  rig.step(v), same.step(v);  // into the strike
+  rig.kick.active = same.kick.active = false;
+  rig.engine.refuseKick(9, "no walk");  // as MotionEngine answers an in-walk kick without a walk
+  EXPECT_TRUE(rig.engine.output().kick.kicking);
+  for (int k = 0; k < rig.cycles(1.0); ++k) {
+    const WalkOutput &a = rig.step(v), &b = same.step(v);
+    ASSERT_EQ(a.q, b.q) << "cycle " << k;  // the kicking foot was not pulled out of its strike
+  }
+  const WalkOutput& o = rig.engine.output();
+  EXPECT_EQ(o.kick.kicks, 1);
+  EXPECT_EQ(o.kick.id, 9u);
+  EXPECT_EQ(o.kick.refusal, "no walk");
+  EXPECT_FALSE(o.kick.pending);
+}
