@@ -1,6 +1,7 @@
 #include "modules/motion/WalkMotion.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "modules/motion/JointVectors.h"
 
@@ -8,7 +9,10 @@ namespace splkit {
 
 WalkMotion::WalkMotion(const motion::BodyModel& model, const motion::WalkParameters& params,
                        const motion::JointAngles& stand, const motion::InWalkKickParameters& kick)
-    : walk_(model, params, stand, kick), scaleX_(params.odometryScaleX), scaleY_(params.odometryScaleY) {}
+    : walk_(model, params, stand, kick),
+      scaleX_(params.odometryScaleX),
+      scaleY_(params.odometryScaleY),
+      slipBack_(params.odometrySlipBack) {}
 
 void WalkMotion::reset(const JointArray<float>& from) {
   walk_.reset(joints::toAngles(from));
@@ -20,7 +24,9 @@ const motion::WalkOutput& WalkMotion::cycle(const motion::WalkInput& in) {
   const motion::WalkOutput& out = walk_.cycle(in);
   steps_ += static_cast<std::uint64_t>(std::max(0, out.steps - before));
   motion::Pose2D moved = lastEnginePose_.inverse() * out.odometry;
-  moved.x *= scaleX_;
+  // The body slips back by a share of the way stepped, forward, backward or sideways alike (measured:
+  // docs/motion.md), so forward walks cover less than planned and backward ones more.
+  moved.x = scaleX_ * moved.x - slipBack_ * std::abs(moved.x);
   moved.y *= scaleY_;
   odometryPose_ = odometryPose_ * moved;
   lastEnginePose_ = out.odometry;

@@ -28,7 +28,7 @@ class WalkMotion {
 
  private:
   motion::WalkEngine walk_;
-  double scaleX_ = 1.0, scaleY_ = 1.0;  // the odometry calibration (WalkParameters)
+  double scaleX_ = 1.0, scaleY_ = 1.0, slipBack_ = 0.0;  // the odometry calibration (WalkParameters)
   motion::Pose2D lastEnginePose_;
   motion::Pose2D odometryPose_;
   std::uint64_t steps_ = 0;

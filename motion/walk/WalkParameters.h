@@ -39,8 +39,9 @@ struct WalkParameters {
   double maxHeadingCorrection = 0.1;
   double armSwing = 0.8;
   double startDuration = 0.3;
-  double odometryScaleX = 0.91;
+  double odometryScaleX = 1.0;
   double odometryScaleY = 1.0;
+  double odometrySlipBack = 0.09;
 
   // The tunables, once: configuration name, range, what each does (framework/Fields.h).
   template <class V>
@@ -84,11 +85,14 @@ struct WalkParameters {
     v("arm_swing", armSwing, within(0.0, 5.0, "shoulder pitch per metre of the opposite foot's offset"));
     v("start_duration", startDuration,
       within(0.05, 5.0, "s to shift the weight onto one foot before the first step (and after the last)"));
-    // Odometry calibration: the share of the planned forward and sideways motion the feet really make
-    // (the rest slips on the carpet, unseen by every sensor). Measured per robot and carpet, as SPL teams
-    // calibrate theirs: straight walks against an external reference (`splkit bench walk`).
+    // Odometry calibration: the share of the planned forward and sideways motion the feet really make,
+    // and how far the body slips back for every metre stepped, whichever way (the carpet's slip, unseen
+    // by every sensor). Measured per robot and carpet, as SPL teams calibrate theirs: walks against an
+    // external reference (docs/motion.md).
     v("odometry_scale_x", odometryScaleX, within(0.5, 1.5, "share of the planned forward motion walked"));
     v("odometry_scale_y", odometryScaleY, within(0.5, 1.5, "share of the planned sideways motion walked"));
+    v("odometry_slip_back", odometrySlipBack,
+      within(-0.3, 0.3, "m slipped backward per m of planned translation, in any direction"));
   }
 
   // Empty if every field is in range (the cycle time too), else what is wrong with which field.

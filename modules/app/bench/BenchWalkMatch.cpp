@@ -51,37 +51,47 @@ void benchHeldSpeeds(const BenchOptions& options, const std::filesystem::path& c
               out["walked_over_commanded_030"].get<double>(), worstOdometry);
 }
 
-// Walking to poses from a stand: targets all around (robot frame), 30 s each; how far from the target
-// the robot stood at the end by the ground truth, and by its own odometry.
+// Walking to poses from a stand: targets all around (robot frame), 30 s each, from four seeds each (the
+// noise and the slip make one run of a target differ from the next by a few centimetres); how far from the
+// target the robot stood at the end by the ground truth, and by its own odometry.
 void benchWalkToPose(const BenchOptions& options, const std::filesystem::path& configDir,
                      const std::filesystem::path& tmp, nlohmann::json& out) {
   std::vector<Eigen::Vector3d> targets = {{1.0, 0.0, 0.0},  {0.5, 0.5, 1.57},  {-0.5, 0.0, 0.0},
                                           {0.0, -0.4, 0.0}, {1.5, -1.0, -1.0}, {2.0, 1.0, 3.0},
                                           {0.3, 0.1, -0.8}, {0.0, 0.0, 3.1},   {0.15, -0.05, 0.3}};
+  const int seeds = options.quick ? 1 : 4;
   if (options.quick) targets.resize(3);
   double sumDistance = 0.0, sumHeading = 0.0, worstDistance = 0.0, worstHeading = 0.0, sumLeft = 0.0;
-  int arrived = 0, falls = 0;
+  int arrived = 0, falls = 0, runs = 0;
   for (std::size_t i = 0; i < targets.size(); ++i) {
     const Eigen::Vector3d& t = targets[i];
     std::ostringstream step;
     step << poseStep(0.3, "stand") << "      - {at: 1.0, walk_to: [" << t.x() << ", " << t.y() << ", "
          << t.z() << "]}\n";
-    const WalkRun r = run(configDir,
-                          writeScenario(tmp, "walk_to_" + std::to_string(i + 1),
-                                        "{player: 1, at: [-3.0, 0.0, 0.0], pose: stand}", 31.0,
-                                        300 + static_cast<std::uint64_t>(i), step.str(), "", false),
-                          0.0, 0);
-    const double distance = std::hypot(r.finalPose.x() + 3.0 - t.x(), r.finalPose.y() - t.y());
-    const double heading = std::abs(std::remainder(r.finalPose.z() - t.z(), 2.0 * M_PI));
-    sumDistance += distance, sumHeading += heading, sumLeft += r.walkToLeft;
-    worstDistance = std::max(worstDistance, distance), worstHeading = std::max(worstHeading, heading);
-    arrived += r.walkToArrived ? 1 : 0;
-    falls += r.falls;
-    std::printf("  walk to (%.2f, %.2f, %.2f): %s, off by %.3f m and %.1f deg (by its odometry %.3f m)\n",
-                t.x(), t.y(), t.z(), r.walkToArrived ? "arrived" : "NOT ARRIVED", distance,
-                heading * 180.0 / M_PI, r.walkToLeft);
+    double targetDistance = 0.0;
+    for (int k = 0; k < seeds; ++k, ++runs) {
+      const std::uint64_t seed = 300 + i + 1000 * static_cast<std::uint64_t>(k);
+      const WalkRun r = run(
+          configDir,
+          writeScenario(tmp, "walk_to_" + std::to_string(i + 1) + "_" + std::to_string(k),
+                        "{player: 1, at: [-3.0, 0.0, 0.0], pose: stand}", 31.0, seed, step.str(), "", false),
+          0.0, 0);
+      const double distance = std::hypot(r.finalPose.x() + 3.0 - t.x(), r.finalPose.y() - t.y());
+      const double heading = std::abs(std::remainder(r.finalPose.z() - t.z(), 2.0 * M_PI));
+      sumDistance += distance, sumHeading += heading, sumLeft += r.walkToLeft, targetDistance += distance;
+      worstDistance = std::max(worstDistance, distance), worstHeading = std::max(worstHeading, heading);
+      arrived += r.walkToArrived ? 1 : 0;
+      falls += r.falls;
+      std::printf(
+          "  walk to (%.2f, %.2f, %.2f), seed %llu: %s, off by %.3f m and %.1f deg (by its odometry %.3f "
+          "m)\n",
+          t.x(), t.y(), t.z(), static_cast<unsigned long long>(seed),
+          r.walkToArrived ? "arrived" : "NOT ARRIVED", distance, heading * 180.0 / M_PI, r.walkToLeft);
+    }
+    std::printf("  walk to (%.2f, %.2f, %.2f): off by %.3f m on average\n", t.x(), t.y(), t.z(),
+                targetDistance / seeds);
   }
-  const double n = static_cast<double>(targets.size());
+  const double n = static_cast<double>(runs);
   out["walk_to_pose_error_m"] = sumDistance / n;
   out["walk_to_pose_error_deg"] = sumHeading / n * 180.0 / M_PI;
   out["walk_to_pose_error_max_m"] = worstDistance;
@@ -89,11 +99,11 @@ void benchWalkToPose(const BenchOptions& options, const std::filesystem::path& c
   out["walk_to_pose_odometry_error_m"] = sumLeft / n;
   out["walk_to_pose_arrived"] = arrived;
   out["walk_to_pose_targets"] = targets.size();
+  out["walk_to_pose_runs"] = runs;
   out["walk_to_pose_falls"] = falls;
-  std::printf(
-      "  walk_to_pose_error_m %.3f, _deg %.1f (worst %.3f m, %.1f deg; %d of %zu arrived, %d falls)\n",
-      sumDistance / n, sumHeading / n * 180.0 / M_PI, worstDistance, worstHeading * 180.0 / M_PI, arrived,
-      targets.size(), falls);
+  std::printf("  walk_to_pose_error_m %.3f, _deg %.1f (worst %.3f m, %.1f deg; %d of %d arrived, %d falls)\n",
+              sumDistance / n, sumHeading / n * 180.0 / M_PI, worstDistance, worstHeading * 180.0 / M_PI,
+              arrived, runs, falls);
 }
 
 // Get-ups: lying on the front, the back and either side at seeded positions and headings, through
