@@ -24,8 +24,8 @@ const motion::WalkOutput& WalkMotion::cycle(const motion::WalkInput& in) {
   const motion::WalkOutput& out = walk_.cycle(in);
   steps_ += static_cast<std::uint64_t>(std::max(0, out.steps - before));
   motion::Pose2D moved = lastEnginePose_.inverse() * out.odometry;
-  // The body slips back by a share of the way stepped, forward, backward or sideways alike (measured:
-  // docs/motion.md), so forward walks cover less than planned and backward ones more.
+  // The body slips back by a share of the way stepped forward or backward (measured: docs/motion.md), so
+  // forward walks cover less than planned and backward ones more.
   moved.x = scaleX_ * moved.x - slipBack_ * std::abs(moved.x);
   moved.y *= scaleY_;
   odometryPose_ = odometryPose_ * moved;

@@ -86,13 +86,13 @@ struct WalkParameters {
     v("start_duration", startDuration,
       within(0.05, 5.0, "s to shift the weight onto one foot before the first step (and after the last)"));
     // Odometry calibration: the share of the planned forward and sideways motion the feet really make,
-    // and how far the body slips back for every metre stepped, whichever way (the carpet's slip, unseen
-    // by every sensor). Measured per robot and carpet, as SPL teams calibrate theirs: walks against an
-    // external reference (docs/motion.md).
+    // and how far the body slips back for every metre stepped forward or backward (the carpet's slip,
+    // unseen by every sensor). Measured per robot and carpet, as SPL teams calibrate theirs: walks
+    // against an external reference (docs/motion.md).
     v("odometry_scale_x", odometryScaleX, within(0.5, 1.5, "share of the planned forward motion walked"));
     v("odometry_scale_y", odometryScaleY, within(0.5, 1.5, "share of the planned sideways motion walked"));
     v("odometry_slip_back", odometrySlipBack,
-      within(-0.3, 0.3, "m slipped backward per m of planned translation, in any direction"));
+      within(-0.3, 0.3, "m slipped backward per m of planned forward or backward motion"));
   }
 
   // Empty if every field is in range (the cycle time too), else what is wrong with which field.

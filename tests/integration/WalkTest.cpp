@@ -47,9 +47,8 @@ TEST(Walk, AShortWalkForwardEndsWhereTheOdometrySays) {
   // About 7 s at 0.2 m/s, less the start and the ramp; the robot really went forward ...
   EXPECT_GT(walked, 0.8) << odo.dump();
   EXPECT_LT(std::abs(odo["truth"][1].get<double>()), 0.25) << odo.dump();
-  // ... and the odometry says where to, within an eighth of the distance. The walk over-reports straight
-  // walks by 10-18 % (docs/motion.md), which localisation's Kalman filter learns as the odometry's scale;
-  // the head tracking the ball while walking adds about 1.5 % here (9.7 % with the head still, 11.1 %).
+  // ... and the odometry says where to, within an eighth of the distance (calibrated for the carpet's
+  // slip, it is off by a few per cent of straight walks: docs/motion.md).
   EXPECT_LT(odo["position_error"].get<double>(), 0.125 * odo["path_length"].get<double>()) << odo.dump();
   EXPECT_EQ(r["motion"]["mode"], "pose") << r["motion"].dump();  // stopped and standing
 }

@@ -59,13 +59,14 @@ TEST(WalkMotion, TheBackwardSlipShortensForwardWalksAndLengthensBackwardOnes) {
   motion::WalkParameters slipping = uncalibrated;
   slipping.odometrySlipBack = 0.1;
   for (const double vx : {0.2, -0.1}) {
-    const Eigen::Vector3d request(vx, 0.0, 0.0);
+    const Eigen::Vector3d request(vx, 0.1, 0.0);  // sideways too, which the slip leaves alone
     const motion::Odometry plain = walkedOdometry(uncalibrated, 6.0, request);
     const motion::Odometry slipped = walkedOdometry(slipping, 6.0, request);
     ASSERT_GT(std::abs(plain.pose.x()), 0.3) << plain.pose.transpose();
     EXPECT_EQ(plain.steps, slipped.steps);
     EXPECT_NEAR(slipped.pose.x(), (vx > 0 ? 0.9 : 1.1) * plain.pose.x(), 2e-3)
         << vx << ": " << plain.pose.transpose() << " / " << slipped.pose.transpose();
+    ASSERT_GT(std::abs(plain.pose.y()), 0.2) << plain.pose.transpose();
     EXPECT_NEAR(slipped.pose.y(), plain.pose.y(), 1e-4);
   }
 }
