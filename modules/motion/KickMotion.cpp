@@ -1,5 +1,7 @@
 #include "modules/motion/KickMotion.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace splkit {
@@ -10,6 +12,10 @@ namespace {
 // swaying would be pushed over by the swing.
 constexpr double kKickMaxTilt = 0.15;     // rad
 constexpr double kKickMaxRotation = 0.5;  // rad/s
+// Settling in the stand before a kick: the gyro's magnitude, low-passed over kSettleFilter s, must fall
+// below kSettleRate (the noise alone is about 0.01), after kSettleMin s and within kSettleMax s.
+constexpr double kSettleRate = 0.03;                                       // rad/s
+constexpr double kSettleFilter = 0.1, kSettleMin = 0.3, kSettleMax = 1.5;  // s
 
 }  // namespace
 
@@ -23,7 +29,23 @@ void KickMotion::refuse(std::uint32_t id, std::string why, const Eigen::Vector3d
   alignment_ = alignment.cast<float>();
 }
 
+bool KickMotion::settled(double rotation, double t) {
+  if (!mustSettle_) return true;
+  if (!std::isfinite(rotation)) rotation = kKickMaxRotation;  // a broken reading is no sign of rest
+  if (settleSince_ < 0.0) {
+    settleSince_ = settleLast_ = t;
+    settleRate_ = rotation;
+    return false;
+  }
+  settleRate_ += std::min((t - settleLast_) / kSettleFilter, 1.0) * (rotation - settleRate_);
+  settleLast_ = t;
+  const double waited = t - settleSince_;
+  return (waited >= kSettleMin && settleRate_ < kSettleRate) || waited >= kSettleMax;
+}
+
 bool KickMotion::start(const motion::KickCommand& kick, const Check& check) {
+  unsettle();
+  mustSettle_ = false;
   char buf[96];
   if (!check.upright) {
     refuse(kick.id, "not upright");

@@ -25,6 +25,18 @@ class KickMotion {
     double tilt = 0.0;      // rad, torso from upright
     double rotation = 0.0;  // rad/s, gyro magnitude
   };
+  // The robot walked before this kick (its walk stopped for it): it must come to rest in the stand
+  // before the swing, or the swing pushes it over. Kicked as soon as the stand was reached after walking
+  // on the spot, 12 of 51 seeds fell (0 of 51 after this wait).
+  void walked() { mustSettle_ = true; }
+  // Fed each cycle (`rotation` the gyro's magnitude, rad/s; `t` seconds) while the robot holds the kick's
+  // stand: true once it may start. After a walk, once the rate has come down (or the longest wait is
+  // over: start's checks decide then); a robot that stood still before the request, at once. (Such
+  // kicks were measured starting at once; started 0.1 s later, the left foot's 1 m kicks went 1.6-2.0 m:
+  // the stand kick is sensitive to the phase of the stand's small sway, docs/benchmarks.md.)
+  bool settled(double rotation, double t);
+  // The stand is not held (yet): the next settled() starts the wait afresh.
+  void unsettle() { settleSince_ = -1.0; }
   // Plans and starts `kick`; false with the refusal (and the alignment) in status() when it cannot.
   bool start(const motion::KickCommand& kick, const Check& check);
   bool active() const { return engine_.active(); }
@@ -49,6 +61,8 @@ class KickMotion {
   Eigen::Vector3f alignment_ = Eigen::Vector3f::Zero();
   std::uint32_t kicks_ = 0;
   double lastSeconds_ = 0.0;
+  bool mustSettle_ = false;
+  double settleSince_ = -1.0, settleLast_ = 0.0, settleRate_ = 0.0;  // the wait, and its low-passed rate
 };
 
 }  // namespace splkit

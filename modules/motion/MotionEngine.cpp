@@ -166,8 +166,7 @@ void MotionEngine::learnGyroBias(const SensorFrame& sensed) {
   const Eigen::Vector3d gyro = sensed.gyroscope.cast<double>();
   if (mode_ == Mode::Pose && gyro.allFinite() && gyro.norm() < 0.05 &&
       fall_->status().state == motion::FallState::Upright && pose_.progress(now()) >= 1.0) {
-    const double dt = lastCycle_ > 0 ? std::min(toSeconds(now() - lastCycle_), 0.1) : 0.0;
-    gyroBias_ += (dt / 2.0) * (gyro - gyroBias_);
+    gyroBias_.addStill(gyro, lastCycle_ > 0 ? std::min(toSeconds(now() - lastCycle_), 0.1) : 0.0);
   }
   lastCycle_ = now();
 }
@@ -258,7 +257,7 @@ void MotionEngine::walkStep(const Cycle& c, bool wantWalk, const motion::MotionR
     in.kick.target = req->kick.target.cast<double>();
     in.kick.foot = req->kick.foot;
   }
-  in.gyro = c.sensed.gyroscope.cast<double>() - gyroBias_;
+  in.gyro = c.sensed.gyroscope.cast<double>() - gyroBias_.bias();
   in.torsoAngle = c.sensed.torsoAngle.cast<double>();
   in.fsrLeft = footLoad(c.sensed.fsrLeft);
   in.fsrRight = footLoad(c.sensed.fsrRight);
@@ -303,7 +302,7 @@ bool MotionEngine::kickCycle(const Cycle& c, const motion::MotionRequest* req) {
   KickMotion::Check check;
   check.upright = fall_->status().state == motion::FallState::Upright;
   check.tilt = c.sensed.torsoAngle.cast<double>().norm();
-  check.rotation = (c.sensed.gyroscope.cast<double>() - gyroBias_).norm();
+  check.rotation = (c.sensed.gyroscope.cast<double>() - gyroBias_.bias()).norm();
   if (!kick_->start(req->kick, check)) {
     motion::MotionStatus s;
     kick_->report(s);
@@ -317,18 +316,24 @@ bool MotionEngine::kickCycle(const Cycle& c, const motion::MotionRequest* req) {
   return true;
 }
 
-// Brings the robot to the walk's stand, standing still: true once it is there.
+// Brings the robot to the walk's stand and lets it settle there: true once it is still.
 bool MotionEngine::kickReady(const Cycle& c, const motion::MotionRequest& req) {
   if (mode_ == Mode::Walk) {
+    kick_->walked();
     walkStep(c, false, &req);  // stops, then holds the stand as a pose
     return false;
   }
   if (mode_ == Mode::ToWalk) mode_ = Mode::Pose;
   if (playing_ != kWalkStand) {
+    kick_->unsettle();
     playTo(walk_->standAngles(), kWalkStand, toWalkDuration_(), c.from);
     return false;
   }
-  return pose_.done(now());
+  if (!pose_.done(now())) {
+    kick_->unsettle();
+    return false;
+  }
+  return kick_->settled((c.sensed.gyroscope.cast<double>() - gyroBias_.bias()).norm(), c.t);
 }
 
 void MotionEngine::kickStep(const Cycle&) {

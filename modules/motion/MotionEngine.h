@@ -34,6 +34,7 @@
 #include "modules/motion/WalkMotion.h"
 #include "modules/motion/WalkToMotion.h"
 #include "modules/robot/RobotDescription.h"
+#include "motion/GyroBias.h"
 #include "motion/MotionRequest.h"
 #include "motion/walk/WalkParameters.h"
 
@@ -141,7 +142,7 @@ class MotionEngine final : public Module {
   motion::Odometry bodyOdometry_;
   Time lastHeadCycle_ = 0;
   Time lastCycle_ = 0;
-  Eigen::Vector3d gyroBias_ = Eigen::Vector3d::Zero();
+  motion::GyroBias gyroBias_;
 };
 
 }  // namespace splkit

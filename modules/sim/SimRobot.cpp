@@ -93,7 +93,7 @@ struct SimRobot::Parts {
   };
   LinkShapes makeShapes(const std::vector<LinkDescription>& links);
   void makeBody(const std::vector<LinkDescription>& links, const LinkShapes& linkShapes);
-  void makeColliders(const std::vector<LinkDescription>& links, LinkShapes& linkShapes);
+  void makeColliders(const std::vector<LinkDescription>& links, LinkShapes& linkShapes, bool anchors);
 };
 
 void SimRobot::placeOnGround(const Eigen::Vector2d& position, double yaw, SimLying lying) {
@@ -144,7 +144,7 @@ SimRobot::SimRobot(SimWorld& world, const RobotDescription& robot, const SimRobo
   Parts::LinkShapes shapes = P.makeShapes(robot_.links);
   P.makeBody(robot_.links, shapes);
   setStartPose(placement);
-  P.makeColliders(robot_.links, shapes);
+  P.makeColliders(robot_.links, shapes, placement.frictionAnchors);
   placeOnGround(placement.position, placement.yaw, placement.lying);
 
   btMultiBodyDynamicsWorld& w = world_.bullet();
@@ -200,7 +200,8 @@ void SimRobot::Parts::makeBody(const std::vector<LinkDescription>& links, const 
   mb.setCanSleep(false);
 }
 
-void SimRobot::Parts::makeColliders(const std::vector<LinkDescription>& links, LinkShapes& linkShapes) {
+void SimRobot::Parts::makeColliders(const std::vector<LinkDescription>& links, LinkShapes& linkShapes,
+                                    bool anchors) {
   btMultiBody& mb = *body;
   for (std::size_t i = 0; i < links.size(); ++i) {
     if (!linkShapes.compound[i]) continue;
@@ -217,6 +218,8 @@ void SimRobot::Parts::makeColliders(const std::vector<LinkDescription>& links, L
     const std::string& name = links[i].name;
     if (name == "LAnkleRoll") footCollider[0] = collider.get();
     if (name == "RAnkleRoll") footCollider[1] = collider.get();
+    if (anchors && (name == "LAnkleRoll" || name == "RAnkleRoll"))
+      collider->setCollisionFlags(collider->getCollisionFlags() | btCollisionObject::CF_HAS_FRICTION_ANCHOR);
     colliders.push_back(std::move(collider));
     shapes.push_back(std::move(linkShapes.compound[i]));
   }

@@ -37,6 +37,12 @@ struct SimRobotPlacement {
   // articulated-body pass per row (the slower reference the tests and `splkit bench sim` compare
   // against).
   bool bulletRowResponse = false;
+  // Static friction on the soles: a sole's contact points keep where they first touched the carpet while
+  // their friction stays inside the cone, and their friction rows pull them back there (Bullet's friction
+  // anchors). Without, what the solver's iterations leave of each step's slide adds up: a standing robot
+  // whose head scans turned 0.04 rad in 30 s. Off only for tests that compare runs to rounding (the
+  // anchor's keep-or-replace test is a threshold that a rounding difference can flip).
+  bool frictionAnchors = true;
   // Lying: the torso horizontal, lowered (in the pose) until its lowest point just touches the ground.
   SimLying lying = SimLying::None;
 };

@@ -18,8 +18,7 @@ namespace {
 
 // Contact-point options whose rows this solver does not build (Bullet's conversion handles them).
 constexpr int kUnhandledPointFlags = BT_CONTACT_FLAG_HAS_CONTACT_CFM | BT_CONTACT_FLAG_HAS_CONTACT_ERP |
-                                     BT_CONTACT_FLAG_CONTACT_STIFFNESS_DAMPING |
-                                     BT_CONTACT_FLAG_FRICTION_ANCHOR;
+                                     BT_CONTACT_FLAG_CONTACT_STIFFNESS_DAMPING;
 constexpr int kUnhandledSolverModes =
     SOLVER_ENABLE_FRICTION_DIRECTION_CACHING | SOLVER_USE_ARTICULATED_WARMSTARTING;
 
@@ -215,6 +214,13 @@ void SimSolver::setRowTarget(btMultiBodySolverConstraint& row, const btManifoldP
   row.m_friction = cp.m_combinedFriction;
   double velocityError = -relativeVelocity, positionalError = 0.0;
   if (friction) {
+    // An anchored point (kept by the manifold while its friction stayed inside the cone) pulls the two
+    // bodies back to where they first touched: static friction with a memory, so that what the
+    // iterations leave of each step's slide does not add up into a creep.
+    if ((cp.m_contactPointFlags & BT_CONTACT_FLAG_FRICTION_ANCHOR) != 0) {
+      const double slid = (cp.getPositionWorldOnA() - cp.getPositionWorldOnB()).dot(row.m_contactNormal1);
+      positionalError = -slid * erp / dt;
+    }
     row.m_lowerLimit = -row.m_friction;
     row.m_upperLimit = row.m_friction;
   } else {

@@ -58,7 +58,9 @@ struct InWalkKickParameters {
   double maxTurnedAngle = 1.1;  // rad, the widest outward kick before it is a sideways one
   // A turned kick's foot moves along this share of the kick's angle (its sideways speed is the slow one):
   // only the part of its speed along the contact normal pushes the ball, and the strike is sped up for it.
-  double strikeTurn = 0.5;
+  // 0.4, not 0.5: with the soles' static friction (the simulator's friction anchors) 0.5 fell in 3 of 40
+  // turned kicks and 0.4 in none, the left one reaching farther (`splkit bench kick`, docs/benchmarks.md).
+  double strikeTurn = 0.4;
   double turnedYaw = 0.0;  // rad, most a turned kick's foot turns toward the kick
   double waitTime = 4.0;   // s a kick waits for the ball to come within reach before it is refused
 

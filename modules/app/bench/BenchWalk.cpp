@@ -123,10 +123,10 @@ Eigen::Vector3d benchMaxSpeeds(const BenchOptions& options, const std::filesyste
       Eigen::Vector3d req = Eigen::Vector3d::Zero();
       req(axis.index) = v;
       const double ramp = 1.5 + std::abs(v) / (axis.index == 2 ? 2.0 : 0.4) + 1.0;
-      const std::string steps = poseStep(0.3, "stand") + walkStep(1.0, req.x(), req.y(), req.z()) +
-                                poseStep(1.0 + ramp + hold, "stand");
+      const std::string steps = poseStep(0.3, "stand") + walkStep(kWalkFrom, req.x(), req.y(), req.z()) +
+                                poseStep(kWalkFrom + ramp + hold, "stand");
       const auto file = writeScenario(tmp, std::string("speed_") + axis.key, axis.start,
-                                      1.0 + ramp + hold + 2.0, 11, steps, "");
+                                      kWalkFrom + ramp + hold + 2.0, 11, steps, "");
       const WalkRun r = run(configDir, file, ramp + hold, axis.index);
       // The speed walked: the ground truth's displacement over the ramp and the hold (the start included,
       // so it understates the speed held).
@@ -163,8 +163,8 @@ bool benchRandomWalk(const BenchOptions& options, const std::filesystem::path& c
   double path = 0.0, error = 0.0, worstDrift = 0.0;
   for (int m = 0; m < minutes; ++m) {
     std::string steps = poseStep(0.3, "stand");
-    double at = 1.0;
-    while (at < 59.0) {
+    double at = kWalkFrom;
+    while (at < kWalkFrom + 58.0) {
       Eigen::Vector3d v(unit(rng) * limits.x(), unit(rng) * limits.y(), unit(rng) * limits.z());
       if (v.x() < 0) v.x() *= 0.5;  // backward at half the forward limit
       // Inside the ellipsoid the limits span.
@@ -173,9 +173,9 @@ bool benchRandomWalk(const BenchOptions& options, const std::filesystem::path& c
       steps += walkStep(at, v.x(), v.y(), v.z());
       at += hold2(rng);
     }
-    steps += poseStep(59.0, "stand");
+    steps += poseStep(kWalkFrom + 58.0, "stand");
     const auto file = writeScenario(tmp, "random_walk_" + std::to_string(m + 1),
-                                    "{player: 1, at: [0.0, 0.0, 0.0], pose: stand}", 61.0,
+                                    "{player: 1, at: [0.0, 0.0, 0.0], pose: stand}", kWalkFrom + 60.0,
                                     100 + static_cast<std::uint64_t>(m), steps, "");
     const WalkRun r = run(configDir, file, 0.0, 0);
     falls += r.falls + (r.fallenAtEnd && r.falls == 0 ? 1 : 0);

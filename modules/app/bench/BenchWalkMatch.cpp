@@ -25,12 +25,13 @@ void benchHeldSpeeds(const BenchOptions& options, const std::filesystem::path& c
   double worstOdometry = 0.0;
   for (const double v : {0.15, 0.20, 0.25, 0.30}) {
     const double ramp = 1.5 + v / 0.4 + 1.0;
-    const std::string steps =
-        poseStep(0.3, "stand") + walkStep(1.0, v, 0.0, 0.0) + poseStep(1.0 + ramp + hold, "stand");
-    const WalkRun start =
-        run(configDir, writeScenario(tmp, "held_start", kStraightStart, 1.0 + ramp, 11, steps, ""), 0.0, 0);
-    const WalkRun end = run(
-        configDir, writeScenario(tmp, "held_end", kStraightStart, 1.0 + ramp + hold, 11, steps, ""), 0.0, 0);
+    const std::string steps = poseStep(0.3, "stand") + walkStep(kWalkFrom, v, 0.0, 0.0) +
+                              poseStep(kWalkFrom + ramp + hold, "stand");
+    const WalkRun start = run(
+        configDir, writeScenario(tmp, "held_start", kStraightStart, kWalkFrom + ramp, 11, steps, ""), 0.0, 0);
+    const WalkRun end =
+        run(configDir, writeScenario(tmp, "held_end", kStraightStart, kWalkFrom + ramp + hold, 11, steps, ""),
+            0.0, 0);
     const double walked = (end.finalPose.x() - start.finalPose.x()) / hold;
     const double pct = end.pathLength > 0.0 ? 100.0 * end.odometryError / end.pathLength : 0.0;
     char key[16];
@@ -66,16 +67,16 @@ void benchWalkToPose(const BenchOptions& options, const std::filesystem::path& c
   for (std::size_t i = 0; i < targets.size(); ++i) {
     const Eigen::Vector3d& t = targets[i];
     std::ostringstream step;
-    step << poseStep(0.3, "stand") << "      - {at: 1.0, walk_to: [" << t.x() << ", " << t.y() << ", "
-         << t.z() << "]}\n";
+    step << poseStep(0.3, "stand") << "      - {at: " << kWalkFrom << ", walk_to: [" << t.x() << ", " << t.y()
+         << ", " << t.z() << "]}\n";
     double targetDistance = 0.0;
     for (int k = 0; k < seeds; ++k, ++runs) {
       const std::uint64_t seed = 300 + i + 1000 * static_cast<std::uint64_t>(k);
-      const WalkRun r = run(
-          configDir,
-          writeScenario(tmp, "walk_to_" + std::to_string(i + 1) + "_" + std::to_string(k),
-                        "{player: 1, at: [-3.0, 0.0, 0.0], pose: stand}", 31.0, seed, step.str(), "", false),
-          0.0, 0);
+      const WalkRun r = run(configDir,
+                            writeScenario(tmp, "walk_to_" + std::to_string(i + 1) + "_" + std::to_string(k),
+                                          "{player: 1, at: [-3.0, 0.0, 0.0], pose: stand}", 30.0 + kWalkFrom,
+                                          seed, step.str(), "", false),
+                            0.0, 0);
       const double distance = std::hypot(r.finalPose.x() + 3.0 - t.x(), r.finalPose.y() - t.y());
       const double heading = std::abs(std::remainder(r.finalPose.z() - t.z(), 2.0 * M_PI));
       sumDistance += distance, sumHeading += heading, sumLeft += r.walkToLeft, targetDistance += distance;

@@ -40,6 +40,11 @@ std::filesystem::path writeScenario(const std::filesystem::path& dir, const std:
 WalkRun run(const std::filesystem::path& configDir, const std::filesystem::path& scenario, double walkSeconds,
             int axis);
 
+// When the bench's walks start: the robot takes its stand pose at 0.3 s and stands still until then, so
+// that its gyro's offset is learnt before the walk integrates the rate of turn (a robot in a match stands
+// through INITIAL and SET first). Walking from 1.0 s left 0.2 s of still readings.
+constexpr double kWalkFrom = 3.0;
+
 std::string walkStep(double at, double vx, double vy, double vtheta);
 std::string poseStep(double at, const char* pose);
 

@@ -110,10 +110,13 @@ TEST(MassMatrix, RefusesBodiesItCannotDescribe) {
 TEST(MassMatrix, ServoRowsFromItMoveTheRobotAsBulletsOwnRowsDo) {
   // The same robot, the same commands: once with the servo rows' responses from the mass matrix, once
   // from Bullet's pass per row. They differ only by rounding, so two seconds of standing and a head and
-  // arm movement agree to well under a micrometre.
+  // arm movement agree to well under a micrometre. Without the soles' friction anchors: whether a
+  // manifold keeps an anchored point is a threshold that rounding can flip (with them the joints parted
+  // by 2e-5 rad in these 2 s; SimSolverTest compares anchored contact rows).
   test::SimRig rig;
   SimWorld fastWorld(rig.field), referenceWorld(rig.field);
   SimRobotPlacement placement{{-1.0, 0.0}, 0.0, "stand"};
+  placement.frictionAnchors = false;
   SimRobot fast(fastWorld, rig.robot, placement);
   placement.bulletRowResponse = true;
   SimRobot reference(referenceWorld, rig.robot, placement);

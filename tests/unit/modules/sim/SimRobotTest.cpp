@@ -3,6 +3,7 @@
 #include <btBulletDynamicsCommon.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <memory>
 
 #include "tests/unit/modules/sim/SimRig.h"
@@ -31,6 +32,26 @@ TEST(SimRobot, StandsAtStiffnessOne) {
   EXPECT_GT(nao.torsoPose().translation().z(), 0.25);
   const auto q = nao.jointPositions();
   EXPECT_NEAR(q[static_cast<std::size_t>(Joint::LKneePitch)], 0.873, 0.05);
+}
+
+TEST(SimRobot, StandingFeetHoldTheCarpetWhileTheHeadSwings) {
+  // The head's reaction torque reaches the feet at every reversal. Static friction keeps them where
+  // they stand; friction rows without an anchor let each step's residual slide add up (without the
+  // soles' anchors this robot turned 0.054 rad in these 20 s).
+  Rig rig;
+  SimWorld world(rig.field);
+  SimRobot nao(world, rig.robot, {{-1.0, 0.0}, 0.0, "stand"});
+  ActuatorFrame a = rig.hold("stand", 1.0f);
+  const auto head = static_cast<std::size_t>(Joint::HeadYaw);
+  for (int k = 1; k <= 2000; ++k) {  // 20 s: a 1 rad swing each way, 2 s a sweep
+    a.position[head] = static_cast<float>(std::sin(k * 0.01 * M_PI / 2.0));
+    nao.command(a);
+    world.advanceTo(fromSeconds(k * 0.01));
+  }
+  ASSERT_FALSE(nao.fallen());
+  const Eigen::Matrix3d r = nao.torsoPose().linear();
+  EXPECT_LT(std::abs(std::atan2(r(1, 0), r(0, 0))), 0.003);
+  EXPECT_LT((nao.torsoPose().translation().head<2>() - Eigen::Vector2d(-1.0, 0.0)).norm(), 0.01);
 }
 
 TEST(SimRobot, FallsAtStiffnessZero) {

@@ -18,8 +18,9 @@ struct Twins {
   SimWorld fastWorld{rig.field}, referenceWorld{rig.field};
   std::unique_ptr<SimRobot> fast, reference;
 
-  Twins(float stiffness, double yaw) {
+  Twins(float stiffness, double yaw, bool anchors = true) {
     SimRobotPlacement p{{-1.0, 0.5}, yaw, "stand", stiffness};
+    p.frictionAnchors = anchors;
     fast = std::make_unique<SimRobot>(fastWorld, rig.robot, p);
     p.bulletRowResponse = true;
     reference = std::make_unique<SimRobot>(referenceWorld, rig.robot, p);
@@ -56,7 +57,10 @@ TEST(SimSolver, GroundContactRowsFromTheMassMatrixCarryTheRobotAsBulletsOwnDo) {
 
 TEST(SimSolver, AFallingRobotLandsAsWithBulletsOwnRows) {
   // Limp: the robot folds and its torso, arms and head meet the ground, on both sides of each manifold.
-  Twins t(0.0f, -0.3);
+  // The soles' friction anchors are off: whether a manifold keeps an anchored point or takes the new
+  // one is a threshold on the last step's impulses, which rounding flips (with them the twins parted by
+  // 0.3 mm at 0.2 s, 3 mm at 1.5 s). The standing twins above cover the anchored rows.
+  Twins t(0.0f, -0.3, false);
   t.advanceTo(1.5);
   EXPECT_TRUE(t.fast->fallen() || t.fast->torsoPose().translation().z() < 0.2);
   EXPECT_LT((t.fast->torsoPose().translation() - t.reference->torsoPose().translation()).norm(), 1e-4);
