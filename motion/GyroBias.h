@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 
 namespace splkit::motion {
 
@@ -13,8 +14,9 @@ namespace splkit::motion {
 // 0.2 s a robot stood before `bench walk` walked it, and two thirds in 2.2 s.
 class GyroBias {
  public:
+  // A start longer than the window is the window (std::clamp needs start <= window).
   explicit GyroBias(double startSeconds = 0.5, double windowSeconds = 2.0)
-      : start_(startSeconds), window_(windowSeconds) {}
+      : start_(std::min(startSeconds, windowSeconds)), window_(windowSeconds) {}
 
   // A reading taken while still, `dt` seconds after the one before it (0 at the first: not counted).
   void addStill(const Eigen::Vector3d& rate, double dt);

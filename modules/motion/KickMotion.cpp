@@ -29,15 +29,15 @@ void KickMotion::refuse(std::uint32_t id, std::string why, const Eigen::Vector3d
   alignment_ = alignment.cast<float>();
 }
 
-bool KickMotion::settled(double rotation, double t) {
-  if (!mustSettle_) return true;
+bool KickMotion::settled(double rotation, double t, bool afterWalk) {
+  if (!afterWalk) return true;
   if (!std::isfinite(rotation)) rotation = kKickMaxRotation;  // a broken reading is no sign of rest
   if (settleSince_ < 0.0) {
     settleSince_ = settleLast_ = t;
     settleRate_ = rotation;
     return false;
   }
-  settleRate_ += std::min((t - settleLast_) / kSettleFilter, 1.0) * (rotation - settleRate_);
+  settleRate_ += std::clamp((t - settleLast_) / kSettleFilter, 0.0, 1.0) * (rotation - settleRate_);
   settleLast_ = t;
   const double waited = t - settleSince_;
   return (waited >= kSettleMin && settleRate_ < kSettleRate) || waited >= kSettleMax;
@@ -45,7 +45,6 @@ bool KickMotion::settled(double rotation, double t) {
 
 bool KickMotion::start(const motion::KickCommand& kick, const Check& check) {
   unsettle();
-  mustSettle_ = false;
   char buf[96];
   if (!check.upright) {
     refuse(kick.id, "not upright");

@@ -25,16 +25,14 @@ class KickMotion {
     double tilt = 0.0;      // rad, torso from upright
     double rotation = 0.0;  // rad/s, gyro magnitude
   };
-  // The robot walked before this kick (its walk stopped for it): it must come to rest in the stand
-  // before the swing, or the swing pushes it over. Kicked as soon as the stand was reached after walking
-  // on the spot, 12 of 51 seeds fell (0 of 51 after this wait).
-  void walked() { mustSettle_ = true; }
   // Fed each cycle (`rotation` the gyro's magnitude, rad/s; `t` seconds) while the robot holds the kick's
-  // stand: true once it may start. After a walk, once the rate has come down (or the longest wait is
-  // over: start's checks decide then); a robot that stood still before the request, at once. (Such
-  // kicks were measured starting at once; started 0.1 s later, the left foot's 1 m kicks went 1.6-2.0 m:
-  // the stand kick is sensitive to the phase of the stand's small sway, docs/benchmarks.md.)
-  bool settled(double rotation, double t);
+  // stand: true once the kick may start. Within seconds of a walk (`afterWalk`) the robot must first come
+  // to rest, or the swing pushes it over: kicked as soon as the stand was reached after walking on the
+  // spot, 12 of 51 seeds fell, 0 of 51 with the wait (until the rate is down, or the longest wait is over:
+  // start's checks decide then). A robot that stood still kicks at once: such kicks were measured so, and
+  // started 0.1 s later the left foot's 1 m kicks went 1.6-2.0 m (the stand kick is sensitive to the
+  // phase of the stand's small sway, docs/benchmarks.md).
+  bool settled(double rotation, double t, bool afterWalk);
   // The stand is not held (yet): the next settled() starts the wait afresh.
   void unsettle() { settleSince_ = -1.0; }
   // Plans and starts `kick`; false with the refusal (and the alignment) in status() when it cannot.
@@ -61,7 +59,6 @@ class KickMotion {
   Eigen::Vector3f alignment_ = Eigen::Vector3f::Zero();
   std::uint32_t kicks_ = 0;
   double lastSeconds_ = 0.0;
-  bool mustSettle_ = false;
   double settleSince_ = -1.0, settleLast_ = 0.0, settleRate_ = 0.0;  // the wait, and its low-passed rate
 };
 

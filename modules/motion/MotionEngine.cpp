@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "framework/Logging.h"
 #include "framework/Services.h"
@@ -161,11 +162,21 @@ void MotionEngine::fallCycle(const Cycle& c) {
   }
 }
 
+Eigen::Vector3d MotionEngine::correctedGyro(const SensorFrame& sensed) const {
+  return sensed.gyroscope.cast<double>() - gyroBias_.bias();
+}
+
+double MotionEngine::secondsSinceWalking() const {
+  return walkedAt_ < 0 ? std::numeric_limits<double>::infinity() : toSeconds(now() - walkedAt_);
+}
+
 void MotionEngine::learnGyroBias(const SensorFrame& sensed) {
-  // The gyro's bias, learnt while the robot stands still (the walk integrates the rate of turn).
+  // The gyro's bias, learnt while the robot stands still (the walk integrates the rate of turn): in a
+  // finished pose, upright, not in the seconds after a walk (the body still rocks from its stop).
   const Eigen::Vector3d gyro = sensed.gyroscope.cast<double>();
   if (mode_ == Mode::Pose && gyro.allFinite() && gyro.norm() < 0.05 &&
-      fall_->status().state == motion::FallState::Upright && pose_.progress(now()) >= 1.0) {
+      fall_->status().state == motion::FallState::Upright && pose_.progress(now()) >= 1.0 &&
+      secondsSinceWalking() >= kStillAfterWalk) {
     gyroBias_.addStill(gyro, lastCycle_ > 0 ? std::min(toSeconds(now() - lastCycle_), 0.1) : 0.0);
   }
   lastCycle_ = now();
@@ -257,7 +268,7 @@ void MotionEngine::walkStep(const Cycle& c, bool wantWalk, const motion::MotionR
     in.kick.target = req->kick.target.cast<double>();
     in.kick.foot = req->kick.foot;
   }
-  in.gyro = c.sensed.gyroscope.cast<double>() - gyroBias_.bias();
+  in.gyro = correctedGyro(c.sensed);
   in.torsoAngle = c.sensed.torsoAngle.cast<double>();
   in.fsrLeft = footLoad(c.sensed.fsrLeft);
   in.fsrRight = footLoad(c.sensed.fsrRight);
@@ -284,7 +295,10 @@ bool MotionEngine::kickCycle(const Cycle& c, const motion::MotionRequest* req) {
     kickStep(c);
     return true;
   }
-  if (req == nullptr || !req->kick.kick || req->kick.id == answeredKick_ || !kick_) return false;
+  if (req == nullptr || !req->kick.kick || req->kick.id == answeredKick_ || !kick_) {
+    if (kick_) kick_->unsettle();  // no stand kick waits: a later one settles afresh
+    return false;
+  }
   if (bodyWalksByVelocity_) {
     answeredKick_ = req->kick.id;
     log().warn("kick {} refused: this body walks by velocity and has no kick", req->kick.id);
@@ -302,7 +316,7 @@ bool MotionEngine::kickCycle(const Cycle& c, const motion::MotionRequest* req) {
   KickMotion::Check check;
   check.upright = fall_->status().state == motion::FallState::Upright;
   check.tilt = c.sensed.torsoAngle.cast<double>().norm();
-  check.rotation = (c.sensed.gyroscope.cast<double>() - gyroBias_.bias()).norm();
+  check.rotation = correctedGyro(c.sensed).norm();
   if (!kick_->start(req->kick, check)) {
     motion::MotionStatus s;
     kick_->report(s);
@@ -319,7 +333,6 @@ bool MotionEngine::kickCycle(const Cycle& c, const motion::MotionRequest* req) {
 // Brings the robot to the walk's stand and lets it settle there: true once it is still.
 bool MotionEngine::kickReady(const Cycle& c, const motion::MotionRequest& req) {
   if (mode_ == Mode::Walk) {
-    kick_->walked();
     walkStep(c, false, &req);  // stops, then holds the stand as a pose
     return false;
   }
@@ -333,7 +346,7 @@ bool MotionEngine::kickReady(const Cycle& c, const motion::MotionRequest& req) {
     kick_->unsettle();
     return false;
   }
-  return kick_->settled((c.sensed.gyroscope.cast<double>() - gyroBias_.bias()).norm(), c.t);
+  return kick_->settled(correctedGyro(c.sensed).norm(), c.t, secondsSinceWalking() < kStillAfterWalk);
 }
 
 void MotionEngine::kickStep(const Cycle&) {
@@ -413,6 +426,7 @@ void MotionEngine::cycle() {
   } else {
     requestCycle(c, request_().get());
   }
+  if (mode_ == Mode::Walk) walkedAt_ = now();
   writePose();
   const bool bodyBusy = fall_->busy() || mode_ == Mode::Safe || mode_ == Mode::Fall || mode_ == Mode::Lying ||
                         mode_ == Mode::GetUp;

@@ -65,6 +65,8 @@ class MotionEngine final : public Module {
               const JointArray<float>& from);
   void fallCycle(const Cycle& c);
   void learnGyroBias(const SensorFrame& sensed);
+  Eigen::Vector3d correctedGyro(const SensorFrame& sensed) const;  // the bias taken off
+  double secondsSinceWalking() const;                              // infinite if it never walked
   void safeCycle(const Cycle& c);
   void requestCycle(const Cycle& c, const motion::MotionRequest* req);
   motion::Pose2D odometryPose() const;
@@ -143,6 +145,10 @@ class MotionEngine final : public Module {
   Time lastHeadCycle_ = 0;
   Time lastCycle_ = 0;
   motion::GyroBias gyroBias_;
+  Time walkedAt_ = -1;  // the last cycle in the walk, -1 before the first
+  // Seconds after a walk in which the body still rocks from its stop: no gyro bias is learnt, and a
+  // stand kick waits for it to settle (KickMotion::settled).
+  static constexpr double kStillAfterWalk = 2.0;
 };
 
 }  // namespace splkit

@@ -419,6 +419,15 @@ void SimRobot::teleport(const Eigen::Vector2d& position, double yaw) {
     if (l.gearedTo > 0) mb.setJointPos(i - 1, mb.getJointPos(l.gearedTo - 1));
   }
   placeOnGround(position, yaw);
+  // Its contact points belong to where it was: an anchored one left behind (a move shorter than the
+  // manifold's breaking distance) would pull the sole back there.
+  btDispatcher* dispatcher = world_.bullet().getDispatcher();
+  for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
+    btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(m);
+    for (const auto& c : parts_->colliders) {
+      if (manifold->getBody0() == c.get() || manifold->getBody1() == c.get()) manifold->clearManifold();
+    }
+  }
 }
 
 void SimRobot::push(const Eigen::Vector3d& impulse) {

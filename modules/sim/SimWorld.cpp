@@ -334,6 +334,29 @@ class DynamicsWorld final : public btMultiBodyDynamicsWorld {
   std::size_t used_ = 0;
 };
 
+// A robot's soles carry friction anchors (static friction, SimRobot) for the carpet and other static
+// bodies only: against the ball or another robot their contacts take ordinary friction (a point kept where
+// it first touched a rolling ball would be wrong). Bullet takes the anchor from either object's flags as
+// it adds each point, so they are lifted for such a pair while it is collided (the dispatcher runs the
+// pairs one after another).
+void collideWithAnchorsOnStatic(btBroadphasePair& pair, btCollisionDispatcher& dispatcher,
+                                const btDispatcherInfo& info) {
+  constexpr int kAnchor = btCollisionObject::CF_HAS_FRICTION_ANCHOR;
+  auto* a = static_cast<btCollisionObject*>(pair.m_pProxy0->m_clientObject);
+  auto* b = static_cast<btCollisionObject*>(pair.m_pProxy1->m_clientObject);
+  const int fa = a->getCollisionFlags(), fb = b->getCollisionFlags();
+  const bool lift = ((fa | fb) & kAnchor) != 0 && !a->isStaticObject() && !b->isStaticObject();
+  if (lift) {
+    a->setCollisionFlags(fa & ~kAnchor);
+    b->setCollisionFlags(fb & ~kAnchor);
+  }
+  btCollisionDispatcher::defaultNearCallback(pair, dispatcher, info);
+  if (lift) {
+    a->setCollisionFlags(fa);
+    b->setCollisionFlags(fb);
+  }
+}
+
 // The narrow phase, except that a robot link whose bounding box is well clear of the ground plane skips
 // its test against the plane (a standing robot has some 25 links up in the air, each paired with the
 // plane's infinite box). Its contact points are dropped instead, as the test would have dropped them.
@@ -363,7 +386,7 @@ void nearCallback(btBroadphasePair& pair, btCollisionDispatcher& dispatcher, con
       return;
     }
   }
-  btCollisionDispatcher::defaultNearCallback(pair, dispatcher, info);
+  collideWithAnchorsOnStatic(pair, dispatcher, info);
 }
 
 }  // namespace

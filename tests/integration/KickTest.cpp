@@ -22,12 +22,14 @@ namespace fs = std::filesystem;
 namespace {
 
 // One NAO at (-1, 0) facing +x, the ball at `ball` in its robot frame, one scripted step after standing.
-nlohmann::json kickRun(const std::string& name, const Eigen::Vector2d& ball, const std::string& step) {
+nlohmann::json kickRun(const std::string& name, const Eigen::Vector2d& ball, const std::string& step,
+                       double duration = 8.0) {
   const fs::path dir = fs::temp_directory_path() / "splkit-kick-test";
   fs::create_directories(dir);
   const fs::path file = dir / (name + ".yaml");
   std::ofstream(file)
-      << "name: " << name << "\nduration: 8\nseed: 5\nfidelity: dynamic\ngame: {referee: false}\n"
+      << "name: " << name << "\nduration: " << duration
+      << "\nseed: 5\nfidelity: dynamic\ngame: {referee: false}\n"
       << "ball: {at: [" << ball.x() - 1.0 << ", " << ball.y() << "]}\n"
       << "teams:\n  - number: 5\n    robots: [{player: 1, at: [-1.0, 0.0, 0.0], pose: stand}]\n"
       << "modules:\n  MotionScript:\n    steps:\n      - {at: 0.3, pose: stand, duration: 0.5}\n"
@@ -76,11 +78,13 @@ TEST(Kick, ABallOutOfReachIsRefusedWithTheAlignmentAndStaysPut) {
 }
 
 TEST(Kick, AWalkingRobotStopsAndThenKicks) {
-  // Walking on the spot turning a little, then the kick request: the walk comes to a stop, the kick plays.
+  // Walking on the spot, then the kick request: the walk comes to a stop, the robot settles in the stand
+  // (up to 1.5 s), the kick plays (up to 2.6 s): 10 s in all.
   const Eigen::Vector2d ball(0.199, 0.05);
   const auto s = kickRun("kick_walking", ball,
                          "      - {at: 1.0, walk: [0.0, 0.0, 0.0]}\n"
-                         "      - {at: 3.0, kick: {ball: [0.199, 0.05], target: [1.2, 0.05], foot: left}}\n");
+                         "      - {at: 3.0, kick: {ball: [0.199, 0.05], target: [1.2, 0.05], foot: left}}\n",
+                         10.0);
   const auto& m = s["robots"][0]["final_motion"];
   EXPECT_EQ(s["falls"], 0);
   EXPECT_EQ(m["kicks"], 1) << m;

@@ -47,6 +47,8 @@ TEST(GyroBias, ASettlingSwayAtTheStartIsForgotten) {
   for (int i = 0; i < 125; ++i)
     bias.addStill(gyro.read(), 0.012);  // 1.5 s
   EXPECT_LT(std::abs(bias.bias().x() - gyro.offset.x()), 0.0015);
+  // And learnt meanwhile: a fixed 2 s window would have 0.55 of it, a plain running mean the sway.
+  EXPECT_GT(learnt(bias, gyro.offset), 0.8);
 }
 
 TEST(GyroBias, AfterTheWindowItFollowsAChangedOffset) {

@@ -1,5 +1,7 @@
 #include "modules/sim/SimRobot.h"
 
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 #include <btBulletDynamicsCommon.h>
 #include <gtest/gtest.h>
 
@@ -52,6 +54,58 @@ TEST(SimRobot, StandingFeetHoldTheCarpetWhileTheHeadSwings) {
   const Eigen::Matrix3d r = nao.torsoPose().linear();
   EXPECT_LT(std::abs(std::atan2(r(1, 0), r(0, 0))), 0.003);
   EXPECT_LT((nao.torsoPose().translation().head<2>() - Eigen::Vector2d(-1.0, 0.0)).norm(), 0.01);
+}
+
+TEST(SimRobot, OnlyTheSolesOnStaticBodiesAreAnchored) {
+  // A ball rolled against a standing robot's left foot: the soles' points on the carpet are anchored
+  // (static friction), the foot's points on the ball are not (a rolling ball's contact moves).
+  Rig rig;
+  SimWorld world(rig.field);
+  SimRobot nao(world, rig.robot, {{-1.0, 0.0}, 0.0, "stand"});
+  nao.command(rig.hold("stand", 1.0f));
+  world.advanceTo(fromSeconds(0.2));
+  world.rollBall({-0.6, 0.05}, {-1.0, 0.0});
+  int groundAnchored = 0, ballPoints = 0, ballAnchored = 0;
+  btDispatcher* d = world.bullet().getDispatcher();
+  for (int step = 0; step < 80 && ballPoints == 0; ++step) {
+    world.advanceTo(fromSeconds(0.2 + 0.005 * (step + 1)));
+    for (int m = 0; m < d->getNumManifolds(); ++m) {
+      const btPersistentManifold* manifold = d->getManifoldByIndexInternal(m);
+      const bool ground = manifold->getBody0() == world.ground() || manifold->getBody1() == world.ground();
+      const bool moving = !manifold->getBody0()->isStaticObject() && !manifold->getBody1()->isStaticObject();
+      for (int p = 0; p < manifold->getNumContacts(); ++p) {
+        const bool anchored =
+            (manifold->getContactPoint(p).m_contactPointFlags & BT_CONTACT_FLAG_FRICTION_ANCHOR) != 0;
+        if (ground) groundAnchored += anchored ? 1 : 0;
+        if (moving) ballPoints += 1, ballAnchored += anchored ? 1 : 0;
+      }
+    }
+  }
+  EXPECT_GT(groundAnchored, 0);
+  ASSERT_GT(ballPoints, 0);  // the ball reached the foot
+  EXPECT_EQ(ballAnchored, 0);
+}
+
+TEST(SimRobot, ATeleportLeavesNoContactBehind) {
+  Rig rig;
+  SimWorld world(rig.field);
+  SimRobot nao(world, rig.robot, {{-1.0, 0.0}, 0.0, "stand"});
+  nao.command(rig.hold("stand", 1.0f));
+  world.advanceTo(fromSeconds(0.5));
+  nao.teleport({-0.99, 0.0}, 0.02);  // shorter than a manifold's breaking distance
+  btDispatcher* d = world.bullet().getDispatcher();
+  int points = 0;
+  for (int m = 0; m < d->getNumManifolds(); ++m) {
+    const btPersistentManifold* manifold = d->getManifoldByIndexInternal(m);
+    if (btMultiBodyLinkCollider::upcast(manifold->getBody0()) != nullptr ||
+        btMultiBodyLinkCollider::upcast(manifold->getBody1()) != nullptr)
+      points += manifold->getNumContacts();  // the robot's (the ball lies on the carpet too)
+  }
+  EXPECT_EQ(points, 0);
+  world.advanceTo(fromSeconds(2.0));
+  EXPECT_FALSE(nao.fallen());
+  const Eigen::Matrix3d r = nao.torsoPose().linear();
+  EXPECT_NEAR(std::atan2(r(1, 0), r(0, 0)), 0.02, 0.005);  // stands where it was put, not pulled back
 }
 
 TEST(SimRobot, FallsAtStiffnessZero) {
